@@ -1,0 +1,44 @@
+#include "mesh_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace vessel {
+
+Mesh build_mesh(PointsView pts, TrianglesView tris) {
+  Mesh mesh;
+  mesh.reserve(static_cast<Mesh::size_type>(pts.n), 0, static_cast<Mesh::size_type>(tris.n));
+  std::vector<Mesh::Vertex_index> vid(static_cast<std::size_t>(pts.n));
+  for (std::int64_t i = 0; i < pts.n; ++i) {
+    const double* p = pts.data + 3 * i;
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw std::invalid_argument("vertex " + std::to_string(i) + " is not finite");
+    vid[static_cast<std::size_t>(i)] = mesh.add_vertex(Point(p[0], p[1], p[2]));
+  }
+  for (std::int64_t f = 0; f < tris.n; ++f) {
+    const std::int64_t* t = tris.data + 3 * f;
+    for (int c = 0; c < 3; ++c)
+      if (t[c] < 0 || t[c] >= pts.n)
+        throw std::invalid_argument("triangle " + std::to_string(f) + " references vertex " +
+                                    std::to_string(t[c]) + " out of range");
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      throw std::invalid_argument("triangle " + std::to_string(f) + " repeats a vertex");
+    auto face = mesh.add_face(vid[t[0]], vid[t[1]], vid[t[2]]);
+    // add_face returns null_face() instead of throwing on non-manifold input.
+    if (face == Mesh::null_face())
+      throw std::invalid_argument("triangle " + std::to_string(f) +
+                                  " makes the mesh non-manifold (edge used twice in one direction)");
+  }
+  return mesh;
+}
+
+int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+  unsigned hw = std::thread::hardware_concurrency();
+  return static_cast<int>(std::max(1u, hw));
+}
+
+}  // namespace vessel

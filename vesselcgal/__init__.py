@@ -1,0 +1,24 @@
+"""vesselcgal: reconstruct the missing inner surface of 3D-scanned vessels.
+
+The output is one closed, manifold, self-intersection-free mesh whose material
+volume equals a target (weight / density), after Stanko et al., "Inner Surface
+Reconstruction of 3D Scanned Vessels".
+"""
+
+from __future__ import annotations
+
+__version__ = "0.1.0"
+
+from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError, VesselError
+from .pipeline import Result, reconstruct
+
+__all__ = [
+    "__version__",
+    "reconstruct",
+    "Result",
+    "VesselError",
+    "BadInputError",
+    "InfeasibleTargetError",
+    "NotConvergedError",
+    "InvalidOutputError",
+]

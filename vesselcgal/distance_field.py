@@ -1,0 +1,133 @@
+"""Unsigned distance fields of triangle surfaces on the grid (paper §II-B).
+
+Two ways to compute D_E:
+
+* ``voxel_distance`` (reference engine): the surface is voxelised into the nodes
+  it passes, a Euclidean distance transform finds the nearest voxelised node,
+  and the distance is taken to a surface point stored in that node — the
+  paper's voxelised distance field, made sub-voxel accurate by that last step.
+* ``exact_distance`` (CGAL engine): point-to-triangle distances from CGAL's
+  AABB tree, for any set of query points.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from .grid import Grid
+
+_NEIGHBOURS = np.array(
+    [(0, 0, 0)] + [(a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1) if (a, b, c) != (0, 0, 0)]
+)
+
+
+def sample_surface(vertices: np.ndarray, faces: np.ndarray, spacing: float) -> np.ndarray:
+    """Points (n, 3) covering every triangle with at most ``spacing`` between them.
+
+    Each triangle gets a regular barycentric lattice whose step is below
+    ``spacing`` along its longest edge; deterministic, no random sampling.
+    """
+    tri = np.asarray(vertices, dtype=np.float64)[np.asarray(faces, dtype=np.int64)]
+    if len(tri) == 0:
+        return np.zeros((0, 3))
+    edge = np.linalg.norm(tri - np.roll(tri, -1, axis=1), axis=2).max(axis=1)
+    subdiv = np.maximum(1, np.ceil(edge / spacing)).astype(np.int64)
+    out = [tri.reshape(-1, 3)]
+    for n in np.unique(subdiv):
+        if n == 1:
+            continue
+        sel = tri[subdiv == n]
+        i, j = np.meshgrid(np.arange(n + 1), np.arange(n + 1), indexing="ij")
+        keep = (i + j) <= n
+        bary = np.stack([i[keep], j[keep]], axis=1) / n  # (m, 2) weights of v1, v2
+        pts = (
+            sel[:, None, 0, :] * (1.0 - bary.sum(axis=1))[None, :, None]
+            + sel[:, None, 1, :] * bary[None, :, 0, None]
+            + sel[:, None, 2, :] * bary[None, :, 1, None]
+        )
+        out.append(pts.reshape(-1, 3))
+    return np.concatenate(out)
+
+
+def voxel_distance(
+    vertices: np.ndarray, faces: np.ndarray, grid: Grid, *, return_nearest: bool = False
+) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
+    """Distance (mm) from every grid node to a triangle surface, voxel-based.
+
+    Parameters
+    ----------
+    vertices : (V, 3) float
+    faces : (F, 3) int
+    grid : Grid
+    return_nearest : bool
+        Also return the surface point (shape + (3,)) each distance is taken to.
+
+    Returns
+    -------
+    distance : float64 array of ``grid.shape``
+    nearest : float64 array of ``grid.shape + (3,)``, only with ``return_nearest``
+    """
+    h = grid.spacing
+    pts = sample_surface(vertices, faces, 0.5 * h)
+    idx = np.rint(grid.to_index_space(pts)).astype(np.int64)
+    shape = np.asarray(grid.shape)
+    inside = np.all((idx >= 0) & (idx < shape), axis=1)
+    pts, idx = pts[inside], idx[inside]
+    flat = np.ravel_multi_index(idx.T, grid.shape)
+    # Keep, per voxelised node, the sample closest to the node: its representative.
+    off = np.linalg.norm(pts - grid.node_points(idx), axis=1)
+    order = np.lexsort((off, flat))
+    flat, pts = flat[order], pts[order]
+    first = np.ones(len(flat), dtype=bool)
+    first[1:] = flat[1:] != flat[:-1]
+    flat, reps = flat[first], pts[first]
+    # Sentinel representative far away, for nodes that hold none.
+    reps = np.concatenate([reps, np.full((1, 3), 1e30)])
+    rep_of_node = np.full(grid.n_nodes, len(reps) - 1, dtype=np.int64)
+    rep_of_node[flat] = np.arange(len(flat))
+    surface = np.zeros(grid.shape, dtype=bool)
+    surface.flat[flat] = True
+    nearest_idx = ndimage.distance_transform_edt(~surface, return_distances=False, return_indices=True)
+    del surface
+    # Clamp so that the +-1 neighbour offsets below stay inside the grid.
+    for a in range(3):
+        np.clip(nearest_idx[a], 1, grid.shape[a] - 2, out=nearest_idx[a])
+    nearest_flat = np.ravel_multi_index(tuple(nearest_idx), grid.shape).ravel()
+    del nearest_idx
+    strides = np.array([grid.shape[1] * grid.shape[2], grid.shape[2], 1])
+    x, y, z = grid.axes()
+    X = np.repeat(x, grid.shape[1] * grid.shape[2])
+    Y = np.tile(np.repeat(y, grid.shape[2]), grid.shape[0])
+    Z = np.tile(z, grid.shape[0] * grid.shape[1])
+    best = np.full(grid.n_nodes, np.inf)
+    best_rep = np.full(grid.n_nodes, len(reps) - 1, dtype=np.int64)
+    # The nearest voxelised node need not hold the nearest surface point: look
+    # at the representatives of its 26 neighbours too (cuts the error ~3x).
+    for off in _NEIGHBOURS @ strides:
+        rep = rep_of_node[nearest_flat + off]
+        p = reps[rep]
+        d2 = (p[:, 0] - X) ** 2 + (p[:, 1] - Y) ** 2 + (p[:, 2] - Z) ** 2
+        better = d2 < best
+        best[better] = d2[better]
+        best_rep[better] = rep[better]
+    dist = np.sqrt(best).reshape(grid.shape)
+    near_pts = reps[best_rep].reshape(grid.shape + (3,)) if return_nearest else None
+    if return_nearest:
+        return dist, near_pts
+    return dist
+
+
+def exact_distance(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, *, threads: int = 0) -> np.ndarray:
+    """Exact distance (n,) from points (n, 3) to a triangle surface (CGAL AABB tree)."""
+    from ._native_loader import load_native
+
+    native = load_native()
+    d, _ = native.unsigned_distance(
+        np.ascontiguousarray(vertices, dtype=np.float64),
+        np.ascontiguousarray(faces, dtype=np.int64),
+        np.ascontiguousarray(points, dtype=np.float64),
+        threads,
+        False,
+    )
+    return d

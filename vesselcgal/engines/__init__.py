@@ -1,0 +1,1 @@
+"""Reconstruction engines: ``voxel`` (paper-faithful reference) and ``cgal``."""

@@ -1,0 +1,134 @@
+"""Voxel reference engine, faithful to the paper (numpy / scipy / scikit-image).
+
+Per wall offset k: D(k) from the voxelised distance field of E (Eq. 2), the
+constraints I_in / I_out extruded, voxelised and merged (Eq. 3), marching cubes
+of the cavity, and the shell minus the cavity as the vessel (§II-F).
+
+How the cavity reaches through the mouth: above each opening cap of S a short
+"chimney" of nodes carries the cavity field of the layer just below the cap, so
+the cavity solid crosses the cap transversally and the boolean difference cuts
+the mouth open exactly where the cavity meets it.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from scipy import ndimage
+
+from ..connect import Connected, subtract_cavity
+from ..constraints import apply_constraints, extrude_patch, inner_patch_normals, signed_distance_in_box
+from ..distance_field import voxel_distance
+from ..grid import Grid
+from ..inside_mask import parity_inside
+from ..inputs import VesselInputs
+from ..isosurface import marching_cubes_surface
+from ..offset import offset_field
+from ..volume import to_manifold
+
+#: Padding of the grid around S, in cells (room for the chimney and closure).
+PAD_CELLS = 6
+#: Height of the chimney above the opening caps, in cells.
+CHIMNEY_CELLS = 3.0
+
+
+class VoxelEngine:
+    """Everything that does not depend on k, computed once; ``build(k)`` per iteration.
+
+    Parameters
+    ----------
+    inputs : VesselInputs
+    resolution : int
+        Cells along the longest side of S's bounding box (the paper's r).
+    """
+
+    name = "voxel"
+
+    def __init__(self, inputs: VesselInputs, resolution: int):
+        self.timings: dict[str, float] = {}
+        t = time.perf_counter()
+        self.inputs = inputs
+        lo, hi = inputs.shell.bounds
+        self.grid = grid = Grid.around(lo, hi, resolution, PAD_CELLS)
+        h = grid.spacing
+        dist_surface = inputs.distance_surface
+        self.distance_e = voxel_distance(dist_surface.vertices, dist_surface.faces, grid)
+        self._tick("distance_field", t)
+
+        t = time.perf_counter()
+        ext_hull = inputs.exterior_hull
+        shell_hull = inputs.shell_hull
+        self.inside_e = parity_inside(ext_hull.vertices, ext_hull.faces, grid)
+        inside_s = parity_inside(shell_hull.vertices, shell_hull.faces, grid)
+        self.shell_hull = to_manifold(shell_hull, what="shell S with its openings capped")
+        self._tick("inside_mask", t)
+
+        t = time.perf_counter()
+        caps = inputs.opening_caps
+        d_cap, near_cap = voxel_distance(caps.vertices, caps.faces, grid, return_nearest=True)
+        d_shell = voxel_distance(inputs.shell.vertices, inputs.shell.faces, grid)
+        chimney = (~inside_s) & (d_cap < d_shell) & (d_cap <= CHIMNEY_CELLS * h) & (d_cap > 0)
+        self.chimney_index = np.nonzero(chimney.ravel())[0]
+        x = grid.all_points()[self.chimney_index]
+        p = near_cap.reshape(-1, 3)[self.chimney_index]
+        u = (x - p) / np.linalg.norm(x - p, axis=1, keepdims=True)
+        # Where the chimney samples the cavity: one cell below the cap.
+        self.chimney_sample = grid.to_index_space(p - h * u).T.copy()
+        self.chimney_mask = chimney
+        del d_cap, near_cap, d_shell
+        if len(self.chimney_index) == 0:
+            raise RuntimeError("no grid node lies above the mouth; increase the resolution")
+        self.k_max = float(self.distance_e[self.inside_e].max()) if self.inside_e.any() else h
+        self._tick("openings", t)
+
+        t = time.perf_counter()
+        self.inner = inputs.inner
+        if self.inner is not None:
+            self.inner_normals = inner_patch_normals(self.inner)
+            # Local wall thickness at I: its distance to E, read off the field.
+            coords = grid.to_index_space(self.inner.vertices).T
+            self.inner_wall = ndimage.map_coordinates(self.distance_e, coords, order=1, mode="nearest")
+        self._tick("constraints_setup", t)
+
+    def _tick(self, stage: str, t0: float) -> None:
+        self.timings[stage] = self.timings.get(stage, 0.0) + time.perf_counter() - t0
+
+    def cavity_field(self, k: float) -> np.ndarray:
+        """The field whose positive part is the cavity solid, incl. the chimney."""
+        h = self.grid.spacing
+        t = time.perf_counter()
+        field = offset_field(self.distance_e, k)
+        self._tick("offset", t)
+        t = time.perf_counter()
+        if self.inner is not None:
+            # I_in: along the normals by k (paper); I_out: against them until it
+            # reaches the offset wall, else a floor patch thicker than k floats free.
+            i_in = extrude_patch(self.inner.vertices, self.inner.faces, self.inner_normals, k)
+            out_depth = np.maximum(self.inner_wall - k, 0.0) + 2.0 * h
+            i_out = extrude_patch(self.inner.vertices, self.inner.faces, self.inner_normals, -out_depth)
+            field = apply_constraints(field, signed_distance_in_box(i_out, self.grid), signed_distance_in_box(i_in, self.grid))
+        self._tick("constraints", t)
+        t = time.perf_counter()
+        chimney_values = ndimage.map_coordinates(field, self.chimney_sample, order=1, mode="nearest")
+        g = np.where(self.inside_e, field, -h)
+        g.ravel()[self.chimney_index] = chimney_values
+        # Keep only cavity parts that reach the mouth: enclosed voids hold no liquid.
+        labels, n = ndimage.label(g > 0, structure=np.ones((3, 3, 3), dtype=bool))
+        if n > 1:
+            keep = np.unique(labels.ravel()[self.chimney_index])
+            keep = keep[keep > 0]
+            g[~np.isin(labels, keep)] = np.minimum(g[~np.isin(labels, keep)], -h)
+        self._tick("cavity_mask", t)
+        return g
+
+    def build(self, k: float) -> Connected:
+        """The closed vessel for wall offset k (mm)."""
+        g = self.cavity_field(k)
+        t = time.perf_counter()
+        cavity = marching_cubes_surface(g, self.grid)
+        self._tick("isosurface", t)
+        t = time.perf_counter()
+        result = subtract_cavity(self.shell_hull, cavity)
+        self._tick("connect_repair", t)
+        return result

@@ -1,0 +1,108 @@
+"""Reading input meshes and writing outputs (formats through trimesh), atomically."""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import trimesh
+
+from .errors import BadInputError
+
+#: Millimetres per unit of each accepted ``--units`` value.
+UNITS_TO_MM = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}
+
+
+def units_scale(units: str) -> float:
+    """Millimetres per input unit; raises BadInputError for unknown units."""
+    try:
+        return UNITS_TO_MM[units]
+    except KeyError:
+        raise BadInputError(f"unknown units {units!r}; use one of {', '.join(UNITS_TO_MM)}") from None
+
+
+def load_mesh(source: Any, *, what: str) -> trimesh.Trimesh:
+    """A triangle mesh from a path or a trimesh object, checked for basic sanity.
+
+    Duplicate vertices are merged (scans often come as triangle soups); nothing
+    else is changed here.
+
+    Raises
+    ------
+    BadInputError
+        Unreadable file, no triangles, or non-finite coordinates; the message
+        names ``what`` (e.g. "shell S") and the file.
+    """
+    if isinstance(source, trimesh.Trimesh):
+        mesh = source.copy()
+        name = what
+    else:
+        path = Path(source)
+        name = f"{what} ({path})"
+        if not path.is_file():
+            raise BadInputError(f"{name}: file not found")
+        try:
+            loaded = trimesh.load(path, force="mesh", process=False)
+        except Exception as exc:  # trimesh raises many types for corrupt files
+            raise BadInputError(f"{name}: cannot read mesh: {exc}") from exc
+        if not isinstance(loaded, trimesh.Trimesh):
+            raise BadInputError(f"{name}: file holds no triangle mesh")
+        mesh = loaded
+    verts = np.asarray(mesh.vertices, dtype=np.float64)
+    faces = np.asarray(mesh.faces, dtype=np.int64)
+    if len(faces) == 0 or len(verts) == 0:
+        raise BadInputError(f"{name}: mesh is empty (no triangles)")
+    if not np.all(np.isfinite(verts)):
+        bad = int(np.sum(~np.all(np.isfinite(verts), axis=1)))
+        raise BadInputError(f"{name}: {bad} vertices have NaN or infinite coordinates")
+    if faces.min() < 0 or faces.max() >= len(verts):
+        raise BadInputError(f"{name}: faces reference vertices that do not exist")
+    mesh = trimesh.Trimesh(verts, faces, process=False)
+    mesh.merge_vertices(digits_vertex=9)
+    mesh.update_faces(mesh.nondegenerate_faces(height=1e-12))
+    mesh.remove_unreferenced_vertices()
+    if len(mesh.faces) == 0:
+        raise BadInputError(f"{name}: every triangle is degenerate")
+    return mesh
+
+
+def _atomic_write_bytes(path: Path, data: bytes) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def write_mesh(mesh: trimesh.Trimesh, path: str | os.PathLike, **export_kwargs: Any) -> Path:
+    """Write a mesh by file extension (binary where the format allows), atomically."""
+    path = Path(path)
+    ext = path.suffix.lower().lstrip(".")
+    if not ext:
+        raise BadInputError(f"output {path}: no file extension to choose a format from")
+    if ext in ("ply", "stl"):
+        export_kwargs.setdefault("encoding", "binary") if ext == "ply" else None
+    try:
+        data = mesh.export(file_type=ext, **export_kwargs)
+    except Exception as exc:
+        raise BadInputError(f"output {path}: cannot write format {ext!r}: {exc}") from exc
+    if isinstance(data, str):
+        data = data.encode()
+    _atomic_write_bytes(path, data)
+    return path
+
+
+def write_json(obj: Any, path: str | os.PathLike) -> Path:
+    """Write JSON (sorted keys, stable formatting) atomically."""
+    path = Path(path)
+    _atomic_write_bytes(path, (json.dumps(obj, indent=2, sort_keys=True) + "\n").encode())
+    return path

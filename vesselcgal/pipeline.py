@@ -1,0 +1,211 @@
+"""Composition of the stages: inputs → engine → solver → checks → capacity → report."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any, Callable, Literal
+
+import numpy as np
+import trimesh
+
+from .errors import BadInputError, InfeasibleTargetError
+from .io import load_mesh, units_scale
+from .solver import Iteration, solve_wall_offset
+
+EngineName = Literal["voxel", "cgal"]
+ENGINES = ("voxel", "cgal")
+
+
+@dataclass(frozen=True)
+class Result:
+    """A finished reconstruction.
+
+    Attributes
+    ----------
+    mesh : trimesh.Trimesh
+        The closed vessel, in the input's units and orientation.
+    report : dict
+        The JSON report (see README for its keys).
+    """
+
+    mesh: trimesh.Trimesh
+    report: dict
+
+    @property
+    def converged(self) -> bool:
+        return bool(self.report["converged"])
+
+    @property
+    def valid(self) -> bool:
+        return bool(self.report["valid"])
+
+
+def target_volume(target_volume_cm3: float | None, weight_g: float | None, density_g_cm3: float | None) -> float:
+    """V_t = w / ρ (Eq. 1), or the given volume; validated."""
+    if target_volume_cm3 is not None:
+        if weight_g is not None or density_g_cm3 is not None:
+            raise BadInputError("give either a target volume or weight and density, not both")
+        v = float(target_volume_cm3)
+    else:
+        if weight_g is None or density_g_cm3 is None:
+            raise BadInputError("give a target volume (cm³) or both weight (g) and density (g/cm³)")
+        w, rho = float(weight_g), float(density_g_cm3)
+        if not (np.isfinite(w) and w > 0):
+            raise BadInputError(f"weight must be a positive number of grams, got {weight_g!r}")
+        if not (np.isfinite(rho) and rho > 0):
+            raise BadInputError(f"density must be a positive number of g/cm³, got {density_g_cm3!r}")
+        v = w / rho
+    if not (np.isfinite(v) and v > 0):
+        raise BadInputError(f"target volume must be a positive number of cm³, got {v!r}")
+    return v
+
+
+def reconstruct(
+    shell: Any,
+    inner: Any = None,
+    exterior: Any = None,
+    *,
+    target_volume_cm3: float | None = None,
+    weight_g: float | None = None,
+    density_g_cm3: float | None = None,
+    resolution: int = 300,
+    epsilon: float = 1e-4,
+    engine: EngineName = "voxel",
+    units: str = "mm",
+    up: str = "+z",
+    max_iterations: int = 30,
+    on_iteration: Callable[[Iteration], None] | None = None,
+) -> Result:
+    """Reconstruct the inner surface of a vessel so that its material volume is V_t.
+
+    Parameters
+    ----------
+    shell : path or trimesh.Trimesh
+        S, the outer shell, open at the mouth.
+    inner : path or trimesh.Trimesh, optional
+        I, known inner patches with normals into the cavity.
+    exterior : path or trimesh.Trimesh, optional
+        E, S without solid parts (handles, foot); defaults to S.
+    target_volume_cm3 : float, optional
+        V_t directly; otherwise ``weight_g / density_g_cm3``.
+    resolution : int
+        r, cells along the longest side of S's bounding box.
+    epsilon : float
+        Relative volume tolerance ε.
+    engine : {"voxel", "cgal"}
+    units : {"mm", "cm", "m", "in"}
+        Units of the input meshes; the output keeps them.
+    up : str
+        Up axis of the inputs, e.g. "+z" or "-y".
+
+    Returns
+    -------
+    Result
+
+    Raises
+    ------
+    BadInputError, InfeasibleTargetError
+        Unusable inputs; nothing is computed.
+    """
+    from . import capacity as capacity_mod
+    from .checks import mesh_checks
+    from .inputs import prepare_inputs
+
+    t_start = time.perf_counter()
+    if engine not in ENGINES:
+        raise BadInputError(f"engine must be one of {ENGINES}, got {engine!r}")
+    if not (isinstance(resolution, (int, np.integer)) and 16 <= resolution <= 1200):
+        raise BadInputError(f"resolution must be an integer between 16 and 1200, got {resolution!r}")
+    if not (0 < float(epsilon) < 0.5):
+        raise BadInputError(f"epsilon must be in (0, 0.5), got {epsilon!r}")
+    vt = target_volume(target_volume_cm3, weight_g, density_g_cm3)
+    scale = units_scale(units)
+    rotation = capacity_mod.up_axis_rotation(up)
+
+    def to_internal(source: Any, what: str) -> trimesh.Trimesh | None:
+        if source is None:
+            return None
+        m = load_mesh(source, what=what)
+        m.vertices = (np.asarray(m.vertices) * scale) @ rotation.T
+        return m
+
+    timings: dict[str, float] = {}
+    t = time.perf_counter()
+    s_mesh = to_internal(shell, "shell S")
+    i_mesh = to_internal(inner, "inner I")
+    e_mesh = to_internal(exterior, "exterior E")
+    inputs = prepare_inputs(s_mesh, i_mesh, e_mesh)
+    hull_cm3 = inputs.shell_hull.volume / 1000.0
+    if vt >= hull_cm3:
+        raise InfeasibleTargetError(
+            f"target {vt:.4g} cm³ exceeds the volume enclosed by the shell, {hull_cm3:.4g} cm³ "
+            f"(by {vt - hull_cm3:.4g} cm³) — are the units {units}?"
+        )
+    timings["load"] = time.perf_counter() - t
+
+    if engine == "voxel":
+        from .engines.voxel import VoxelEngine
+
+        eng = VoxelEngine(inputs, int(resolution))
+    else:
+        from .engines.cgal import CgalEngine
+
+        eng = CgalEngine(inputs, int(resolution))
+    h = eng.grid.spacing
+    builds: dict[float, Any] = {}
+
+    def volume_of(k: float) -> float:
+        built = eng.build(k)
+        builds[k] = built
+        return built.volume_mm3 / 1000.0
+
+    area = float(inputs.exterior.area)
+    k_start = min(max(vt * 1000.0 / area, 1.5 * h), 0.5 * eng.k_max)
+    solve = solve_wall_offset(
+        volume_of,
+        vt,
+        epsilon=float(epsilon),
+        k_min=0.5 * h,
+        k_max=eng.k_max,
+        k_start=k_start,
+        max_iterations=max_iterations,
+        on_iteration=on_iteration,
+    )
+    best = builds[solve.k_mm]
+    timings.update(eng.timings)
+
+    t = time.perf_counter()
+    mesh = best.mesh()
+    checks = mesh_checks(mesh)
+    timings["checks"] = time.perf_counter() - t
+    t = time.perf_counter()
+    capacity = None
+    try:
+        capacity = capacity_mod.measure_capacity(mesh, fill_height_mm=inputs.opening_min_height).to_dict()
+    except BadInputError as exc:
+        checks["capacity_error"] = str(exc)
+    timings["capacity"] = time.perf_counter() - t
+    from .report import build_report
+
+    report = build_report(
+        engine=engine,
+        resolution=int(resolution),
+        epsilon=float(epsilon),
+        target_cm3=vt,
+        material_cm3=best.volume_mm3 / 1000.0,
+        solve=solve,
+        checks=checks,
+        capacity=capacity,
+        timings=timings,
+        total_s=time.perf_counter() - t_start,
+        units=units,
+        up=up,
+        cleaning=[],
+        dropped_components=best.dropped_components,
+        grid={"spacing_mm": h, "shape": list(eng.grid.shape)},
+    )
+    # Back to the caller's frame and units.
+    out = mesh.copy()
+    out.vertices = (np.asarray(out.vertices) @ rotation) / scale
+    return Result(out, report)

@@ -1,0 +1,51 @@
+"""Volume and validity of closed meshes through manifold3d.
+
+manifold3d never raises on bad input: ``Manifold(mesh)`` comes back empty with a
+``status()`` saying why, so every conversion here checks that status.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+
+from .errors import InvalidOutputError
+
+
+def to_manifold(mesh: trimesh.Trimesh, *, what: str = "mesh"):
+    """Convert a closed triangle mesh to a ``manifold3d.Manifold``.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Closed, oriented triangle mesh (vertices (V, 3) float64, faces (F, 3) int).
+    what : str
+        Name of the mesh, used in the error message.
+
+    Raises
+    ------
+    InvalidOutputError
+        When manifold3d rejects the mesh (not manifold, non-finite vertices, ...).
+    """
+    import manifold3d
+
+    verts = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
+    tris = np.ascontiguousarray(mesh.faces, dtype=np.uint64)
+    m = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=verts, tri_verts=tris))
+    status = m.status()
+    if status != manifold3d.Error.NoError:
+        raise InvalidOutputError(f"{what} is not a closed 2-manifold (manifold3d: {status.name})")
+    return m
+
+
+def from_manifold(m) -> trimesh.Trimesh:
+    """Convert a ``manifold3d.Manifold`` back to a trimesh (float64 vertices)."""
+    mesh = m.to_mesh64()
+    verts = np.array(mesh.vert_properties[:, :3], dtype=np.float64)
+    tris = np.array(mesh.tri_verts, dtype=np.int64)
+    return trimesh.Trimesh(verts, tris, process=False)
+
+
+def manifold_volume(mesh: trimesh.Trimesh, *, what: str = "mesh") -> float:
+    """Enclosed volume of a closed mesh in the mesh's units cubed."""
+    return float(to_manifold(mesh, what=what).volume())
