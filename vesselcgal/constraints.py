@@ -60,12 +60,7 @@ def signed_distance_in_box(solid: trimesh.Trimesh, grid: Grid, margin_cells: int
     sdf : float array
         Signed distance on that sub-box.
     """
-    lo = np.floor(grid.to_index_space(solid.bounds[0][None])[0]).astype(int) - margin_cells
-    hi = np.ceil(grid.to_index_space(solid.bounds[1][None])[0]).astype(int) + margin_cells + 1
-    lo = np.clip(lo, 0, np.asarray(grid.shape))
-    hi = np.clip(hi, 0, np.asarray(grid.shape))
-    box = tuple(slice(int(l), int(h)) for l, h in zip(lo, hi))
-    sub = Grid(tuple(float(o) for o in grid.node_points(lo[None])[0]), grid.spacing, tuple(int(x) for x in hi - lo))  # type: ignore[arg-type]
+    box, sub = grid.sub_box(solid.bounds[0], solid.bounds[1], margin_cells)
     dist = voxel_distance(solid.vertices, solid.faces, sub)
     inside = parity_inside(solid.vertices, solid.faces, sub)
     return box, np.where(inside, -dist, dist)

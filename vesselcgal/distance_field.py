@@ -23,31 +23,31 @@ _NEIGHBOURS = np.array(
 
 
 def sample_surface(vertices: np.ndarray, faces: np.ndarray, spacing: float) -> np.ndarray:
-    """Points (n, 3) covering every triangle with at most ``spacing`` between them.
+    """Points (n, 3) covering every triangle with at most ~``spacing`` between them.
 
-    Each triangle gets a regular barycentric lattice whose step is below
-    ``spacing`` along its longest edge; deterministic, no random sampling.
+    Each triangle gets a lattice a + u (b - a) + v (c - a), u + v <= 1, with a
+    the vertex of the largest angle and steps chosen per edge, so that long
+    thin triangles are not oversampled; deterministic, no random sampling.
     """
     tri = np.asarray(vertices, dtype=np.float64)[np.asarray(faces, dtype=np.int64)]
     if len(tri) == 0:
         return np.zeros((0, 3))
-    edge = np.linalg.norm(tri - np.roll(tri, -1, axis=1), axis=2).max(axis=1)
-    subdiv = np.maximum(1, np.ceil(edge / spacing)).astype(np.int64)
-    out = [tri.reshape(-1, 3)]
-    for n in np.unique(subdiv):
-        if n == 1:
-            continue
-        sel = tri[subdiv == n]
-        i, j = np.meshgrid(np.arange(n + 1), np.arange(n + 1), indexing="ij")
-        keep = (i + j) <= n
-        bary = np.stack([i[keep], j[keep]], axis=1) / n  # (m, 2) weights of v1, v2
-        pts = (
-            sel[:, None, 0, :] * (1.0 - bary.sum(axis=1))[None, :, None]
-            + sel[:, None, 1, :] * bary[None, :, 0, None]
-            + sel[:, None, 2, :] * bary[None, :, 1, None]
-        )
-        out.append(pts.reshape(-1, 3))
-    return np.concatenate(out)
+    opposite = np.linalg.norm(np.roll(tri, -1, axis=1) - np.roll(tri, 1, axis=1), axis=2)  # edge opposite each vertex
+    first = np.argmax(opposite, axis=1)
+    order = (first[:, None] + np.arange(3)[None, :]) % 3
+    tri = np.take_along_axis(tri, order[:, :, None], axis=1)
+    ab = tri[:, 1] - tri[:, 0]
+    ac = tri[:, 2] - tri[:, 0]
+    n1 = np.maximum(1, np.ceil(np.linalg.norm(ab, axis=1) / spacing)).astype(np.int64)
+    n2 = np.maximum(1, np.ceil(np.linalg.norm(ac, axis=1) / spacing)).astype(np.int64)
+    count = (n1 + 1) * (n2 + 1)
+    owner = np.repeat(np.arange(len(tri)), count)
+    local = np.arange(int(count.sum())) - np.repeat(np.cumsum(count) - count, count)
+    u = (local // (n2[owner] + 1)) / n1[owner]
+    v = (local % (n2[owner] + 1)) / n2[owner]
+    keep = u + v <= 1.0 + 1e-12
+    owner, u, v = owner[keep], u[keep], v[keep]
+    return tri[owner, 0] + u[:, None] * ab[owner] + v[:, None] * ac[owner]
 
 
 def voxel_distance(
@@ -97,22 +97,23 @@ def voxel_distance(
     del nearest_idx
     strides = np.array([grid.shape[1] * grid.shape[2], grid.shape[2], 1])
     x, y, z = grid.axes()
-    X = np.repeat(x, grid.shape[1] * grid.shape[2])
-    Y = np.tile(np.repeat(y, grid.shape[2]), grid.shape[0])
-    Z = np.tile(z, grid.shape[0] * grid.shape[1])
-    best = np.full(grid.n_nodes, np.inf)
-    best_rep = np.full(grid.n_nodes, len(reps) - 1, dtype=np.int64)
+    rx, ry, rz = (np.ascontiguousarray(reps[:, a]) for a in range(3))
+    best = np.full(grid.shape, np.inf)
+    best_rep = np.full(grid.shape, len(reps) - 1, dtype=np.int64) if return_nearest else None
     # The nearest voxelised node need not hold the nearest surface point: look
     # at the representatives of its 26 neighbours too (cuts the error ~3x).
+    nearest_flat = nearest_flat.reshape(grid.shape)
     for off in _NEIGHBOURS @ strides:
         rep = rep_of_node[nearest_flat + off]
-        p = reps[rep]
-        d2 = (p[:, 0] - X) ** 2 + (p[:, 1] - Y) ** 2 + (p[:, 2] - Z) ** 2
+        d2 = (rx[rep] - x[:, None, None]) ** 2
+        d2 += (ry[rep] - y[None, :, None]) ** 2
+        d2 += (rz[rep] - z[None, None, :]) ** 2
         better = d2 < best
-        best[better] = d2[better]
-        best_rep[better] = rep[better]
-    dist = np.sqrt(best).reshape(grid.shape)
-    near_pts = reps[best_rep].reshape(grid.shape + (3,)) if return_nearest else None
+        np.copyto(best, d2, where=better)
+        if best_rep is not None:
+            np.copyto(best_rep, rep, where=better)
+    dist = np.sqrt(best)
+    near_pts = reps[best_rep] if return_nearest else None
     if return_nearest:
         return dist, near_pts
     return dist

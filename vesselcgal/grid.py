@@ -13,6 +13,9 @@ import numpy as np
 from .errors import BadInputError
 
 
+_NODE_SHIFT = np.array([0.1234567, 0.2345678, 0.3456789])
+
+
 @dataclass(frozen=True)
 class Grid:
     """Axis-aligned grid of cubic cells.
@@ -49,8 +52,10 @@ class Grid:
             raise BadInputError("the shell's bounding box is empty or not finite")
         h = float(extent.max() / resolution)
         cells = np.ceil(extent / h).astype(int)
-        shape = tuple(int(c) + 1 + 2 * pad_cells for c in cells)
-        origin = lo - pad_cells * h - 0.5 * (cells * h - extent)
+        shape = tuple(int(c) + 2 + 2 * pad_cells for c in cells)
+        # Shifted off-centre by a fraction of a cell so that nodes never sit
+        # exactly on the axis-aligned planes of CAD or generated geometry.
+        origin = lo - pad_cells * h - 0.5 * (cells * h - extent) - _NODE_SHIFT * h
         return cls(tuple(float(v) for v in origin), h, shape)  # type: ignore[arg-type]
 
     @property
@@ -74,6 +79,16 @@ class Grid:
         x, y, z = self.axes()
         X, Y, Z = np.meshgrid(x, y, z, indexing="ij")
         return np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1)
+
+    def sub_box(self, lo: np.ndarray, hi: np.ndarray, margin_cells: int) -> tuple[tuple[slice, ...], "Grid"]:
+        """The part of this grid covering [lo, hi] plus a margin, and its slices."""
+        a = np.floor(self.to_index_space(np.asarray(lo)[None])[0]).astype(int) - margin_cells
+        b = np.ceil(self.to_index_space(np.asarray(hi)[None])[0]).astype(int) + margin_cells + 1
+        a = np.clip(a, 0, np.asarray(self.shape))
+        b = np.clip(b, 0, np.asarray(self.shape))
+        box = tuple(slice(int(i), int(j)) for i, j in zip(a, b))
+        origin = tuple(float(o) for o in self.node_points(a[None])[0])
+        return box, Grid(origin, self.spacing, tuple(int(n) for n in b - a))  # type: ignore[arg-type]
 
     def memory_estimate_bytes(self, arrays_per_node: float = 40.0) -> int:
         """Rough peak memory of the voxel engine on this grid."""

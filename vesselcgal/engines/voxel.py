@@ -33,6 +33,20 @@ PAD_CELLS = 6
 CHIMNEY_CELLS = 3.0
 
 
+def opening_cap_frames(inputs: VesselInputs) -> tuple[np.ndarray, np.ndarray]:
+    """Unit outward normal and centroid of each opening of S, (n, 3) each."""
+    normals, centroids = [], []
+    v = inputs.shell.vertices
+    for loop in inputs.shell_loops:
+        p = v[loop]
+        c = p.mean(axis=0)
+        # Loops run against the outward cap orientation (see topology.cap_loop).
+        n = -np.cross(p - c, np.roll(p, -1, axis=0) - c).sum(axis=0)
+        normals.append(n / np.linalg.norm(n))
+        centroids.append(c)
+    return np.asarray(normals), np.asarray(centroids)
+
+
 class VoxelEngine:
     """Everything that does not depend on k, computed once; ``build(k)`` per iteration.
 
@@ -60,23 +74,28 @@ class VoxelEngine:
         ext_hull = inputs.exterior_hull
         shell_hull = inputs.shell_hull
         self.inside_e = parity_inside(ext_hull.vertices, ext_hull.faces, grid)
-        inside_s = parity_inside(shell_hull.vertices, shell_hull.faces, grid)
         self.shell_hull = to_manifold(shell_hull, what="shell S with its openings capped")
         self._tick("inside_mask", t)
 
         t = time.perf_counter()
+        # The chimney: nodes outside S, within a few cells above an opening cap,
+        # and closer to the cap than to S itself. Only the caps' neighbourhood matters.
         caps = inputs.opening_caps
-        d_cap, near_cap = voxel_distance(caps.vertices, caps.faces, grid, return_nearest=True)
-        d_shell = voxel_distance(inputs.shell.vertices, inputs.shell.faces, grid)
-        chimney = (~inside_s) & (d_cap < d_shell) & (d_cap <= CHIMNEY_CELLS * h) & (d_cap > 0)
+        box, sub = grid.sub_box(caps.bounds[0], caps.bounds[1], int(CHIMNEY_CELLS) + 3)
+        d_cap, near_cap = voxel_distance(caps.vertices, caps.faces, sub, return_nearest=True)
+        d_shell = voxel_distance(inputs.shell.vertices, inputs.shell.faces, sub)
+        inside_s = parity_inside(shell_hull.vertices, shell_hull.faces, sub)
+        chimney_sub = (~inside_s) & (d_cap < d_shell) & (d_cap <= CHIMNEY_CELLS * h)
+        chimney = np.zeros(grid.shape, dtype=bool)
+        chimney[box] = chimney_sub
         self.chimney_index = np.nonzero(chimney.ravel())[0]
-        x = grid.all_points()[self.chimney_index]
-        p = near_cap.reshape(-1, 3)[self.chimney_index]
-        u = (x - p) / np.linalg.norm(x - p, axis=1, keepdims=True)
-        # Where the chimney samples the cavity: one cell below the cap.
-        self.chimney_sample = grid.to_index_space(p - h * u).T.copy()
-        self.chimney_mask = chimney
-        del d_cap, near_cap, d_shell
+        # Where the chimney samples the cavity: one cell below the cap, against
+        # the outward normal of the nearest opening's cap (robust on the cap itself).
+        p = near_cap[chimney_sub]
+        normals, centroids = opening_cap_frames(inputs)
+        which = np.argmin(np.linalg.norm(p[:, None, :] - centroids[None, :, :], axis=2), axis=1)
+        self.chimney_sample = grid.to_index_space(p - h * normals[which]).T.copy()
+        del d_cap, near_cap, d_shell, inside_s
         if len(self.chimney_index) == 0:
             raise RuntimeError("no grid node lies above the mouth; increase the resolution")
         self.k_max = float(self.distance_e[self.inside_e].max()) if self.inside_e.any() else h

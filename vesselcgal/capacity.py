@@ -1,0 +1,821 @@
+"""Filling capacity of a vessel, computed exactly with manifold3d booleans.
+
+The input is the closed *material* solid of a vessel (millimetres, up axis +z):
+a cup, a mug with a handle, a jar.  Its cavity is open to the outside through
+the mouth.  Liquid poured in fills the cavity up to a horizontal fill plane.
+
+The liquid below a plane ``z = h`` is obtained without voxels:
+
+1. the air around the vessel is computed once as ``box - vessel`` (a box that
+   encloses the mesh with a margin; sealed internal voids of the material are
+   dropped, they can never be filled);
+2. that air is cut at ``z = h`` and split into connected components;
+3. the components that touch the margin of the box are the outside air; the
+   others are enclosed pockets whose top lies on the fill plane - the liquid.
+
+The brim-full fill plane (:func:`spill_height`) is where the liquid starts to
+spill: above it the pocket merges with the outside air and the enclosed volume
+collapses.  It is found by a coarse scan followed by a bisection on "the pocket
+that held liquid still exists", and is finally snapped to the height of a mesh
+vertex (on a triangle mesh the pocket can only merge with the outside at a
+vertex height), so a flat rim gives its exact height.
+
+All volumes are in mm^3 internally; public results are in ml (= cm^3 = mm^3 /
+1000).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence, Union
+
+import manifold3d
+import numpy as np
+import trimesh
+
+from .errors import BadInputError, InvalidOutputError
+from .volume import to_manifold
+
+__all__ = [
+    "CapacityResult",
+    "PreparedVessel",
+    "prepare_vessel",
+    "liquid_below",
+    "spill_height",
+    "floor_height",
+    "capacity_at",
+    "filling_curve",
+    "measure_capacity",
+    "up_axis_rotation",
+    "to_z_up",
+]
+
+_MM3_PER_ML = 1000.0
+#: Relative precision of the spill-height bisection (fraction of the mesh height).
+DEFAULT_REL_TOL = 1e-4
+#: Samples of the first (coarse) and of the fallback (fine) scan for a pocket.
+_COARSE_SAMPLES = 16
+_FINE_SAMPLES = 128
+#: How many vertex heights just below the bisection bracket top are tried for snapping.
+_SNAP_CANDIDATES = 3
+
+_UP_AXES = ("+z", "-z", "+x", "-x", "+y", "-y")
+_UP_ROTATIONS = {
+    "+z": ((1, 0, 0), (0, 1, 0), (0, 0, 1)),
+    "-z": ((1, 0, 0), (0, -1, 0), (0, 0, -1)),  # 180 deg about x
+    "+x": ((0, 0, -1), (0, 1, 0), (1, 0, 0)),  # -90 deg about y
+    "-x": ((0, 0, 1), (0, 1, 0), (-1, 0, 0)),  # +90 deg about y
+    "+y": ((1, 0, 0), (0, 0, -1), (0, 1, 0)),  # +90 deg about x
+    "-y": ((1, 0, 0), (0, 0, 1), (0, -1, 0)),  # -90 deg about x
+}
+
+
+# --------------------------------------------------------------------------- #
+# Prepared vessel: the expensive, height-independent part, computed once.
+# --------------------------------------------------------------------------- #
+@dataclass(frozen=True, eq=False)
+class PreparedVessel:
+    """A vessel ready for repeated liquid queries.
+
+    Build it with :func:`prepare_vessel`; every public function of this module
+    accepts it in place of a mesh, which avoids converting the mesh and
+    computing the surrounding air again.
+
+    Attributes
+    ----------
+    solid : manifold3d.Manifold
+        The material of the vessel.
+    air : manifold3d.Manifold
+        ``box - solid`` without sealed internal voids (the air that liquid or
+        outside air can occupy).
+    bounds : numpy.ndarray
+        (2, 3) axis-aligned bounds of the solid, mm.
+    margin : float
+        Margin between the solid's bounds and the enclosing box, mm.
+    vertex_z : numpy.ndarray
+        Sorted unique vertex heights of the solid (candidate spill heights).
+    z_eps : float
+        A plane closer than this to a vertex height is moved this far below
+        the lowest such vertex before cutting (see :func:`_pockets`), mm.
+    """
+
+    solid: manifold3d.Manifold
+    air: manifold3d.Manifold
+    bounds: np.ndarray
+    margin: float
+    vertex_z: np.ndarray
+    z_eps: float
+
+    @property
+    def z_min(self) -> float:
+        """Lowest z of the vessel, mm."""
+        return float(self.bounds[0, 2])
+
+    @property
+    def z_max(self) -> float:
+        """Highest z of the vessel, mm."""
+        return float(self.bounds[1, 2])
+
+    @property
+    def height(self) -> float:
+        """Extent of the vessel along z, mm."""
+        return self.z_max - self.z_min
+
+    @property
+    def tiny_volume(self) -> float:
+        """Volume below which a pocket is treated as numerical noise, mm^3."""
+        ext = self.bounds[1] - self.bounds[0]
+        return 1e-9 * float(np.prod(np.maximum(ext, 1e-9)))
+
+
+MeshLike = Union[trimesh.Trimesh, manifold3d.Manifold, PreparedVessel]
+
+
+def _bbox(m: manifold3d.Manifold) -> np.ndarray:
+    return np.asarray(m.bounding_box(), dtype=np.float64).reshape(2, 3)
+
+
+def _check_trimesh(mesh: trimesh.Trimesh, what: str) -> trimesh.Trimesh:
+    """Return a watertight, outward-oriented version of ``mesh`` or raise."""
+    if len(mesh.faces) == 0 or len(mesh.vertices) == 0:
+        raise BadInputError(f"{what} is empty (no faces)")
+    if not np.all(np.isfinite(mesh.vertices)):
+        raise BadInputError(f"{what} has non-finite vertex coordinates")
+    if not mesh.is_watertight:
+        merged = mesh.copy()
+        merged.merge_vertices()
+        if merged.is_watertight:
+            mesh = merged
+        else:
+            _, counts = np.unique(merged.edges_sorted, axis=0, return_counts=True)
+            n_open = int(np.count_nonzero(counts == 1))
+            n_nonman = int(np.count_nonzero(counts > 2))
+            raise BadInputError(
+                f"{what} is not watertight ({n_open} boundary edges, {n_nonman} "
+                "non-manifold edges): capacity needs the closed material solid; "
+                "close the holes first"
+            )
+    if not mesh.is_winding_consistent:
+        raise BadInputError(f"{what} has inconsistent face winding (some faces are flipped)")
+    if mesh.volume < 0:  # closed but inside-out: unambiguous, fix it
+        mesh = mesh.copy()
+        mesh.invert()
+    return mesh
+
+
+def prepare_vessel(mesh: MeshLike, *, what: str = "vessel mesh") -> PreparedVessel:
+    """Validate a vessel and precompute the air around it.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh or manifold3d.Manifold or PreparedVessel
+        Closed material solid of the vessel, mm, up axis +z.  A prepared
+        vessel is returned unchanged.
+    what : str
+        Name of the input, used in error messages.
+
+    Returns
+    -------
+    PreparedVessel
+
+    Raises
+    ------
+    BadInputError
+        When the mesh is empty, not watertight, inconsistently wound, rejected
+        by manifold3d, flat along z, or not a mesh at all.
+    """
+    if isinstance(mesh, PreparedVessel):
+        return mesh
+    if isinstance(mesh, trimesh.Trimesh):
+        mesh = _check_trimesh(mesh, what)
+        try:
+            solid = to_manifold(mesh, what=what)
+        except InvalidOutputError as exc:
+            raise BadInputError(str(exc)) from exc
+    elif isinstance(mesh, manifold3d.Manifold):
+        status = mesh.status()
+        if status != manifold3d.Error.NoError:
+            raise BadInputError(f"{what} is not a valid manifold (manifold3d: {status.name})")
+        solid = mesh
+    else:
+        raise BadInputError(
+            f"{what} must be a trimesh.Trimesh or manifold3d.Manifold, got {type(mesh).__name__}"
+        )
+    if solid.is_empty() or solid.volume() <= 0:
+        raise BadInputError(f"{what} encloses no volume")
+    bounds = _bbox(solid)
+    ext = bounds[1] - bounds[0]
+    if ext[2] <= 0 or not np.all(np.isfinite(ext)):
+        raise BadInputError(f"{what} has no extent along z; it cannot hold liquid")
+    margin = max(0.05 * float(ext.max()), 1.0)
+    lo, hi = bounds[0] - margin, bounds[1] + margin
+    box = manifold3d.Manifold.cube(tuple(hi - lo)).translate(tuple(lo))
+    air = box - solid
+    # decompose() splits by surface connectivity: the box shell (positive volume),
+    # the vessel's outer shells (negative) and sealed voids (positive, away from
+    # the margin).  Voids can never be filled: merge them into the material.
+    voids = [
+        p
+        for p in air.decompose()
+        if p.volume() > 0 and not _touches_margin(_bbox(p), bounds, margin, top=True)
+    ]
+    if voids:
+        solid = solid + manifold3d.Manifold.compose(voids)
+        air = box - solid
+    vz = np.unique(np.asarray(solid.to_mesh64().vert_properties[:, 2], dtype=np.float64))
+    z_eps = max(1e-9 * float(ext.max()), 100.0 * float(solid.get_tolerance()))
+    return PreparedVessel(solid=solid, air=air, bounds=bounds, margin=margin, vertex_z=vz, z_eps=z_eps)
+
+
+def _touches_margin(bb: np.ndarray, bounds: np.ndarray, margin: float, *, top: bool = False) -> bool:
+    """Whether a component's bbox reaches into the margin around the vessel (outside air)."""
+    eps = 0.5 * margin
+    if np.any(bb[0, :2] < bounds[0, :2] - eps) or np.any(bb[1, :2] > bounds[1, :2] + eps):
+        return True
+    if bb[0, 2] < bounds[0, 2] - eps:
+        return True
+    return bool(top and bb[1, 2] > bounds[1, 2] + eps)
+
+
+def _pockets(vessel: PreparedVessel, height: float) -> list[manifold3d.Manifold]:
+    """Enclosed liquid pockets below ``z = height``, one manifold per pocket.
+
+    ``decompose()`` splits by surface connectivity, so the cut air comes back as
+    positive shells (the outside air touching the box margin, and the pockets)
+    and negative shells (bodies of the vessel lying wholly below the plane:
+    loose pieces, or the whole vessel when the plane is above it).  A negative
+    shell inside a pocket's bounding box is a body immersed in that liquid and
+    is kept with it; the others sit in the outside air and are dropped.
+
+    A plane through a vertex height (a flat rim, a notch bottom) is degenerate:
+    the zero-thickness air layer over a coplanar face may or may not join the
+    pocket to the outside.  Such a plane is moved ``z_eps`` below the vertex
+    (a volume error of ~1e-9 relative).
+    """
+    vz, eps = vessel.vertex_z, vessel.z_eps
+    i0, i1 = np.searchsorted(vz, [height - eps, height + eps], side="left")
+    if i1 > i0:
+        height = float(vz[i0]) - eps
+    if height <= vessel.z_min:
+        return []
+    cut = vessel.air.trim_by_plane((0.0, 0.0, -1.0), -float(height))
+    tiny = vessel.tiny_volume
+    ztol = 1e-6 * max(vessel.height, 1.0)
+    pockets: list[tuple[manifold3d.Manifold, np.ndarray]] = []
+    islands: list[tuple[manifold3d.Manifold, np.ndarray]] = []
+    for comp in cut.decompose():
+        v = comp.volume()
+        bb = _bbox(comp)
+        if v < 0:
+            islands.append((comp, bb))
+        elif v <= tiny:
+            continue  # numerical sliver
+        elif _touches_margin(bb, vessel.bounds, vessel.margin):
+            continue  # outside air
+        elif bb[1, 2] < height - ztol:
+            continue  # cannot happen once voids are filled; kept for safety
+        else:
+            pockets.append((comp, bb))
+    if not islands:
+        return [p for p, _ in pockets]
+    members: list[list[manifold3d.Manifold]] = [[p] for p, _ in pockets]
+    for isl, ibb in islands:
+        inside = [
+            i
+            for i, (_, pbb) in enumerate(pockets)
+            if np.all(ibb[0] >= pbb[0] - ztol) and np.all(ibb[1] <= pbb[1] + ztol)
+        ]
+        if inside:  # the smallest enclosing pocket
+            best = min(inside, key=lambda i: float(np.prod(pockets[i][1][1] - pockets[i][1][0])))
+            members[best].append(isl)
+    # compose() would drop a negative shell: subtract the immersed bodies instead
+    # (each is strictly inside its pocket, so the boolean is non-degenerate).
+    out = [m[0] - manifold3d.Manifold.compose([_flipped(b) for b in m[1:]]) if len(m) > 1 else m[0]
+           for m in members]
+    return [p for p in out if p.volume() > tiny]
+
+
+def _flipped(m: manifold3d.Manifold) -> manifold3d.Manifold:
+    """The solid bounded by a negative (inside-out) shell."""
+    mesh = m.to_mesh64()
+    # copies: manifold3d's own buffers are read-only and nanobind rejects them
+    verts = np.array(mesh.vert_properties[:, :3], dtype=np.float64, order="C")
+    tris = np.array(np.asarray(mesh.tri_verts)[:, ::-1], dtype=np.uint64, order="C")
+    return manifold3d.Manifold(manifold3d.Mesh64(vert_properties=verts, tri_verts=tris))
+
+
+def _check_height(height: float, name: str = "height") -> float:
+    try:
+        h = float(height)
+    except (TypeError, ValueError) as exc:
+        raise BadInputError(f"{name} must be a number, got {height!r}") from exc
+    if not math.isfinite(h):
+        raise BadInputError(f"{name} must be finite, got {h}")
+    return h
+
+
+# --------------------------------------------------------------------------- #
+# Public queries
+# --------------------------------------------------------------------------- #
+def liquid_below(mesh_or_manifold: MeshLike, height_mm: float) -> manifold3d.Manifold:
+    """Liquid region held by the vessel below the plane ``z = height_mm``.
+
+    Parameters
+    ----------
+    mesh_or_manifold : trimesh.Trimesh or manifold3d.Manifold or PreparedVessel
+        Closed material solid of the vessel, mm, up axis +z.
+    height_mm : float
+        Height of the horizontal fill plane, mm.
+
+    Returns
+    -------
+    manifold3d.Manifold
+        Union of all enclosed pockets (possibly several components); their top
+        faces lie on the fill plane.  Empty when the plane is below the vessel,
+        above its spill level (the liquid would run out) or above the vessel.
+
+    Raises
+    ------
+    BadInputError
+        When the mesh is invalid or the height is not a finite number.
+    """
+    vessel = prepare_vessel(mesh_or_manifold)
+    h = _check_height(height_mm, "height_mm")
+    return manifold3d.Manifold.compose(_pockets(vessel, h))
+
+
+def _search_spill(
+    vessel: PreparedVessel, rel_tol: float
+) -> tuple[float, list[manifold3d.Manifold]]:
+    """Spill height and the pockets held at it."""
+    z0, H = vessel.z_min, vessel.height
+    tiny = vessel.tiny_volume
+    cache: dict[float, list[manifold3d.Manifold]] = {}
+
+    def pockets(h: float) -> list[manifold3d.Manifold]:
+        if h not in cache:
+            cache[h] = _pockets(vessel, h)
+        return cache[h]
+
+    def total(h: float) -> float:
+        return sum(p.volume() for p in pockets(h))
+
+    # 1. scan for the level holding the most liquid: the last sample below the
+    #    spill level of the main cavity (its volume grows until it spills).
+    best_h, best_v, step = None, 0.0, H
+    for n in (_COARSE_SAMPLES, _FINE_SAMPLES):
+        step = H / n
+        for k in range(1, n + 1):
+            h = z0 + H * k / n
+            v = total(h)
+            if v > best_v:
+                best_h, best_v = h, v
+        if best_h is not None:
+            break
+    if best_h is None:
+        raise BadInputError(
+            "the vessel mesh has no cavity that can hold liquid (no enclosed pocket "
+            f"deeper than {H / _FINE_SAMPLES:.3g} mm at any height): is it a closed "
+            "solid such as a ball or a flat plate, or is the up axis wrong?"
+        )
+
+    # 2. bisection on "the pocket held at `lo` still exists (has not spilled)".
+    ref = max(pockets(best_h), key=lambda p: p.volume())
+    ref_v, ref_bb = ref.volume(), _bbox(ref)
+    xy_tol = 1e-6 * max(float(np.max(vessel.bounds[1] - vessel.bounds[0])), 1.0)
+
+    def holds(h: float) -> bool:
+        for p in pockets(h):
+            v = p.volume()
+            if v <= tiny or v < ref_v * (1.0 - 1e-9) - tiny:
+                continue
+            bb = _bbox(p)
+            if np.all(bb[0, :2] <= ref_bb[0, :2] + xy_tol) and np.all(bb[1, :2] >= ref_bb[1, :2] - xy_tol):
+                return True
+        return False
+
+    top = vessel.z_max + max(1e-3 * H, 10 * rel_tol * H)  # all air connected: never holds
+    lo, hi = best_h, best_h + step  # the next scan sample normally no longer holds
+    while hi <= vessel.z_max - 1e-9 * H and holds(hi):  # unless other pockets spilled there
+        lo, hi = hi, hi + step
+    if hi > vessel.z_max - 1e-9 * H:
+        hi = top
+    tol = rel_tol * H
+    for _ in range(200):
+        if hi - lo <= tol:
+            break
+        mid = 0.5 * (lo + hi)
+        if holds(mid):
+            lo = mid
+        else:
+            hi = mid
+
+    # 3. snap to a vertex height: the pocket can only merge with the outside at
+    #    a vertex height, so the highest vertex z in (lo, hi) that still holds
+    #    is the exact spill level.
+    vz = vessel.vertex_z
+    cand = vz[(vz > lo) & (vz < hi)][::-1][:_SNAP_CANDIDATES]
+    for c in cand:
+        c = float(c)
+        if holds(c):
+            lo = c
+            break
+    return lo, pockets(lo)
+
+
+def spill_height(
+    mesh: MeshLike,
+    fill_height_mm: float | None = None,
+    *,
+    rel_tol: float = DEFAULT_REL_TOL,
+) -> float:
+    """Brim-full fill plane: the height at which liquid starts to spill.
+
+    This is the lowest point of the mouth (with several openings, the lowest
+    one), found by bisection on z to ``rel_tol`` times the mesh height and
+    then snapped to a vertex height where possible (exact for flat rims).
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh or manifold3d.Manifold or PreparedVessel
+        Closed material solid of the vessel, mm, up axis +z.
+    fill_height_mm : float, optional
+        A known fill height; it is validated (it must hold liquid) and returned,
+        skipping the search.
+    rel_tol : float
+        Bisection tolerance as a fraction of the mesh height.
+
+    Returns
+    -------
+    float
+        Fill-plane height, mm.
+
+    Raises
+    ------
+    BadInputError
+        When the mesh is invalid, has no cavity that can hold liquid, or the
+        given fill height holds no liquid.
+
+    Notes
+    -----
+    For a vessel with several separate cavities, the spill height of the cavity
+    holding the most liquid is returned.
+    """
+    vessel = prepare_vessel(mesh)
+    if fill_height_mm is not None:
+        h, _ = _given_fill(vessel, fill_height_mm)
+        return h
+    if not (0 < rel_tol < 0.1):
+        raise BadInputError(f"rel_tol must be in (0, 0.1), got {rel_tol}")
+    return _search_spill(vessel, rel_tol)[0]
+
+
+def _given_fill(vessel: PreparedVessel, fill_height_mm: float) -> tuple[float, list[manifold3d.Manifold]]:
+    h = _check_height(fill_height_mm, "fill_height_mm")
+    if not (vessel.z_min < h <= vessel.z_max):
+        raise BadInputError(
+            f"fill height {h:g} mm is outside the vessel's z range "
+            f"({vessel.z_min:g}, {vessel.z_max:g}] mm"
+        )
+    pk = _pockets(vessel, h)
+    if not pk:
+        raise BadInputError(
+            f"no liquid is held below the fill plane z = {h:g} mm: it is below the "
+            "cavity floor or above the spill level"
+        )
+    return h, pk
+
+
+def _fill(vessel: PreparedVessel, fill_height_mm: float | None) -> tuple[float, manifold3d.Manifold]:
+    if fill_height_mm is None:
+        h, pk = _search_spill(vessel, DEFAULT_REL_TOL)
+    else:
+        h, pk = _given_fill(vessel, fill_height_mm)
+    return h, manifold3d.Manifold.compose(pk)
+
+
+def floor_height(mesh: MeshLike, fill_height: float | None = None) -> float:
+    """Lowest z of the liquid when filled to ``fill_height``.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh or manifold3d.Manifold or PreparedVessel
+        Closed material solid of the vessel, mm, up axis +z.
+    fill_height : float, optional
+        Fill-plane height, mm; the spill height when omitted.
+
+    Returns
+    -------
+    float
+        Height of the cavity floor, mm.
+
+    Raises
+    ------
+    BadInputError
+        When the mesh is invalid or no liquid is held at that fill height.
+    """
+    vessel = prepare_vessel(mesh)
+    _, liquid = _fill(vessel, fill_height)
+    return float(_bbox(liquid)[0, 2])
+
+
+def capacity_at(mesh: MeshLike, height: float) -> float:
+    """Volume of liquid held below the plane ``z = height``, in ml.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh or manifold3d.Manifold or PreparedVessel
+        Closed material solid of the vessel, mm, up axis +z.
+    height : float
+        Fill-plane height, mm.
+
+    Returns
+    -------
+    float
+        Liquid volume in ml (mm^3 / 1000).  0 when the plane is at or below the
+        vessel's bottom or the cavity floor; 0 between the spill level and the
+        top of the vessel (the liquid runs out: see :func:`spill_height`).
+
+    Raises
+    ------
+    BadInputError
+        When the mesh is invalid, or the height is not finite or above the top
+        of the vessel.
+    """
+    vessel = prepare_vessel(mesh)
+    h = _check_height(height)
+    if h > vessel.z_max:
+        raise BadInputError(
+            f"height {h:g} mm is above the top of the vessel ({vessel.z_max:g} mm); "
+            "use spill_height() for the brim-full level"
+        )
+    return sum(p.volume() for p in _pockets(vessel, h)) / _MM3_PER_ML
+
+
+def _volumes_below(liquid: manifold3d.Manifold, heights: np.ndarray, top: float) -> np.ndarray:
+    """Volumes (mm^3) of ``liquid`` below each height; ``liquid`` fills up to ``top``.
+
+    The heights are processed from the highest down and each cut is applied to
+    the previous (smaller) result, which is exact and about twice as fast as
+    cutting the whole liquid every time.
+    """
+    heights = np.asarray(heights, dtype=np.float64)
+    floor = float(_bbox(liquid)[0, 2])
+    out = np.empty(len(heights))
+    cur = liquid
+    for i in np.argsort(-heights, kind="stable"):
+        h = float(heights[i])
+        if h <= floor:
+            out[i] = 0.0
+        elif h >= top:
+            out[i] = liquid.volume()
+        else:
+            cur = cur.trim_by_plane((0.0, 0.0, -1.0), -h)
+            out[i] = cur.volume()
+    return out
+
+
+def _curve(liquid: manifold3d.Manifold, top: float, n: int) -> tuple[np.ndarray, np.ndarray]:
+    floor = float(_bbox(liquid)[0, 2])
+    heights = np.linspace(floor, top, n)
+    vols = np.maximum.accumulate(_volumes_below(liquid, heights, top)) / _MM3_PER_ML
+    return heights, vols
+
+
+def filling_curve(
+    mesh: MeshLike, n: int = 64, fill_height: float | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Liquid volume against fill height, from the cavity floor to the fill plane.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh or manifold3d.Manifold or PreparedVessel
+        Closed material solid of the vessel, mm, up axis +z.
+    n : int
+        Number of heights (evenly spaced, both ends included), at least 2.
+    fill_height : float, optional
+        Fill-plane height, mm; the spill height when omitted.
+
+    Returns
+    -------
+    heights_mm : numpy.ndarray
+        (n,) increasing heights, mm; the first is the floor, the last the fill plane.
+    ml : numpy.ndarray
+        (n,) monotone non-decreasing liquid volumes, ml; 0 at the floor.
+
+    Raises
+    ------
+    BadInputError
+        When the mesh is invalid, ``n`` < 2, or no liquid is held at the fill height.
+    """
+    n = _check_n(n, "n")
+    vessel = prepare_vessel(mesh)
+    top, liquid = _fill(vessel, fill_height)
+    return _curve(liquid, top, n)
+
+
+def _check_n(n: int, name: str) -> int:
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 2:
+        raise BadInputError(f"{name} must be an integer >= 2, got {n!r}")
+    return int(n)
+
+
+# --------------------------------------------------------------------------- #
+# Result
+# --------------------------------------------------------------------------- #
+@dataclass(frozen=True, eq=False)
+class CapacityResult:
+    """Capacity of a vessel and its filling curve.
+
+    Attributes
+    ----------
+    capacity_ml : float
+        Liquid held at the fill plane, ml.
+    fill_plane_height_mm : float
+        Height of the fill plane (brim-full: the spill height), mm.
+    floor_height_mm : float
+        Lowest z of the liquid, mm.
+    inner_height_mm : float
+        ``fill_plane_height_mm - floor_height_mm``.
+    levels : tuple of (float, float, float)
+        ``(fraction, height_mm, ml)`` for each requested fraction of the inner height.
+    curve_heights_mm, curve_ml : numpy.ndarray
+        Filling curve: liquid volume (ml) against height (mm), read-only.
+    """
+
+    capacity_ml: float
+    fill_plane_height_mm: float
+    floor_height_mm: float
+    inner_height_mm: float
+    levels: tuple[tuple[float, float, float], ...]
+    curve_heights_mm: np.ndarray = field(repr=False)
+    curve_ml: np.ndarray = field(repr=False)
+
+    def to_dict(self) -> dict:
+        """JSON-ready summary.
+
+        Returns
+        -------
+        dict
+            ``{capacity_ml, fill_plane_height_mm, floor_height_mm,
+            inner_height_mm, levels: [{fraction, height_mm, ml}],
+            filling_curve: [[height_mm, ml], ...]}``, plain Python floats.
+        """
+        return {
+            "capacity_ml": float(self.capacity_ml),
+            "fill_plane_height_mm": float(self.fill_plane_height_mm),
+            "floor_height_mm": float(self.floor_height_mm),
+            "inner_height_mm": float(self.inner_height_mm),
+            "levels": [
+                {"fraction": float(f), "height_mm": float(h), "ml": float(v)} for f, h, v in self.levels
+            ],
+            "filling_curve": [
+                [float(h), float(v)] for h, v in zip(self.curve_heights_mm, self.curve_ml)
+            ],
+        }
+
+    def write_curve_csv(self, path: str | Path) -> Path:
+        """Write the filling curve as CSV with columns ``height_mm,volume_ml``.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            Output file; overwritten.
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+        """
+        path = Path(path)
+        with path.open("w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["height_mm", "volume_ml"])
+            for h, v in zip(self.curve_heights_mm, self.curve_ml):
+                w.writerow([f"{float(h):.6f}", f"{float(v):.6f}"])
+        return path
+
+
+def measure_capacity(
+    mesh: MeshLike,
+    *,
+    fill_height_mm: float | None = None,
+    levels: Sequence[float] = (0.25, 0.5, 0.75, 1.0),
+    n_curve: int = 64,
+) -> CapacityResult:
+    """Capacity, fill levels and filling curve of a vessel.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh or manifold3d.Manifold or PreparedVessel
+        Closed material solid of the vessel, mm, up axis +z (see :func:`to_z_up`).
+    fill_height_mm : float, optional
+        Known fill-plane height, mm; the spill height (brim-full) when omitted.
+    levels : sequence of float
+        Fractions in [0, 1] of the inner height (floor to fill plane) at which
+        the volume is reported.
+    n_curve : int
+        Number of points of the filling curve, at least 2.
+
+    Returns
+    -------
+    CapacityResult
+
+    Raises
+    ------
+    BadInputError
+        When the mesh is invalid (not watertight, ...), has no cavity that can
+        hold liquid, the fill height holds no liquid, a level fraction is
+        outside [0, 1], or ``n_curve`` < 2.
+    """
+    n_curve = _check_n(n_curve, "n_curve")
+    try:
+        fracs = [float(f) for f in levels]
+    except (TypeError, ValueError) as exc:
+        raise BadInputError(f"levels must be a sequence of numbers, got {levels!r}") from exc
+    bad = [f for f in fracs if not (0.0 <= f <= 1.0)]
+    if bad:
+        raise BadInputError(f"level fractions must be in [0, 1], got {bad}")
+
+    vessel = prepare_vessel(mesh)
+    top, liquid = _fill(vessel, fill_height_mm)
+    total = liquid.volume()
+    floor = float(_bbox(liquid)[0, 2])
+    inner = top - floor
+    heights, ml = _curve(liquid, top, n_curve)
+    lvl_h = np.array([floor + f * inner for f in fracs])
+    lvl_v = _volumes_below(liquid, lvl_h, top) / _MM3_PER_ML
+    heights.setflags(write=False)
+    ml.setflags(write=False)
+    return CapacityResult(
+        capacity_ml=total / _MM3_PER_ML,
+        fill_plane_height_mm=float(top),
+        floor_height_mm=floor,
+        inner_height_mm=float(inner),
+        levels=tuple((f, float(h), float(v)) for f, h, v in zip(fracs, lvl_h, lvl_v)),
+        curve_heights_mm=heights,
+        curve_ml=ml,
+    )
+
+
+# --------------------------------------------------------------------------- #
+# Orientation helpers
+# --------------------------------------------------------------------------- #
+def up_axis_rotation(up: str) -> np.ndarray:
+    """Proper rotation that sends the given axis to +z.
+
+    Parameters
+    ----------
+    up : str
+        One of ``'+z', '-z', '+x', '-x', '+y', '-y'`` (case-insensitive; a
+        missing sign means ``+``).
+
+    Returns
+    -------
+    numpy.ndarray
+        (3, 3) rotation matrix R with det(R) = +1 and R @ axis = (0, 0, 1).
+
+    Raises
+    ------
+    BadInputError
+        When ``up`` is not one of the allowed values.
+    """
+    key = up.strip().lower() if isinstance(up, str) else None
+    if key is not None and len(key) == 1:
+        key = "+" + key
+    if key not in _UP_ROTATIONS:
+        raise BadInputError(f"up axis must be one of {', '.join(_UP_AXES)}; got {up!r}")
+    return np.array(_UP_ROTATIONS[key], dtype=np.float64)
+
+
+def to_z_up(mesh: trimesh.Trimesh, up: str) -> trimesh.Trimesh:
+    """Rotated copy of ``mesh`` whose ``up`` axis becomes +z.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Mesh in any orientation.
+    up : str
+        The mesh's current up axis, one of ``'+z', '-z', '+x', '-x', '+y', '-y'``.
+
+    Returns
+    -------
+    trimesh.Trimesh
+        Rotated copy (the input is not modified); orientation of faces is kept.
+
+    Raises
+    ------
+    BadInputError
+        When ``up`` is invalid or ``mesh`` is not a trimesh.
+    """
+    rot = up_axis_rotation(up)
+    if not isinstance(mesh, trimesh.Trimesh):
+        raise BadInputError(f"mesh must be a trimesh.Trimesh, got {type(mesh).__name__}")
+    out = mesh.copy()
+    tf = np.eye(4)
+    tf[:3, :3] = rot
+    out.apply_transform(tf)
+    return out
