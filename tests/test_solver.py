@@ -1,0 +1,41 @@
+import math
+
+import pytest
+
+from vesselcgal.errors import InfeasibleTargetError
+from vesselcgal.solver import solve_wall_offset
+
+
+def shell_volume(k: float) -> float:
+    """Material of a hollow ball of radius 50 mm with wall k, in cm³ (smooth, monotone)."""
+    return 4.0 / 3.0 * math.pi * (50.0**3 - (50.0 - k) ** 3) / 1000.0
+
+
+@pytest.mark.parametrize("k_true", [0.8, 3.0, 12.0])
+def test_converges_to_tolerance_in_few_iterations(k_true):
+    target = shell_volume(k_true)
+    res = solve_wall_offset(shell_volume, target, epsilon=1e-4, k_min=0.1, k_max=49.0, k_start=5.0)
+    assert res.converged
+    assert abs(shell_volume(res.k_mm) - target) / target <= 1e-4
+    assert len(res.iterations) <= 8
+    assert [it.k_mm for it in res.iterations][-1] == res.k_mm
+
+
+def test_infeasible_target_names_the_bound():
+    with pytest.raises(InfeasibleTargetError, match="above the largest"):
+        solve_wall_offset(shell_volume, shell_volume(49.0) * 1.5, epsilon=1e-4, k_min=0.1, k_max=49.0, k_start=5.0)
+
+
+def test_reports_no_progress_on_a_jump():
+    # V jumps over the target: no k meets it; the solver must stop and say so.
+    def jumpy(k: float) -> float:
+        return 10.0 if k < 2.0 else 20.0
+
+    res = solve_wall_offset(jumpy, 15.0, epsilon=1e-4, k_min=0.1, k_max=10.0, k_start=1.0, max_iterations=60)
+    assert not res.converged
+    assert res.reason in ("no progress between the last two iterations", "maximum iterations reached")
+
+
+def test_reports_max_iterations():
+    res = solve_wall_offset(shell_volume, shell_volume(3.0), epsilon=1e-15, k_min=0.1, k_max=49.0, k_start=5.0, max_iterations=4)
+    assert not res.converged and len(res.iterations) == 4
