@@ -110,6 +110,7 @@ def reconstruct(
     """
     from . import capacity as capacity_mod
     from .checks import mesh_checks
+    from ._native_loader import load_native
     from .inputs import prepare_inputs
 
     t_start = time.perf_counter()
@@ -178,11 +179,19 @@ def reconstruct(
     t = time.perf_counter()
     mesh = best.mesh()
     checks = mesh_checks(mesh)
+    # A self-intersecting input shell makes the output self-intersect too: say whose fault it is.
+    try:
+        shell_pairs = load_native().self_intersections(inputs.shell.vertices, inputs.shell.faces, 1000)
+        checks["input_shell_self_intersecting_faces"] = int(len(np.unique(shell_pairs))) if len(shell_pairs) else 0
+    except ValueError:
+        checks["input_shell_self_intersecting_faces"] = -1
     timings["checks"] = time.perf_counter() - t
     t = time.perf_counter()
     capacity = None
     try:
-        capacity = capacity_mod.measure_capacity(mesh, fill_height_mm=inputs.opening_min_height).to_dict()
+        # Brim-full at the spill level of the finished vessel: the rim's lowest
+        # point, which may lie above S's cut boundary when S keeps the rim top.
+        capacity = capacity_mod.measure_capacity(mesh).to_dict()
     except BadInputError as exc:
         checks["capacity_error"] = str(exc)
     timings["capacity"] = time.perf_counter() - t

@@ -1,0 +1,44 @@
+"""Real closed scans with their interior cut away, reconstructed to the scan's material volume."""
+
+import numpy as np
+import pytest
+import trimesh
+
+import vesselcgal
+from vesselcgal.capacity import measure_capacity
+from vesselcgal.prepare import cut_interior
+from vesselcgal.topology import boundary_loops
+
+
+@pytest.fixture(scope="module")
+def coffee_mug(scans_dir):
+    mesh = trimesh.load(scans_dir / "coffeemug_closed_scan.ply", process=False)
+    mesh.merge_vertices()
+    return mesh
+
+
+def test_cut_interior_leaves_one_mouth_and_a_band(coffee_mug):
+    split = cut_interior(coffee_mug, band_mm=15.0)
+    loops = boundary_loops(split.shell)
+    assert len(loops) == 1
+    assert split.inner is not None and len(split.inner.faces) > 100
+    # The band lies below the fill plane, within 15 mm of it.
+    z = split.inner.vertices[:, 2]
+    assert z.max() <= split.fill_height_mm + 0.05 and z.min() >= split.fill_height_mm - 15.0 - 0.05
+    assert len(split.shell.faces) + len(split.cavity_surface.faces) == len(coffee_mug.faces)
+
+
+def test_coffee_mug_capacity_within_3_percent(coffee_mug):
+    split = cut_interior(coffee_mug, band_mm=15.0)
+    truth_ml = measure_capacity(coffee_mug).capacity_ml
+    material = coffee_mug.volume / 1000.0
+    assert material == pytest.approx(179.8, abs=0.1)
+    res = vesselcgal.reconstruct(split.shell, split.inner, target_volume_cm3=material, resolution=120)
+    rep = res.report
+    assert rep["converged"] and abs(rep["relative_error"]) <= 1e-4
+    assert rep["capacity_ml"] == pytest.approx(truth_ml, rel=0.03)
+    checks = rep["checks"]
+    assert checks["closed"] and checks["manifold"] and checks["components"] == 1
+    # The scan itself has a few crossing triangles; the output adds none of its own.
+    assert checks["self_intersecting_faces"] <= 2 * checks["input_shell_self_intersecting_faces"] + 2
+    assert rep["valid"] == (checks["self_intersecting_faces"] == 0)
