@@ -78,23 +78,27 @@ class VoxelEngine:
         self._tick("inside_mask", t)
 
         t = time.perf_counter()
-        # The chimney: nodes outside S, within a few cells above an opening cap,
-        # and closer to the cap than to S itself. Only the caps' neighbourhood matters.
+        # The chimney: nodes within a few cells above an opening cap and closer to
+        # the cap than to S itself. Only the caps' neighbourhood matters.
         caps = inputs.opening_caps
         box, sub = grid.sub_box(caps.bounds[0], caps.bounds[1], int(CHIMNEY_CELLS) + 3)
         d_cap, near_cap = voxel_distance(caps.vertices, caps.faces, sub, return_nearest=True)
         d_shell = voxel_distance(inputs.shell.vertices, inputs.shell.faces, sub)
         inside_s = parity_inside(shell_hull.vertices, shell_hull.faces, sub)
-        chimney_sub = (~inside_s) & (d_cap < d_shell) & (d_cap <= CHIMNEY_CELLS * h)
+        # It starts one cell below the cap: right under the cap the fields of E and
+        # of I_in's top face cancel out (both ~ the distance to the cap) and voxel
+        # noise would leave chips of wall there.
+        chimney_sub = (d_cap < d_shell) & (d_cap <= CHIMNEY_CELLS * h) & (~inside_s | (d_cap < h))
         chimney = np.zeros(grid.shape, dtype=bool)
         chimney[box] = chimney_sub
         self.chimney_index = np.nonzero(chimney.ravel())[0]
-        # Where the chimney samples the cavity: one cell below the cap, against
-        # the outward normal of the nearest opening's cap (robust on the cap itself).
+        # Where the chimney samples the cavity: 1.5 cells below the cap, against
+        # the outward normal of the nearest opening's cap (robust on the cap itself),
+        # below the chimney's own lowest nodes.
         p = near_cap[chimney_sub]
         normals, centroids = opening_cap_frames(inputs)
         which = np.argmin(np.linalg.norm(p[:, None, :] - centroids[None, :, :], axis=2), axis=1)
-        self.chimney_sample = grid.to_index_space(p - h * normals[which]).T.copy()
+        self.chimney_sample = grid.to_index_space(p - 1.5 * h * normals[which]).T.copy()
         del d_cap, near_cap, d_shell, inside_s
         if len(self.chimney_index) == 0:
             raise RuntimeError("no grid node lies above the mouth; increase the resolution")
