@@ -22,6 +22,11 @@ pybind11_add_module(_native MODULE
   native/mesh_io.cpp
   native/distance.cpp
   native/self_intersection.cpp
+  native/hole_filling.cpp
+  native/inside.cpp
+  native/extrude.cpp
+  native/isosurface.cpp
+  native/boolean.cpp
 )
 target_include_directories(_native PRIVATE native)
 target_link_libraries(_native PRIVATE CGAL::CGAL CGAL::Eigen3_support Threads::Threads)

@@ -10,7 +10,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "boolean.h"
 #include "distance.h"
+#include "extrude.h"
+#include "hole_filling.h"
+#include "inside.h"
+#include "isosurface.h"
 #include "self_intersection.h"
 
 namespace py = pybind11;
@@ -69,6 +74,87 @@ py::array_t<std::int64_t> py_self_intersections(const DoubleArray& V, const Inde
   return out;
 }
 
+py::tuple plain_to_arrays(const PlainMesh& m) {
+  py::array_t<double> V({static_cast<std::int64_t>(m.points.size()), static_cast<std::int64_t>(3)});
+  py::array_t<std::int64_t> F({static_cast<std::int64_t>(m.triangles.size()), static_cast<std::int64_t>(3)});
+  auto v = V.mutable_unchecked<2>();
+  auto f = F.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    for (int c = 0; c < 3; ++c) v(i, c) = m.points[i][c];
+  for (std::size_t i = 0; i < m.triangles.size(); ++i)
+    for (int c = 0; c < 3; ++c) f(i, c) = m.triangles[i][c];
+  return py::make_tuple(V, F);
+}
+
+py::array_t<std::int64_t> py_triangulate_loop(const DoubleArray& P) {
+  auto pv = points_view(P, "loop");
+  std::vector<std::array<std::int64_t, 3>> tris;
+  {
+    py::gil_scoped_release release;
+    tris = triangulate_loop(pv);
+  }
+  py::array_t<std::int64_t> out({static_cast<std::int64_t>(tris.size()), static_cast<std::int64_t>(3)});
+  auto o = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    for (int c = 0; c < 3; ++c) o(i, c) = tris[i][c];
+  return out;
+}
+
+py::array_t<bool> py_points_inside(const DoubleArray& V, const IndexArray& F, const DoubleArray& Q, int threads) {
+  auto pv = points_view(V, "vertices");
+  auto tv = triangles_view(F, "faces");
+  auto qv = points_view(Q, "queries");
+  std::vector<std::uint8_t> flags(static_cast<std::size_t>(qv.n));
+  {
+    py::gil_scoped_release release;
+    points_inside(pv, tv, qv, threads, flags.data());
+  }
+  py::array_t<bool> out(qv.n);
+  auto o = out.mutable_unchecked<1>();
+  for (std::int64_t i = 0; i < qv.n; ++i) o(i) = flags[static_cast<std::size_t>(i)] != 0;
+  return out;
+}
+
+py::tuple py_extrude(const DoubleArray& V, const IndexArray& F, const DoubleArray& offsets) {
+  auto pv = points_view(V, "vertices");
+  auto tv = triangles_view(F, "faces");
+  auto ov = points_view(offsets, "offsets");
+  PlainMesh m;
+  {
+    py::gil_scoped_release release;
+    m = extrude_patch(pv, tv, ov);
+  }
+  return plain_to_arrays(m);
+}
+
+py::tuple py_isosurface(const DoubleArray& field, const DoubleArray& origin, double spacing, double facet_size,
+                        double facet_distance, double facet_angle, double relative_error) {
+  if (field.ndim() != 3) throw std::invalid_argument("field must be a 3-D array");
+  if (origin.ndim() != 1 || origin.shape(0) != 3) throw std::invalid_argument("origin must have shape (3,)");
+  if (!(spacing > 0)) throw std::invalid_argument("spacing must be > 0");
+  GridView g{field.data(), field.shape(0), field.shape(1), field.shape(2), {origin.at(0), origin.at(1), origin.at(2)}, spacing};
+  IsosurfaceOptions opt{facet_size, facet_distance, facet_angle, relative_error};
+  PlainMesh m;
+  {
+    py::gil_scoped_release release;
+    m = mesh_isosurface(g, opt);
+  }
+  return plain_to_arrays(m);
+}
+
+py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const DoubleArray& VB, const IndexArray& FB) {
+  auto a = points_view(VA, "a vertices");
+  auto af = triangles_view(FA, "a faces");
+  auto b = points_view(VB, "b vertices");
+  auto bf = triangles_view(FB, "b faces");
+  PlainMesh m;
+  {
+    py::gil_scoped_release release;
+    m = mesh_difference(a, af, b, bf);
+  }
+  return plain_to_arrays(m);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_native, m) {
@@ -88,4 +174,16 @@ PYBIND11_MODULE(_native, m) {
         py::arg("limit") = 0,
         "Pairs (m, 2) of intersecting face indices (CGAL PMP::self_intersections).\n"
         "The mesh must be a valid polygon mesh; at most `limit` pairs (0: all).");
+  m.def("triangulate_loop", &py_triangulate_loop, py::arg("loop"),
+        "Triangles (m, 3) indexing the (n, 3) closed polyline, by PMP::triangulate_hole_polyline.");
+  m.def("points_inside", &py_points_inside, py::arg("vertices"), py::arg("faces"), py::arg("queries"),
+        py::arg("threads") = 0, "Boolean (n,): query inside or on the closed mesh (Side_of_triangle_mesh).");
+  m.def("extrude", &py_extrude, py::arg("vertices"), py::arg("faces"), py::arg("offsets"),
+        "Closed solid between an open patch and its copy moved by offsets (V, 3) (PMP::extrude_mesh);\n"
+        "returns (vertices, faces), outward oriented.");
+  m.def("isosurface", &py_isosurface, py::arg("field"), py::arg("origin"), py::arg("spacing"), py::arg("facet_size"),
+        py::arg("facet_distance"), py::arg("facet_angle") = 25.0, py::arg("relative_error") = 1e-6,
+        "Closed surface of {field > 0} (trilinear) meshed by CGAL Mesh_3; returns (vertices, faces).");
+  m.def("difference", &py_difference, py::arg("a_vertices"), py::arg("a_faces"), py::arg("b_vertices"),
+        py::arg("b_faces"), "A minus B for closed meshes (PMP::corefine_and_compute_difference).");
 }

@@ -28,18 +28,21 @@ class Connected:
         return from_manifold(self.manifold)
 
 
-def subtract_cavity(shell_hull, cavity: trimesh.Trimesh) -> Connected:
-    """Capped shell minus cavity solid, reduced to its largest solid component.
+def largest_part(vessel) -> Connected:
+    """The largest solid component of a manifold, with what was dropped counted.
 
-    Slivers and enclosed voids that a voxel cavity can leave (e.g. a hollow
-    inside a handle) are dropped and counted, so the result is one component.
+    Slivers and enclosed voids that a cavity can leave (e.g. a hollow inside a
+    handle) are dropped, so the result is one component.
     """
-    cavity_solid = to_manifold(cavity, what="cavity isosurface")
-    result = shell_hull - cavity_solid
-    parts = result.decompose()
+    parts = vessel.decompose()
     if len(parts) <= 1:
-        return Connected(result, float(result.volume()), 0, 0.0)
+        return Connected(vessel, float(vessel.volume()), 0, 0.0)
     volumes = [float(p.volume()) for p in parts]
     best = max(range(len(parts)), key=lambda i: volumes[i])
     dropped = sum(abs(v) for i, v in enumerate(volumes) if i != best)
     return Connected(parts[best], volumes[best], len(parts) - 1, dropped)
+
+
+def subtract_cavity(shell_hull, cavity: trimesh.Trimesh) -> Connected:
+    """Capped shell minus cavity solid (manifold3d), reduced to its largest component."""
+    return largest_part(shell_hull - to_manifold(cavity, what="cavity isosurface"))

@@ -38,27 +38,29 @@ class VesselInputs:
     shell_loops: tuple
     exterior_loops: tuple
     exterior_opening: tuple
+    #: How holes are closed: "fan" (reference engine) or "cgal" (PMP hole filling).
+    cap_method: str = "fan"
 
     @property
     def shell_hull(self) -> trimesh.Trimesh:
         """S with its openings closed: the solid the vessel occupies when full."""
-        return capped(self.shell, list(self.shell_loops))[0]
+        return capped(self.shell, list(self.shell_loops), self.cap_method)[0]
 
     @property
     def exterior_hull(self) -> trimesh.Trimesh:
         """E with every hole closed: bounds B_inner."""
-        return capped(self.exterior, list(self.exterior_loops))[0]
+        return capped(self.exterior, list(self.exterior_loops), self.cap_method)[0]
 
     @property
     def opening_caps(self) -> trimesh.Trimesh:
         """The caps of S's openings (the mouth disks)."""
-        return cap_faces_mesh(self.shell, list(self.shell_loops))
+        return cap_faces_mesh(self.shell, list(self.shell_loops), self.cap_method)
 
     @property
     def distance_surface(self) -> trimesh.Trimesh:
         """E plus the caps of its non-opening holes: the surface D_E measures to."""
         holes = [l for l, is_open in zip(self.exterior_loops, self.exterior_opening) if not is_open]
-        return capped(self.exterior, holes)[0]
+        return capped(self.exterior, holes, self.cap_method)[0]
 
     @property
     def opening_min_height(self) -> float:

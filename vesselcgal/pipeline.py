@@ -11,7 +11,7 @@ import trimesh
 
 from .errors import BadInputError, InfeasibleTargetError
 from .io import load_mesh, units_scale
-from .solver import Iteration, solve_wall_offset
+from .solver import Iteration, solve_wall_offset, solve_with_surrogate
 
 EngineName = Literal["voxel", "cgal"]
 ENGINES = ("voxel", "cgal")
@@ -163,16 +163,11 @@ def reconstruct(
 
     area = float(inputs.exterior.area)
     k_start = min(max(vt * 1000.0 / area, 1.5 * h), 0.5 * eng.k_max)
-    solve = solve_wall_offset(
-        volume_of,
-        vt,
-        epsilon=float(epsilon),
-        k_min=0.5 * h,
-        k_max=eng.k_max,
-        k_start=k_start,
-        max_iterations=max_iterations,
-        on_iteration=on_iteration,
-    )
+    bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=eng.k_max, k_start=k_start, on_iteration=on_iteration)
+    if hasattr(eng, "surrogate"):
+        solve = solve_with_surrogate(volume_of, lambda k: eng.surrogate(k) / 1000.0, vt, **bounds)
+    else:
+        solve = solve_wall_offset(volume_of, vt, max_iterations=max_iterations, **bounds)
     best = builds[solve.k_mm]
     timings.update(eng.timings)
 
@@ -212,6 +207,8 @@ def reconstruct(
         up=up,
         cleaning=[],
         dropped_components=best.dropped_components,
+        surrogate_evaluations=getattr(solve, "surrogate_evaluations", 0),
+        connect_method=getattr(eng, "connect_method", "manifold3d-boolean"),
         grid={"spacing_mm": h, "shape": list(eng.grid.shape)},
     )
     # Back to the caller's frame and units.

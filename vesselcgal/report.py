@@ -24,6 +24,8 @@ def build_report(
     cleaning: list[str],
     dropped_components: int,
     grid: dict,
+    surrogate_evaluations: int = 0,
+    connect_method: str = "manifold3d-boolean",
 ) -> dict:
     """Assemble the report dictionary (JSON-ready, stable keys)."""
     rel = (material_cm3 - target_cm3) / target_cm3
@@ -41,6 +43,8 @@ def build_report(
         "solver_reason": solve.reason,
         "iterations": [it.to_dict() for it in solve.iterations],
         "full_builds": len(solve.iterations),
+        "surrogate_evaluations": int(surrogate_evaluations),
+        "connect_method": connect_method,
         "k_mm": float(solve.k_mm),
         "valid": bool(checks.get("valid", False)),
         "checks": checks,

@@ -151,3 +151,67 @@ def solve_wall_offset(
 
 def relative_error(volume: float, target: float) -> float:
     return (volume - target) / target if target else math.inf
+
+
+@dataclass
+class SurrogateSolveResult(SolveResult):
+    surrogate_evaluations: int = 0
+
+
+def solve_with_surrogate(
+    volume_of: Callable[[float], float],
+    surrogate_of: Callable[[float], float],
+    target_cm3: float,
+    *,
+    epsilon: float,
+    k_min: float,
+    k_max: float,
+    k_start: float,
+    max_full_builds: int = 5,
+    on_iteration: Callable[[Iteration], None] | None = None,
+) -> SurrogateSolveResult:
+    """Root-find on a cheap surrogate of V(k), correcting its bias with few full builds.
+
+    Each round solves ``S(k) = V_t - b`` on the surrogate (b: the last measured
+    bias V(k) - S(k)), then builds the full mesh at that k. When the bias
+    changes with k, the last two full builds give a secant step instead.
+
+    Returns
+    -------
+    SurrogateSolveResult
+        ``iterations`` lists the full builds only.
+    """
+    full: list[Iteration] = []
+    count = [0]
+
+    def surrogate(k: float) -> float:
+        count[0] += 1
+        return surrogate_of(k)
+
+    bias = 0.0
+    k = k_start
+    pairs: list[tuple[float, float]] = []
+    reason = "maximum full builds reached"
+    while len(full) < max_full_builds:
+        goal = target_cm3 - bias
+        if len(pairs) >= 2 and pairs[-1][0] != pairs[-2][0]:
+            (k0, v0), (k1, v1) = pairs[-2], pairs[-1]
+            slope = (v1 - v0) / (k1 - k0)
+            k = k1 + (target_cm3 - v1) / slope if slope > 0 else k1
+            k = min(max(k, k_min), k_max)
+        else:
+            sub = solve_wall_offset(surrogate, goal, epsilon=epsilon / 10, k_min=k_min, k_max=k_max, k_start=k, max_iterations=40)
+            k = sub.k_mm
+        t0 = time.perf_counter()
+        v = volume_of(k)
+        it = Iteration(k, v, (v - target_cm3) / target_cm3, time.perf_counter() - t0)
+        full.append(it)
+        if on_iteration is not None:
+            on_iteration(it)
+        if abs(it.delta) <= epsilon:
+            return SurrogateSolveResult(k, True, "tolerance reached", full, count[0])
+        pairs.append((k, v))
+        if len(pairs) == 1:
+            bias = v - surrogate(k)
+    best = min(full, key=lambda i: abs(i.delta))
+    return SurrogateSolveResult(best.k_mm, False, reason, full, count[0])

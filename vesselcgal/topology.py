@@ -95,8 +95,31 @@ def cap_loop(vertices: np.ndarray, loop: np.ndarray) -> tuple[np.ndarray, np.nda
     return centroid, tris
 
 
-def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray]) -> tuple[trimesh.Trimesh, np.ndarray]:
-    """The mesh with the given loops closed by fans.
+def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
+    """Triangles (n, 3) of mesh vertex indices closing a loop, by CGAL's hole filling.
+
+    ``PMP::triangulate_hole_polyline`` (Liepa's minimal-area triangulation, as
+    in Zou et al.) handles non-planar, non-star-shaped loops that fans cannot;
+    it adds no vertices, so the cap meets the loop exactly.
+    """
+    from ._native_loader import load_native
+
+    local = load_native().triangulate_loop(np.ascontiguousarray(vertices[loop], dtype=np.float64))
+    tris = loop[local]
+    # The loop runs along the faces' boundary edges; the cap must use each edge
+    # the other way round. Find a cap triangle holding a loop edge and orient by it.
+    nxt = {int(a): int(b) for a, b in zip(loop, np.roll(loop, -1))}
+    for t in tris:
+        for a, b in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0])):
+            if nxt.get(int(a)) == int(b):
+                return tris[:, ::-1].copy()
+            if nxt.get(int(b)) == int(a):
+                return tris
+    raise BadInputError("CGAL hole filling returned a cap that does not follow its loop")
+
+
+def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan") -> tuple[trimesh.Trimesh, np.ndarray]:
+    """The mesh with the given loops closed, by fans (``"fan"``) or CGAL (``"cgal"``).
 
     Returns
     -------
@@ -110,19 +133,22 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray]) -> tuple[trimesh.Trim
     owner = []
     n = len(mesh.vertices)
     for li, loop in enumerate(loops):
-        c, tris = cap_loop(verts[0], loop)
-        tris = np.where(tris < 0, n, tris)
-        verts.append(c[None, :])
+        if method == "cgal":
+            tris = cgal_cap_loop(verts[0], loop)
+        else:
+            c, tris = cap_loop(verts[0], loop)
+            tris = np.where(tris < 0, n, tris)
+            verts.append(c[None, :])
+            n += 1
         faces.append(tris)
         owner.append(np.full(len(tris), li))
-        n += 1
     out = trimesh.Trimesh(np.concatenate(verts), np.concatenate(faces), process=False)
     return out, (np.concatenate(owner) if owner else np.zeros(0, dtype=np.int64))
 
 
-def cap_faces_mesh(mesh: trimesh.Trimesh, loops: list[np.ndarray]) -> trimesh.Trimesh:
+def cap_faces_mesh(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan") -> trimesh.Trimesh:
     """Only the cap triangles of ``capped`` (an open mesh, one disk per loop)."""
-    full, owner = capped(mesh, loops)
+    full, owner = capped(mesh, loops, method)
     n_orig = len(mesh.faces)
     caps = trimesh.Trimesh(full.vertices, full.faces[n_orig:], process=False)
     caps.remove_unreferenced_vertices()

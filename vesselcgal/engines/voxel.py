@@ -73,7 +73,7 @@ class VoxelEngine:
         t = time.perf_counter()
         ext_hull = inputs.exterior_hull
         shell_hull = inputs.shell_hull
-        self.inside_e = parity_inside(ext_hull.vertices, ext_hull.faces, grid)
+        self.inside_e = self._inside(ext_hull, grid)
         self.shell_hull = to_manifold(shell_hull, what="shell S with its openings capped")
         self._tick("inside_mask", t)
 
@@ -84,7 +84,7 @@ class VoxelEngine:
         box, sub = grid.sub_box(caps.bounds[0], caps.bounds[1], int(CHIMNEY_CELLS) + 3)
         d_cap, near_cap = voxel_distance(caps.vertices, caps.faces, sub, return_nearest=True)
         d_shell = voxel_distance(inputs.shell.vertices, inputs.shell.faces, sub)
-        inside_s = parity_inside(shell_hull.vertices, shell_hull.faces, sub)
+        inside_s = self._inside(shell_hull, sub)
         # It starts one cell below the cap: right under the cap the fields of E and
         # of I_in's top face cancel out (both ~ the distance to the cap) and voxel
         # noise would leave chips of wall there.
@@ -114,6 +114,20 @@ class VoxelEngine:
             self.inner_wall = ndimage.map_coordinates(self.distance_e, coords, order=1, mode="nearest")
         self._tick("constraints_setup", t)
 
+    # Hooks where the CGAL engine substitutes exact geometry for voxels.
+    def _inside(self, mesh, grid: Grid) -> np.ndarray:
+        return parity_inside(mesh.vertices, mesh.faces, grid)
+
+    def _extrude(self, offsets: np.ndarray):
+        depth = np.linalg.norm(offsets, axis=1) * np.sign((offsets * self.inner_normals).sum(axis=1))
+        return extrude_patch(self.inner.vertices, self.inner.faces, self.inner_normals, depth)
+
+    def _signed_distance(self, solid):
+        return signed_distance_in_box(solid, self.grid)
+
+    def _refine_distance(self, k: float) -> None:
+        """Nothing to refine: the voxel field is used as it is."""
+
     def _tick(self, stage: str, t0: float) -> None:
         self.timings[stage] = self.timings.get(stage, 0.0) + time.perf_counter() - t0
 
@@ -121,16 +135,19 @@ class VoxelEngine:
         """The field whose positive part is the cavity solid, incl. the chimney."""
         h = self.grid.spacing
         t = time.perf_counter()
+        self._refine_distance(k)
+        self._tick("distance_field", t)
+        t = time.perf_counter()
         field = offset_field(self.distance_e, k)
         self._tick("offset", t)
         t = time.perf_counter()
         if self.inner is not None:
             # I_in: along the normals by k (paper); I_out: against them until it
             # reaches the offset wall, else a floor patch thicker than k floats free.
-            i_in = extrude_patch(self.inner.vertices, self.inner.faces, self.inner_normals, k)
+            i_in = self._extrude(self.inner_normals * k)
             out_depth = np.maximum(self.inner_wall - k, 0.0) + 2.0 * h
-            i_out = extrude_patch(self.inner.vertices, self.inner.faces, self.inner_normals, -out_depth)
-            field = apply_constraints(field, signed_distance_in_box(i_out, self.grid), signed_distance_in_box(i_in, self.grid))
+            i_out = self._extrude(self.inner_normals * -out_depth[:, None])
+            field = apply_constraints(field, self._signed_distance(i_out), self._signed_distance(i_in))
         self._tick("constraints", t)
         t = time.perf_counter()
         chimney_values = ndimage.map_coordinates(field, self.chimney_sample, order=1, mode="nearest")

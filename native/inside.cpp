@@ -1,0 +1,47 @@
+#include "inside.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <exception>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace vessel {
+
+void points_inside(PointsView pts, TrianglesView tris, PointsView queries, int threads, std::uint8_t* out) {
+  Mesh mesh = build_mesh(pts, tris);
+  if (!CGAL::is_closed(mesh)) throw std::invalid_argument("inside test needs a closed mesh (it has boundary edges)");
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  tree.build();
+  // Built before the threads start; the functor only reads it afterwards.
+  CGAL::Side_of_triangle_mesh<Mesh, K> side(tree);
+  const int n_threads = std::max(1, std::min<int>(resolve_threads(threads), static_cast<int>(queries.n / 4096 + 1)));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
+  auto work = [&](int tid) {
+    try {
+      const std::int64_t begin = queries.n * tid / n_threads;
+      const std::int64_t end = queries.n * (tid + 1) / n_threads;
+      for (std::int64_t i = begin; i < end; ++i) {
+        const double* q = queries.data + 3 * i;
+        out[i] = side(Point(q[0], q[1], q[2])) != CGAL::ON_UNBOUNDED_SIDE ? 1 : 0;
+      }
+    } catch (...) {
+      errors[static_cast<std::size_t>(tid)] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n_threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace vessel

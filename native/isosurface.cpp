@@ -1,0 +1,75 @@
+#include "isosurface.h"
+
+#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Random.h>
+#include <CGAL/facets_in_complex_3_to_triangle_mesh.h>
+#include <CGAL/make_mesh_3.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace vessel {
+
+namespace {
+
+// Trilinear interpolation of the grid; Mesh_3's implicit domain is {f < 0}.
+struct NegatedTrilinear {
+  const GridView* g;
+  double operator()(const Point& p) const {
+    const double x = (p.x() - g->origin[0]) / g->spacing;
+    const double y = (p.y() - g->origin[1]) / g->spacing;
+    const double z = (p.z() - g->origin[2]) / g->spacing;
+    if (!(x >= 0 && y >= 0 && z >= 0 && x <= g->nx - 1 && y <= g->ny - 1 && z <= g->nz - 1)) return 1.0;
+    std::int64_t i = std::min<std::int64_t>(static_cast<std::int64_t>(x), g->nx - 2);
+    std::int64_t j = std::min<std::int64_t>(static_cast<std::int64_t>(y), g->ny - 2);
+    std::int64_t k = std::min<std::int64_t>(static_cast<std::int64_t>(z), g->nz - 2);
+    const double fx = x - i, fy = y - j, fz = z - k;
+    auto at = [&](std::int64_t a, std::int64_t b, std::int64_t c) {
+      return g->values[(a * g->ny + b) * g->nz + c];
+    };
+    const double c00 = at(i, j, k) * (1 - fx) + at(i + 1, j, k) * fx;
+    const double c10 = at(i, j + 1, k) * (1 - fx) + at(i + 1, j + 1, k) * fx;
+    const double c01 = at(i, j, k + 1) * (1 - fx) + at(i + 1, j, k + 1) * fx;
+    const double c11 = at(i, j + 1, k + 1) * (1 - fx) + at(i + 1, j + 1, k + 1) * fx;
+    const double c0 = c00 * (1 - fy) + c10 * fy;
+    const double c1 = c01 * (1 - fy) + c11 * fy;
+    return -(c0 * (1 - fz) + c1 * fz);
+  }
+};
+
+using Domain = CGAL::Labeled_mesh_domain_3<K>;
+using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
+using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr>;
+using Criteria = CGAL::Mesh_criteria_3<Tr>;
+
+}  // namespace
+
+PlainMesh mesh_isosurface(const GridView& grid, const IsosurfaceOptions& opt) {
+  if (grid.nx < 2 || grid.ny < 2 || grid.nz < 2) throw std::invalid_argument("grid must have >= 2 nodes per axis");
+  if (!(opt.facet_size > 0 && opt.facet_distance > 0)) throw std::invalid_argument("facet size and distance must be > 0");
+  const double ext[3] = {(grid.nx - 1) * grid.spacing, (grid.ny - 1) * grid.spacing, (grid.nz - 1) * grid.spacing};
+  const Point centre(grid.origin[0] + 0.5 * ext[0], grid.origin[1] + 0.5 * ext[1], grid.origin[2] + 0.5 * ext[2]);
+  const double r2 = 0.25 * (ext[0] * ext[0] + ext[1] * ext[1] + ext[2] * ext[2]) * 1.0001;
+  NegatedTrilinear f{&grid};
+  // A fixed seed: the same field always gives the same mesh (reproducible output).
+  CGAL::Random rng(20260101);
+  Domain domain = Domain::create_implicit_mesh_domain(
+      CGAL::parameters::function = f, CGAL::parameters::bounding_object = K::Sphere_3(centre, r2),
+      CGAL::parameters::relative_error_bound = opt.relative_error, CGAL::parameters::p_rng = &rng);
+  Criteria criteria(CGAL::parameters::facet_angle = opt.facet_angle, CGAL::parameters::facet_size = opt.facet_size,
+                    CGAL::parameters::facet_distance = opt.facet_distance);
+  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
+                                      CGAL::parameters::manifold());
+  Mesh surface;
+  CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, surface);
+  if (surface.number_of_faces() == 0) throw std::runtime_error("Mesh_3 found no isosurface (the field has no positive part?)");
+  if (CGAL::is_closed(surface) && !CGAL::Polygon_mesh_processing::is_outward_oriented(surface))
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(surface);
+  return to_plain(surface);
+}
+
+}  // namespace vessel
