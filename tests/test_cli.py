@@ -26,7 +26,7 @@ def test_reconstruct_writes_mesh_and_report(cup_files, tmp_path):
                str(cup["material_cm3"]), "--resolution", "60", "--out", str(out), "--quiet"])
     assert rc == 0
     rep = json.loads(out.with_suffix(".json").read_text())
-    assert rep["converged"] and rep["valid"] and rep["engine"] == "voxel"
+    assert rep["converged"] and rep["valid"] and rep["engine"] == "cgal"  # the default
     assert out.stat().st_size > 0
     # Existing output is not overwritten without --force.
     rc = main(["reconstruct", "--shell", str(d / "S.ply"), "--target-volume", "100", "--out", str(out), "--quiet"])

@@ -13,9 +13,10 @@ def cup():
     return cylinder_cup(max_edge=8)
 
 
-@pytest.fixture(scope="module")
-def cup_result(cup):
-    return vesselcgal.reconstruct(cup["shell"], cup["inner"], target_volume_cm3=cup["material_cm3"], resolution=80)
+@pytest.fixture(scope="module", params=["voxel", "cgal"])
+def cup_result(request, cup):
+    return vesselcgal.reconstruct(cup["shell"], cup["inner"], target_volume_cm3=cup["material_cm3"], resolution=80,
+                                  engine=request.param)
 
 
 def test_cup_converges_valid_and_capacity_is_analytic(cup, cup_result):
@@ -54,7 +55,8 @@ def test_report_has_every_key(cup_result):
 
 
 def test_weight_and_density_give_the_same_target(cup):
-    res = vesselcgal.reconstruct(cup["shell"], weight_g=cup["material_cm3"] * 2.0, density_g_cm3=2.0, resolution=40, epsilon=1e-3)
+    res = vesselcgal.reconstruct(cup["shell"], weight_g=cup["material_cm3"] * 2.0, density_g_cm3=2.0, resolution=40, epsilon=1e-3,
+                                 engine="voxel")
     assert res.report["target_volume_cm3"] == pytest.approx(cup["material_cm3"])
 
 
@@ -78,7 +80,8 @@ def test_units_and_up_axis_round_trip(cup):
     # The same cup in centimetres, lying along +y: same material, same capacity.
     s = cup["shell"].copy()
     s.vertices = s.vertices[:, [1, 2, 0]] / 10.0  # z -> y
-    res = vesselcgal.reconstruct(s, target_volume_cm3=cup["material_cm3"], resolution=40, epsilon=1e-3, units="cm", up="+y")
+    res = vesselcgal.reconstruct(s, target_volume_cm3=cup["material_cm3"], resolution=40, epsilon=1e-3, units="cm", up="+y",
+                                 engine="voxel")
     assert res.converged
     assert res.report["capacity_ml"] == pytest.approx(cup["capacity_ml"], rel=0.03)
     assert np.allclose(res.mesh.bounds, s.bounds, atol=0.05)

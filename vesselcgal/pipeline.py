@@ -71,7 +71,7 @@ def reconstruct(
     density_g_cm3: float | None = None,
     resolution: int = 300,
     epsilon: float = 1e-4,
-    engine: EngineName = "voxel",
+    engine: EngineName = "cgal",
     units: str = "mm",
     up: str = "+z",
     max_iterations: int = 30,

@@ -1,0 +1,73 @@
+"""``vesselcgal reconstruct``: one vessel to a target material volume."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from ..errors import BadInputError
+from .common import EXIT_NOT_CONVERGED, EXIT_OK, add_reconstruction_options, iteration_printer, positive_float
+
+
+def register(sub) -> None:
+    r = sub.add_parser("reconstruct", help="reconstruct a vessel to a target material volume")
+    r.add_argument("--shell", required=True, help="outer shell S, open at the mouth (any format trimesh reads)")
+    r.add_argument("--inner", help="known inner patches I, normals into the cavity")
+    r.add_argument("--exterior", help="exterior E: S without solid parts (default: S)")
+    tgt = r.add_argument_group("target (weight and density, or volume)")
+    tgt.add_argument("--weight", type=positive_float, help="weight in g")
+    tgt.add_argument("--density", type=positive_float, help="material density in g/cm³")
+    tgt.add_argument("--target-volume", type=positive_float, help="material volume in cm³")
+    add_reconstruction_options(r)
+    r.add_argument("--out", required=True, help="output mesh (format by extension: .ply .stl .obj .off .glb .3mf)")
+    r.add_argument("--report", help="report JSON (default: OUT with .json)")
+    r.add_argument("--force", action="store_true", help="overwrite existing output files")
+    r.set_defaults(run=run)
+
+
+def run(args) -> int:
+    out = Path(args.out)
+    report = Path(args.report) if args.report else out.with_suffix(".json")
+    return reconstruct_to_files(args, out, report, args.force)
+
+
+def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int:
+    """Reconstruct with the options in ``args`` and write the mesh and the report."""
+    from ..io import write_json, write_mesh
+    from ..pipeline import reconstruct
+
+    for path in (out, report_path):
+        if path.exists() and not force:
+            raise BadInputError(f"{path} exists; pass --force to overwrite it")
+    if not args.quiet:
+        print(f"reconstructing {args.shell} (engine {args.engine}, r = {args.resolution})", file=sys.stderr)
+    result = reconstruct(
+        args.shell,
+        args.inner,
+        args.exterior,
+        target_volume_cm3=args.target_volume,
+        weight_g=args.weight,
+        density_g_cm3=args.density,
+        resolution=args.resolution,
+        epsilon=args.epsilon,
+        engine=args.engine,
+        units=args.units,
+        up=args.up,
+        on_iteration=iteration_printer(args.quiet),
+    )
+    write_mesh(result.mesh, out)
+    write_json(result.report, report_path)
+    rep = result.report
+    cap = rep.get("capacity_ml")
+    cap_text = f"capacity {cap:.2f} ml" if cap is not None else "capacity n/a"
+    print(
+        f"material {rep['material_volume_cm3']:.3f} cm³ (target {rep['target_volume_cm3']:.3f}, "
+        f"δ = {rep['relative_error']:+.1e}), k = {rep['k_mm']:.3f} mm, {cap_text}"
+    )
+    print(f"wrote {out} and {report_path}")
+    if not rep["converged"] or not rep["valid"]:
+        why = [] if rep["converged"] else [f"not converged ({rep['solver_reason']})"]
+        why += [] if rep["valid"] else ["result mesh failed its checks"]
+        print("WARNING: " + "; ".join(why), file=sys.stderr)
+        return EXIT_NOT_CONVERGED
+    return EXIT_OK
