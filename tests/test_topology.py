@@ -46,3 +46,20 @@ def test_exterior_off_the_shell_is_refused(cup):
     moved.apply_translation([5.0, 0, 0])
     with pytest.raises(BadInputError, match="does not lie on shell"):
         prepare_inputs(cup["shell"], None, moved)
+
+
+def test_flipped_inner_patch_is_turned_into_the_cavity(cup):
+    good = prepare_inputs(cup["shell"], cup["inner"], None)
+    assert good.cleaning == ()
+    flipped = cup["inner"].copy()
+    flipped.invert()
+    fixed = prepare_inputs(cup["shell"], flipped, None)
+    assert any("flipped 1 of 1 inner patches" in c for c in fixed.cleaning)
+    assert np.allclose(fixed.inner.face_normals, good.inner.face_normals)
+
+
+def test_inner_outside_the_shell_is_refused(cup):
+    far = cup["inner"].copy()
+    far.apply_translation([500.0, 0, 0])
+    with pytest.raises(BadInputError, match="not inside the shell"):
+        prepare_inputs(cup["shell"], far, None)

@@ -40,6 +40,8 @@ class VesselInputs:
     exterior_opening: tuple
     #: How holes are closed: "fan" (reference engine) or "cgal" (PMP hole filling).
     cap_method: str = "fan"
+    #: What was changed about the inputs, in words, for the report.
+    cleaning: tuple = ()
 
     @property
     def shell_hull(self) -> trimesh.Trimesh:
@@ -104,6 +106,61 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
     if not any(opening):
         raise BadInputError("exterior E keeps none of S's openings: E must stay open at the mouth")
     to_manifold(capped(exterior, ext_loops)[0], what="exterior E with its holes capped")
+    cleaning: list[str] = []
     if inner is not None and len(inner.faces) == 0:
         inner = None
-    return VesselInputs(shell, inner, exterior, tuple(shell_loops), tuple(ext_loops), tuple(opening))
+    if inner is not None:
+        inner = orient_inner_patches(inner, capped(exterior, ext_loops)[0], hull, cleaning)
+    return VesselInputs(shell, inner, exterior, tuple(shell_loops), tuple(ext_loops), tuple(opening), cleaning=tuple(cleaning))
+
+
+def orient_inner_patches(
+    inner: trimesh.Trimesh, exterior_hull: trimesh.Trimesh, shell_hull: trimesh.Trimesh, cleaning: list[str]
+) -> trimesh.Trimesh:
+    """I with every connected patch's normals pointing into the cavity.
+
+    A face whose normal points into the cavity moves away from the wall when
+    followed along its normal: its distance to E grows. Each patch is made
+    consistently wound, then flipped when most of its area votes otherwise;
+    flips are recorded in ``cleaning``.
+
+    Raises
+    ------
+    BadInputError
+        When I lies outside the shell (e.g. wrong units or a misplaced file).
+    """
+    from ._native_loader import load_native
+
+    native = load_native()
+    inside = native.points_inside(
+        np.ascontiguousarray(shell_hull.vertices, dtype=np.float64),
+        np.ascontiguousarray(shell_hull.faces, dtype=np.int64),
+        np.ascontiguousarray(inner.vertices, dtype=np.float64),
+    )
+    if inside.mean() < 0.9:
+        raise BadInputError(
+            f"inner I is not inside the shell S: {100 * (1 - inside.mean()):.0f}% of its vertices lie outside "
+            "(are I and S in the same units and frame?)"
+        )
+    labels = trimesh.graph.connected_component_labels(inner.face_adjacency, node_count=len(inner.faces))
+    faces = np.asarray(inner.faces).copy()
+    step = 1e-3 * float(np.linalg.norm(shell_hull.extents))
+    ev = np.ascontiguousarray(exterior_hull.vertices, dtype=np.float64)
+    ef = np.ascontiguousarray(exterior_hull.faces, dtype=np.int64)
+    flipped_patches = 0
+    for label in np.unique(labels):
+        sel = np.nonzero(labels == label)[0]
+        patch = trimesh.Trimesh(inner.vertices, faces[sel], process=False)
+        trimesh.repair.fix_winding(patch)
+        faces[sel] = patch.faces
+        c = patch.triangles_center
+        n = patch.face_normals
+        d0, _ = native.unsigned_distance(ev, ef, c, 0, False)
+        d1, _ = native.unsigned_distance(ev, ef, c + step * n, 0, False)
+        vote = float(np.sum(np.sign(d1 - d0) * patch.area_faces))
+        if vote < 0:
+            faces[sel] = faces[sel][:, ::-1]
+            flipped_patches += 1
+    if flipped_patches:
+        cleaning.append(f"flipped {flipped_patches} of {len(np.unique(labels))} inner patches whose normals pointed out of the cavity")
+    return trimesh.Trimesh(inner.vertices, faces, process=False)

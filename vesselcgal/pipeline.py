@@ -205,7 +205,7 @@ def reconstruct(
         total_s=time.perf_counter() - t_start,
         units=units,
         up=up,
-        cleaning=[],
+        cleaning=list(inputs.cleaning),
         dropped_components=best.dropped_components,
         surrogate_evaluations=getattr(solve, "surrogate_evaluations", 0),
         connect_method=getattr(eng, "connect_method", "manifold3d-boolean"),

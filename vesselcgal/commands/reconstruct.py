@@ -55,6 +55,8 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
         up=args.up,
         on_iteration=iteration_printer(args.quiet),
     )
+    for note in result.report.get("cleaning", []):
+        print(f"warning: {note}", file=sys.stderr)
     write_mesh(result.mesh, out)
     write_json(result.report, report_path)
     rep = result.report

@@ -1,0 +1,146 @@
+"""Validation of the engines against each other and against ground truth.
+
+For a generated vessel both engines reconstruct it from S, I, E and its true
+material volume; the row records what the CGAL engine issue asks to hold:
+agreement of k (in cells) and of the filling curves between the engines, the
+filling curve and inner surface against the truth, validity of the output,
+I kept (distance of I's vertices to the output) and S kept exactly.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import trimesh
+
+from .capacity import capacity_at, measure_capacity
+
+
+@dataclass
+class EngineRun:
+    """One engine's reconstruction of one vessel, with its measurements."""
+
+    engine: str
+    seconds: float
+    report: dict
+    mesh: trimesh.Trimesh
+    level_ml: list[float] = field(default_factory=list)
+
+
+def _kept_distances(result: trimesh.Trimesh, shell: trimesh.Trimesh, inner: trimesh.Trimesh | None) -> tuple[float, float | None]:
+    """Largest distance of S's vertices to the output's vertices, and of I's vertices to its surface."""
+    from scipy.spatial import cKDTree
+
+    from .distance_field import exact_distance
+
+    s_dist = float(cKDTree(result.vertices).query(shell.vertices)[0].max())
+    i_dist = None
+    if inner is not None:
+        i_dist = float(exact_distance(result.vertices, result.faces, inner.vertices).max())
+    return s_dist, i_dist
+
+
+def inner_surface_distance(result: trimesh.Trimesh, shell: trimesh.Trimesh, inner_truth: trimesh.Trimesh) -> float:
+    """Mean distance (mm) of the reconstructed inner surface's vertices to the true one.
+
+    The reconstructed inner surface is every output vertex that is not one of S's.
+    """
+    from scipy.spatial import cKDTree
+
+    from .distance_field import exact_distance
+
+    d_s, _ = cKDTree(shell.vertices).query(result.vertices)
+    pts = result.vertices[d_s > 1e-6]
+    return float(exact_distance(inner_truth.vertices, inner_truth.faces, pts).mean())
+
+
+def run_engine(engine: str, shell, inner, exterior, target_cm3: float, resolution: int, heights: list[float]) -> EngineRun:
+    from .pipeline import reconstruct
+
+    t = time.perf_counter()
+    res = reconstruct(shell, inner, exterior, target_volume_cm3=target_cm3, resolution=resolution, engine=engine)
+    seconds = time.perf_counter() - t
+    levels = [capacity_at(res.mesh, h) for h in heights]
+    return EngineRun(engine, seconds, res.report, res.mesh, levels)
+
+
+def validate_generated(name: str, resolution: int = 150, engines: tuple[str, ...] = ("cgal", "voxel")) -> dict:
+    """Both engines on one generated vessel; a JSON-ready row of the validation table."""
+    from .data import build_vessel
+
+    v = build_vessel(name)
+    heights = [lv["height_mm"] for lv in v.info["levels"]]
+    truth_ml = [lv["ml"] for lv in v.info["levels"]]
+    row: dict = {"vessel": name, "resolution": resolution, "uniform_wall": bool(v.info["uniform_wall"])}
+    runs = {e: run_engine(e, v.shell, v.inner, v.exterior, v.info["material_volume_cm3"], resolution, heights) for e in engines}
+    for e, run in runs.items():
+        rep = run.report
+        row[e] = {
+            "converged": rep["converged"],
+            "valid": rep["valid"],
+            "k_mm": rep["k_mm"],
+            "relative_error": rep["relative_error"],
+            "full_builds": rep["full_builds"],
+            "seconds": run.seconds,
+            "faces": rep["checks"]["faces"],
+            "curve_error_max": max(abs(g - t) / t for g, t in zip(run.level_ml, truth_ml)),
+            "curve_errors": [(g - t) / t for g, t in zip(run.level_ml, truth_ml)],
+            "inner_distance_mean_mm": inner_surface_distance(run.mesh, v.shell, v.inner_truth),
+            "checks": {k: rep["checks"][k] for k in ("closed", "manifold", "components", "self_intersecting_faces")},
+        }
+        s_dist, i_dist = _kept_distances(run.mesh, v.shell, v.inner)
+        row[e]["shell_vertex_offset_mm"] = s_dist
+        row[e]["inner_vertex_distance_cells"] = None if i_dist is None else i_dist / rep["grid"]["spacing_mm"]
+        row[e]["spacing_mm"] = rep["grid"]["spacing_mm"]
+    if "cgal" in runs and "voxel" in runs:
+        a, b = runs["cgal"], runs["voxel"]
+        row["k_difference_cells"] = abs(a.report["k_mm"] - b.report["k_mm"]) / a.report["grid"]["spacing_mm"]
+        row["curve_difference_max"] = max(abs(x - y) / y for x, y in zip(a.level_ml, b.level_ml))
+    return row
+
+
+def validate_closed_scan(path, resolution: int = 150, engine: str = "cgal", band_mm: float = 15.0) -> dict:
+    """A closed scan with its interior cut away, reconstructed to its own material volume."""
+    from .io import load_mesh
+    from .prepare import cut_interior
+
+    closed = load_mesh(path, what="closed scan")
+    truth = measure_capacity(closed)
+    split = cut_interior(closed, band_mm=band_mm)
+    t = time.perf_counter()
+    from .pipeline import reconstruct
+
+    res = reconstruct(split.shell, split.inner, target_volume_cm3=closed.volume / 1000.0, resolution=resolution, engine=engine)
+    return {
+        "scan": str(getattr(path, "name", path)),
+        "engine": engine,
+        "resolution": resolution,
+        "seconds": time.perf_counter() - t,
+        "converged": res.report["converged"],
+        "valid": res.report["valid"],
+        "capacity_ml": res.report["capacity_ml"],
+        "true_capacity_ml": truth.capacity_ml,
+        "capacity_error": (res.report["capacity_ml"] - truth.capacity_ml) / truth.capacity_ml,
+    }
+
+
+def markdown_table(rows: list[dict]) -> str:
+    """The validation table of generated vessels as markdown."""
+    head = (
+        "| vessel | k cgal / voxel (mm) | Δk (cells) | curve err cgal / voxel | engines Δcurve | inner dist (mm) | "
+        "s cgal / voxel | builds cgal / voxel | faces cgal / voxel | valid |\n|---|---|---|---|---|---|---|---|---|---|\n"
+    )
+    lines = []
+    for r in rows:
+        c, v = r.get("cgal"), r.get("voxel")
+        if c is None or v is None:
+            continue
+        lines.append(
+            f"| {r['vessel']} | {c['k_mm']:.3f} / {v['k_mm']:.3f} | {r['k_difference_cells']:.2f} | "
+            f"{100 * c['curve_error_max']:.2f}% / {100 * v['curve_error_max']:.2f}% | {100 * r['curve_difference_max']:.2f}% | "
+            f"{c['inner_distance_mean_mm']:.3f} | {c['seconds']:.1f} / {v['seconds']:.1f} | {c['full_builds']} / {v['full_builds']} | "
+            f"{c['faces']} / {v['faces']} | {c['valid']} / {v['valid']} |"
+        )
+    return head + "\n".join(lines) + "\n"
