@@ -25,11 +25,11 @@ def units_scale(units: str) -> float:
         raise BadInputError(f"unknown units {units!r}; use one of {', '.join(UNITS_TO_MM)}") from None
 
 
-def load_mesh(source: Any, *, what: str) -> trimesh.Trimesh:
+def load_mesh(source: Any, *, what: str, cleaning: list[str] | None = None) -> trimesh.Trimesh:
     """A triangle mesh from a path or a trimesh object, checked for basic sanity.
 
-    Duplicate vertices are merged (scans often come as triangle soups); nothing
-    else is changed here.
+    Duplicate vertices are merged (scans often come as triangle soups) and
+    degenerate triangles dropped; each such change is appended to ``cleaning``.
 
     Raises
     ------
@@ -62,12 +62,49 @@ def load_mesh(source: Any, *, what: str) -> trimesh.Trimesh:
     if faces.min() < 0 or faces.max() >= len(verts):
         raise BadInputError(f"{name}: faces reference vertices that do not exist")
     mesh = trimesh.Trimesh(verts, faces, process=False)
+    n_vertices = len(mesh.vertices)
     mesh.merge_vertices(digits_vertex=9)
+    merged = n_vertices - len(mesh.vertices)
+    n_faces = len(mesh.faces)
     mesh.update_faces(mesh.nondegenerate_faces(height=1e-12))
+    mesh.update_faces(mesh.unique_faces())
     mesh.remove_unreferenced_vertices()
     if len(mesh.faces) == 0:
         raise BadInputError(f"{name}: every triangle is degenerate")
+    notes = []
+    if merged:
+        notes.append(f"{what}: merged {merged} duplicate vertices")
+    if n_faces - len(mesh.faces):
+        notes.append(f"{what}: dropped {n_faces - len(mesh.faces)} degenerate or repeated triangles")
+    if cleaning is not None:
+        cleaning.extend(notes)
     return mesh
+
+
+def drop_stray_pieces(mesh: trimesh.Trimesh, *, what: str, cleaning: list[str], min_area_fraction: float = 0.01) -> trimesh.Trimesh:
+    """The mesh without connected pieces smaller than a fraction of the largest one's area.
+
+    Raises
+    ------
+    BadInputError
+        When two or more large pieces remain (the mesh is not one shell).
+    """
+    labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
+    n = int(labels.max()) + 1 if len(labels) else 0
+    if n <= 1:
+        return mesh
+    areas = np.bincount(labels, weights=mesh.area_faces, minlength=n)
+    big = areas >= min_area_fraction * areas.max()
+    if big.sum() > 1:
+        raise BadInputError(
+            f"{what} consists of {int(big.sum())} separate large pieces (areas "
+            f"{', '.join(f'{a:.0f}' for a in sorted(areas[big], reverse=True)[:4])} mm²); it must be one shell"
+        )
+    keep = big[labels]
+    out = mesh.submesh([np.nonzero(keep)[0]], append=True)
+    out.remove_unreferenced_vertices()
+    cleaning.append(f"{what}: dropped {n - 1} stray pieces ({int((~keep).sum())} triangles, {areas[~big].sum():.1f} mm²)")
+    return out
 
 
 def _atomic_write_bytes(path: Path, data: bytes) -> None:

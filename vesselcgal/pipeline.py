@@ -10,7 +10,7 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError, InfeasibleTargetError
-from .io import load_mesh, units_scale
+from .io import drop_stray_pieces, load_mesh, units_scale
 from .solver import Iteration, solve_wall_offset, solve_with_surrogate
 
 EngineName = Literal["voxel", "cgal"]
@@ -124,19 +124,24 @@ def reconstruct(
     scale = units_scale(units)
     rotation = capacity_mod.up_axis_rotation(up)
 
+    cleaning: list[str] = []
+
     def to_internal(source: Any, what: str) -> trimesh.Trimesh | None:
         if source is None:
             return None
-        m = load_mesh(source, what=what)
+        m = load_mesh(source, what=what, cleaning=cleaning)
         m.vertices = (np.asarray(m.vertices) * scale) @ rotation.T
         return m
 
     timings: dict[str, float] = {}
     t = time.perf_counter()
-    s_mesh = to_internal(shell, "shell S")
+    s_mesh = drop_stray_pieces(to_internal(shell, "shell S"), what="shell S", cleaning=cleaning)
     i_mesh = to_internal(inner, "inner I")
     e_mesh = to_internal(exterior, "exterior E")
+    if e_mesh is not None:
+        e_mesh = drop_stray_pieces(e_mesh, what="exterior E", cleaning=cleaning)
     inputs = prepare_inputs(s_mesh, i_mesh, e_mesh)
+    cleaning.extend(inputs.cleaning)
     hull_cm3 = inputs.shell_hull.volume / 1000.0
     if vt >= hull_cm3:
         raise InfeasibleTargetError(
@@ -205,7 +210,7 @@ def reconstruct(
         total_s=time.perf_counter() - t_start,
         units=units,
         up=up,
-        cleaning=list(inputs.cleaning),
+        cleaning=cleaning,
         dropped_components=best.dropped_components,
         surrogate_evaluations=getattr(solve, "surrogate_evaluations", 0),
         connect_method=getattr(eng, "connect_method", "manifold3d-boolean"),
