@@ -85,3 +85,11 @@ def test_units_and_up_axis_round_trip(cup):
     assert res.converged
     assert res.report["capacity_ml"] == pytest.approx(cup["capacity_ml"], rel=0.03)
     assert np.allclose(res.mesh.bounds, s.bounds, atol=0.05)
+
+
+def test_resolution_beyond_memory_is_refused_before_work(cup, monkeypatch):
+    import vesselcgal.pipeline as pipeline
+
+    monkeypatch.setattr(pipeline, "available_memory_bytes", lambda: 10**8)
+    with pytest.raises(BadInputError, match="GB available; use a lower --resolution"):
+        vesselcgal.reconstruct(cup["shell"], target_volume_cm3=100.0, resolution=300)

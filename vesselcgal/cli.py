@@ -20,6 +20,7 @@ COMMANDS = (
     "demo",
     "capacity",
     "check",
+    "batch",
     "validate",
 )
 

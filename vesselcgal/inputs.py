@@ -70,6 +70,13 @@ class VesselInputs:
         return float(min(self.shell.vertices[l][:, 2].min() for l in self.shell_loops))
 
 
+def _named_loops(mesh: trimesh.Trimesh, what: str) -> list:
+    try:
+        return boundary_loops(mesh)
+    except BadInputError as exc:
+        raise BadInputError(f"{what}: {exc}") from None
+
+
 def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exterior: trimesh.Trimesh | None) -> VesselInputs:
     """Check S, I, E and find their openings.
 
@@ -79,7 +86,7 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
         S without an opening, S whose capped hull is not a closed 2-manifold,
         E not lying on S, I with no faces.
     """
-    shell_loops = boundary_loops(shell)
+    shell_loops = _named_loops(shell, "shell S")
     if not shell_loops:
         raise BadInputError(
             "shell S has no opening (it is closed): give the outer shell open at the mouth, "
@@ -91,7 +98,7 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
         raise BadInputError("shell S is inside out (its normals point inwards); flip its faces")
     if exterior is None:
         exterior = shell
-    ext_loops = boundary_loops(exterior)
+    ext_loops = _named_loops(exterior, "exterior E")
     tol = 1e-6 * float(np.linalg.norm(shell.extents))
     if exterior is not shell:
         from scipy.spatial import cKDTree

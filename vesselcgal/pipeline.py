@@ -61,6 +61,37 @@ def target_volume(target_volume_cm3: float | None, weight_g: float | None, densi
     return v
 
 
+#: Peak bytes per grid node of the dense engines (measured ~60-100; kept on the safe side).
+BYTES_PER_NODE = 120
+
+
+def available_memory_bytes() -> int:
+    """MemAvailable from /proc/meminfo (Linux), else a generous 16 GiB."""
+    try:
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return 16 * 1024**3
+
+
+def check_memory_budget(bounds: np.ndarray, resolution: int) -> None:
+    """Refuse, before any work, a resolution whose grid would not fit in memory."""
+    from .engines.voxel import PAD_CELLS
+    from .grid import Grid
+
+    grid = Grid.around(bounds[0], bounds[1], resolution, PAD_CELLS)
+    need = grid.n_nodes * BYTES_PER_NODE
+    have = available_memory_bytes()
+    if need > 0.8 * have:
+        raise BadInputError(
+            f"resolution {resolution} needs a {grid.shape[0]}×{grid.shape[1]}×{grid.shape[2]} grid, about "
+            f"{need / 1e9:.1f} GB, more than the {0.8 * have / 1e9:.1f} GB available; use a lower --resolution"
+        )
+
+
 def reconstruct(
     shell: Any,
     inner: Any = None,
@@ -150,6 +181,7 @@ def reconstruct(
         )
     timings["load"] = time.perf_counter() - t
 
+    check_memory_budget(inputs.shell.bounds, int(resolution))
     if engine == "voxel":
         from .engines.voxel import VoxelEngine
 

@@ -1,0 +1,812 @@
+"""Whole collections: one manifest row per vessel, run in parallel on Dask, resumable.
+
+A manifest is a CSV file with a header row and one row per vessel::
+
+    id,shell,inner,exterior,weight,density,target_volume,resolution,epsilon,up,units
+    cup01,scans/cup01_S.ply,scans/cup01_I.ply,,412,1.83,,,,,
+    jar07,scans/jar07_S.ply,,scans/jar07_E.ply,,,225.1,200,,-y,cm
+
+``id`` and ``shell`` are required, and either ``target_volume`` (cm³) or both
+``weight`` (g) and ``density`` (g/cm³); the other cells may be empty (the batch
+defaults apply).  Relative paths resolve against the manifest's folder.
+
+Each vessel is one Dask task.  Its outputs ``OUT/<id>/vessel.ply`` and
+``OUT/<id>/report.json`` are written atomically by the submitting process, the
+report last: a vessel counts as done once its report exists and records the
+same ``input_sha256`` (SHA-256 over the input files' bytes and the row's
+effective parameters).  A re-run skips done vessels and computes the others, so
+a batch may be killed at any moment and re-run.  A vessel that fails records
+``OUT/<id>/error.json`` and is retried on the next run.  At the end,
+``OUT/summary.csv`` and ``OUT/summary.png`` describe the whole collection.
+
+Workers read the input files by (absolute) path: on a remote cluster
+(``scheduler=``) the inputs must be visible to the workers at the same paths;
+the outputs are written only where the batch is started.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io as _stdio
+import json
+import math
+import os
+import re
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+from .errors import BadInputError
+from .io import UNITS_TO_MM, _atomic_write_bytes, write_json, write_mesh
+
+__all__ = [
+    "MANIFEST_COLUMNS",
+    "SUMMARY_COLUMNS",
+    "BatchItem",
+    "BatchSummary",
+    "load_manifest",
+    "input_sha256",
+    "run_batch",
+    "default_workers",
+]
+
+#: Columns a manifest may have (case-insensitive); ``id`` and ``shell`` are required.
+MANIFEST_COLUMNS: tuple[str, ...] = (
+    "id",
+    "shell",
+    "inner",
+    "exterior",
+    "weight",
+    "density",
+    "target_volume",
+    "resolution",
+    "epsilon",
+    "up",
+    "units",
+)
+
+#: Columns of ``summary.csv``, in order.
+SUMMARY_COLUMNS: tuple[str, ...] = (
+    "id",
+    "status",
+    "converged",
+    "iterations",
+    "k_mm",
+    "relative_error",
+    "material_volume_cm3",
+    "capacity_ml",
+    "seconds",
+    "error",
+)
+
+#: Statuses a summary row can have.
+STATUSES: tuple[str, ...] = ("ok", "not_converged", "invalid", "error", "skipped")
+
+MESH_NAME = "vessel.ply"
+REPORT_NAME = "report.json"
+ERROR_NAME = "error.json"
+_RESERVED_IDS = {"summary.csv", "summary.png"}
+_ID_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,99}$")
+_UP_VALUES = {f"{s}{a}" for s in ("+", "-", "") for a in "xyz"}
+
+
+@dataclass(frozen=True)
+class BatchItem:
+    """One vessel of a batch: a validated manifest row.
+
+    Attributes
+    ----------
+    id : str
+        Unique name; also the name of its output folder.
+    shell, inner, exterior : Path or None
+        Absolute paths of S, I (optional) and E (optional).
+    weight_g, density_g_cm3, target_volume_cm3 : float or None
+        Either ``target_volume_cm3`` or both ``weight_g`` and ``density_g_cm3``.
+    resolution, epsilon, up, units : optional
+        Per-vessel overrides of the batch defaults (None: use the default).
+    line : int
+        Line of the manifest the row came from (0 when built in code).
+    """
+
+    id: str
+    shell: Path
+    inner: Path | None = None
+    exterior: Path | None = None
+    weight_g: float | None = None
+    density_g_cm3: float | None = None
+    target_volume_cm3: float | None = None
+    resolution: int | None = None
+    epsilon: float | None = None
+    up: str | None = None
+    units: str | None = None
+    line: int = 0
+
+    def parameters(self, *, engine: str, resolution: int, epsilon: float, up: str = "+z", units: str = "mm") -> dict:
+        """The effective reconstruction parameters of this vessel (row values over the defaults).
+
+        Returns
+        -------
+        dict
+            Keys ``target_volume_cm3``, ``weight_g``, ``density_g_cm3``, ``resolution``,
+            ``epsilon``, ``engine``, ``up``, ``units`` (JSON-ready).
+        """
+        return {
+            "target_volume_cm3": self.target_volume_cm3,
+            "weight_g": self.weight_g,
+            "density_g_cm3": self.density_g_cm3,
+            "resolution": int(self.resolution if self.resolution is not None else resolution),
+            "epsilon": float(self.epsilon if self.epsilon is not None else epsilon),
+            "engine": engine,
+            "up": self.up if self.up is not None else up,
+            "units": self.units if self.units is not None else units,
+        }
+
+
+@dataclass
+class BatchSummary:
+    """What a batch run did.
+
+    Attributes
+    ----------
+    rows : list of dict
+        One per vessel, sorted by id, keys :data:`SUMMARY_COLUMNS` (None for n/a).
+    out_dir : Path
+    csv_path, png_path : Path or None
+        ``summary.csv`` and ``summary.png`` (None if the figure could not be drawn).
+    wall_s : float
+        Wall time of the run.
+    computed : list of str
+        Ids computed in this run (the others were skipped).
+    """
+
+    rows: list[dict]
+    out_dir: Path
+    csv_path: Path
+    png_path: Path | None
+    wall_s: float
+    computed: list[str] = field(default_factory=list)
+    _not_ok: set[str] = field(default_factory=set, repr=False)
+
+    @property
+    def counts(self) -> dict[str, int]:
+        """Number of rows per status."""
+        out = {s: 0 for s in STATUSES}
+        for r in self.rows:
+            out[r["status"]] += 1
+        return out
+
+    @property
+    def ok(self) -> bool:
+        """True if every vessel (computed now or before) converged to a valid mesh."""
+        return not self._not_ok
+
+    @property
+    def not_ok(self) -> list[str]:
+        """Ids of the vessels that are not ok (not converged, invalid or failed), sorted."""
+        return sorted(self._not_ok)
+
+
+# ----------------------------------------------------------------------------- manifest
+def _positive(text: str, what: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise ValueError(f"{what} is not a number: {text!r}") from None
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError(f"{what} must be a positive number, got {text!r}")
+    return v
+
+
+def _parse_row(row: dict[str, str], base: Path) -> tuple[dict[str, Any], list[str]]:
+    """Field values and the list of problems of one manifest row."""
+    errs: list[str] = []
+    vals: dict[str, Any] = {}
+    rid = row.get("id", "")
+    if not rid:
+        errs.append("id is empty")
+    elif not _ID_RE.match(rid) or rid.lower() in _RESERVED_IDS:
+        errs.append(f"id {rid!r} is not a usable folder name (letters, digits, '.', '_', '-'; at most 100)")
+    vals["id"] = rid
+    for col in ("shell", "inner", "exterior"):
+        text = row.get(col, "")
+        if not text:
+            if col == "shell":
+                errs.append("shell is empty")
+            vals[col] = None
+            continue
+        p = Path(os.path.expanduser(text))
+        p = (p if p.is_absolute() else base / p).resolve()
+        if not p.is_file():
+            errs.append(f"{col} file not found: {p}")
+        vals[col] = p
+    for col, key in (("weight", "weight_g"), ("density", "density_g_cm3"), ("target_volume", "target_volume_cm3")):
+        text = row.get(col, "")
+        vals[key] = None
+        if text:
+            try:
+                vals[key] = _positive(text, col)
+            except ValueError as exc:
+                errs.append(str(exc))
+    have_w, have_d, have_v = (bool(row.get(c)) for c in ("weight", "density", "target_volume"))
+    if have_v and (have_w or have_d):
+        errs.append("give either target_volume or weight and density, not both")
+    elif not have_v and not (have_w or have_d):
+        errs.append("no target: give target_volume (cm³) or weight (g) and density (g/cm³)")
+    elif not have_v and have_w != have_d:
+        errs.append("weight and density must be given together" + (" (density missing)" if have_w else " (weight missing)"))
+    text = row.get("resolution", "")
+    vals["resolution"] = None
+    if text:
+        try:
+            r = float(text)
+            if not (r.is_integer() and 16 <= r <= 1200):
+                raise ValueError
+            vals["resolution"] = int(r)
+        except ValueError:
+            errs.append(f"resolution must be an integer between 16 and 1200, got {text!r}")
+    text = row.get("epsilon", "")
+    vals["epsilon"] = None
+    if text:
+        try:
+            e = float(text)
+            if not (0 < e < 0.5):
+                raise ValueError
+            vals["epsilon"] = e
+        except ValueError:
+            errs.append(f"epsilon must be a number in (0, 0.5), got {text!r}")
+    text = row.get("up", "")
+    vals["up"] = None
+    if text:
+        if text.lower() not in _UP_VALUES:
+            errs.append(f"up must be one of +x -x +y -y +z -z, got {text!r}")
+        vals["up"] = text
+    text = row.get("units", "")
+    vals["units"] = None
+    if text:
+        if text not in UNITS_TO_MM:
+            errs.append(f"units must be one of {', '.join(UNITS_TO_MM)}, got {text!r}")
+        vals["units"] = text
+    return vals, errs
+
+
+def load_manifest(path: str | os.PathLike) -> list[BatchItem]:
+    """Read and validate a batch manifest.
+
+    Every row is checked before anything is returned, and all problems are
+    reported together.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The CSV file (UTF-8, a BOM is accepted; header names are case-insensitive).
+
+    Returns
+    -------
+    list of BatchItem
+        In manifest order; paths are absolute.
+
+    Raises
+    ------
+    BadInputError
+        The file is missing or unreadable, the header lacks ``id``/``shell`` or
+        has unknown columns, or any row is bad (missing file, bad number, both or
+        neither targets, duplicate id, ...): one error listing every bad line
+        with its number and reason.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise BadInputError(f"manifest {path}: file not found")
+    try:
+        text = path.read_text(encoding="utf-8-sig")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise BadInputError(f"manifest {path}: cannot read it: {exc}") from exc
+    base = path.resolve().parent
+    reader = csv.reader(_stdio.StringIO(text, newline=""))
+    try:
+        header = next(reader)
+    except StopIteration:
+        raise BadInputError(f"manifest {path}: empty file (expected a header row)") from None
+    except csv.Error as exc:
+        raise BadInputError(f"manifest {path}: line 1: {exc}") from exc
+    cols = [c.strip().lower() for c in header]
+    problems: list[str] = []
+    unknown = [c for c in cols if c not in MANIFEST_COLUMNS]
+    if unknown:
+        problems.append(f"line 1: unknown column(s) {', '.join(repr(c) for c in unknown)}; "
+                        f"known: {', '.join(MANIFEST_COLUMNS)}")
+    repeated = sorted({c for c in cols if cols.count(c) > 1})
+    if repeated:
+        problems.append(f"line 1: repeated column(s) {', '.join(repr(c) for c in repeated)}")
+    missing = [c for c in ("id", "shell") if c not in cols]
+    if missing:
+        problems.append(f"line 1: missing required column(s) {', '.join(missing)}")
+    if not any(c in cols for c in ("target_volume", "weight")):
+        problems.append("line 1: no target column (target_volume, or weight and density)")
+    if problems:
+        raise BadInputError(f"manifest {path}: bad header:\n  " + "\n  ".join(problems))
+
+    items: list[BatchItem] = []
+    seen: dict[str, int] = {}
+    try:
+        for cells in reader:
+            line = reader.line_num
+            if not any(c.strip() for c in cells):
+                continue  # blank line
+            errs: list[str] = []
+            if len(cells) > len(cols):
+                errs.append(f"{len(cells)} cells but {len(cols)} columns")
+            row = {c: (cells[i].strip() if i < len(cells) else "") for i, c in enumerate(cols)}
+            vals, more = _parse_row(row, base)
+            errs += more
+            rid = vals["id"]
+            if rid:
+                key = rid.lower()  # output folders must differ on case-insensitive file systems too
+                if key in seen:
+                    errs.append(f"duplicate id {rid!r} (first on line {seen[key]})")
+                else:
+                    seen[key] = line
+            if errs:
+                problems.append(f"line {line}: " + "; ".join(errs))
+                continue
+            items.append(BatchItem(line=line, **vals))
+    except csv.Error as exc:
+        problems.append(f"line {reader.line_num}: {exc}")
+    if problems:
+        raise BadInputError(
+            f"manifest {path}: {len(problems)} bad row(s), nothing was started:\n  " + "\n  ".join(problems)
+        )
+    if not items:
+        raise BadInputError(f"manifest {path}: no vessel rows")
+    return items
+
+
+# ----------------------------------------------------------------------------- hashing
+def input_sha256(item: BatchItem, parameters: dict) -> str:
+    """SHA-256 over the input files' bytes and the effective parameters of a vessel.
+
+    Parameters
+    ----------
+    item : BatchItem
+    parameters : dict
+        From :meth:`BatchItem.parameters`.
+
+    Returns
+    -------
+    str
+        Hex digest; equal digests mean the same computation.
+    """
+    h = hashlib.sha256(b"vesselcgal-batch-v1\0")
+    for role in ("shell", "inner", "exterior"):
+        p = getattr(item, role)
+        h.update(role.encode() + b"\0")
+        if p is None:
+            h.update(b"-\0")
+            continue
+        h.update(str(os.path.getsize(p)).encode() + b"\0")
+        with open(p, "rb") as fh:
+            for chunk in iter(lambda: fh.read(1 << 20), b""):
+                h.update(chunk)
+    h.update(json.dumps(parameters, sort_keys=True).encode())
+    return h.hexdigest()
+
+
+# ----------------------------------------------------------------------------- one vessel
+def _status_of(report: dict) -> str:
+    if not report.get("converged"):
+        return "not_converged"
+    if not report.get("valid"):
+        return "invalid"
+    return "ok"
+
+
+def reconstruct_item(item: BatchItem, parameters: dict) -> dict:
+    """Reconstruct one vessel (runs on a Dask worker); never raises for a vessel's own failure.
+
+    Parameters
+    ----------
+    item : BatchItem
+    parameters : dict
+        Effective parameters (:meth:`BatchItem.parameters`).
+
+    Returns
+    -------
+    dict
+        ``status`` (ok / not_converged / invalid / error), ``seconds``, and either
+        ``mesh`` (trimesh.Trimesh) and ``report`` (dict), or ``error`` ("Type: message").
+    """
+    from .pipeline import reconstruct
+
+    t = time.perf_counter()
+    try:
+        res = reconstruct(
+            item.shell,
+            item.inner,
+            item.exterior,
+            target_volume_cm3=parameters["target_volume_cm3"],
+            weight_g=parameters["weight_g"],
+            density_g_cm3=parameters["density_g_cm3"],
+            resolution=parameters["resolution"],
+            epsilon=parameters["epsilon"],
+            engine=parameters["engine"],
+            units=parameters["units"],
+            up=parameters["up"],
+        )
+    except Exception as exc:  # one vessel's failure must not stop the batch
+        return {"status": "error", "error": f"{type(exc).__name__}: {exc}", "seconds": time.perf_counter() - t}
+    return {"status": _status_of(res.report), "mesh": res.mesh, "report": res.report,
+            "seconds": time.perf_counter() - t}
+
+
+def _summary_row(rid: str, status: str, report: dict | None, seconds: float | None, error: str | None) -> dict:
+    rep = report or {}
+    return {
+        "id": rid,
+        "status": status,
+        "converged": rep.get("converged"),
+        "iterations": len(rep["iterations"]) if "iterations" in rep else None,
+        "k_mm": rep.get("k_mm"),
+        "relative_error": rep.get("relative_error"),
+        "material_volume_cm3": rep.get("material_volume_cm3"),
+        "capacity_ml": rep.get("capacity_ml"),
+        "seconds": seconds,
+        "error": error,
+    }
+
+
+def _load_done_report(vdir: Path, digest: str) -> tuple[dict | None, bool]:
+    """(report, stale): the stored report if it is complete and for these inputs."""
+    rpath = vdir / REPORT_NAME
+    if not rpath.is_file():
+        return None, False
+    try:
+        rep = json.loads(rpath.read_text())
+    except (OSError, ValueError):
+        return None, False  # unreadable: ours and incomplete, recompute
+    if not isinstance(rep, dict) or rep.get("input_sha256") != digest:
+        return None, True
+    if not (vdir / MESH_NAME).is_file():
+        return None, False
+    return rep, False
+
+
+def _remove_temp_files(vdir: Path) -> None:
+    """Leftovers of atomic writes interrupted by a kill (``.vessel.ply.XXXX`` etc.)."""
+    if not vdir.is_dir():
+        return
+    for name in (MESH_NAME, REPORT_NAME, ERROR_NAME):
+        for tmp in vdir.glob(f".{name}.*"):
+            tmp.unlink(missing_ok=True)
+
+
+# ----------------------------------------------------------------------------- outputs
+def _csv_cell(v: Any) -> str:
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return repr(v) if math.isfinite(v) else ""
+    return str(v)
+
+
+def write_summary_csv(rows: Sequence[dict], path: str | os.PathLike) -> Path:
+    """Write the summary rows (sorted by id) as CSV, atomically."""
+    buf = _stdio.StringIO(newline="")
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(SUMMARY_COLUMNS)
+    for r in sorted(rows, key=lambda r: r["id"]):
+        w.writerow([_csv_cell(r[c]) for c in SUMMARY_COLUMNS])
+    path = Path(path)
+    _atomic_write_bytes(path, buf.getvalue().encode())
+    return path
+
+
+def write_summary_png(rows: Sequence[dict], reports: dict[str, dict], path: str | os.PathLike) -> Path:
+    """Draw the batch figure (time per stage, iterations, capacities) as a PNG, atomically.
+
+    Parameters
+    ----------
+    rows : sequence of dict
+        Summary rows.
+    reports : dict of str to dict
+        Per-vessel reports by id (vessels without a report are left out).
+    path : path-like
+    """
+    from matplotlib import colormaps
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
+
+    ids = sorted(reports)
+    stages = sorted({s for i in ids for s in reports[i].get("timings_s", {})})
+    fig = Figure(figsize=(14, 4.8), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax_t, ax_i, ax_c = fig.subplots(1, 3, width_ratios=[2.2, 1, 1])
+    if ids:
+        bottom = [0.0] * len(ids)
+        colours = colormaps["tab20"]
+        for n, s in enumerate(stages):
+            vals = [float(reports[i].get("timings_s", {}).get(s, 0.0)) for i in ids]
+            ax_t.bar(range(len(ids)), vals, bottom=bottom, label=s, width=0.8, color=colours(n % 20))
+            bottom = [b + v for b, v in zip(bottom, vals)]
+        ax_t.set_xticks(range(len(ids)), ids, rotation=60, ha="right", fontsize=7)
+        ax_t.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.0, 1.0), title="stage", title_fontsize=7)
+    else:
+        ax_t.text(0.5, 0.5, "no finished vessel", ha="center", va="center", transform=ax_t.transAxes)
+    ax_t.set_ylabel("time (s)")
+    ax_t.set_title("time per stage")
+    its = [r["iterations"] for r in rows if r["iterations"] is not None]
+    if its:
+        lo, hi = min(its), max(its)
+        ax_i.hist(its, bins=[b - 0.5 for b in range(lo, hi + 2)], edgecolor="black")
+    ax_i.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax_i.yaxis.set_major_locator(MaxNLocator(integer=True))
+    ax_i.set_xlabel("full solver iterations")
+    ax_i.set_ylabel("vessels")
+    ax_i.set_title("iterations")
+    caps = [float(r["capacity_ml"]) for r in rows if r["capacity_ml"] is not None]
+    if caps:
+        ax_c.hist(caps, bins=min(20, max(5, len(caps))), edgecolor="black")
+    ax_c.yaxis.set_major_locator(MaxNLocator(integer=True))
+    ax_c.set_xlabel("capacity (ml)")
+    ax_c.set_ylabel("vessels")
+    ax_c.set_title("brim-full capacity")
+    counts: dict[str, int] = {}
+    for r in rows:
+        counts[r["status"]] = counts.get(r["status"], 0) + 1
+    fig.suptitle(f"{len(rows)} vessels: " + ", ".join(f"{n} {s}" for s, n in sorted(counts.items())), fontsize=10)
+    buf = _stdio.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    path = Path(path)
+    _atomic_write_bytes(path, buf.getvalue())
+    return path
+
+
+# ----------------------------------------------------------------------------- running
+def default_workers() -> int:
+    """Number of cores available to this process."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _reporter(total: int, progress: bool) -> tuple[Callable[[dict], None], Callable[[], None]]:
+    """(update(row), close()) of a progress bar (tqdm if installed) or one line per vessel."""
+    if not progress or total == 0:
+        return (lambda row: None), (lambda: None)
+    try:
+        from tqdm import tqdm  # optional
+    except ImportError:
+        tqdm = None
+    if tqdm is not None:
+        bar = tqdm(total=total, unit="vessel", file=sys.stderr)
+
+        def update(row: dict) -> None:
+            bar.set_postfix_str(f"{row['id']}: {row['status']}")
+            bar.update(1)
+
+        return update, bar.close
+    done = [0]
+
+    def update(row: dict) -> None:
+        done[0] += 1
+        if row["status"] == "error":
+            what = row["error"]
+        else:
+            cap = row["capacity_ml"]
+            what = (f"k = {row['k_mm']:.3f} mm, δ = {row['relative_error']:+.1e}, "
+                    f"capacity {'n/a' if cap is None else f'{cap:.2f} ml'}")
+        print(f"[{done[0]}/{total}] {row['id']}: {row['status']} ({what}; {row['seconds']:.1f} s)",
+              file=sys.stderr, flush=True)
+
+    return update, (lambda: None)
+
+
+def _parse_memory_limit(memory_limit: str | int | float | None) -> str | int | None:
+    if memory_limit is None or memory_limit == "auto":
+        return memory_limit
+    from dask.utils import parse_bytes
+
+    try:
+        n = parse_bytes(memory_limit) if isinstance(memory_limit, str) else int(memory_limit)
+    except (ValueError, TypeError):
+        raise BadInputError(f"memory limit must be like '4GB', '1500MiB' or 'auto', got {memory_limit!r}") from None
+    if n < 0:
+        raise BadInputError(f"memory limit must not be negative, got {memory_limit!r}")
+    return n
+
+
+def run_batch(
+    items: Sequence[BatchItem],
+    out_dir: str | os.PathLike,
+    *,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    memory_limit: str | int | None = "auto",
+    engine: str = "cgal",
+    resolution: int = 300,
+    epsilon: float = 1e-4,
+    units: str = "mm",
+    up: str = "+z",
+    force: bool = False,
+    progress: bool = True,
+) -> BatchSummary:
+    """Reconstruct every vessel of a batch on Dask, skipping those already done.
+
+    Parameters
+    ----------
+    items : sequence of BatchItem
+        From :func:`load_manifest` (ids must be unique).
+    out_dir : path-like
+        Output folder: ``<id>/vessel.ply``, ``<id>/report.json`` (or ``<id>/error.json``),
+        ``summary.csv``, ``summary.png``.
+    workers : int, optional
+        Worker processes of the local cluster (default: the number of cores, at most
+        the number of vessels to compute); ignored with ``scheduler``.
+    scheduler : str, optional
+        Address of an existing Dask scheduler (``tcp://host:port``) instead of a local cluster.
+    memory_limit : str or int or None
+        Memory limit per local worker (``"4GB"``, bytes, ``"auto"`` = RAM / workers, None = none).
+        A worker exceeding it is restarted and its vessel recorded as an error.
+    engine : {"cgal", "voxel"}
+    resolution, epsilon, units, up
+        Defaults for rows that leave these cells empty.
+    force : bool
+        Recompute every vessel, even done ones, and overwrite outputs made from other inputs.
+    progress : bool
+        Show a progress bar (tqdm if installed, else one line per vessel on stderr).
+
+    Returns
+    -------
+    BatchSummary
+
+    Raises
+    ------
+    BadInputError
+        Bad options, duplicate ids, outputs of other inputs without ``force``, or an
+        unreachable scheduler; nothing is computed then.
+    """
+    from .pipeline import ENGINES
+
+    t0 = time.perf_counter()
+    if engine not in ENGINES:
+        raise BadInputError(f"engine must be one of {ENGINES}, got {engine!r}")
+    if workers is not None and (not isinstance(workers, int) or workers < 1):
+        raise BadInputError(f"workers must be a positive integer, got {workers!r}")
+    mem = _parse_memory_limit(memory_limit)
+    ids = [it.id for it in items]
+    dup = sorted({i for i in ids if ids.count(i) > 1})
+    if dup:
+        raise BadInputError(f"duplicate vessel ids: {', '.join(dup)}")
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise BadInputError(f"output {out} exists and is not a folder")
+
+    params = {it.id: it.parameters(engine=engine, resolution=resolution, epsilon=epsilon, up=up, units=units)
+              for it in items}
+    digests = {it.id: input_sha256(it, params[it.id]) for it in items}
+    rows: dict[str, dict] = {}
+    reports: dict[str, dict] = {}
+    pending: list[BatchItem] = []
+    stale: list[str] = []
+    for it in items:
+        rep, is_stale = _load_done_report(out / it.id, digests[it.id])
+        if rep is not None and not force:
+            rows[it.id] = _summary_row(it.id, "skipped", rep, rep.get("seconds"), None)
+            reports[it.id] = rep
+            continue
+        if is_stale:
+            stale.append(it.id)
+        pending.append(it)
+    if stale and not force:
+        shown = ", ".join(stale[:10]) + (f" and {len(stale) - 10} more" if len(stale) > 10 else "")
+        raise BadInputError(
+            f"{out}: outputs of {len(stale)} vessel(s) were made from other inputs or parameters "
+            f"({shown}); pass --force (force=True) to recompute them"
+        )
+
+    out.mkdir(parents=True, exist_ok=True)
+    not_ok = {i for i, r in rows.items() if not (reports[i].get("converged") and reports[i].get("valid"))}
+    computed: list[str] = []
+    update, close = _reporter(len(pending), progress)
+
+    def finish(it: BatchItem, res: dict) -> None:
+        vdir = out / it.id
+        seconds = float(res["seconds"])
+        if res["status"] == "error":
+            write_json({"id": it.id, "status": "error", "error": res["error"], "input_sha256": digests[it.id],
+                        "seconds": seconds}, vdir / ERROR_NAME)
+            row = _summary_row(it.id, "error", None, seconds, res["error"])
+        else:
+            rep = dict(res["report"])
+            rep.update(
+                id=it.id,
+                status=res["status"],
+                input_sha256=digests[it.id],
+                seconds=seconds,
+                inputs={r: (None if getattr(it, r) is None else str(getattr(it, r)))
+                        for r in ("shell", "inner", "exterior")},
+                parameters=params[it.id],
+            )
+            write_mesh(res["mesh"], vdir / MESH_NAME)
+            write_json(rep, vdir / REPORT_NAME)  # last: the report marks the vessel done
+            (vdir / ERROR_NAME).unlink(missing_ok=True)
+            reports[it.id] = rep
+            row = _summary_row(it.id, res["status"], rep, seconds, None)
+        if row["status"] != "ok":
+            not_ok.add(it.id)
+        rows[it.id] = row
+        computed.append(it.id)
+        update(row)
+
+    try:
+        if pending:
+            for it in pending:
+                _remove_temp_files(out / it.id)
+            tasks = [(it, params[it.id], f"vessel-{it.id}-{digests[it.id][:16]}") for it in pending]
+            _run_on_dask(tasks, finish, workers=workers, scheduler=scheduler, memory_limit=mem)
+    finally:
+        close()
+
+    ordered = [rows[i] for i in sorted(rows)]
+    csv_path = write_summary_csv(ordered, out / "summary.csv")
+    png_path = write_summary_png(ordered, reports, out / "summary.png")
+    return BatchSummary(rows=ordered, out_dir=out, csv_path=csv_path, png_path=png_path,
+                        wall_s=time.perf_counter() - t0, computed=computed, _not_ok=not_ok)
+
+
+def _run_on_dask(
+    tasks: Sequence[tuple[BatchItem, dict, str]],
+    finish: Callable[[BatchItem, dict], None],
+    *,
+    workers: int | None,
+    scheduler: str | None,
+    memory_limit: str | int | None,
+) -> None:
+    """Submit one task per (item, parameters, key) and call ``finish(item, result)`` as each completes.
+
+    The key holds the input hash, so the same computation submitted twice to a
+    shared scheduler runs once, and different inputs never collide.
+    """
+    import contextlib
+
+    import dask
+    from distributed import Client, LocalCluster, as_completed
+
+    with contextlib.ExitStack() as stack:
+        if scheduler:
+            try:
+                client = stack.enter_context(Client(scheduler, timeout="20s", set_as_default=False))
+            except (OSError, TimeoutError) as exc:
+                raise BadInputError(f"cannot connect to the Dask scheduler at {scheduler}: {exc}") from exc
+        else:
+            n = min(workers or default_workers(), len(tasks))
+            # A vessel that kills its worker (memory limit) is tried once more, then reported.
+            with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
+                cluster = stack.enter_context(
+                    LocalCluster(
+                        n_workers=n,
+                        threads_per_worker=1,
+                        processes=True,
+                        memory_limit=memory_limit,
+                        dashboard_address=None,
+                        host="127.0.0.1",
+                    )
+                )
+            client = stack.enter_context(Client(cluster, set_as_default=False))
+        futures = {}
+        for it, prm, key in tasks:
+            f = client.submit(reconstruct_item, it, prm, key=key, retries=0)
+            futures[f.key] = (f, it)
+        for fut in as_completed([f for f, _ in futures.values()], loop=client.loop):
+            it = futures[fut.key][1]
+            try:
+                res = fut.result()
+            except Exception as exc:  # the worker died (e.g. memory limit) or the task could not run
+                res = {"status": "error", "error": f"{type(exc).__name__}: {exc}", "seconds": float("nan")}
+            finish(it, res)
+            fut.release()

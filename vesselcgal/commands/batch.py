@@ -1,0 +1,70 @@
+"""``vesselcgal batch``: a whole collection from a CSV manifest, in parallel on Dask, resumable."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from .common import EXIT_NOT_CONVERGED, EXIT_OK, add_reconstruction_options
+
+
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
+    return v
+
+
+def register(sub) -> None:
+    b = sub.add_parser(
+        "batch",
+        help="reconstruct every vessel of a CSV manifest (parallel, resumable)",
+        description=(
+            "One manifest row per vessel: id, shell, inner, exterior, weight and density or target_volume, "
+            "optional resolution, epsilon, up, units (empty cells take the options below). Relative paths "
+            "resolve against the manifest's folder. Writes OUT/<id>/vessel.ply, OUT/<id>/report.json, "
+            "OUT/summary.csv and OUT/summary.png; a re-run skips vessels already done with the same inputs. "
+            "Exit status: 0 all ok, 3 any vessel not ok, 2 bad manifest or options (nothing started)."
+        ),
+    )
+    b.add_argument("manifest", help="CSV manifest, one row per vessel")
+    b.add_argument("--out", required=True, help="output folder")
+    b.add_argument("--workers", type=_positive_int, help="local worker processes (default: number of cores)")
+    b.add_argument("--scheduler", help="address of an existing Dask scheduler, e.g. tcp://host:8786 "
+                                       "(workers must see the input files at the same paths)")
+    b.add_argument("--memory-limit", default="auto",
+                   help="memory limit per local worker, e.g. 4GB (default auto: RAM / workers; 0: none)")
+    add_reconstruction_options(b)
+    b.add_argument("--force", action="store_true",
+                   help="recompute every vessel and overwrite outputs made from other inputs")
+    b.set_defaults(run=run)
+
+
+def run(args) -> int:
+    from ..batch import load_manifest, run_batch
+
+    items = load_manifest(args.manifest)
+    summary = run_batch(
+        items,
+        args.out,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        memory_limit=args.memory_limit,
+        engine=args.engine,
+        resolution=args.resolution,
+        epsilon=args.epsilon,
+        units=args.units,
+        up=args.up,
+        force=args.force,
+        progress=not args.quiet,
+    )
+    counts = ", ".join(f"{n} {s}" for s, n in summary.counts.items() if n)
+    print(f"{len(summary.rows)} vessels ({counts}) in {summary.wall_s:.1f} s; wrote {summary.csv_path}"
+          + (f" and {summary.png_path}" if summary.png_path else ""))
+    if not summary.ok:
+        print(f"WARNING: not ok: {', '.join(summary.not_ok)}", file=sys.stderr)
+        return EXIT_NOT_CONVERGED
+    return EXIT_OK
