@@ -85,3 +85,21 @@ def test_signed_distance_and_eq3():
     merged = apply_constraints(d, (sub, sdf), None)
     assert np.all(merged[sub][inside] < 0)
     assert np.all(merged[sub][~inside] <= 1.0)
+
+
+def test_parity_agrees_with_cgal_on_edge_on_walls(scans_dir):
+    """Regression: rays along z grazing the near-vertical band of a scanned mug's I_in
+    were counted inconsistently, carving holes through the wall (room_essentials mug)."""
+    from vesselcgal._native_loader import load_native
+    from vesselcgal.constraints import inner_patch_normals
+    from vesselcgal.prepare import cut_interior
+
+    mesh = trimesh.load(scans_dir / "room_essentials_mug_closed_scan.ply", process=False)
+    mesh.merge_vertices()
+    band = cut_interior(mesh).inner
+    solid = extrude_patch(band.vertices, band.faces, inner_patch_normals(band), 5.85)
+    g = Grid.around(solid.bounds[0] - 3, solid.bounds[1] + 3, 100, 2)
+    ours = parity_inside(solid.vertices, solid.faces, g)
+    cgal = load_native().points_inside(solid.vertices, solid.faces, g.all_points()).reshape(g.shape)
+    assert ours.sum() > 1000
+    assert np.array_equal(ours, cgal)

@@ -42,3 +42,16 @@ def test_coffee_mug_capacity_within_3_percent(coffee_mug):
     # The scan itself has a few crossing triangles; the output adds none of its own.
     assert checks["self_intersecting_faces"] <= 2 * checks["input_shell_self_intersecting_faces"] + 2
     assert rep["valid"] == (checks["self_intersecting_faces"] == 0)
+
+
+def test_inner_band_of_a_flared_mug_keeps_its_orientation(scans_dir):
+    """Regression: the orientation vote measured to the mouth cap, which lies above a
+    flared mug's band, and flipped a correct I (room_essentials mug)."""
+    from vesselcgal.inputs import prepare_inputs
+
+    mesh = trimesh.load(scans_dir / "room_essentials_mug_closed_scan.ply", process=False)
+    mesh.merge_vertices()
+    split = cut_interior(mesh)
+    inputs = prepare_inputs(split.shell, split.inner, None)
+    assert inputs.cleaning == ()
+    assert np.allclose(inputs.inner.face_normals, split.inner.face_normals)

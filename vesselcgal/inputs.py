@@ -117,12 +117,15 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
     if inner is not None and len(inner.faces) == 0:
         inner = None
     if inner is not None:
-        inner = orient_inner_patches(inner, capped(exterior, ext_loops)[0], hull, cleaning)
+        # The vote measures to the wall surface D_E uses: E and the caps of its
+        # non-opening holes, never the mouth caps (I lies right below them).
+        holes = [l for l, is_open in zip(ext_loops, opening) if not is_open]
+        inner = orient_inner_patches(inner, capped(exterior, holes)[0], hull, cleaning)
     return VesselInputs(shell, inner, exterior, tuple(shell_loops), tuple(ext_loops), tuple(opening), cleaning=tuple(cleaning))
 
 
 def orient_inner_patches(
-    inner: trimesh.Trimesh, exterior_hull: trimesh.Trimesh, shell_hull: trimesh.Trimesh, cleaning: list[str]
+    inner: trimesh.Trimesh, wall_surface: trimesh.Trimesh, shell_hull: trimesh.Trimesh, cleaning: list[str]
 ) -> trimesh.Trimesh:
     """I with every connected patch's normals pointing into the cavity.
 
@@ -152,8 +155,8 @@ def orient_inner_patches(
     labels = trimesh.graph.connected_component_labels(inner.face_adjacency, node_count=len(inner.faces))
     faces = np.asarray(inner.faces).copy()
     step = 1e-3 * float(np.linalg.norm(shell_hull.extents))
-    ev = np.ascontiguousarray(exterior_hull.vertices, dtype=np.float64)
-    ef = np.ascontiguousarray(exterior_hull.faces, dtype=np.int64)
+    ev = np.ascontiguousarray(wall_surface.vertices, dtype=np.float64)
+    ef = np.ascontiguousarray(wall_surface.faces, dtype=np.int64)
     flipped_patches = 0
     for label in np.unique(labels):
         sel = np.nonzero(labels == label)[0]

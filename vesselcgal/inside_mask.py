@@ -49,6 +49,15 @@ def parity_inside(vertices: np.ndarray, faces: np.ndarray, grid: Grid) -> np.nda
     tri_ids = np.repeat(np.arange(len(tri)), count)
     starts = np.cumsum(count) - count
     local = np.arange(total) - np.repeat(starts, count)
+    # Edge functions are evaluated once per undirected edge orientation (from the
+    # lower vertex index to the higher), so two triangles sharing an edge agree
+    # exactly on which side of it a ray passes: no ray slips between them or is
+    # counted twice, also where the surface is seen edge-on (vertical walls).
+    f = np.asarray(faces, dtype=np.int64)
+    vx = (np.asarray(vertices, dtype=np.float64)[:, 0] - ox) / h - _RAY_JITTER[0]
+    vy = (np.asarray(vertices, dtype=np.float64)[:, 1] - oy) / h - _RAY_JITTER[1]
+    area2 = (vx[f[:, 1]] - vx[f[:, 0]]) * (vy[f[:, 2]] - vy[f[:, 0]]) - (vx[f[:, 2]] - vx[f[:, 0]]) * (vy[f[:, 1]] - vy[f[:, 0]])
+    orient = np.sign(area2)
     for s in range(0, total, chunk):
         t = tri_ids[s : s + chunk]
         loc = local[s : s + chunk]
@@ -56,18 +65,23 @@ def parity_inside(vertices: np.ndarray, faces: np.ndarray, grid: Grid) -> np.nda
         jj = j0[t] + loc % nj[t]
         px = ii.astype(np.float64)
         py = jj.astype(np.float64)
+        hit = orient[t] != 0
+        for a_col, b_col in ((0, 1), (1, 2), (2, 0)):
+            a = f[t, a_col]
+            b = f[t, b_col]
+            lo = np.minimum(a, b)
+            hi = np.maximum(a, b)
+            e = (vx[hi] - vx[lo]) * (py - vy[lo]) - (vy[hi] - vy[lo]) * (px - vx[lo])
+            side = np.where(e >= 0, 1.0, -1.0) * np.where(a == lo, 1.0, -1.0)
+            hit &= side == orient[t]
         ax, ay, bx, by, cx, cy = tx[t, 0], ty[t, 0], tx[t, 1], ty[t, 1], tx[t, 2], ty[t, 2]
-        den = (by - cy) * (ax - cx) + (cx - bx) * (ay - cy)
-        ok = den != 0
-        den = np.where(ok, den, 1.0)
+        den = np.where(hit, (by - cy) * (ax - cx) + (cx - bx) * (ay - cy), 1.0)
         w0 = ((by - cy) * (px - cx) + (cx - bx) * (py - cy)) / den
         w1 = ((cy - ay) * (px - cx) + (ax - cx) * (py - cy)) / den
         w2 = 1.0 - w0 - w1
-        hit = ok & (w0 >= 0) & (w1 >= 0) & (w2 >= 0)
         z = w0 * tz[t, 0] + w1 * tz[t, 1] + w2 * tz[t, 2]
         kk = np.ceil((z - oz) / h).astype(np.int64)  # first node above the crossing
         kk = np.clip(kk, 0, nz)
-        sel = hit
-        np.add.at(toggles, (ii[sel], jj[sel], kk[sel]), 1)
+        np.add.at(toggles, (ii[hit], jj[hit], kk[hit]), 1)
     inside = (np.cumsum(toggles[:, :, :nz], axis=2) & 1).astype(bool)
     return inside
