@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import trimesh
 
 from .volume import from_manifold, to_manifold
@@ -23,9 +24,11 @@ class Connected:
     volume_mm3: float
     dropped_components: int
     dropped_volume_mm3: float
+    #: The exact mesh, when it must be kept as built (manifold3d may collapse short edges).
+    exact_mesh: trimesh.Trimesh | None = None
 
     def mesh(self) -> trimesh.Trimesh:
-        return from_manifold(self.manifold)
+        return self.exact_mesh.copy() if self.exact_mesh is not None else from_manifold(self.manifold)
 
 
 def largest_part(vessel) -> Connected:
@@ -41,6 +44,21 @@ def largest_part(vessel) -> Connected:
     best = max(range(len(parts)), key=lambda i: volumes[i])
     dropped = sum(abs(v) for i, v in enumerate(volumes) if i != best)
     return Connected(parts[best], volumes[best], len(parts) - 1, dropped)
+
+
+def largest_mesh_part(mesh: trimesh.Trimesh, *, what: str) -> Connected:
+    """The largest face-connected part of a closed mesh, kept exactly as it is."""
+    labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
+    n = int(labels.max()) + 1
+    dropped, dropped_volume = 0, 0.0
+    if n > 1:
+        parts = [mesh.submesh([np.nonzero(labels == i)[0]], append=True) for i in range(n)]
+        volumes = [abs(p.volume) for p in parts]
+        best = int(np.argmax(volumes))
+        dropped, dropped_volume = n - 1, float(sum(volumes) - volumes[best])
+        mesh = parts[best]
+    m = to_manifold(mesh, what=what)
+    return Connected(m, float(m.volume()), dropped, dropped_volume, mesh)
 
 
 def subtract_cavity(shell_hull, cavity: trimesh.Trimesh) -> Connected:

@@ -26,7 +26,7 @@ import time
 import numpy as np
 import trimesh
 
-from ..connect import Connected, largest_part, subtract_cavity
+from ..connect import Connected, largest_mesh_part, subtract_cavity
 from ..distance_field import exact_distance, voxel_distance
 from ..grid import Grid
 from ..inputs import VesselInputs
@@ -81,6 +81,21 @@ class CgalEngine(VoxelEngine):
             np.ascontiguousarray(mesh.vertices, dtype=np.float64), np.ascontiguousarray(mesh.faces, dtype=np.int64), grid.all_points()
         )
         return flags.reshape(grid.shape)
+
+    def _surface_distance(self, mesh, grid: Grid, return_nearest: bool = False):
+        """Distance to a surface on a (sub-)grid, exact within a few cells of it."""
+        approx, nearest = voxel_distance(mesh.vertices, mesh.faces, grid, return_nearest=True)
+        near = approx <= 2 * EXACT_BAND_CELLS * self.grid.spacing
+        d, closest = _native().unsigned_distance(
+            np.ascontiguousarray(mesh.vertices, dtype=np.float64),
+            np.ascontiguousarray(mesh.faces, dtype=np.int64),
+            grid.all_points()[near.ravel()],
+            0,
+            True,
+        )
+        approx[near] = d
+        nearest[near] = closest
+        return (approx, nearest) if return_nearest else approx
 
     def _extrude(self, offsets: np.ndarray) -> trimesh.Trimesh:
         v, f = _native().extrude(
@@ -137,8 +152,8 @@ class CgalEngine(VoxelEngine):
         t = time.perf_counter()
         try:
             v, f = _native().difference(self._hull_vertices, self._hull_faces, cavity.vertices, cavity.faces)
-            vessel = to_manifold(trimesh.Trimesh(v, f, process=False), what="CGAL corefinement result")
-            result = largest_part(vessel)
+            # Kept as CGAL built it: S's vertices and triangles stay exactly as given.
+            result = largest_mesh_part(trimesh.Trimesh(v, f, process=False), what="CGAL corefinement result")
             self.connect_method = "cgal-corefinement"
         except ValueError:
             # Corefinement's precondition: no self-intersections in either operand.

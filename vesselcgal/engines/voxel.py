@@ -31,6 +31,8 @@ from ..volume import to_manifold
 PAD_CELLS = 6
 #: Height of the chimney above the opening caps, in cells.
 CHIMNEY_CELLS = 3.0
+#: Clearance of the cavity from S's faces around the mouth, in cells.
+SHELL_GUARD_CELLS = 1.0
 
 
 def opening_cap_frames(inputs: VesselInputs) -> tuple[np.ndarray, np.ndarray]:
@@ -82,8 +84,8 @@ class VoxelEngine:
         # the cap than to S itself. Only the caps' neighbourhood matters.
         caps = inputs.opening_caps
         box, sub = grid.sub_box(caps.bounds[0], caps.bounds[1], int(CHIMNEY_CELLS) + 3)
-        d_cap, near_cap = voxel_distance(caps.vertices, caps.faces, sub, return_nearest=True)
-        d_shell = voxel_distance(inputs.shell.vertices, inputs.shell.faces, sub)
+        d_cap, near_cap = self._surface_distance(caps, sub, return_nearest=True)
+        d_shell = self._surface_distance(inputs.shell, sub)
         inside_s = self._inside(shell_hull, sub)
         # It starts one cell below the cap: right under the cap the fields of E and
         # of I_in's top face cancel out (both ~ the distance to the cap) and voxel
@@ -99,6 +101,12 @@ class VoxelEngine:
         normals, centroids = opening_cap_frames(inputs)
         which = np.argmin(np.linalg.norm(p[:, None, :] - centroids[None, :, :], axis=2), axis=1)
         self.chimney_sample = grid.to_index_space(p - 1.5 * h * normals[which]).T.copy()
+        # The shell guard: the cavity stays SHELL_GUARD_CELLS off S's own faces at
+        # the mouth, so that it leaves a sliver of cap rather than cut S's rim.
+        guard = d_shell - SHELL_GUARD_CELLS * h
+        near = guard < h
+        self.guard_index = np.ravel_multi_index(tuple((np.argwhere(near) + [b.start for b in box]).T), grid.shape)
+        self.guard_values = guard[near]
         del d_cap, near_cap, d_shell, inside_s
         if len(self.chimney_index) == 0:
             raise RuntimeError("no grid node lies above the mouth; increase the resolution")
@@ -117,6 +125,9 @@ class VoxelEngine:
     # Hooks where the CGAL engine substitutes exact geometry for voxels.
     def _inside(self, mesh, grid: Grid) -> np.ndarray:
         return parity_inside(mesh.vertices, mesh.faces, grid)
+
+    def _surface_distance(self, mesh, grid: Grid, return_nearest: bool = False):
+        return voxel_distance(mesh.vertices, mesh.faces, grid, return_nearest=return_nearest)
 
     def _extrude(self, offsets: np.ndarray):
         depth = np.linalg.norm(offsets, axis=1) * np.sign((offsets * self.inner_normals).sum(axis=1))
@@ -153,6 +164,8 @@ class VoxelEngine:
         chimney_values = ndimage.map_coordinates(field, self.chimney_sample, order=1, mode="nearest")
         g = np.where(self.inside_e, field, -h)
         g.ravel()[self.chimney_index] = chimney_values
+        flat = g.ravel()
+        flat[self.guard_index] = np.minimum(flat[self.guard_index], self.guard_values)
         # Keep only cavity parts that reach the mouth: enclosed voids hold no liquid.
         labels, n = ndimage.label(g > 0, structure=np.ones((3, 3, 3), dtype=bool))
         if n > 1:

@@ -1,0 +1,41 @@
+"""The CGAL engine against the voxel reference and the ground truth (r = 150)."""
+
+import pytest
+
+from vesselcgal.validate import validate_generated
+
+VESSELS = ["cylinder_cup", "mug_handle", "goblet_stem", "amphora_two_handles"]
+
+
+@pytest.fixture(scope="module", params=VESSELS)
+def row(request):
+    return validate_generated(request.param, resolution=150)
+
+
+def test_both_engines_converge_to_valid_meshes(row):
+    for engine in ("cgal", "voxel"):
+        r = row[engine]
+        assert r["converged"] and r["valid"], engine
+        assert abs(r["relative_error"]) <= 1e-4
+        assert r["checks"]["closed"] and r["checks"]["manifold"]
+        assert r["checks"]["components"] == 1 and r["checks"]["self_intersecting_faces"] == 0
+
+
+def test_engines_agree(row):
+    assert row["k_difference_cells"] < 1.0
+    assert row["curve_difference_max"] < 0.01
+
+
+def test_cgal_keeps_shell_exactly_and_passes_through_inner_patches(row):
+    c = row["cgal"]
+    assert c["shell_vertex_offset_mm"] == 0.0
+    if c["inner_vertex_distance_cells"] is not None and row["vessel"] != "goblet_stem":
+        assert c["inner_vertex_distance_cells"] <= 0.25
+
+
+def test_against_ground_truth(row):
+    c = row["cgal"]
+    limit = 0.015 if row["uniform_wall"] else 0.05
+    assert c["curve_error_max"] <= limit
+    assert c["inner_distance_mean_mm"] < 0.5
+    assert c["full_builds"] <= 3
