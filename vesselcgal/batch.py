@@ -709,7 +709,7 @@ def run_batch(
             f"({shown}); pass --force (force=True) to recompute them"
         )
 
-    out.mkdir(parents=True, exist_ok=True)
+    # OUT is created by the first write (after the cluster is reached), so a failed start leaves nothing.
     not_ok = {i for i, r in rows.items() if not (reports[i].get("converged") and reports[i].get("valid"))}
     computed: list[str] = []
     update, close = _reporter(len(pending), progress)

@@ -20,6 +20,9 @@ COMMANDS = (
     "demo",
     "capacity",
     "check",
+    "density",
+    "sensitivity",
+    "compare",
     "batch",
     "validate",
 )
@@ -36,8 +39,23 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _join_signed_axis(argv: list[str]) -> list[str]:
+    """``--up -y`` as ``--up=-y``: argparse would read ``-y`` as an option."""
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        if argv[i] == "--up" and i + 1 < len(argv) and argv[i + 1] in ("-x", "-y", "-z"):
+            out.append(f"--up={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(argv[i])
+        i += 1
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``vesselcgal`` command; returns the exit status."""
+    argv = _join_signed_axis(list(sys.argv[1:] if argv is None else argv))
     args = build_parser().parse_args(argv)
     try:
         return int(args.run(args))

@@ -144,9 +144,9 @@ def closed_volume_cm3(scan: Any, *, units: str = "mm", what: str = "scan") -> fl
     n_nonman = int(np.count_nonzero(counts > 2))
     if n_open or n_nonman:
         raise BadInputError(
-            f"{what} is not a closed scan ({n_open} boundary edges, {n_nonman} non-manifold edges): "
-            "density needs a complete, watertight scan of the whole vessel (inside and outside); "
-            "close its holes first"
+            f"{what} is not closed ({n_open} boundary edges, {n_nonman} non-manifold edges): its material "
+            "volume needs a complete, watertight mesh of the whole vessel, inside and outside (an open "
+            "scan or a shell S will not do); close its holes first"
         )
     if not mesh.is_winding_consistent:
         raise BadInputError(f"{what} has inconsistent face winding (some faces are flipped); fix its orientation")

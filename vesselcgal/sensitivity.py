@@ -10,9 +10,12 @@ are prepared and the engine (distance field of E, inside mask, mouth chimney,
 constraint set-up) is built a single time; only the solver runs per density.
 Each solve is warm-started from the V(k) samples of the densities before it
 (interpolated, or scaled from the nearest one), which usually saves the
-bracketing builds, and the brim-full fill plane found for one density is
-re-validated for the next by two cuts instead of being searched again (the
-rim, where the liquid spills, is part of S and hardly moves with k).
+bracketing builds; with the CGAL engine the surrogate is shifted by the bias
+V(k) − S(k) measured at the nearest earlier full build.  The brim-full fill
+plane found for one density is re-validated for the next by two cuts instead
+of being searched again (the rim, where the liquid spills, is part of S and
+hardly moves with k).  No filling curve and no self-intersection check are
+computed per density: only the capacity.
 """
 
 from __future__ import annotations
@@ -142,6 +145,9 @@ class SensitivityResult:
         Time to prepare the inputs and build the engine, s.
     total_s : float
         Total wall time, s.
+    timings : dict
+        Seconds per stage (``setup``, ``solve``, ``capacity``, ``engine.*``)
+        and the number of full ``spill_searches``.
     """
 
     weight_g: float
@@ -363,7 +369,7 @@ def density_sensitivity(
     from . import capacity as cap
     from .density import porosity_corrected_capacity
     from .inputs import prepare_inputs
-    from .pipeline import ENGINES, target_volume
+    from .pipeline import ENGINES, check_memory_budget, target_volume
 
     t_start = time.perf_counter()
     if engine not in ENGINES:
@@ -395,6 +401,7 @@ def density_sensitivity(
             f"every target volume ({min(targets):.4g} to {max(targets):.4g} cm³) exceeds the volume enclosed "
             f"by the shell, {hull_cm3:.4g} cm³: are the units {units}, the weight and the densities right?"
         )
+    check_memory_budget(inputs.shell.bounds, int(resolution))
     eng = _make_engine(engine, inputs, int(resolution))
     h = eng.grid.spacing
     area = float(inputs.exterior.area)
@@ -405,6 +412,14 @@ def density_sensitivity(
     previous_fill: tuple[float, float] | None = None
     timings = {"setup": setup_s, "solve": 0.0, "capacity": 0.0}
     spill_searches = 0
+    biases: dict[float, float] = {}  # V(k) − S(k) at the full builds of earlier densities
+
+    def bias_at(k: float) -> float:
+        """The surrogate's bias measured at the full build nearest k (it is not smooth in k)."""
+        if not biases:
+            return 0.0
+        return min(biases.items(), key=lambda kb: abs(kb[0] - k))[1]
+
     for rho, vt in zip(rhos, targets):
         t_row = time.perf_counter()
         nan = float("nan")
@@ -427,7 +442,19 @@ def density_sensitivity(
         bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=eng.k_max, k_start=k_start, on_iteration=on_iteration)
         try:
             if hasattr(eng, "surrogate"):
-                solve = solve_with_surrogate(volume_of, lambda k: eng.surrogate(k) / 1000.0, vt, **bounds)
+                raw: dict[float, float] = {}
+
+                def surrogate_of(k: float) -> float:
+                    # The surrogate shifted by the bias V(k) − S(k) measured at the
+                    # previous density: the first full build then lands near V_t.
+                    if k not in raw:
+                        raw[k] = eng.surrogate(k) / 1000.0
+                    return raw[k] + bias_at(k)
+
+                solve = solve_with_surrogate(volume_of, surrogate_of, vt, **bounds)
+                for k in builds:
+                    if k in raw:
+                        biases[k] = builds[k].volume_mm3 / 1000.0 - raw[k]
             else:
                 solve = solve_wall_offset(volume_of, vt, max_iterations=max_iterations, **bounds)
         except InfeasibleTargetError as exc:

@@ -22,7 +22,15 @@ def register(sub) -> None:
     r.add_argument("--out", required=True, help="output mesh (format by extension: .ply .stl .obj .off .glb .3mf)")
     r.add_argument("--report", help="report JSON (default: OUT with .json)")
     r.add_argument("--force", action="store_true", help="overwrite existing output files")
+    add_output_options(r)
     r.set_defaults(run=run)
+
+
+def add_output_options(r) -> None:
+    """Options for what is written besides the mesh and the report."""
+    r.add_argument("--figures", metavar="DIR", help="write PNG figures (cross-section, convergence, filling curve) to DIR")
+    r.add_argument("--coloured", metavar="PATH", help="also write a coloured mesh (.ply/.glb): inner red, shell yellow, I blue")
+    r.add_argument("--porosity", type=float, default=None, help="pore fraction of the material: also report the corrected capacity")
 
 
 def run(args) -> int:
@@ -36,6 +44,9 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     from ..io import write_json, write_mesh
     from ..pipeline import reconstruct
 
+    porosity = getattr(args, "porosity", None)
+    if porosity is not None and not 0 <= porosity < 1:
+        raise BadInputError(f"--porosity must be a fraction in [0, 1), got {porosity}")
     for path in (out, report_path):
         if path.exists() and not force:
             raise BadInputError(f"{path} exists; pass --force to overwrite it")
@@ -57,9 +68,23 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     )
     for note in result.report.get("cleaning", []):
         print(f"warning: {note}", file=sys.stderr)
-    write_mesh(result.mesh, out)
-    write_json(result.report, report_path)
     rep = result.report
+    if porosity is not None and rep.get("capacity_ml") is not None:
+        from ..density import porosity_corrected_capacity
+
+        rep["porosity"] = porosity
+        rep["capacity_porosity_corrected_ml"] = porosity_corrected_capacity(rep["capacity_ml"], rep["material_volume_cm3"], porosity)
+    write_mesh(result.mesh, out)
+    if getattr(args, "coloured", None):
+        from ..figures import color_by_origin, write_coloured_mesh
+
+        write_coloured_mesh(color_by_origin(result.mesh, args.shell, args.inner), args.coloured)
+    if getattr(args, "figures", None):
+        from ..figures import write_figures
+
+        written = write_figures(result.mesh, rep, args.shell, args.inner, args.figures)
+        rep["figures"] = [str(p) for p in (written.values() if isinstance(written, dict) else written)]
+    write_json(rep, report_path)
     cap = rep.get("capacity_ml")
     cap_text = f"capacity {cap:.2f} ml" if cap is not None else "capacity n/a"
     print(
@@ -67,6 +92,8 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
         f"δ = {rep['relative_error']:+.1e}), k = {rep['k_mm']:.3f} mm, {cap_text}"
     )
     print(f"wrote {out} and {report_path}")
+    if "capacity_porosity_corrected_ml" in rep:
+        print(f"capacity corrected for porosity {porosity:.3f}: {rep['capacity_porosity_corrected_ml']:.2f} ml")
     if not rep["converged"] or not rep["valid"]:
         why = [] if rep["converged"] else [f"not converged ({rep['solver_reason']})"]
         why += [] if rep["valid"] else ["result mesh failed its checks"]

@@ -1,0 +1,253 @@
+"""Batch runs: manifest validation, parallel runs on a local Dask cluster, resuming, failures."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from vesselcgal.batch import SUMMARY_COLUMNS, BatchItem, load_manifest, run_batch
+from vesselcgal.cli import main
+from vesselcgal.data import build_vessel, write_vessel
+from vesselcgal.errors import BadInputError
+
+ROOT = Path(__file__).resolve().parents[1]
+#: Six generated vessels (one with a handle, one warped, one lobed); ~1-5 s each at r = 48.
+NAMES = ("bowl", "cylinder_cup", "lobed_vase", "mug_handle", "oval_jar", "tapered_tumbler")
+OPTS = dict(engine="voxel", resolution=48, epsilon=1e-3)
+CLI_OPTS = ["--engine", "voxel", "--resolution", "48", "--epsilon", "1e-3", "--quiet"]
+HEADER = ["id", "shell", "inner", "exterior", "weight", "density", "target_volume"]
+CORRUPT_PLY = (
+    b"ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nproperty float y\n"
+    b"property float z\nelement face 2000\nproperty list uchar int vertex_indices\nend_header\n" + bytes(range(150))
+)
+
+
+def write_manifest(path: Path, rows: list[list[str]], header: list[str] = HEADER) -> Path:
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(header)
+        w.writerows(rows)
+    return path
+
+
+def read_summary(out: Path) -> dict[str, dict]:
+    with open(out / "summary.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert [r["id"] for r in rows] == sorted(r["id"] for r in rows)
+    return {r["id"]: r for r in rows}
+
+
+def same_result(a: dict, b: dict) -> bool:
+    """Summary rows equal apart from status (skipped) and seconds."""
+    for col in SUMMARY_COLUMNS:
+        if col in ("status", "seconds"):
+            continue
+        if col in ("k_mm", "relative_error", "material_volume_cm3", "capacity_ml") and a[col] and b[col]:
+            if float(a[col]) != pytest.approx(float(b[col]), rel=1e-9, abs=1e-12):
+                return False
+        elif a[col] != b[col]:
+            return False
+    return True
+
+
+@pytest.fixture(scope="module")
+def collection(tmp_path_factory):
+    """Input meshes of the six vessels and manifest rows with paths relative to the folder."""
+    d = tmp_path_factory.mktemp("collection")
+    rows = {}
+    for n, name in enumerate(NAMES):
+        v = build_vessel(name)
+        paths = write_vessel(v, d / "scans" / name)
+        rel = {k: str(p.relative_to(d)) for k, p in paths.items()}
+        vt = v.info["material_volume_cm3"]
+        # One vessel by weight and density (V = w / ρ), the others by volume.
+        target = [repr(vt * 2.0), "2.0", ""] if n == 0 else ["", "", repr(vt)]
+        rows[name] = [name, rel["S"], rel.get("I", ""), rel["E"], *target]
+    (d / "scans" / "corrupt.ply").write_bytes(CORRUPT_PLY)
+    return d, rows
+
+
+@pytest.fixture(scope="module")
+def batch_run(collection):
+    """The six vessels on a local cluster of two workers (loopback, 2 GB each)."""
+    d, rows = collection
+    manifest = write_manifest(d / "manifest.csv", list(rows.values()))
+    out = d / "out"
+    summary = run_batch(load_manifest(manifest), out, workers=2, memory_limit="2GB", progress=False, **OPTS)
+    mtimes = {n: (out / n / "report.json").stat().st_mtime_ns for n in NAMES}
+    return manifest, out, summary, mtimes
+
+
+@pytest.mark.slow
+def test_batch_all_ok(batch_run, collection):
+    manifest, out, summary, _ = batch_run
+    assert summary.ok and summary.counts["ok"] == len(NAMES)
+    assert sorted(summary.computed) == sorted(NAMES)
+    rows = read_summary(out)
+    assert list(rows) == sorted(NAMES)
+    with open(out / "summary.csv", newline="") as fh:
+        assert tuple(next(csv.reader(fh))) == SUMMARY_COLUMNS
+    items = {it.id: it for it in load_manifest(manifest)}
+    for name, row in rows.items():
+        assert row["status"] == "ok" and row["converged"] == "true" and row["error"] == ""
+        assert abs(float(row["relative_error"])) <= 1e-3 and int(row["iterations"]) >= 1
+        rep = json.loads((out / name / "report.json").read_text())
+        assert rep["id"] == name and rep["status"] == "ok" and len(rep["input_sha256"]) == 64
+        assert rep["engine"] == "voxel" and rep["resolution"] == 48
+        assert rep["inputs"]["shell"] == str(items[name].shell) and Path(rep["inputs"]["shell"]).is_absolute()
+        assert float(row["capacity_ml"]) == pytest.approx(rep["capacity_ml"], rel=1e-12)
+        assert (out / name / "vessel.ply").stat().st_size > 0
+    assert items["bowl"].weight_g is not None and items["bowl"].target_volume_cm3 is None
+    png = (out / "summary.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10_000
+    assert not [p for p in out.rglob(".*")]  # no temp files left
+
+
+@pytest.mark.slow
+def test_rerun_skips_done_vessels(batch_run):
+    manifest, out, first, mtimes = batch_run
+    again = run_batch(load_manifest(manifest), out, workers=2, progress=False, **OPTS)
+    assert again.computed == [] and again.counts["skipped"] == len(NAMES) and again.ok
+    assert {n: (out / n / "report.json").stat().st_mtime_ns for n in NAMES} == mtimes
+    rows = read_summary(out)
+    assert all(same_result(rows[r["id"]], {k: _cell(v) for k, v in r.items()}) for r in first.rows)
+
+
+def _cell(v) -> str:
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+@pytest.mark.slow
+def test_changed_parameters_need_force(batch_run, collection, tmp_path):
+    d, rows = collection
+    _, out, _, mtimes = batch_run
+    changed = write_manifest(d / "changed.csv", [r for n, r in rows.items() if n != "oval_jar"]
+                             + [rows["oval_jar"][:-1] + [repr(float(rows["oval_jar"][-1]) * 1.01)]])
+    with pytest.raises(BadInputError, match=r"oval_jar.*--force"):
+        run_batch(load_manifest(changed), out, workers=1, progress=False, **OPTS)
+    assert (out / "oval_jar" / "report.json").stat().st_mtime_ns == mtimes["oval_jar"]
+
+
+def test_bad_manifest_lists_every_bad_row(collection, tmp_path, capsys):
+    d, rows = collection
+    good = rows["bowl"]
+    bad = [
+        good,                                                      # line 2: fine
+        ["cup", "scans/nothing_here.ply", "", "", "", "", "100"],  # line 3: missing file
+        ["neg", good[1], "", "", "-5", "2.0", ""],                 # line 4: negative weight
+        ["Bowl", good[1], "", "", "", "", "100"],                  # line 5: duplicate id (case-insensitive)
+        ["none", good[1], "", "", "", "", ""],                     # line 6: no target
+        ["both", good[1], "", "", "10", "2", "5"],                 # line 7: both targets
+        ["half", good[1], "", "", "10", "", ""],                   # line 8: weight without density
+    ]
+    manifest = write_manifest(d / "bad.csv", bad)  # beside the scans: relative paths resolve there
+    with pytest.raises(BadInputError) as exc:
+        load_manifest(manifest)
+    msg = str(exc.value)
+    assert "6 bad row(s)" in msg and "line 2:" not in msg
+    for line, why in [(3, "file not found"), (4, "weight must be a positive number"), (5, "duplicate id 'Bowl'"),
+                      (6, "no target"), (7, "not both"), (8, "density missing")]:
+        assert f"line {line}: " in msg and why in msg.split(f"line {line}: ")[1].split("\n")[0]
+    out = tmp_path / "out"
+    assert main(["batch", str(manifest), "--out", str(out), *CLI_OPTS]) == 2
+    err = capsys.readouterr().err
+    assert "line 3" in err and "line 8" in err
+    assert not out.exists()
+
+    unknown = write_manifest(tmp_path / "unknown.csv", [good + ["x"]], HEADER + ["colour"])
+    with pytest.raises(BadInputError, match="unknown column.*'colour'"):
+        load_manifest(unknown)
+    numbers = write_manifest(tmp_path / "numbers.csv", [good + ["abc", "0.7", "+w", "ft"]],
+                             HEADER + ["resolution", "epsilon", "up", "units"])
+    with pytest.raises(BadInputError) as exc:
+        load_manifest(numbers)
+    assert all(w in str(exc.value) for w in ("resolution", "epsilon", "up must", "units must"))
+    with pytest.raises(BadInputError, match="file not found"):
+        load_manifest(tmp_path / "missing.csv")
+
+
+def test_manifest_paths_and_overrides(collection):
+    d, rows = collection
+    manifest = write_manifest(d / "overrides.csv", [rows["bowl"] + ["64", "", "-y", "cm"]],
+                              HEADER + ["resolution", "epsilon", "up", "units"])
+    (item,) = load_manifest(manifest)
+    assert isinstance(item, BatchItem) and item.line == 2
+    assert item.shell == (d / rows["bowl"][1]).resolve() and item.shell.is_absolute()
+    assert (item.resolution, item.epsilon, item.up, item.units) == (64, None, "-y", "cm")
+    prm = item.parameters(engine="voxel", resolution=300, epsilon=1e-4)
+    assert (prm["resolution"], prm["epsilon"], prm["up"], prm["units"]) == (64, 1e-4, "-y", "cm")
+
+
+@pytest.mark.slow
+def test_broken_vessel_is_an_error_and_others_finish(batch_run, collection, tmp_path):
+    d, rows = collection
+    _, out0, _, mtimes = batch_run
+    out = tmp_path / "out"
+    shutil.copytree(out0, out)  # keeps mtimes; five vessels stay done...
+    shutil.rmtree(out / "tapered_tumbler")  # ...one is computed again, beside the broken one
+    manifest = write_manifest(d / "with_corrupt.csv", list(rows.values())
+                              + [["corrupt", "scans/corrupt.ply", "", "", "", "", "50"]])
+    assert main(["batch", str(manifest), "--out", str(out), "--workers", "2", "--memory-limit", "2GB",
+                 *CLI_OPTS]) == 3
+    summary = read_summary(out)
+    assert summary["corrupt"]["status"] == "error"
+    assert summary["corrupt"]["error"].startswith("BadInputError: shell S") and "cannot read mesh" in summary["corrupt"]["error"]
+    assert summary["tapered_tumbler"]["status"] == "ok"
+    assert {summary[n]["status"] for n in NAMES if n != "tapered_tumbler"} == {"skipped"}
+    assert json.loads((out / "corrupt" / "error.json").read_text())["status"] == "error"
+    assert not (out / "corrupt" / "report.json").exists()
+
+
+@pytest.mark.slow
+def test_killed_batch_resumes_without_recomputing(batch_run, collection, tmp_path):
+    d, rows = collection
+    _, out0, _, _ = batch_run
+    names = ["bowl", "cylinder_cup", "oval_jar"]
+    manifest = write_manifest(d / "three.csv", [rows[n] for n in names])
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "vesselcgal", "batch", str(manifest), "--out", str(out), "--workers", "1",
+           "--memory-limit", "2GB", *CLI_OPTS]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    log = open(tmp_path / "killed.log", "wb")
+    # Its own session, so that SIGKILL reaches the whole batch: the client, the scheduler and the worker.
+    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 180
+        while not list(out.glob("*/report.json")):
+            assert proc.poll() is None, (tmp_path / "killed.log").read_text()
+            assert time.monotonic() < deadline, "no vessel finished in 180 s"
+            time.sleep(0.05)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=30)
+        log.close()
+    assert proc.returncode == -signal.SIGKILL
+    time.sleep(0.5)
+    done = sorted(p.parent.name for p in out.glob("*/report.json"))
+    assert 1 <= len(done) < len(names) and not (out / "summary.csv").exists()
+    mtimes = {n: (out / n / "report.json").stat().st_mtime_ns for n in done}
+
+    rerun = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=300)
+    assert rerun.returncode == 0, rerun.stderr
+    summary = read_summary(out)
+    assert list(summary) == sorted(names)
+    for n in names:
+        assert summary[n]["status"] == ("skipped" if n in done else "ok")
+    assert {n: (out / n / "report.json").stat().st_mtime_ns for n in done} == mtimes
+    uninterrupted = read_summary(out0)
+    for n in names:
+        assert same_result(summary[n], uninterrupted[n]), (summary[n], uninterrupted[n])
+    assert not [p for p in out.rglob(".*")]  # no temp files of interrupted writes

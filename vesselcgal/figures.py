@@ -1,0 +1,478 @@
+"""Pictures of a reconstruction like the paper's figures, and a mesh coloured by origin.
+
+Colours follow the paper: the reconstructed inner surface is red, the outer
+shell S yellow and the scanned inner parts I blue.
+
+* :func:`face_origin` / :func:`color_by_origin` label each face of the result:
+  a face whose three vertices are vertices of S (KD-tree, 1e-6 mm) comes from
+  S; one whose three vertices (and centroid) lie within 0.25 mm of I is I; everything else
+  was reconstructed.
+* :func:`write_coloured_mesh` writes it (PLY keeps per-face colours; GLB/glTF
+  and OBJ get per-vertex colours on unshared vertices, so the colours do not
+  bleed across region borders).
+* :func:`write_figures` writes PNGs (headless matplotlib): a cross-section
+  through the axis, the solver's convergence and the filling curve.
+"""
+
+from __future__ import annotations
+
+import io as _stdio
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import trimesh
+
+from .errors import BadInputError
+from .io import _atomic_write_bytes, load_mesh, units_scale, write_mesh
+
+__all__ = [
+    "RECONSTRUCTED",
+    "SHELL",
+    "INNER",
+    "ORIGIN_COLORS",
+    "ORIGIN_NAMES",
+    "face_origin",
+    "color_by_origin",
+    "write_coloured_mesh",
+    "plot_cross_section",
+    "plot_convergence",
+    "plot_filling_curve",
+    "write_figures",
+]
+
+#: Face labels of :func:`face_origin`.
+RECONSTRUCTED, SHELL, INNER = 0, 1, 2
+#: RGBA colour per label (red, yellow, blue as in the paper).
+ORIGIN_COLORS = np.array([[214, 39, 40, 255], [240, 190, 20, 255], [31, 100, 220, 255]], dtype=np.uint8)
+#: Legend text per label.
+ORIGIN_NAMES = ("reconstructed inner surface", "outer shell S (scanned)", "scanned inner parts I")
+#: Vertices of the result closer than this to a vertex of S are S's, mm.
+SHELL_TOL_MM = 1e-6
+#: Vertices of the result closer than this to I are I's, mm.
+INNER_TOL_MM = 0.25
+
+
+def _mesh(source: Any, what: str) -> trimesh.Trimesh | None:
+    if source is None:
+        return None
+    return load_mesh(source, what=what)
+
+
+def face_origin(
+    result_mesh: Any,
+    shell: Any,
+    inner: Any = None,
+    *,
+    shell_tol: float = SHELL_TOL_MM,
+    inner_tol: float = INNER_TOL_MM,
+) -> np.ndarray:
+    """Where each face of a reconstruction comes from.
+
+    Parameters
+    ----------
+    result_mesh : path or trimesh.Trimesh
+        The reconstructed vessel.
+    shell : path or trimesh.Trimesh
+        S, in the same frame and units as ``result_mesh``.
+    inner : path or trimesh.Trimesh, optional
+        I, in the same frame and units.
+    shell_tol : float
+        A result vertex within this distance of a vertex of S lies on S.
+    inner_tol : float
+        A result vertex within this distance of the surface I lies on I.
+
+    Returns
+    -------
+    numpy.ndarray
+        (F,) int8 per face of ``result_mesh``: :data:`SHELL` when all three
+        vertices lie on S, else :data:`INNER` when all three vertices and the
+        centroid lie within ``inner_tol`` of I, else :data:`RECONSTRUCTED`.
+
+    Raises
+    ------
+    BadInputError
+        Unreadable or empty meshes.
+    """
+    from scipy.spatial import cKDTree
+
+    from .distance_field import exact_distance
+
+    mesh = result_mesh if isinstance(result_mesh, trimesh.Trimesh) else load_mesh(result_mesh, what="result mesh")
+    s = _mesh(shell, "shell S")
+    i = _mesh(inner, "inner I")
+    verts = np.asarray(mesh.vertices, dtype=np.float64)
+    faces = np.asarray(mesh.faces, dtype=np.int64)
+    d_s, _ = cKDTree(np.asarray(s.vertices)).query(verts, distance_upper_bound=max(shell_tol, 1e-12) * 10)
+    on_s = d_s <= shell_tol
+    labels = np.full(len(faces), RECONSTRUCTED, dtype=np.int8)
+    if i is not None and len(i.faces):
+        iv = np.asarray(i.vertices, dtype=np.float64)
+        if_ = np.asarray(i.faces, dtype=np.int64)
+        rest = np.nonzero(~np.all(on_s[faces], axis=1))[0]
+        cand = np.unique(faces[rest])
+        on_i = np.zeros(len(verts), dtype=bool)
+        if len(cand):
+            on_i[cand] = exact_distance(iv, if_, verts[cand]) <= inner_tol
+        # The centroid too: a face spanning between two vertices on I's border is not on I.
+        maybe = rest[np.all(on_i[faces[rest]], axis=1)]
+        if len(maybe):
+            cent = verts[faces[maybe]].mean(axis=1)
+            labels[maybe[exact_distance(iv, if_, cent) <= inner_tol]] = INNER
+    labels[np.all(on_s[faces], axis=1)] = SHELL
+    return labels
+
+
+def color_by_origin(
+    result_mesh: Any,
+    shell: Any,
+    inner: Any = None,
+    *,
+    shell_tol: float = SHELL_TOL_MM,
+    inner_tol: float = INNER_TOL_MM,
+) -> trimesh.Trimesh:
+    """Copy of the reconstruction with faces coloured by origin (S yellow, I blue, new red).
+
+    Parameters
+    ----------
+    result_mesh : path or trimesh.Trimesh
+        The reconstructed vessel.
+    shell : path or trimesh.Trimesh
+        S, in the same frame and units as ``result_mesh``.
+    inner : path or trimesh.Trimesh, optional
+        I, in the same frame and units.
+    shell_tol, inner_tol : float
+        See :func:`face_origin`.
+
+    Returns
+    -------
+    trimesh.Trimesh
+        Same vertices and faces, ``visual.face_colors`` set (RGBA, see
+        :data:`ORIGIN_COLORS`) and ``metadata["origin"]`` holding the labels.
+    """
+    mesh = result_mesh if isinstance(result_mesh, trimesh.Trimesh) else load_mesh(result_mesh, what="result mesh")
+    labels = face_origin(mesh, shell, inner, shell_tol=shell_tol, inner_tol=inner_tol)
+    out = trimesh.Trimesh(np.array(mesh.vertices, dtype=np.float64), np.array(mesh.faces, dtype=np.int64), process=False)
+    out.visual.face_colors = ORIGIN_COLORS[labels]
+    out.metadata["origin"] = labels
+    return out
+
+
+def write_coloured_mesh(mesh: trimesh.Trimesh, path: str | Path) -> Path:
+    """Write a mesh coloured by :func:`color_by_origin`, atomically, by extension.
+
+    PLY (and OFF) keep per-face colours on the shared vertices.  Formats that
+    only store vertex colours (GLB, glTF, OBJ) get unshared vertices per face,
+    so every face keeps its own colour.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        A mesh with face colours.
+    path : str or pathlib.Path
+        Output; the format follows the extension.
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    path = Path(path)
+    ext = path.suffix.lower().lstrip(".")
+    if ext in ("glb", "gltf", "obj"):
+        colours = np.asarray(mesh.visual.face_colors)
+        flat = trimesh.Trimesh(mesh.vertices[mesh.faces].reshape(-1, 3), np.arange(3 * len(mesh.faces)).reshape(-1, 3),
+                               process=False)
+        flat.visual.vertex_colors = np.repeat(colours, 3, axis=0)
+        mesh = flat
+    return write_mesh(mesh, path)
+
+
+# --------------------------------------------------------------------------- #
+# Figures
+# --------------------------------------------------------------------------- #
+def _frame(report: dict | None, units: str | None, up: str | None) -> tuple[float, np.ndarray]:
+    """Scale to mm and rotation to +z up, from the arguments or the report."""
+    from .capacity import up_axis_rotation
+
+    rep = report or {}
+    return units_scale(units or rep.get("units") or "mm"), up_axis_rotation(up or rep.get("up") or "+z")
+
+
+def _internal(mesh: trimesh.Trimesh | None, scale: float, rot: np.ndarray) -> trimesh.Trimesh | None:
+    if mesh is None:
+        return None
+    out = trimesh.Trimesh((np.asarray(mesh.vertices) * scale) @ rot.T, np.asarray(mesh.faces), process=False)
+    return out
+
+
+def _mouth_centroid(shell: trimesh.Trimesh) -> np.ndarray:
+    """Centroid of S's opening (the highest boundary loop), or of S's bounds without one."""
+    from .topology import boundary_loops
+
+    try:
+        loops = boundary_loops(shell)
+    except BadInputError:
+        loops = []
+    v = np.asarray(shell.vertices)
+    if not loops:
+        return 0.5 * (v.min(axis=0) + v.max(axis=0))
+    loop = max(loops, key=lambda l: float(v[l][:, 2].mean()))
+    p = v[loop]
+    seg = np.linalg.norm(np.roll(p, -1, axis=0) - p, axis=1)  # length-weighted: robust to uneven sampling
+    w = 0.5 * (seg + np.roll(seg, 1))
+    return (p * w[:, None]).sum(axis=0) / w.sum()
+
+
+def _save(fig: Any, path: Path) -> Path:
+    import matplotlib.pyplot as plt
+
+    buf = _stdio.BytesIO()
+    try:
+        fig.savefig(buf, format="png")
+    finally:
+        plt.close(fig)
+    _atomic_write_bytes(path, buf.getvalue())
+    return path
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def plot_cross_section(
+    mesh: trimesh.Trimesh,
+    labels: np.ndarray,
+    origin: np.ndarray,
+    path: str | Path,
+    *,
+    fill_plane_mm: float | None = None,
+    floor_mm: float | None = None,
+    title: str = "Cross-section through the axis (x–z plane)",
+) -> Path:
+    """Cross-section of a vessel by the plane y = origin[1], segments coloured by origin.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        The vessel, mm, +z up.
+    labels : numpy.ndarray
+        (F,) face labels (:func:`face_origin`).
+    origin : numpy.ndarray
+        (3,) a point of the plane (the centroid of the mouth).
+    path : str or pathlib.Path
+        Output PNG.
+    fill_plane_mm, floor_mm : float, optional
+        Heights drawn as dashed lines (brim-full fill plane, cavity floor).
+    title : str
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    BadInputError
+        When the plane misses the mesh.
+    """
+    from matplotlib.collections import LineCollection
+    from matplotlib.lines import Line2D
+
+    plt = _pyplot()
+    origin = np.asarray(origin, dtype=np.float64)
+    lines, face_index = trimesh.intersections.mesh_plane(mesh, [0.0, 1.0, 0.0], origin, return_faces=True)
+    if len(lines) == 0:
+        raise BadInputError(f"the plane y = {origin[1]:.3g} mm misses the mesh: nothing to draw")
+    seg = np.asarray(lines)[:, :, [0, 2]]
+    lab = np.asarray(labels)[face_index]
+    fig, ax = plt.subplots(figsize=(6.4, 6.4), dpi=130)
+    colours = ORIGIN_COLORS[:, :3] / 255.0
+    handles = []
+    for label in (SHELL, INNER, RECONSTRUCTED):
+        sel = lab == label
+        if np.any(sel):
+            ax.add_collection(LineCollection(seg[sel], colors=[colours[label]], linewidths=2.0))
+            handles.append(Line2D([], [], color=colours[label], lw=2.5, label=ORIGIN_NAMES[label]))
+    x0, x1 = float(seg[..., 0].min()), float(seg[..., 0].max())
+    z0, z1 = float(seg[..., 1].min()), float(seg[..., 1].max())
+    pad = 0.05 * max(x1 - x0, z1 - z0)
+    for h, text, style in ((fill_plane_mm, "fill plane (brim-full)", "--"), (floor_mm, "cavity floor", ":")):
+        if h is not None and np.isfinite(h):
+            ax.axhline(h, color="0.35", ls=style, lw=1.0)
+            handles.append(Line2D([], [], color="0.35", ls=style, lw=1.0, label=f"{text}, z = {h:.1f} mm"))
+    ax.set_xlim(x0 - pad, x1 + pad)
+    ax.set_ylim(z0 - pad, z1 + 3 * pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("z (mm, up)")
+    ax.set_title(f"{title}\nplane y = {origin[1] + 0.0:.1f} mm through the mouth centroid", fontsize=10)
+    ax.grid(True, alpha=0.25)
+    ax.legend(handles=handles, loc="upper center", fontsize=8, ncol=2, framealpha=0.9)
+    fig.tight_layout()
+    return _save(fig, Path(path))
+
+
+def plot_convergence(report: dict, path: str | Path) -> Path:
+    """|δ| = |V(k) − V_t| / V_t per full build, log scale, with the tolerance ε.
+
+    Parameters
+    ----------
+    report : dict
+        A reconstruction report (``iterations``, ``epsilon``).
+    path : str or pathlib.Path
+        Output PNG.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    BadInputError
+        When the report has no iterations.
+    """
+    plt = _pyplot()
+    its = report.get("iterations") or []
+    if not its:
+        raise BadInputError("the report has no solver iterations to plot")
+    n = np.arange(1, len(its) + 1)
+    delta = np.array([abs(float(it["delta"])) for it in its])
+    k = [float(it["k_mm"]) for it in its]
+    floor = 1e-12
+    fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=130)
+    ax.semilogy(n, np.maximum(delta, floor), "o-", color="tab:blue", label="|δ| of each full build")
+    eps = report.get("epsilon")
+    if eps:
+        ax.axhline(float(eps), color="tab:green", ls="--", lw=1.2, label=f"tolerance ε = {float(eps):g}")
+    for x, y, kk in zip(n, np.maximum(delta, floor), k):
+        ax.annotate(f"k={kk:.3f}", (x, y), textcoords="offset points", xytext=(4, 6), fontsize=7)
+    ax.set_xticks(n)
+    ax.set_xlabel("iteration (full reconstruction)")
+    ax.set_ylabel("|V(k) − V_t| / V_t")
+    state = "converged" if report.get("converged") else "NOT converged"
+    ax.set_title(f"Solver convergence ({state}; final k = {float(report.get('k_mm', k[-1])):.3f} mm)", fontsize=10)
+    ax.grid(True, which="both", alpha=0.25)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return _save(fig, Path(path))
+
+
+def plot_filling_curve(capacity: dict, path: str | Path, *, title: str | None = None) -> Path:
+    """Liquid volume against fill height, with the levels and the brim-full capacity.
+
+    Parameters
+    ----------
+    capacity : dict
+        ``CapacityResult.to_dict()`` (the report's ``capacity``).
+    path : str or pathlib.Path
+        Output PNG.
+    title : str, optional
+        Plot title (default: names the floor and fill-plane heights).
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    BadInputError
+        When there is no filling curve.
+    """
+    plt = _pyplot()
+    curve = np.asarray(capacity.get("filling_curve") or [], dtype=np.float64)
+    if curve.ndim != 2 or len(curve) < 2:
+        raise BadInputError("no filling curve to plot (the capacity could not be measured)")
+    fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=130)
+    ax.plot(curve[:, 0], curve[:, 1], "-", color="tab:blue", lw=2, label="liquid volume")
+    lv = capacity.get("levels") or []
+    if lv:
+        ax.plot([l["height_mm"] for l in lv], [l["ml"] for l in lv], "o", color="tab:orange", label="levels")
+        for l in lv:
+            ax.annotate(f"{100 * l['fraction']:.0f} %: {l['ml']:.1f} ml", (l["height_mm"], l["ml"]),
+                        textcoords="offset points", xytext=(-6, 6), ha="right", fontsize=7)
+    cap_ml = float(capacity["capacity_ml"])
+    top = float(capacity["fill_plane_height_mm"])
+    ax.axhline(cap_ml, color="0.4", ls="--", lw=1, label=f"brim-full {cap_ml:.1f} ml at z = {top:.1f} mm")
+    floor = float(capacity.get("floor_height_mm", curve[0, 0]))
+    ax.axvline(floor, color="0.4", ls=":", lw=1, label=f"cavity floor z = {floor:.1f} mm")
+    ax.set_xlabel("fill height z (mm)")
+    ax.set_ylabel("volume (ml)")
+    if title is None:
+        title = f"Filling curve (floor z = {floor:.1f} mm, brim-full fill plane z = {top:.1f} mm)"
+    ax.set_title(title, fontsize=10)
+    ax.set_ylim(0, cap_ml * 1.1)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    return _save(fig, Path(path))
+
+
+def write_figures(
+    result_mesh: Any,
+    report: dict,
+    shell: Any,
+    inner: Any,
+    out_dir: str | Path,
+    *,
+    units: str | None = None,
+    up: str | None = None,
+    coloured_mesh: str | None = "coloured.ply",
+) -> dict[str, Path]:
+    """Write the figures of a reconstruction (PNG) and its mesh coloured by origin.
+
+    Parameters
+    ----------
+    result_mesh : path or trimesh.Trimesh
+        The reconstruction (``Result.mesh``: the caller's frame and units).
+    report : dict
+        Its report (``Result.report``); ``units`` and ``up`` are read from it.
+    shell : path or trimesh.Trimesh
+        S, in the same frame and units as the result.
+    inner : path or trimesh.Trimesh or None
+        I, likewise.
+    out_dir : str or pathlib.Path
+        Directory (created); existing files of the same names are replaced.
+    units, up : str, optional
+        Override the report's ``units`` and ``up``.
+    coloured_mesh : str or None
+        File name of the coloured mesh in ``out_dir`` (format by extension), or
+        None for none.
+
+    Returns
+    -------
+    dict of str to pathlib.Path
+        ``cross_section``, ``convergence``, ``filling_curve`` (when the report
+        has a capacity) and ``coloured_mesh`` (when asked).
+
+    Raises
+    ------
+    BadInputError
+        Unreadable meshes or bad units / up axis.
+    """
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    mesh = result_mesh if isinstance(result_mesh, trimesh.Trimesh) else load_mesh(result_mesh, what="result mesh")
+    s = _mesh(shell, "shell S")
+    i = _mesh(inner, "inner I")
+    labels = face_origin(mesh, s, i)
+    scale, rot = _frame(report, units, up)
+    mesh_z = _internal(mesh, scale, rot)
+    s_z = _internal(s, scale, rot)
+    out: dict[str, Path] = {}
+    if coloured_mesh:
+        coloured = trimesh.Trimesh(np.asarray(mesh.vertices), np.asarray(mesh.faces), process=False)
+        coloured.visual.face_colors = ORIGIN_COLORS[labels]
+        out["coloured_mesh"] = write_coloured_mesh(coloured, out_dir / coloured_mesh)
+    out["cross_section"] = plot_cross_section(
+        mesh_z, labels, _mouth_centroid(s_z), out_dir / "cross_section.png",
+        fill_plane_mm=report.get("fill_plane_height_mm"), floor_mm=report.get("floor_height_mm"),
+    )
+    if report.get("iterations"):
+        out["convergence"] = plot_convergence(report, out_dir / "convergence.png")
+    if report.get("capacity"):
+        out["filling_curve"] = plot_filling_curve(report["capacity"], out_dir / "filling_curve.png")
+    return out
