@@ -5,10 +5,8 @@
 #include <CGAL/AABB_triangle_primitive.h>
 
 #include <cmath>
-#include <exception>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace vessel {
@@ -50,34 +48,19 @@ void unsigned_distance(PointsView pts, TrianglesView tris, PointsView queries, i
   // Must happen before the threads start: it builds the search structure lazily otherwise.
   tree.accelerate_distance_queries();
 
-  const int n_threads = std::max(1, std::min<int>(resolve_threads(threads),
-                                                  static_cast<int>(queries.n / 1024 + 1)));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
-  auto work = [&](int tid) {
-    try {
-      const std::int64_t begin = queries.n * tid / n_threads;
-      const std::int64_t end = queries.n * (tid + 1) / n_threads;
-      for (std::int64_t i = begin; i < end; ++i) {
-        const double* q = queries.data + 3 * i;
-        Point qp(q[0], q[1], q[2]);
-        Point c = tree.closest_point(qp);
-        distance_out[i] = std::sqrt(CGAL::squared_distance(qp, c));
-        if (closest_out) {
-          closest_out[3 * i] = c.x();
-          closest_out[3 * i + 1] = c.y();
-          closest_out[3 * i + 2] = c.z();
-        }
+  parallel_for(queries.n, threads, 1024, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t i = begin; i < end; ++i) {
+      const double* q = queries.data + 3 * i;
+      Point qp(q[0], q[1], q[2]);
+      Point c = tree.closest_point(qp);
+      distance_out[i] = std::sqrt(CGAL::squared_distance(qp, c));
+      if (closest_out) {
+        closest_out[3 * i] = c.x();
+        closest_out[3 * i + 1] = c.y();
+        closest_out[3 * i + 2] = c.z();
       }
-    } catch (...) {
-      errors[static_cast<std::size_t>(tid)] = std::current_exception();
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n_threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  });
 }
 
 }  // namespace vessel

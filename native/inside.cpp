@@ -6,9 +6,7 @@
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
-#include <exception>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 namespace vessel {
@@ -22,26 +20,12 @@ void points_inside(PointsView pts, TrianglesView tris, PointsView queries, int t
   tree.build();
   // Built before the threads start; the functor only reads it afterwards.
   CGAL::Side_of_triangle_mesh<Mesh, K> side(tree);
-  const int n_threads = std::max(1, std::min<int>(resolve_threads(threads), static_cast<int>(queries.n / 4096 + 1)));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
-  auto work = [&](int tid) {
-    try {
-      const std::int64_t begin = queries.n * tid / n_threads;
-      const std::int64_t end = queries.n * (tid + 1) / n_threads;
-      for (std::int64_t i = begin; i < end; ++i) {
-        const double* q = queries.data + 3 * i;
-        out[i] = side(Point(q[0], q[1], q[2])) != CGAL::ON_UNBOUNDED_SIDE ? 1 : 0;
-      }
-    } catch (...) {
-      errors[static_cast<std::size_t>(tid)] = std::current_exception();
+  parallel_for(queries.n, threads, 4096, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t i = begin; i < end; ++i) {
+      const double* q = queries.data + 3 * i;
+      out[i] = side(Point(q[0], q[1], q[2])) != CGAL::ON_UNBOUNDED_SIDE ? 1 : 0;
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n_threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  });
 }
 
 }  // namespace vessel

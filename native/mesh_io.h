@@ -4,7 +4,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <exception>
+#include <thread>
 #include <vector>
 
 namespace vessel {
@@ -30,5 +33,28 @@ Mesh build_mesh(PointsView pts, TrianglesView tris);
 
 // Number of worker threads to use: requested if > 0, else hardware concurrency.
 int resolve_threads(int requested);
+
+// Runs body(begin, end) over [0, n) split into contiguous ranges, one per
+// thread (at most one per `grain` items); rethrows the first worker exception.
+// Each index is handled by exactly one range, so results do not depend on the
+// thread count.
+template <class Body>
+void parallel_for(std::int64_t n, int threads, std::int64_t grain, Body body) {
+  const int n_threads = std::max(1, std::min<int>(resolve_threads(threads), static_cast<int>(n / grain + 1)));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
+  auto work = [&](int tid) {
+    try {
+      body(n * tid / n_threads, n * (tid + 1) / n_threads);
+    } catch (...) {
+      errors[static_cast<std::size_t>(tid)] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n_threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
 
 }  // namespace vessel

@@ -1,6 +1,5 @@
 import numpy as np
 import pytest
-import trimesh
 
 from vesselcgal._native_loader import load_native
 from shapes import sphere

@@ -1,6 +1,5 @@
 import numpy as np
 import pytest
-import trimesh
 
 from vesselcgal.errors import BadInputError
 from vesselcgal.inputs import prepare_inputs

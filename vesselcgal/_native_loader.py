@@ -22,3 +22,23 @@ def load_native():
             "cmake g++ && pip install .`"
         ) from exc
     return _native
+
+
+def default_threads() -> int:
+    """Worker threads for the native core: ``VESSELCGAL_THREADS`` if set, else 0 (all cores).
+
+    Results do not depend on it (each query is computed by exactly one thread);
+    it exists to bound CPU use, e.g. one thread per Dask worker.
+    """
+    import os
+
+    value = os.environ.get("VESSELCGAL_THREADS", "").strip()
+    if not value:
+        return 0
+    try:
+        n = int(value)
+    except ValueError:
+        raise ValueError(f"VESSELCGAL_THREADS must be a whole number, got {value!r}") from None
+    if n < 0:
+        raise ValueError(f"VESSELCGAL_THREADS must be >= 0, got {n}")
+    return n

@@ -40,7 +40,7 @@ from pathlib import Path
 from typing import Any, Callable, Sequence
 
 from .errors import BadInputError
-from .io import UNITS_TO_MM, _atomic_write_bytes, write_json, write_mesh
+from .io import UNITS_TO_MM, atomic_write_bytes, write_json, write_mesh
 
 __all__ = [
     "MANIFEST_COLUMNS",
@@ -500,7 +500,7 @@ def write_summary_csv(rows: Sequence[dict], path: str | os.PathLike) -> Path:
     for r in sorted(rows, key=lambda r: r["id"]):
         w.writerow([_csv_cell(r[c]) for c in SUMMARY_COLUMNS])
     path = Path(path)
-    _atomic_write_bytes(path, buf.getvalue().encode())
+    atomic_write_bytes(path, buf.getvalue().encode())
     return path
 
 
@@ -561,7 +561,7 @@ def write_summary_png(rows: Sequence[dict], reports: dict[str, dict], path: str 
     buf = _stdio.BytesIO()
     fig.savefig(buf, format="png", dpi=110)
     path = Path(path)
-    _atomic_write_bytes(path, buf.getvalue())
+    atomic_write_bytes(path, buf.getvalue())
     return path
 
 

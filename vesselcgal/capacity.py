@@ -683,19 +683,24 @@ class CapacityResult:
         Parameters
         ----------
         path : str or pathlib.Path
-            Output file; overwritten.
+            Output file; replaced atomically.
 
         Returns
         -------
         pathlib.Path
             The path written.
         """
+        import io
+
+        from .io import atomic_write_bytes
+
         path = Path(path)
-        with path.open("w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(["height_mm", "volume_ml"])
-            for h, v in zip(self.curve_heights_mm, self.curve_ml):
-                w.writerow([f"{float(h):.6f}", f"{float(v):.6f}"])
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(["height_mm", "volume_ml"])
+        for h, v in zip(self.curve_heights_mm, self.curve_ml):
+            w.writerow([f"{float(h):.6f}", f"{float(v):.6f}"])
+        atomic_write_bytes(path, buf.getvalue().encode())
         return path
 
 

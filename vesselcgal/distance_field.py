@@ -119,11 +119,15 @@ def voxel_distance(
     return dist
 
 
-def exact_distance(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, *, threads: int = 0) -> np.ndarray:
-    """Exact distance (n,) from points (n, 3) to a triangle surface (CGAL AABB tree)."""
-    from ._native_loader import load_native
+def exact_distance(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, *, threads: int | None = None) -> np.ndarray:
+    """Exact distance (n,) from points (n, 3) to a triangle surface (CGAL AABB tree).
+
+    ``threads`` defaults to :func:`vesselcgal._native_loader.default_threads`.
+    """
+    from ._native_loader import default_threads, load_native
 
     native = load_native()
+    threads = default_threads() if threads is None else threads
     d, _ = native.unsigned_distance(
         np.ascontiguousarray(vertices, dtype=np.float64),
         np.ascontiguousarray(faces, dtype=np.int64),

@@ -24,7 +24,7 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError
-from .io import _atomic_write_bytes, load_mesh, units_scale, write_mesh
+from .io import atomic_write_bytes, load_mesh, units_scale, write_mesh
 
 __all__ = [
     "RECONSTRUCTED",
@@ -231,7 +231,7 @@ def _save(fig: Any, path: Path) -> Path:
         fig.savefig(buf, format="png")
     finally:
         plt.close(fig)
-    _atomic_write_bytes(path, buf.getvalue())
+    atomic_write_bytes(path, buf.getvalue())
     return path
 
 

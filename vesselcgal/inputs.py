@@ -140,6 +140,7 @@ def orient_inner_patches(
         When I lies outside the shell (e.g. wrong units or a misplaced file).
     """
     from ._native_loader import load_native
+    from .distance_field import exact_distance
 
     native = load_native()
     inside = native.points_inside(
@@ -165,8 +166,8 @@ def orient_inner_patches(
         faces[sel] = patch.faces
         c = patch.triangles_center
         n = patch.face_normals
-        d0, _ = native.unsigned_distance(ev, ef, c, 0, False)
-        d1, _ = native.unsigned_distance(ev, ef, c + step * n, 0, False)
+        d0 = exact_distance(ev, ef, c)
+        d1 = exact_distance(ev, ef, c + step * n)
         vote = float(np.sum(np.sign(d1 - d0) * patch.area_faces))
         if vote < 0:
             faces[sel] = faces[sel][:, ::-1]

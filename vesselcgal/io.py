@@ -116,7 +116,7 @@ def _current_umask() -> int:
 _UMASK = _current_umask()
 
 
-def _atomic_write_bytes(path: Path, data: bytes) -> None:
+def atomic_write_bytes(path: Path, data: bytes) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
     try:
@@ -131,12 +131,60 @@ def _atomic_write_bytes(path: Path, data: bytes) -> None:
         raise
 
 
+def canonical_order(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
+    """The same mesh with vertices sorted by (x, y, z) and faces sorted, orientation kept.
+
+    Boolean and meshing libraries may emit equal geometry in an order that
+    depends on memory addresses (e.g. with the thread count); sorting makes the
+    written file depend on the geometry alone.
+    """
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    f = np.asarray(mesh.faces, dtype=np.int64)
+    order = np.lexsort((v[:, 2], v[:, 1], v[:, 0]))
+    rank = np.empty(len(v), dtype=np.int64)
+    rank[order] = np.arange(len(v))
+    f = rank[f]
+    shift = np.argmin(f, axis=1)
+    f = np.take_along_axis(f, (shift[:, None] + np.arange(3)[None, :]) % 3, axis=1)  # rotate, keep orientation
+    f = f[np.lexsort((f[:, 2], f[:, 1], f[:, 0]))]
+    return trimesh.Trimesh(v[order], f, process=False)
+
+
+def _binary_ply_double(mesh: trimesh.Trimesh) -> bytes:
+    """Binary little-endian PLY with float64 vertices.
+
+    trimesh's PLY writer stores float32 coordinates; a measuring tool keeps
+    the vertices it computed (a volume to 1e-4 and S's vertices exactly).
+    """
+    v = np.ascontiguousarray(mesh.vertices, dtype="<f8")
+    f = np.asarray(mesh.faces, dtype="<i4")
+    header = (
+        "ply\nformat binary_little_endian 1.0\ncomment vesselcgal\n"
+        f"element vertex {len(v)}\nproperty double x\nproperty double y\nproperty double z\n"
+        f"element face {len(f)}\nproperty list uchar int vertex_indices\nend_header\n"
+    ).encode()
+    faces = np.zeros(len(f), dtype=[("n", "u1"), ("idx", "<i4", (3,))])
+    faces["n"] = 3
+    faces["idx"] = f
+    return header + v.tobytes() + faces.tobytes()
+
+
 def write_mesh(mesh: trimesh.Trimesh, path: str | os.PathLike, **export_kwargs: Any) -> Path:
-    """Write a mesh by file extension (binary where the format allows), atomically."""
+    """Write a mesh by file extension (binary where the format allows), atomically.
+
+    Vertices and faces are written in :func:`canonical_order`; PLY keeps float64
+    coordinates (unless colours or other attributes ask for trimesh's writer).
+    """
     path = Path(path)
     ext = path.suffix.lower().lstrip(".")
     if not ext:
         raise BadInputError(f"output {path}: no file extension to choose a format from")
+    plain = not export_kwargs and mesh.visual.kind is None
+    if ext == "ply" and plain:
+        atomic_write_bytes(path, _binary_ply_double(canonical_order(mesh)))
+        return path
+    if plain:
+        mesh = canonical_order(mesh)
     if ext in ("ply", "stl"):
         export_kwargs.setdefault("encoding", "binary") if ext == "ply" else None
     try:
@@ -145,12 +193,12 @@ def write_mesh(mesh: trimesh.Trimesh, path: str | os.PathLike, **export_kwargs: 
         raise BadInputError(f"output {path}: cannot write format {ext!r}: {exc}") from exc
     if isinstance(data, str):
         data = data.encode()
-    _atomic_write_bytes(path, data)
+    atomic_write_bytes(path, data)
     return path
 
 
 def write_json(obj: Any, path: str | os.PathLike) -> Path:
     """Write JSON (sorted keys, stable formatting) atomically."""
     path = Path(path)
-    _atomic_write_bytes(path, (json.dumps(obj, indent=2, sort_keys=True) + "\n").encode())
+    atomic_write_bytes(path, (json.dumps(obj, indent=2, sort_keys=True) + "\n").encode())
     return path

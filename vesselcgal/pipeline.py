@@ -92,6 +92,89 @@ def check_memory_budget(bounds: np.ndarray, resolution: int) -> None:
         )
 
 
+def check_options(engine: str, resolution: Any, epsilon: Any) -> None:
+    """Validate the options shared by every reconstruction; raises BadInputError naming the bad one."""
+    if engine not in ENGINES:
+        raise BadInputError(f"engine must be one of {ENGINES}, got {engine!r}")
+    if not (isinstance(resolution, (int, np.integer)) and 16 <= resolution <= 1200):
+        raise BadInputError(f"resolution must be an integer between 16 and 1200, got {resolution!r}")
+    if not (0 < float(epsilon) < 0.5):
+        raise BadInputError(f"epsilon must be in (0, 0.5), got {epsilon!r}")
+
+
+def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up: str = "+z"):
+    """S, I, E read, cleaned, brought to millimetres with +z up and analysed.
+
+    Returns
+    -------
+    inputs : VesselInputs
+    cleaning : list of str
+        Every change made to the inputs, for the report.
+    """
+    from .capacity import up_axis_rotation
+    from .inputs import prepare_inputs
+
+    scale = units_scale(units)
+    rotation = up_axis_rotation(up)
+    cleaning: list[str] = []
+
+    def to_internal(source: Any, what: str) -> trimesh.Trimesh | None:
+        if source is None:
+            return None
+        m = load_mesh(source, what=what, cleaning=cleaning)
+        m.vertices = (np.asarray(m.vertices) * scale) @ rotation.T
+        return m
+
+    s_mesh = drop_stray_pieces(to_internal(shell, "shell S"), what="shell S", cleaning=cleaning)
+    i_mesh = to_internal(inner, "inner I")
+    e_mesh = to_internal(exterior, "exterior E")
+    if e_mesh is not None:
+        e_mesh = drop_stray_pieces(e_mesh, what="exterior E", cleaning=cleaning)
+    inputs = prepare_inputs(s_mesh, i_mesh, e_mesh)
+    cleaning.extend(inputs.cleaning)
+    return inputs, cleaning
+
+
+def make_engine(engine: str, inputs, resolution: int):
+    """The engine named ``engine`` with its k-independent work done."""
+    if engine == "voxel":
+        from .engines.voxel import VoxelEngine
+
+        return VoxelEngine(inputs, resolution)
+    from .engines.cgal import CgalEngine
+
+    return CgalEngine(inputs, resolution)
+
+
+def result_geometry(mesh: trimesh.Trimesh, inputs) -> dict:
+    """Surface areas and wall thickness statistics of a finished vessel (mm, mm²).
+
+    The reconstructed inner surface is every output face with a vertex that is
+    not one of S's; its wall thickness at a vertex is the distance to E.
+    """
+    from scipy.spatial import cKDTree
+
+    from .distance_field import exact_distance
+
+    d_shell, _ = cKDTree(inputs.shell.vertices).query(mesh.vertices)
+    new_vertex = d_shell > 1e-9
+    inner_faces = new_vertex[mesh.faces].any(axis=1)
+    area = mesh.area_faces
+    surface = inputs.distance_surface
+    pts = mesh.vertices[new_vertex]
+    wall = exact_distance(surface.vertices, surface.faces, pts) if len(pts) else np.zeros(0)
+    return {
+        "surface_area_mm2": float(area.sum()),
+        "shell_area_mm2": float(inputs.shell.area),
+        "inner_surface_area_mm2": float(area[inner_faces].sum()),
+        "wall_thickness_mm": {
+            "min": float(wall.min()) if len(wall) else None,
+            "median": float(np.median(wall)) if len(wall) else None,
+            "max": float(wall.max()) if len(wall) else None,
+        },
+    }
+
+
 def reconstruct(
     shell: Any,
     inner: Any = None,
@@ -142,37 +225,16 @@ def reconstruct(
     from . import capacity as capacity_mod
     from .checks import mesh_checks
     from ._native_loader import load_native
-    from .inputs import prepare_inputs
 
     t_start = time.perf_counter()
-    if engine not in ENGINES:
-        raise BadInputError(f"engine must be one of {ENGINES}, got {engine!r}")
-    if not (isinstance(resolution, (int, np.integer)) and 16 <= resolution <= 1200):
-        raise BadInputError(f"resolution must be an integer between 16 and 1200, got {resolution!r}")
-    if not (0 < float(epsilon) < 0.5):
-        raise BadInputError(f"epsilon must be in (0, 0.5), got {epsilon!r}")
+    check_options(engine, resolution, epsilon)
     vt = target_volume(target_volume_cm3, weight_g, density_g_cm3)
     scale = units_scale(units)
     rotation = capacity_mod.up_axis_rotation(up)
 
-    cleaning: list[str] = []
-
-    def to_internal(source: Any, what: str) -> trimesh.Trimesh | None:
-        if source is None:
-            return None
-        m = load_mesh(source, what=what, cleaning=cleaning)
-        m.vertices = (np.asarray(m.vertices) * scale) @ rotation.T
-        return m
-
     timings: dict[str, float] = {}
     t = time.perf_counter()
-    s_mesh = drop_stray_pieces(to_internal(shell, "shell S"), what="shell S", cleaning=cleaning)
-    i_mesh = to_internal(inner, "inner I")
-    e_mesh = to_internal(exterior, "exterior E")
-    if e_mesh is not None:
-        e_mesh = drop_stray_pieces(e_mesh, what="exterior E", cleaning=cleaning)
-    inputs = prepare_inputs(s_mesh, i_mesh, e_mesh)
-    cleaning.extend(inputs.cleaning)
+    inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up)
     hull_cm3 = inputs.shell_hull.volume / 1000.0
     if vt >= hull_cm3:
         raise InfeasibleTargetError(
@@ -182,14 +244,7 @@ def reconstruct(
     timings["load"] = time.perf_counter() - t
 
     check_memory_budget(inputs.shell.bounds, int(resolution))
-    if engine == "voxel":
-        from .engines.voxel import VoxelEngine
-
-        eng = VoxelEngine(inputs, int(resolution))
-    else:
-        from .engines.cgal import CgalEngine
-
-        eng = CgalEngine(inputs, int(resolution))
+    eng = make_engine(engine, inputs, int(resolution))
     h = eng.grid.spacing
     builds: dict[float, Any] = {}
 
@@ -227,6 +282,9 @@ def reconstruct(
     except BadInputError as exc:
         checks["capacity_error"] = str(exc)
     timings["capacity"] = time.perf_counter() - t
+    t = time.perf_counter()
+    geometry = result_geometry(mesh, inputs)
+    timings["geometry"] = time.perf_counter() - t
     from .report import build_report
 
     report = build_report(
@@ -246,6 +304,7 @@ def reconstruct(
         dropped_components=best.dropped_components,
         surrogate_evaluations=getattr(solve, "surrogate_evaluations", 0),
         connect_method=getattr(eng, "connect_method", "manifold3d-boolean"),
+        geometry=geometry,
         grid={"spacing_mm": h, "shape": list(eng.grid.shape)},
     )
     # Back to the caller's frame and units.

@@ -26,6 +26,7 @@ def build_report(
     grid: dict,
     surrogate_evaluations: int = 0,
     connect_method: str = "manifold3d-boolean",
+    geometry: dict | None = None,
 ) -> dict:
     """Assemble the report dictionary (JSON-ready, stable keys)."""
     rel = (material_cm3 - target_cm3) / target_cm3
@@ -51,6 +52,7 @@ def build_report(
         "cleaning": list(cleaning),
         "dropped_components": int(dropped_components),
         "grid": grid,
+        "geometry": geometry or {},
         "timings_s": {k: float(v) for k, v in sorted(timings.items())},
         "total_s": float(total_s),
     }

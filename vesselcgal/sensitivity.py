@@ -31,7 +31,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from .errors import BadInputError, InfeasibleTargetError
-from .io import _atomic_write_bytes, load_mesh, units_scale
+from .io import atomic_write_bytes
 from .solver import Iteration, solve_wall_offset, solve_with_surrogate
 
 __all__ = [
@@ -221,7 +221,7 @@ class SensitivityResult:
                 ]
             )
         path = Path(path)
-        _atomic_write_bytes(path, buf.getvalue().encode())
+        atomic_write_bytes(path, buf.getvalue().encode())
         return path
 
 
@@ -368,33 +368,17 @@ def density_sensitivity(
     """
     from . import capacity as cap
     from .density import porosity_corrected_capacity
-    from .inputs import prepare_inputs
-    from .pipeline import ENGINES, check_memory_budget, target_volume
+    from .pipeline import check_memory_budget, check_options, load_inputs, target_volume
 
     t_start = time.perf_counter()
-    if engine not in ENGINES:
-        raise BadInputError(f"engine must be one of {ENGINES}, got {engine!r}")
-    if not (isinstance(resolution, (int, np.integer)) and 16 <= resolution <= 1200):
-        raise BadInputError(f"resolution must be an integer between 16 and 1200, got {resolution!r}")
-    if not (0 < float(epsilon) < 0.5):
-        raise BadInputError(f"epsilon must be in (0, 0.5), got {epsilon!r}")
+    check_options(engine, resolution, epsilon)
     rhos = sorted(float(d) for d in densities)
     if not rhos:
         raise BadInputError("give at least one density")
     targets = [target_volume(None, weight_g, rho) for rho in rhos]  # validates weight and densities
     if porosity is not None and not (0.0 <= float(porosity) < 1.0):
         raise BadInputError(f"porosity must be a volume fraction in [0, 1) (e.g. 0.05 for 5 %), got {porosity!r}")
-    scale = units_scale(units)
-    rotation = cap.up_axis_rotation(up)
-
-    def to_internal(source: Any, what: str):
-        if source is None:
-            return None
-        m = load_mesh(source, what=what)
-        m.vertices = (np.asarray(m.vertices) * scale) @ rotation.T
-        return m
-
-    inputs = prepare_inputs(to_internal(shell, "shell S"), to_internal(inner, "inner I"), to_internal(exterior, "exterior E"))
+    inputs, _ = load_inputs(shell, inner, exterior, units=units, up=up)
     hull_cm3 = inputs.shell_hull.volume / 1000.0
     if all(vt >= hull_cm3 for vt in targets):
         raise InfeasibleTargetError(
@@ -580,5 +564,5 @@ def plot_sensitivity(result: SensitivityResult, path: str | Path, *, title: str 
     finally:
         plt.close(fig)
     path = Path(path)
-    _atomic_write_bytes(path, buf.getvalue())
+    atomic_write_bytes(path, buf.getvalue())
     return path

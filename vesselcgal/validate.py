@@ -12,7 +12,6 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-import numpy as np
 import trimesh
 
 from .capacity import capacity_at, measure_capacity

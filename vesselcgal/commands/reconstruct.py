@@ -39,6 +39,14 @@ def run(args) -> int:
     return reconstruct_to_files(args, out, report, args.force)
 
 
+def write_curve(curve: list, path: Path) -> None:
+    """Write [[height_mm, ml], ...] as CSV, atomically."""
+    from ..io import atomic_write_bytes
+
+    text = "height_mm,volume_ml\n" + "".join(f"{h:.6f},{v:.6f}\n" for h, v in curve)
+    atomic_write_bytes(path, text.encode())
+
+
 def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int:
     """Reconstruct with the options in ``args`` and write the mesh and the report."""
     from ..io import write_json, write_mesh
@@ -84,6 +92,11 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
 
         written = write_figures(result.mesh, rep, args.shell, args.inner, args.figures)
         rep["figures"] = [str(p) for p in (written.values() if isinstance(written, dict) else written)]
+    if rep.get("capacity") is not None:
+        # The filling curve as its own file beside the report, for spreadsheets.
+        curve_path = report_path.with_name(report_path.stem + "_filling_curve.csv")
+        write_curve(rep["capacity"]["filling_curve"], curve_path)
+        rep["filling_curve_csv"] = str(curve_path)
     write_json(rep, report_path)
     cap = rep.get("capacity_ml")
     cap_text = f"capacity {cap:.2f} ml" if cap is not None else "capacity n/a"

@@ -31,7 +31,7 @@ from ..distance_field import exact_distance, voxel_distance
 from ..grid import Grid
 from ..inputs import VesselInputs
 from ..isosurface import marching_cubes_surface
-from ..volume import from_manifold, to_manifold
+from ..volume import to_manifold
 from .voxel import VoxelEngine
 
 #: Half-width, in cells, of the band around D_E = k where distances are exact.
@@ -48,6 +48,12 @@ def _native():
     from .._native_loader import load_native
 
     return load_native()
+
+
+def default_threads() -> int:
+    from .._native_loader import default_threads as threads
+
+    return threads()
 
 
 class CgalEngine(VoxelEngine):
@@ -78,7 +84,10 @@ class CgalEngine(VoxelEngine):
     # --- exact geometry in place of voxels -------------------------------------------------
     def _inside(self, mesh, grid: Grid) -> np.ndarray:
         flags = _native().points_inside(
-            np.ascontiguousarray(mesh.vertices, dtype=np.float64), np.ascontiguousarray(mesh.faces, dtype=np.int64), grid.all_points()
+            np.ascontiguousarray(mesh.vertices, dtype=np.float64),
+            np.ascontiguousarray(mesh.faces, dtype=np.int64),
+            grid.all_points(),
+            default_threads(),
         )
         return flags.reshape(grid.shape)
 
@@ -90,7 +99,7 @@ class CgalEngine(VoxelEngine):
             np.ascontiguousarray(mesh.vertices, dtype=np.float64),
             np.ascontiguousarray(mesh.faces, dtype=np.int64),
             grid.all_points()[near.ravel()],
-            0,
+            default_threads(),
             True,
         )
         approx[near] = d
