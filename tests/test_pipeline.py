@@ -93,3 +93,16 @@ def test_resolution_beyond_memory_is_refused_before_work(cup, monkeypatch):
     monkeypatch.setattr(pipeline, "available_memory_bytes", lambda: 10**8)
     with pytest.raises(BadInputError, match="GB available; use a lower --resolution"):
         vesselcgal.reconstruct(cup["shell"], target_volume_cm3=100.0, resolution=300)
+
+
+def test_inside_out_and_inconsistent_shells_are_repaired_and_reported(cup):
+    s = cup["shell"].copy()
+    s.invert()
+    res = vesselcgal.reconstruct(s, target_volume_cm3=cup["material_cm3"], resolution=40, epsilon=1e-3, engine="voxel")
+    assert res.converged and any("inside out" in c for c in res.report["cleaning"])
+    t = cup["shell"].copy()
+    f = t.faces.copy()
+    f[::7] = f[::7, ::-1]
+    t = type(t)(t.vertices, f, process=False)
+    res = vesselcgal.reconstruct(t, target_volume_cm3=cup["material_cm3"], resolution=40, epsilon=1e-3, engine="voxel")
+    assert res.converged and any("re-wound" in c for c in res.report["cleaning"])

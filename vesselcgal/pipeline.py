@@ -102,6 +102,25 @@ def check_options(engine: str, resolution: Any, epsilon: Any) -> None:
         raise BadInputError(f"epsilon must be in (0, 0.5), got {epsilon!r}")
 
 
+def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) -> trimesh.Trimesh:
+    """The mesh with consistently wound faces, outward when it can be capped into a solid."""
+    if not mesh.is_winding_consistent:
+        before = np.asarray(mesh.faces).copy()
+        trimesh.repair.fix_winding(mesh)
+        changed = int(np.any(np.asarray(mesh.faces) != before, axis=1).sum())
+        cleaning.append(f"{what}: re-wound {changed} faces to a consistent orientation")
+    try:
+        from .topology import boundary_loops, capped
+
+        hull = capped(mesh, boundary_loops(mesh))[0]
+        if hull.is_watertight and hull.volume < 0:
+            mesh.invert()
+            cleaning.append(f"{what}: was inside out (normals pointing inwards); flipped")
+    except BadInputError:
+        pass  # a broken boundary is reported, with its name, by prepare_inputs
+    return mesh
+
+
 def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up: str = "+z"):
     """S, I, E read, cleaned, brought to millimetres with +z up and analysed.
 
@@ -125,11 +144,11 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
         m.vertices = (np.asarray(m.vertices) * scale) @ rotation.T
         return m
 
-    s_mesh = drop_stray_pieces(to_internal(shell, "shell S"), what="shell S", cleaning=cleaning)
+    s_mesh = consistent_winding(drop_stray_pieces(to_internal(shell, "shell S"), what="shell S", cleaning=cleaning), "shell S", cleaning)
     i_mesh = to_internal(inner, "inner I")
     e_mesh = to_internal(exterior, "exterior E")
     if e_mesh is not None:
-        e_mesh = drop_stray_pieces(e_mesh, what="exterior E", cleaning=cleaning)
+        e_mesh = consistent_winding(drop_stray_pieces(e_mesh, what="exterior E", cleaning=cleaning), "exterior E", cleaning)
     inputs = prepare_inputs(s_mesh, i_mesh, e_mesh)
     cleaning.extend(inputs.cleaning)
     return inputs, cleaning

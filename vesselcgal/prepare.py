@@ -80,3 +80,101 @@ def cut_interior(closed: trimesh.Trimesh, *, band_mm: float = 15.0) -> ScanSplit
         if band.any():
             inner = mesh.submesh([np.nonzero(band)[0]], append=True)
     return ScanSplit(shell, inner, cavity, float(fill))
+
+
+@dataclass(frozen=True)
+class OpenScanSplit:
+    """S and I prepared from an optical scan that is open at the mouth and elsewhere."""
+
+    shell: trimesh.Trimesh
+    inner: trimesh.Trimesh | None
+    notes: tuple
+
+
+def _pinched_vertices(mesh: trimesh.Trimesh) -> np.ndarray:
+    from .topology import boundary_edges
+
+    edges = boundary_edges(mesh.faces)
+    counts = np.bincount(edges[:, 0], minlength=len(mesh.vertices))
+    return np.nonzero(counts > 1)[0]
+
+
+def prepare_open_scan(scan: trimesh.Trimesh, *, min_mouth_fraction: float = 0.2) -> OpenScanSplit:
+    """Turn a raw optical scan of a vessel into S (open only at the mouth) and I.
+
+    The steps a user would take by hand, made explicit:
+
+    1. keep the largest connected piece (drop stray scan fragments);
+    2. drop the triangles around pinched boundary vertices (two holes touching
+       at a vertex) until every boundary is a simple loop;
+    3. the mouth is the highest boundary loop among the large ones (at least
+       ``min_mouth_fraction`` of the longest loop's length): for a scan whose
+       interior was captured only near the rim, that is where the captured
+       interior ends; every other loop (small holes, an open base) is closed
+       by CGAL hole filling and becomes wall;
+    4. I is the captured interior: the faces connected to the mouth whose
+       normal ray hits the vessel again (they face the cavity), not the outside.
+
+    Raises
+    ------
+    BadInputError
+        When no usable shell remains.
+    """
+    from .io import drop_stray_pieces
+    from .topology import boundary_loops, capped, loop_length
+    from .volume import to_manifold
+
+    notes: list[str] = []
+    mesh = scan.copy()
+    mesh.merge_vertices()
+    labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
+    if labels.max() > 0:
+        mesh = _largest_component(mesh)
+        notes.append(f"kept the largest of {labels.max() + 1} pieces")
+    for _ in range(20):
+        pinched = _pinched_vertices(mesh)
+        if len(pinched) == 0:
+            break
+        drop = np.isin(mesh.faces, pinched).any(axis=1)
+        mesh = mesh.submesh([np.nonzero(~drop)[0]], append=True)
+        mesh = _largest_component(mesh)
+        notes.append(f"dropped {int(drop.sum())} triangles around {len(pinched)} pinched boundary vertices")
+    else:
+        raise BadInputError("scan boundary stays pinched after repeated repair")
+    loops = boundary_loops(mesh)
+    if not loops:
+        raise BadInputError("scan is closed: use cut_interior for complete scans")
+    lengths = np.array([loop_length(mesh.vertices, l) for l in loops])
+    large = np.nonzero(lengths >= min_mouth_fraction * lengths.max())[0]
+    mouth = int(large[np.argmax([mesh.vertices[loops[i]][:, 2].mean() for i in large])])
+    others = [l for i, l in enumerate(loops) if i != mouth]
+    shell = capped(mesh, others, "cgal")[0] if others else mesh
+    if others:
+        notes.append(f"closed {len(others)} holes (open base, scan gaps) by CGAL hole filling")
+    shell = drop_stray_pieces(shell, what="prepared shell", cleaning=notes)
+    hull = capped(shell, boundary_loops(shell), "cgal")[0]
+    solid = to_manifold(hull, what="prepared shell with its mouth capped")
+    # Faces that look at the vessel again along their normal face the cavity.
+    n_orig = len(mesh.faces)
+    centres = shell.triangles_center[:n_orig]
+    normals = shell.face_normals[:n_orig]
+    reach = float(np.linalg.norm(shell.extents))
+    start = centres + 1e-4 * reach * normals
+    sees_vessel = np.array(
+        [len(solid.ray_cast(tuple(s), tuple(s + reach * n))) > 0 for s, n in zip(start, normals)], dtype=bool
+    )
+    inner = None
+    if sees_vessel.any():
+        candidate = np.nonzero(sees_vessel)[0]
+        sub = shell.submesh([candidate], append=False, only_watertight=False)[0]
+        lab = trimesh.graph.connected_component_labels(sub.face_adjacency, node_count=len(sub.faces))
+        mouth_pts = mesh.vertices[loops[mouth]]
+        from scipy.spatial import cKDTree
+
+        near_mouth = cKDTree(mouth_pts).query(sub.vertices)[0] < 1e-9
+        touching = np.unique(lab[near_mouth[sub.faces].any(axis=1)])
+        if len(touching):
+            keep = np.isin(lab, touching)
+            inner = sub.submesh([np.nonzero(keep)[0]], append=True)
+            notes.append(f"inner patches I: {int(keep.sum())} faces facing the cavity, connected to the mouth")
+    return OpenScanSplit(shell, inner, tuple(notes))
