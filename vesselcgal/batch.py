@@ -795,6 +795,9 @@ def _run_on_dask(
                         memory_limit=memory_limit,
                         dashboard_address=None,
                         host="127.0.0.1",
+                        # Share the cores between the workers' native threads (results do not
+                        # depend on the thread count, only the CPU contention does).
+                        env={"VESSELCGAL_THREADS": str(max(1, (os.cpu_count() or 1) // n))},
                     )
                 )
             client = stack.enter_context(Client(cluster, set_as_default=False))
