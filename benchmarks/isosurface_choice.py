@@ -69,7 +69,10 @@ def main() -> None:
 
         def mc():
             v, f, _, _ = marching_cubes(field, 0.0, spacing=(h, h, h))
-            return trimesh.Trimesh(v + origin, f)
+            mesh = trimesh.Trimesh(v + origin, f)
+            if mesh.volume < 0:  # skimage orients by the gradient; the engine flips it the same way
+                mesh.invert()
+            return mesh
 
         rows.append({"resolution": r, **measure("marching cubes (skimage)", mc)})
         for size, dist in ((1.0, 0.1), (1.0, 0.25), (2.0, 0.25)):
