@@ -12,32 +12,17 @@ known inner patches), ``E.ply``, ``truth.ply``, ``inner_truth.ply`` and
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
-import types
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _load_generator():
-    """Import the generator from this checkout, even if the package __init__ fails."""
-    if str(ROOT) not in sys.path:
-        sys.path.insert(0, str(ROOT))
-    try:
-        return importlib.import_module("vesselcgal.data.vessels")
-    except Exception:
-        for key in [k for k in sys.modules if k == "vesselcgal" or k.startswith("vesselcgal.")]:
-            del sys.modules[key]
-        pkg = types.ModuleType("vesselcgal")
-        pkg.__path__ = [str(ROOT / "vesselcgal")]
-        sys.modules["vesselcgal"] = pkg
-        return importlib.import_module("vesselcgal.data.vessels")
-
-
 def main(argv: list[str] | None = None) -> int:
     """Generate the requested catalogue vessels; return the exit status."""
-    vessels = _load_generator()
+    if str(ROOT) not in sys.path:  # run as a script from a checkout
+        sys.path.insert(0, str(ROOT))
+    from vesselcgal.data import vessels
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=ROOT / "data" / "generated", help="output directory")
     parser.add_argument("--names", default="", help="comma-separated vessel names (default: all)")

@@ -3,35 +3,20 @@
 from __future__ import annotations
 
 import dataclasses
-import importlib
 import json
 import math
 import runpy
 import sys
-import types
 from pathlib import Path
 
 import numpy as np
 import pytest
 import trimesh
 
+from vesselcgal.data import vessels as V
+
 ROOT = Path(__file__).resolve().parents[1]
 
-
-def _load_generator():
-    """Import the generator even if the package __init__ cannot be imported yet."""
-    try:
-        return importlib.import_module("vesselcgal.data.vessels")
-    except Exception:
-        for key in [k for k in sys.modules if k == "vesselcgal" or k.startswith("vesselcgal.")]:
-            del sys.modules[key]
-        pkg = types.ModuleType("vesselcgal")
-        pkg.__path__ = [str(ROOT / "vesselcgal")]
-        sys.modules["vesselcgal"] = pkg
-        return importlib.import_module("vesselcgal.data.vessels")
-
-
-V = _load_generator()
 NAMES = V.catalogue_names()
 CAVITY = (V.LABEL_NAMES.index("inner"), V.LABEL_NAMES.index("floor"))
 HANDLE = V.LABEL_NAMES.index("handle")
