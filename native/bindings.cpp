@@ -23,6 +23,8 @@ using namespace vessel;
 
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using IndexArray = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+using SlotArray = py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>;
 
 namespace {
 
@@ -142,6 +144,40 @@ py::tuple py_isosurface(const DoubleArray& field, const DoubleArray& origin, dou
   return plain_to_arrays(m);
 }
 
+py::tuple py_isosurface_blocks(const SlotArray& slot, const FloatArray& constant, const FloatArray& values,
+                               const DoubleArray& origin, double spacing, const DoubleArray& centre, double radius,
+                               double facet_size, double facet_distance, double facet_angle, double relative_error) {
+  if (slot.ndim() != 3) throw std::invalid_argument("slot must be a 3-D array");
+  if (constant.ndim() != 3 || constant.shape(0) != slot.shape(0) || constant.shape(1) != slot.shape(1) ||
+      constant.shape(2) != slot.shape(2))
+    throw std::invalid_argument("constant must have the shape of slot");
+  if (values.ndim() != 4 || values.shape(1) != values.shape(2) || values.shape(1) != values.shape(3) || values.shape(1) < 2)
+    throw std::invalid_argument("values must have shape (n, B+1, B+1, B+1)");
+  if (origin.ndim() != 1 || origin.shape(0) != 3 || centre.ndim() != 1 || centre.shape(0) != 3)
+    throw std::invalid_argument("origin and centre must have shape (3,)");
+  if (!(spacing > 0)) throw std::invalid_argument("spacing must be > 0");
+  const std::int64_t n_slots = values.shape(0);
+  const std::int32_t* sp = slot.data();
+  for (std::int64_t i = 0; i < slot.size(); ++i)
+    if (sp[i] >= n_slots) throw std::invalid_argument("slot index out of range");
+  BlockGridView g{sp,
+                  constant.data(),
+                  values.data(),
+                  {slot.shape(0), slot.shape(1), slot.shape(2)},
+                  static_cast<int>(values.shape(1) - 1),
+                  {origin.at(0), origin.at(1), origin.at(2)},
+                  spacing,
+                  {centre.at(0), centre.at(1), centre.at(2)},
+                  radius};
+  IsosurfaceOptions opt{facet_size, facet_distance, facet_angle, relative_error};
+  PlainMesh m;
+  {
+    py::gil_scoped_release release;
+    m = mesh_isosurface_blocks(g, opt);
+  }
+  return plain_to_arrays(m);
+}
+
 py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const DoubleArray& VB, const IndexArray& FB) {
   auto a = points_view(VA, "a vertices");
   auto af = triangles_view(FA, "a faces");
@@ -184,6 +220,57 @@ PYBIND11_MODULE(_native, m) {
   m.def("isosurface", &py_isosurface, py::arg("field"), py::arg("origin"), py::arg("spacing"), py::arg("facet_size"),
         py::arg("facet_distance"), py::arg("facet_angle") = 25.0, py::arg("relative_error") = 1e-6,
         "Closed surface of {field > 0} (trilinear) meshed by CGAL Mesh_3; returns (vertices, faces).");
+  m.def("isosurface_blocks", &py_isosurface_blocks, py::arg("slot"), py::arg("constant"), py::arg("values"),
+        py::arg("origin"), py::arg("spacing"), py::arg("centre"), py::arg("radius"), py::arg("facet_size"),
+        py::arg("facet_distance"), py::arg("facet_angle") = 25.0, py::arg("relative_error") = 1e-6,
+        "Closed surface of {field > 0} for a block-stored field (see BlockGridView) by CGAL Mesh_3.");
+
+  py::class_<DistanceTree>(m, "DistanceTree", "CGAL AABB tree of a triangle soup, for repeated distance queries.")
+      .def(py::init([](const DoubleArray& V, const IndexArray& F) {
+             auto pv = points_view(V, "vertices");
+             auto tv = triangles_view(F, "faces");
+             py::gil_scoped_release release;
+             return new DistanceTree(pv, tv);
+           }),
+           py::arg("vertices"), py::arg("faces"))
+      .def_property_readonly("n_triangles", &DistanceTree::n_triangles)
+      .def(
+          "distances",
+          [](const DistanceTree& t, const DoubleArray& Q, int threads) {
+            auto qv = points_view(Q, "queries");
+            py::array_t<double> out(qv.n);
+            double* o = out.mutable_data();
+            {
+              py::gil_scoped_release release;
+              t.distances(qv, threads, o);
+            }
+            return out;
+          },
+          py::arg("queries"), py::arg("threads") = 0, "Exact distance (n,) of each query point to the soup.");
+
+  py::class_<InsideTest>(m, "InsideTest", "Side_of_triangle_mesh of a closed mesh, for repeated queries.")
+      .def(py::init([](const DoubleArray& V, const IndexArray& F) {
+             auto pv = points_view(V, "vertices");
+             auto tv = triangles_view(F, "faces");
+             py::gil_scoped_release release;
+             return new InsideTest(pv, tv);
+           }),
+           py::arg("vertices"), py::arg("faces"))
+      .def(
+          "inside",
+          [](const InsideTest& t, const DoubleArray& Q, int threads) {
+            auto qv = points_view(Q, "queries");
+            py::array_t<bool> out(qv.n);
+            static_assert(sizeof(bool) == sizeof(std::uint8_t), "bool is one byte");
+            auto* o = reinterpret_cast<std::uint8_t*>(out.mutable_data());
+            {
+              py::gil_scoped_release release;
+              t.inside(qv, threads, o);
+            }
+            return out;
+          },
+          py::arg("queries"), py::arg("threads") = 0, "Boolean (n,): query inside or on the mesh.");
+
   m.def("difference", &py_difference, py::arg("a_vertices"), py::arg("a_faces"), py::arg("b_vertices"),
         py::arg("b_faces"), "A minus B for closed meshes (PMP::corefine_and_compute_difference).");
 }

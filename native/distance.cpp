@@ -17,13 +17,10 @@ using TriangleIt = std::vector<Triangle>::const_iterator;
 using Primitive = CGAL::AABB_triangle_primitive<K, TriangleIt>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
-}  // namespace
-
-void unsigned_distance(PointsView pts, TrianglesView tris, PointsView queries, int threads,
-                       double* distance_out, double* closest_out) {
+// A soup of triangles, not a Surface_mesh: the distance surface may be
+// non-manifold (e.g. a shell plus hole caps) and that is fine here.
+std::vector<Triangle> triangle_soup(PointsView pts, TrianglesView tris) {
   if (tris.n == 0) throw std::invalid_argument("mesh has no triangles");
-  // A soup of triangles, not a Surface_mesh: the distance surface may be
-  // non-manifold (e.g. a shell plus hole caps) and that is fine here.
   std::vector<Triangle> soup;
   soup.reserve(static_cast<std::size_t>(tris.n));
   for (std::int64_t f = 0; f < tris.n; ++f) {
@@ -42,7 +39,42 @@ void unsigned_distance(PointsView pts, TrianglesView tris, PointsView queries, i
     if (!tri.is_degenerate()) soup.push_back(tri);  // degenerate ones add no surface
   }
   if (soup.empty()) throw std::invalid_argument("mesh has only degenerate triangles");
+  return soup;
+}
 
+}  // namespace
+
+struct DistanceTree::Impl {
+  std::vector<Triangle> soup;
+  Tree tree;
+};
+
+DistanceTree::DistanceTree(PointsView pts, TrianglesView tris) : impl_(new Impl) {
+  impl_->soup = triangle_soup(pts, tris);
+  impl_->tree.insert(impl_->soup.begin(), impl_->soup.end());
+  impl_->tree.build();
+  // Must happen before any thread queries: it builds the search structure lazily otherwise.
+  impl_->tree.accelerate_distance_queries();
+}
+
+DistanceTree::~DistanceTree() = default;
+
+std::int64_t DistanceTree::n_triangles() const { return static_cast<std::int64_t>(impl_->soup.size()); }
+
+void DistanceTree::distances(PointsView queries, int threads, double* distance_out) const {
+  const Tree& tree = impl_->tree;
+  parallel_for(queries.n, threads, 1024, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t i = begin; i < end; ++i) {
+      const double* q = queries.data + 3 * i;
+      Point qp(q[0], q[1], q[2]);
+      distance_out[i] = std::sqrt(CGAL::squared_distance(qp, tree.closest_point(qp)));
+    }
+  });
+}
+
+void unsigned_distance(PointsView pts, TrianglesView tris, PointsView queries, int threads,
+                       double* distance_out, double* closest_out) {
+  std::vector<Triangle> soup = triangle_soup(pts, tris);
   Tree tree(soup.begin(), soup.end());
   tree.build();
   // Must happen before the threads start: it builds the search structure lazily otherwise.

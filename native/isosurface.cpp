@@ -41,6 +41,39 @@ struct NegatedTrilinear {
   }
 };
 
+// The same interpolation on a block-stored field.
+struct NegatedBlockTrilinear {
+  const BlockGridView* g;
+  double operator()(const Point& p) const {
+    const int B = g->block;
+    const double x = (p.x() - g->origin[0]) / g->spacing;
+    const double y = (p.y() - g->origin[1]) / g->spacing;
+    const double z = (p.z() - g->origin[2]) / g->spacing;
+    if (!(x >= 0 && y >= 0 && z >= 0)) return 1.0;
+    const std::int64_t bi = static_cast<std::int64_t>(x) / B, bj = static_cast<std::int64_t>(y) / B,
+                       bk = static_cast<std::int64_t>(z) / B;
+    if (bi >= g->nb[0] || bj >= g->nb[1] || bk >= g->nb[2]) return 1.0;
+    const std::int64_t b = (bi * g->nb[1] + bj) * g->nb[2] + bk;
+    const std::int32_t s = g->slot[b];
+    if (s < 0) return -static_cast<double>(g->constant[b]);
+    // Local cell and fractions inside the block.
+    const double lx = x - bi * B, ly = y - bj * B, lz = z - bk * B;
+    const int i = std::min(static_cast<int>(lx), B - 1), j = std::min(static_cast<int>(ly), B - 1),
+              k = std::min(static_cast<int>(lz), B - 1);
+    const double fx = lx - i, fy = ly - j, fz = lz - k;
+    const int n = B + 1;
+    const float* v = g->values + static_cast<std::int64_t>(s) * n * n * n;
+    auto at = [&](int a, int b2, int c) { return static_cast<double>(v[(a * n + b2) * n + c]); };
+    const double c00 = at(i, j, k) * (1 - fx) + at(i + 1, j, k) * fx;
+    const double c10 = at(i, j + 1, k) * (1 - fx) + at(i + 1, j + 1, k) * fx;
+    const double c01 = at(i, j, k + 1) * (1 - fx) + at(i + 1, j, k + 1) * fx;
+    const double c11 = at(i, j + 1, k + 1) * (1 - fx) + at(i + 1, j + 1, k + 1) * fx;
+    const double c0 = c00 * (1 - fy) + c10 * fy;
+    const double c1 = c01 * (1 - fy) + c11 * fy;
+    return -(c0 * (1 - fz) + c1 * fz);
+  }
+};
+
 using Domain = CGAL::Labeled_mesh_domain_3<K>;
 using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
 using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr>;
@@ -48,13 +81,9 @@ using Criteria = CGAL::Mesh_criteria_3<Tr>;
 
 }  // namespace
 
-PlainMesh mesh_isosurface(const GridView& grid, const IsosurfaceOptions& opt) {
-  if (grid.nx < 2 || grid.ny < 2 || grid.nz < 2) throw std::invalid_argument("grid must have >= 2 nodes per axis");
+template <class Function>
+PlainMesh mesh_implicit(const Function& f, const Point& centre, double r2, const IsosurfaceOptions& opt) {
   if (!(opt.facet_size > 0 && opt.facet_distance > 0)) throw std::invalid_argument("facet size and distance must be > 0");
-  const double ext[3] = {(grid.nx - 1) * grid.spacing, (grid.ny - 1) * grid.spacing, (grid.nz - 1) * grid.spacing};
-  const Point centre(grid.origin[0] + 0.5 * ext[0], grid.origin[1] + 0.5 * ext[1], grid.origin[2] + 0.5 * ext[2]);
-  const double r2 = 0.25 * (ext[0] * ext[0] + ext[1] * ext[1] + ext[2] * ext[2]) * 1.0001;
-  NegatedTrilinear f{&grid};
   // A fixed seed: the same field always gives the same mesh (reproducible output).
   CGAL::Random rng(20260101);
   Domain domain = Domain::create_implicit_mesh_domain(
@@ -70,6 +99,21 @@ PlainMesh mesh_isosurface(const GridView& grid, const IsosurfaceOptions& opt) {
   if (CGAL::is_closed(surface) && !CGAL::Polygon_mesh_processing::is_outward_oriented(surface))
     CGAL::Polygon_mesh_processing::reverse_face_orientations(surface);
   return to_plain(surface);
+}
+
+PlainMesh mesh_isosurface(const GridView& grid, const IsosurfaceOptions& opt) {
+  if (grid.nx < 2 || grid.ny < 2 || grid.nz < 2) throw std::invalid_argument("grid must have >= 2 nodes per axis");
+  const double ext[3] = {(grid.nx - 1) * grid.spacing, (grid.ny - 1) * grid.spacing, (grid.nz - 1) * grid.spacing};
+  const Point centre(grid.origin[0] + 0.5 * ext[0], grid.origin[1] + 0.5 * ext[1], grid.origin[2] + 0.5 * ext[2]);
+  const double r2 = 0.25 * (ext[0] * ext[0] + ext[1] * ext[1] + ext[2] * ext[2]) * 1.0001;
+  return mesh_implicit(NegatedTrilinear{&grid}, centre, r2, opt);
+}
+
+PlainMesh mesh_isosurface_blocks(const BlockGridView& grid, const IsosurfaceOptions& opt) {
+  if (grid.block < 1 || grid.nb[0] < 1 || grid.nb[1] < 1 || grid.nb[2] < 1) throw std::invalid_argument("empty block grid");
+  if (!(grid.radius > 0)) throw std::invalid_argument("bounding radius must be > 0");
+  const Point centre(grid.centre[0], grid.centre[1], grid.centre[2]);
+  return mesh_implicit(NegatedBlockTrilinear{&grid}, centre, grid.radius * grid.radius, opt);
 }
 
 }  // namespace vessel

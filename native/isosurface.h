@@ -19,6 +19,25 @@ struct IsosurfaceOptions {
   double relative_error;  // precision of the surface intersection search, relative to the domain
 };
 
+// A field stored by blocks of B^3 cells: blocks with slot >= 0 keep their
+// (B+1)^3 node values (C order) at values + slot * (B+1)^3, the others are the
+// constant constant[block] (their sign is all that matters there).
+struct BlockGridView {
+  const std::int32_t* slot;  // (nbx, nby, nbz), C order
+  const float* constant;     // (nbx, nby, nbz)
+  const float* values;       // (n_slots, B+1, B+1, B+1)
+  std::int64_t nb[3];
+  int block;
+  double origin[3];
+  double spacing;
+  double centre[3];  // a ball holding the positive part
+  double radius;
+};
+
+// The closed surface of {field > 0} for a block-stored field (trilinear in each
+// cell), meshed by Mesh_3; outside the blocks the field counts as negative.
+PlainMesh mesh_isosurface_blocks(const BlockGridView& grid, const IsosurfaceOptions& opt);
+
 // The closed surface of {field > 0}, oriented outward. The field is read by
 // trilinear interpolation; outside the grid it counts as negative.
 PlainMesh mesh_isosurface(const GridView& grid, const IsosurfaceOptions& opt);

@@ -276,7 +276,8 @@ def reconstruct(
     k_start = min(max(vt * 1000.0 / area, 1.5 * h), 0.5 * eng.k_max)
     bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=eng.k_max, k_start=k_start, on_iteration=on_iteration)
     if hasattr(eng, "surrogate"):
-        solve = solve_with_surrogate(volume_of, lambda k: eng.surrogate(k) / 1000.0, vt, **bounds)
+        # dV/dk is about the area of the inner surface, which is about E's.
+        solve = solve_with_surrogate(volume_of, lambda k: eng.surrogate(k) / 1000.0, vt, slope=area / 1000.0, **bounds)
     else:
         solve = solve_wall_offset(volume_of, vt, max_iterations=max_iterations, **bounds)
     best = builds[solve.k_mm]
@@ -322,6 +323,7 @@ def reconstruct(
         cleaning=cleaning,
         dropped_components=best.dropped_components,
         surrogate_evaluations=getattr(solve, "surrogate_evaluations", 0),
+        nlopt_result=getattr(solve, "nlopt_result", ""),
         connect_method=getattr(eng, "connect_method", "manifold3d-boolean"),
         geometry=geometry,
         grid={"spacing_mm": h, "shape": list(eng.grid.shape)},

@@ -25,6 +25,7 @@ def build_report(
     dropped_components: int,
     grid: dict,
     surrogate_evaluations: int = 0,
+    nlopt_result: str = "",
     connect_method: str = "manifold3d-boolean",
     geometry: dict | None = None,
 ) -> dict:
@@ -45,6 +46,7 @@ def build_report(
         "iterations": [it.to_dict() for it in solve.iterations],
         "full_builds": len(solve.iterations),
         "surrogate_evaluations": int(surrogate_evaluations),
+        "nlopt_result": nlopt_result,
         "connect_method": connect_method,
         "k_mm": float(solve.k_mm),
         "valid": bool(checks.get("valid", False)),

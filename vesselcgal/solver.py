@@ -156,6 +156,76 @@ def relative_error(volume: float, target: float) -> float:
 @dataclass
 class SurrogateSolveResult(SolveResult):
     surrogate_evaluations: int = 0
+    #: nlopt's result code of the last surrogate solve (e.g. "STOPVAL_REACHED").
+    nlopt_result: str = ""
+
+
+def bracket_root(
+    f: Callable[[float], float], k0: float, *, k_min: float, k_max: float, slope: float, max_steps: int = 12
+) -> tuple[float, float, float, float]:
+    """Bracket a root of an increasing f: (k_lo, f_lo, k_hi, f_hi) with f_lo <= 0 <= f_hi.
+
+    Newton-like steps from k0 with the given slope (df/dk > 0), then secants.
+
+    Raises
+    ------
+    InfeasibleTargetError
+        When f keeps its sign up to k_min or k_max.
+    """
+    a, fa = k0, f(k0)
+    if fa == 0.0:
+        return a, fa, a, fa
+    b = a - 1.1 * fa / slope
+    for _ in range(max_steps):
+        b = min(max(b, k_min), k_max)
+        fb = f(b)
+        if fa * fb <= 0:
+            return (a, fa, b, fb) if a < b else (b, fb, a, fa)
+        if b in (k_min, k_max):
+            side = "below the smallest" if fb > 0 else "above the largest"
+            raise InfeasibleTargetError(f"target volume is {side} material volume reachable (k = {b:.4g} mm)")
+        s = (fb - fa) / (b - a) if b != a else 0.0
+        step = -fb / s if s > 0 else -fb / slope
+        a, fa = b, fb
+        # Overshoot a little so that the next sample lands across the root.
+        b = a + 1.3 * step
+    raise InfeasibleTargetError("could not bracket the target volume on the wall offset")
+
+
+def nlopt_root(
+    f: Callable[[float], float], lo: float, hi: float, k0: float, tol: float, max_evaluations: int = 60
+) -> tuple[float, float, str]:
+    """Root of f in [lo, hi] by nlopt (LN_BOBYQA on f²), stopping once |f| <= tol.
+
+    Returns the best k seen, its f, and nlopt's result code.
+    """
+    import nlopt
+
+    best = [k0, math.inf]
+
+    def objective(x, grad):
+        v = f(float(x[0]))
+        if abs(v) < abs(best[1]):
+            best[0], best[1] = float(x[0]), v
+        return v * v
+
+    opt = nlopt.opt(nlopt.LN_BOBYQA, 1)
+    opt.set_lower_bounds([lo])
+    opt.set_upper_bounds([hi])
+    opt.set_min_objective(objective)
+    opt.set_stopval(tol * tol)
+    opt.set_xtol_abs(1e-12 * max(abs(hi), 1.0))
+    opt.set_maxeval(max_evaluations)
+    opt.set_initial_step([max(0.25 * (hi - lo), 1e-9)])
+    names = ("SUCCESS", "STOPVAL_REACHED", "FTOL_REACHED", "XTOL_REACHED", "MAXEVAL_REACHED", "MAXTIME_REACHED",
+             "FAILURE", "INVALID_ARGS", "OUT_OF_MEMORY", "ROUNDOFF_LIMITED", "FORCED_STOP")
+    codes = {getattr(nlopt, n): n for n in names}
+    try:
+        opt.optimize([min(max(k0, lo), hi)])
+        code = codes.get(opt.last_optimize_result(), str(opt.last_optimize_result()))
+    except nlopt.RoundoffLimited:
+        code = "ROUNDOFF_LIMITED"
+    return best[0], best[1], code
 
 
 def solve_with_surrogate(
@@ -167,14 +237,22 @@ def solve_with_surrogate(
     k_min: float,
     k_max: float,
     k_start: float,
+    slope: float | None = None,
     max_full_builds: int = 5,
     on_iteration: Callable[[Iteration], None] | None = None,
 ) -> SurrogateSolveResult:
-    """Root-find on a cheap surrogate of V(k), correcting its bias with few full builds.
+    """Root-find on a cheap surrogate S(k) of V(k), correcting its bias with few full builds.
 
-    Each round solves ``S(k) = V_t - b`` on the surrogate (b: the last measured
-    bias V(k) - S(k)), then builds the full mesh at that k. When the bias
-    changes with k, the last two full builds give a secant step instead.
+    The surrogate's root is bracketed and then found by nlopt (to ε/10); the
+    full mesh is built there. Its bias b = V(k) − S(k) shifts the goal of the
+    next surrogate solve; after two full builds their secant takes over.
+
+    Parameters
+    ----------
+    volume_of, surrogate_of : callable
+        k (mm) → V(k) (cm³): the full build and the surrogate.
+    slope : float, optional
+        A guess of dV/dk (cm³/mm) for the first bracketing steps.
 
     Returns
     -------
@@ -182,26 +260,36 @@ def solve_with_surrogate(
         ``iterations`` lists the full builds only.
     """
     full: list[Iteration] = []
-    count = [0]
+    cache: dict[float, float] = {}
 
     def surrogate(k: float) -> float:
-        count[0] += 1
-        return surrogate_of(k)
+        if k not in cache:
+            cache[k] = surrogate_of(k)
+        return cache[k]
 
+    if slope is None or not slope > 0:
+        slope = target_cm3 / max(k_start, 1e-9)
     bias = 0.0
     k = k_start
     pairs: list[tuple[float, float]] = []
-    reason = "maximum full builds reached"
+    code = ""
+    tol = epsilon * target_cm3
     while len(full) < max_full_builds:
         goal = target_cm3 - bias
         if len(pairs) >= 2 and pairs[-1][0] != pairs[-2][0]:
             (k0, v0), (k1, v1) = pairs[-2], pairs[-1]
-            slope = (v1 - v0) / (k1 - k0)
-            k = k1 + (target_cm3 - v1) / slope if slope > 0 else k1
+            s = (v1 - v0) / (k1 - k0)
+            k = k1 + (target_cm3 - v1) / s if s > 0 else k1
             k = min(max(k, k_min), k_max)
         else:
-            sub = solve_wall_offset(surrogate, goal, epsilon=epsilon / 10, k_min=k_min, k_max=k_max, k_start=k, max_iterations=40)
-            k = sub.k_mm
+            g = lambda x: surrogate(x) - goal  # noqa: E731
+            lo, flo, hi, fhi = bracket_root(g, k, k_min=k_min, k_max=k_max, slope=slope)
+            if lo == hi:
+                k = lo
+            else:
+                # Start from the secant point of the bracket: nlopt then needs few samples.
+                k0 = lo - flo * (hi - lo) / (fhi - flo)
+                k, _, code = nlopt_root(g, lo, hi, k0, tol / 10)
         t0 = time.perf_counter()
         v = volume_of(k)
         it = Iteration(k, v, (v - target_cm3) / target_cm3, time.perf_counter() - t0)
@@ -209,9 +297,9 @@ def solve_with_surrogate(
         if on_iteration is not None:
             on_iteration(it)
         if abs(it.delta) <= epsilon:
-            return SurrogateSolveResult(k, True, "tolerance reached", full, count[0])
+            return SurrogateSolveResult(k, True, "tolerance reached", full, len(cache), code)
         pairs.append((k, v))
         if len(pairs) == 1:
             bias = v - surrogate(k)
     best = min(full, key=lambda i: abs(i.delta))
-    return SurrogateSolveResult(best.k_mm, False, reason, full, count[0])
+    return SurrogateSolveResult(best.k_mm, False, "maximum full builds reached", full, len(cache), code)

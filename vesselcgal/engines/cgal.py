@@ -1,47 +1,58 @@
-"""CGAL exact-geometry engine (the default).
+"""CGAL exact-geometry engine (the default), on a narrow band of blocks.
 
 The same stages as the voxel reference, with exact geometry where it decides
-the result:
+the result and no dense r³ array anywhere:
 
-* distances to E, to the constraint solids and to the mouth caps are CGAL
-  AABB-tree point-to-triangle distances, computed in the narrow band around
-  the zero set of each k (the voxel field only selects that band and is kept
-  where nothing is decided: far from any surface);
+* D_E is the CGAL AABB-tree distance to E, computed only at the nodes of the
+  blocks that the zero set can cross (:mod:`vesselcgal.band`), refined lazily
+  as k moves; every other block is one constant known from a Lipschitz bound;
 * B_inner and the constraint signs come from ``Side_of_triangle_mesh``;
-* holes are closed by ``PMP::triangulate_hole_polyline`` and I_in / I_out are
-  built by ``PMP::extrude_mesh``;
-* the cavity surface is meshed by CGAL Mesh_3 from the field (no marching
-  cubes, no decimation) and subtracted from the capped shell by CGAL
-  corefinement, which keeps S's triangles as they are.
+* holes are closed by ``PMP::triangulate_hole_polyline``; I_in / I_out are
+  built by ``PMP::extrude_mesh`` and their signed distances taken at the nodes
+  that the patch can reach;
+* the cavity surface is meshed by CGAL Mesh_3 straight from the block-stored
+  field (no marching cubes, no decimation) and subtracted from the capped
+  shell by CGAL corefinement, which keeps S's triangles as they are.
 
-Marching cubes of the same field serves as the cheap surrogate V(k) on which
-the solver works between full builds.
+The trees (E, B_inner, I) are built once. The surrogate V(k) is the
+cell-fraction volume of the same node field: no mesh, milliseconds.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 
 import numpy as np
 import trimesh
 
+from ..band import BLOCK, NODES, OWN, BandDistance, BlockLattice
 from ..connect import Connected, largest_mesh_part, subtract_cavity
-from ..distance_field import exact_distance, voxel_distance
+from ..constraints import inner_patch_normals
 from ..grid import Grid
 from ..inputs import VesselInputs
-from ..isosurface import marching_cubes_surface
+from ..offset import offset_field
 from ..volume import to_manifold
-from .voxel import VoxelEngine
+from .voxel import CHIMNEY_CELLS, PAD_CELLS, SHELL_GUARD_CELLS, opening_cap_frames
 
-#: Half-width, in cells, of the band around D_E = k where distances are exact.
-#: Trilinear interpolation reads the 8 corners of a cell (<= 1.74 cells from
-#: the zero set) and the voxel field is off by < 0.4 cell.
-EXACT_BAND_CELLS = 2.5
+#: Half-width, in cells, of the band where node distances are exact. A cell
+#: crossed by the zero set has its 8 corners within √3 cells of it.
+EXACT_BAND_CELLS = 2.0
 #: Mesh_3 facet criteria, in cells: size bound and distance bound.
-FACET_SIZE_CELLS = 1.0
+FACET_SIZE_CELLS = 1.0  # at r = 100; it grows with r (see facet_size_cells)
 FACET_DISTANCE_CELLS = 0.1
 FACET_ANGLE_DEG = 25.0
+
+
+def facet_size_cells(resolution: int) -> float:
+    """Mesh_3's facet size bound in cells: one cell per 100 of r.
+
+    The distance bound (0.1 cell) keeps the facets on the isosurface at every
+    r; the size bound only caps the triangle count, which then stays about that
+    of r = 100 instead of growing as r² (docs/ISOSURFACE.md measures the choice).
+    """
+    return FACET_SIZE_CELLS * max(1.0, resolution / 100.0)
 
 
 def _native():
@@ -56,111 +67,382 @@ def default_threads() -> int:
     return threads()
 
 
-class CgalEngine(VoxelEngine):
-    """Exact-geometry engine; ``surrogate(k)`` is cheap, ``build(k)`` is the full mesh."""
+def _arrays(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
+    return np.ascontiguousarray(mesh.vertices, dtype=np.float64), np.ascontiguousarray(mesh.faces, dtype=np.int64)
+
+
+class _Surface:
+    """A mesh with its CGAL distance tree (and inside test when closed), built once."""
+
+    def __init__(self, mesh: trimesh.Trimesh, closed: bool):
+        n = _native()
+        self.mesh = mesh
+        v, f = _arrays(mesh)
+        self.tree = n.DistanceTree(v, f)
+        self.side = n.InsideTest(v, f) if closed else None
+
+    def distances(self, points: np.ndarray) -> np.ndarray:
+        return self.tree.distances(np.ascontiguousarray(points, dtype=np.float64), default_threads())
+
+    def inside(self, points: np.ndarray) -> np.ndarray:
+        return self.side.inside(np.ascontiguousarray(points, dtype=np.float64), default_threads())
+
+
+class InnerPatchField:
+    """Signed distances to I_in(k) and I_out(k), k-parametric, at the nodes near I.
+
+    I_in(k) is I swept along its normals by k and I_out(k) against them by
+    the local wall thickness minus k (plus 2 cells). For a node p with
+    closest point q on I, the height s = (p - q)·n(q) and the lateral
+    excess l (> 0 beyond I's border) do not depend on k, so each solid's
+    signed distance is a slab distance in s: computed once per node, then
+    evaluated for any k in numpy. Full builds replace it near the solids'
+    surfaces by exact distances to the ``PMP::extrude_mesh`` solids.
+    """
+
+    def __init__(self, engine: "CgalEngine"):
+        from scipy.spatial import cKDTree
+
+        self.engine = engine
+        inner = engine.inner
+        self.surface = _Surface(inner, closed=False)
+        self.band = BandDistance(engine.lattice, self.surface.distances)
+        self.kdtree = cKDTree(inner.vertices)
+        self.min_wall = float(engine.inner_wall.min())
+        # Aligned with ``band``'s slots: distance u to I, height s, lateral excess l
+        # and wall at the foot; NaN in u: not computed yet.
+        self.u = np.zeros((0, NODES**3), np.float32)
+        self.s = np.zeros((0, NODES**3), np.float32)
+        self.lateral = np.zeros((0, NODES**3), np.float32)
+        self.wall = np.zeros((0, NODES**3), np.float32)
+
+    def _grow(self) -> None:
+        grow = len(self.band.values) - len(self.u)
+        if grow > 0:
+            self.u = np.concatenate([self.u, np.full((grow, NODES**3), np.nan, np.float32)])
+            self.s = np.concatenate([self.s, np.zeros((grow, NODES**3), np.float32)])
+            self.lateral = np.concatenate([self.lateral, np.zeros((grow, NODES**3), np.float32)])
+            self.wall = np.concatenate([self.wall, np.zeros((grow, NODES**3), np.float32)])
+
+    def node_params(self, blocks: np.ndarray, d: np.ndarray, k: float, reach_in: float, reach_out: float):
+        """(rows, cols, s, l, wall) of the nodes where I_in or I_out can change the field.
+
+        ``d`` is D_E at the nodes of ``blocks``. I_in (a max) matters only where
+        D(k) <= margin, on I's cavity side: D_E in [min wall - m, k + m]; I_out
+        (a min) only where D(k) >= -margin: D_E >= k - m. Distances to I are
+        exact on the even nodes first; the others are asked only when their
+        even neighbour allows them within reach.
+        """
+        eng, m, h = self.engine, self.engine.margin, self.engine.h
+        ub = self.band.ensure(blocks, -np.inf, -np.inf)
+        self._grow()
+        u_even = self.band.values[ub] - self.band.radius[ub]  # a lower bound of u
+        use_in = (d >= self.min_wall - m) & (d <= k + m) & (u_even <= reach_in)
+        use_out = (d >= k - m) & (u_even <= reach_out)
+        cand = use_in | use_out
+        todo = cand & np.isnan(self.u[ub])
+        r, c = np.nonzero(todo)
+        if len(r):
+            pts = eng.lattice.grid.node_points(eng.lattice.corners(blocks[r]) + _local(c))
+            v, f = eng._inner_arrays
+            uu, foot = _native().unsigned_distance(v, f, pts, default_threads(), True)
+            _, nearest = self.kdtree.query(foot)
+            n = eng.inner_normals[nearest]
+            along = ((pts - foot) * n).sum(axis=1)
+            interior = along**2 >= 0.99 * uu**2
+            self.u[ub[r], c] = uu
+            self.s[ub[r], c] = np.where(interior, np.sign(along) * uu, along)
+            self.lateral[ub[r], c] = np.where(interior, 0.0, np.sqrt(np.maximum(uu**2 - along**2, 0.0)))
+            self.wall[ub[r], c] = eng.inner_wall[nearest]
+        u = self.u[ub]
+        keep = cand & ((use_in & (u <= reach_in)) | (use_out & (u <= reach_out)))
+        r, c = np.nonzero(keep)
+        sl = ub[r]
+        return r, c, self.s[sl, c].astype(np.float64), self.lateral[sl, c].astype(np.float64), self.wall[sl, c].astype(np.float64)
+
+    @staticmethod
+    def slab(s: np.ndarray, lateral: np.ndarray, lo: np.ndarray | float, hi: np.ndarray | float) -> np.ndarray:
+        """Signed distance to the sweep of I between heights lo < hi (negative inside)."""
+        e = np.maximum(lo - s, s - hi)
+        return np.where(lateral > 0, np.sqrt(lateral**2 + np.maximum(e, 0.0) ** 2), e)
+
+
+def exact_signed_distance(solid: _Surface, points: np.ndarray) -> np.ndarray:
+    """Signed distance to a closed solid (negative inside), CGAL AABB tree + Side_of_triangle_mesh."""
+    d = solid.distances(points)
+    return np.where(solid.inside(points), -d, d)
+
+
+def _local(c: np.ndarray) -> np.ndarray:
+    from ..band import LOCAL
+
+    return LOCAL[c]
+
+
+class CgalEngine:
+    """Exact-geometry engine; ``surrogate(k)`` is cheap, ``build(k)`` is the full mesh.
+
+    Parameters
+    ----------
+    inputs : VesselInputs
+    resolution : int
+        Cells along the longest side of S's bounding box (the paper's r).
+    """
 
     name = "cgal"
 
     def __init__(self, inputs: VesselInputs, resolution: int):
-        inputs = dataclasses.replace(inputs, cap_method="cgal")
-        self._exact = None
-        # The surrogate reads the constraint solids through the (fast) voxel
-        # distance; its bias against the full build is corrected by the solver.
-        self._surrogate_mode = False
-        super().__init__(inputs, resolution)
+        self.timings: dict[str, float] = {}
         t = time.perf_counter()
-        self._exact = np.zeros(self.grid.shape, dtype=bool)
-        surf = inputs.distance_surface
-        self._dist_vertices = np.ascontiguousarray(surf.vertices, dtype=np.float64)
-        self._dist_faces = np.ascontiguousarray(surf.faces, dtype=np.int64)
+        inputs = dataclasses.replace(inputs, cap_method="cgal")
+        self.inputs = inputs
+        self.resolution = int(resolution)
+        lo, hi = inputs.shell.bounds
+        self.grid = grid = Grid.around(lo, hi, resolution, PAD_CELLS)
+        self.lattice = lat = BlockLattice(grid)
+        h = self.h = grid.spacing
+        self.margin = EXACT_BAND_CELLS * h
+        self.distance_surface = _Surface(inputs.distance_surface, closed=False)
+        self.band = BandDistance(lat, self.distance_surface.distances)
+        centres = lat.centres()
+        self.block_d = self.distance_surface.distances(centres)
+        self._tick("distance_field", t)
+
+        t = time.perf_counter()
+        self.exterior_hull = _Surface(inputs.exterior_hull, closed=True)
+        shell_hull = inputs.shell_hull
+        self._hull_arrays = _arrays(shell_hull)
+        self.shell_hull = to_manifold(shell_hull, what="shell S with its openings capped")
+        self.hull_volume = float(self.shell_hull.volume())
+        # A block farther from B_inner's boundary than its half-diagonal is all on one side.
+        self.block_inside = self.exterior_hull.inside(centres)
+        self.block_mixed = self.exterior_hull.distances(centres) <= lat.radius
+        self._node_inside = np.zeros((0, NODES**3), dtype=bool)
+        self._node_inside_done = np.zeros((0, NODES**3), dtype=bool)
+        inner_blocks = self.block_inside | self.block_mixed
+        self.k_max = float(self.block_d[inner_blocks].max() + lat.radius) if inner_blocks.any() else h
+        self._tick("inside_mask", t)
+
+        t = time.perf_counter()
+        self._setup_mouth()
+        self._tick("openings", t)
+
+        t = time.perf_counter()
+        self.inner = inputs.inner
+        self.block_inner_d = None
         if self.inner is not None:
+            self.inner_normals = inner_patch_normals(self.inner)
+            self._inner_arrays = _arrays(self.inner)
             # Exact local wall thickness at I.
-            self.inner_wall = exact_distance(self._dist_vertices, self._dist_faces, self.inner.vertices)
-        shell_hull = self.inputs.shell_hull
-        self._hull_vertices = np.ascontiguousarray(shell_hull.vertices, dtype=np.float64)
-        self._hull_faces = np.ascontiguousarray(shell_hull.faces, dtype=np.int64)
+            self.inner_wall = self.distance_surface.distances(self.inner.vertices)
+            self.inner_field = InnerPatchField(self)
+            self.block_inner_d = self.inner_field.surface.distances(centres)
         self._tick("constraints_setup", t)
+        self.connect_method = "cgal-corefinement"
+        self._fields: dict[float, tuple] = {}
 
-    # --- exact geometry in place of voxels -------------------------------------------------
-    def _inside(self, mesh, grid: Grid) -> np.ndarray:
-        flags = _native().points_inside(
-            np.ascontiguousarray(mesh.vertices, dtype=np.float64),
-            np.ascontiguousarray(mesh.faces, dtype=np.int64),
-            grid.all_points(),
-            default_threads(),
-        )
-        return flags.reshape(grid.shape)
+    def _tick(self, stage: str, t0: float) -> None:
+        self.timings[stage] = self.timings.get(stage, 0.0) + time.perf_counter() - t0
 
-    def _surface_distance(self, mesh, grid: Grid, return_nearest: bool = False):
-        """Distance to a surface on a (sub-)grid, exact within a few cells of it."""
-        approx, nearest = voxel_distance(mesh.vertices, mesh.faces, grid, return_nearest=True)
-        near = approx <= 2 * EXACT_BAND_CELLS * self.grid.spacing
-        d, closest = _native().unsigned_distance(
-            np.ascontiguousarray(mesh.vertices, dtype=np.float64),
-            np.ascontiguousarray(mesh.faces, dtype=np.int64),
-            grid.all_points()[near.ravel()],
-            default_threads(),
-            True,
-        )
-        approx[near] = d
-        nearest[near] = closest
-        return (approx, nearest) if return_nearest else approx
+    # --- the mouth: chimney above the caps and the guard along S ------------------------------
+    def _setup_mouth(self) -> None:
+        """Nodes above each opening cap that carry the cavity through it, and the shell guard.
 
-    def _extrude(self, offsets: np.ndarray) -> trimesh.Trimesh:
-        v, f = _native().extrude(
-            np.ascontiguousarray(self.inner.vertices, dtype=np.float64),
-            np.ascontiguousarray(self.inner.faces, dtype=np.int64),
-            np.ascontiguousarray(offsets, dtype=np.float64),
-        )
-        return trimesh.Trimesh(v, f, process=False)
+        As in the voxel engine: a chimney node takes the cavity field 1.5 cells
+        below the cap (its "proxy" point), so the cavity crosses the cap
+        transversally; the guard keeps the cavity a cell off S's own faces.
+        """
+        inputs, grid, lat, h = self.inputs, self.grid, self.lattice, self.h
+        caps = inputs.opening_caps
+        cv, cf = _arrays(caps)
+        box, sub = grid.sub_box(caps.bounds[0], caps.bounds[1], int(CHIMNEY_CELLS) + 3)
+        start = np.array([b.start for b in box])
+        pts = sub.all_points()
+        d_cap, near_cap = _native().unsigned_distance(cv, cf, pts, default_threads(), True)
+        near = d_cap <= CHIMNEY_CELLS * h
+        shell = _Surface(inputs.shell, closed=False)
+        shell_hull = _Surface(inputs.shell_hull, closed=True)
+        d_shell_near = shell.distances(pts[near])
+        inside_near = shell_hull.inside(pts[near])
+        chim = (d_cap[near] < d_shell_near) & (~inside_near | (d_cap[near] < h))
+        rows = np.flatnonzero(near)[chim]
+        if len(rows) == 0:
+            raise RuntimeError("no grid node lies above the mouth; increase the resolution")
+        nodes = np.stack(np.unravel_index(rows, sub.shape), axis=1) + start
+        normals, centroids = opening_cap_frames(inputs)
+        p = near_cap[rows]
+        which = np.argmin(np.linalg.norm(p[:, None, :] - centroids[None, :, :], axis=2), axis=1)
+        proxy = p - 1.5 * h * normals[which]
+        self.chimney_proxy = proxy
+        self.chimney_proxy_d = self.distance_surface.distances(proxy)
+        self.chimney_proxy_inside = self.exterior_hull.inside(proxy)
+        self.chimney_pairs = lat.blocks_of_nodes(nodes)
 
-    def _signed_distance(self, solid: trimesh.Trimesh):
-        """Signed distance of a constraint solid on its sub-box, exact near its surface."""
-        if self._surrogate_mode:
-            return super()._signed_distance(solid)
-        box, sub = self.grid.sub_box(solid.bounds[0], solid.bounds[1], 3)
-        approx = voxel_distance(solid.vertices, solid.faces, sub)
-        inside = self._inside(solid, sub)
-        near = approx <= EXACT_BAND_CELLS * self.grid.spacing
-        pts = sub.all_points()[near.ravel()]
-        approx[near] = exact_distance(solid.vertices, solid.faces, pts)
-        return box, np.where(inside, -approx, approx)
+        # Guard: nodes of the sub-box within two cells of S (blocks near S first).
+        sub_blocks = np.unique(np.ravel_multi_index(tuple(np.clip(
+            (np.stack(np.unravel_index(np.arange(sub.n_nodes), sub.shape), axis=1) + start) // BLOCK,
+            0, np.asarray(lat.shape) - 1).T), lat.shape))
+        d_blk = shell.distances(lat.centres(sub_blocks))
+        cand = sub_blocks[d_blk <= lat.radius + 2 * h]
+        gnodes = (lat.corners(cand)[:, None, :] + _local(np.arange(NODES**3))[None]).reshape(-1, 3)
+        inbox = np.all((gnodes >= start) & (gnodes < start + np.asarray(sub.shape)), axis=1)
+        gnodes = np.unique(gnodes[inbox], axis=0)
+        d_g = shell.distances(grid.node_points(gnodes)) - SHELL_GUARD_CELLS * h
+        keep = d_g < h
+        self.guard_values = d_g[keep].astype(np.float32)
+        self.guard_pairs = lat.blocks_of_nodes(gnodes[keep])
+        self.forced_blocks = np.unique(np.concatenate([self.chimney_pairs[0], self.guard_pairs[0]]))
 
-    def _refine_distance(self, k: float) -> None:
-        """Exact D_E at the inside nodes within the band around D_E = k (cached)."""
-        if self._exact is None:
-            return
-        h = self.grid.spacing
-        need = self.inside_e & ~self._exact & (np.abs(self.distance_e - k) <= EXACT_BAND_CELLS * h)
-        idx = np.flatnonzero(need)
-        if len(idx):
-            pts = self.grid.node_points(np.stack(np.unravel_index(idx, self.grid.shape), axis=1))
-            self.distance_e.ravel()[idx] = exact_distance(self._dist_vertices, self._dist_faces, pts)
-            self._exact.ravel()[idx] = True
+    # --- the cavity field on the active blocks --------------------------------------------------
+    def _out_depth(self, k: float) -> np.ndarray:
+        # I_out reaches from I to the offset wall, else a floor patch thicker than k floats free.
+        return np.maximum(self.inner_wall - k, 0.0) + 2.0 * self.h
+
+    def active_blocks(self, k: float) -> np.ndarray:
+        lat, m = self.lattice, self.margin
+        r = lat.radius
+        d = self.block_d
+        outside = ~self.block_inside & ~self.block_mixed
+        near = np.abs(d - k) <= r + m
+        near |= self.block_mixed & (d + r >= k - m)
+        if self.inner is not None:
+            reach = max(k, float(self._out_depth(k).max())) + m
+            near |= self.block_inner_d <= r + reach
+        act = near & ~outside
+        act[self.forced_blocks] = True
+        return np.flatnonzero(act)
+
+    def _inside_of(self, blocks: np.ndarray, slots: np.ndarray, d: np.ndarray, k: float) -> np.ndarray:
+        """B_inner at the nodes of ``blocks``, tested where the node could be cavity (cached)."""
+        if len(self._node_inside) < len(self.band.values):
+            grow = len(self.band.values) - len(self._node_inside)
+            self._node_inside = np.concatenate([self._node_inside, np.zeros((grow, NODES**3), bool)])
+            self._node_inside_done = np.concatenate([self._node_inside_done, np.zeros((grow, NODES**3), bool)])
+        mixed = self.block_mixed[blocks]
+        uniform = slots[~mixed]
+        self._node_inside[uniform] = self.block_inside[blocks[~mixed]][:, None]
+        self._node_inside_done[uniform] = True
+        # Below k - margin a node is wall whichever side of B_inner it is on.
+        need = mixed[:, None] & ~self._node_inside_done[slots] & (d >= k - 2 * self.margin)
+        r, c = np.nonzero(need)
+        if len(r):
+            pts = self.grid.node_points(self.lattice.corners(blocks[r]) + _local(c))
+            self._node_inside[slots[r], c] = self.exterior_hull.inside(pts)
+            self._node_inside_done[slots[r], c] = True
+        return self._node_inside[slots] & self._node_inside_done[slots]
+
+    def _constraint_solids(self, k: float) -> tuple[_Surface, _Surface]:
+        n = _native()
+        v, f = self._inner_arrays
+        solids = []
+        for offsets in (self.inner_normals * k, self.inner_normals * -self._out_depth(k)[:, None]):
+            sv, sf = n.extrude(v, f, np.ascontiguousarray(offsets, dtype=np.float64))
+            solids.append(_Surface(trimesh.Trimesh(sv, sf, process=False), closed=True))
+        return solids[0], solids[1]
+
+    def _apply_constraints(self, k, blocks, d, g, proxy, exact: bool):
+        """Eq. 3, D_new = max(min(D(k), D_out), -D_in), at the nodes I can reach."""
+        lat, m = self.lattice, self.margin
+        out_depth = self._out_depth(k)
+        reach = max(k, float(out_depth.max())) + m
+        sel = np.flatnonzero(self.block_inner_d[blocks] <= lat.radius + reach)
+        if len(sel) == 0:
+            return g, proxy
+        r_, cols, s_, l_, wall = self.inner_field.node_params(blocks[sel], d[sel], k, k + m, float(out_depth.max()) + m)
+        rows = sel[r_]
+        h = self.h
+        sd_in = InnerPatchField.slab(s_, l_, 0.0, k)
+        sd_out = InnerPatchField.slab(s_, l_, -(np.maximum(wall - k, 0.0) + 2.0 * h), 0.0)
+        if exact:
+            # Near the solids' surfaces, exact distances to the PMP::extrude_mesh solids.
+            i_in, i_out = self._constraint_solids(k)
+            pts = None
+            g_rows = g[rows, cols]
+            # Only where the result can be near zero: a max with I_in where D(k) is
+            # not already above the band, a min with I_out where it is not below it.
+            for sd, solid, matters in ((sd_in, i_in, g_rows <= m), (sd_out, i_out, g_rows >= -m)):
+                near = np.flatnonzero((np.abs(sd) <= 2 * m) & matters)
+                if len(near):
+                    if pts is None:
+                        pts = lat.grid.node_points(lat.corners(blocks[rows]) + _local(cols))
+                    sd[near] = exact_signed_distance(solid, pts[near])
+            p_in, p_out = exact_signed_distance(i_in, self.chimney_proxy), exact_signed_distance(i_out, self.chimney_proxy)
+        else:
+            p_in = np.full(len(proxy), np.inf)
+            p_out = np.full(len(proxy), np.inf)
+        vals = g[rows, cols]
+        g[rows, cols] = np.maximum(np.minimum(vals, sd_out), -sd_in)
+        proxy = np.maximum(np.minimum(proxy, p_out), -p_in)
+        return g, proxy
+
+    def field(self, k: float, exact: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The cavity field for wall offset k: (active blocks, their node values, constant per block).
+
+        ``exact``: constraint distances near the solids from the extruded
+        meshes (full builds) rather than the k-parametric ones (surrogate).
+
+        Positive in the cavity. Node values are (n, NODES³) float32; inactive
+        blocks take ``constant`` (+h cavity, -h wall or outside).
+        """
+        if (k, exact) in self._fields:
+            return self._fields[(k, exact)]
+        lat, h, m = self.lattice, self.h, self.margin
+        t = time.perf_counter()
+        blocks = self.active_blocks(k)
+        slots = self.band.ensure(blocks, k - m, k + m)
+        d = self.band.values[slots]
+        self._tick("distance_field", t)
+        t = time.perf_counter()
+        inside = self._inside_of(blocks, slots, d, k)
+        self._tick("inside_mask", t)
+        t = time.perf_counter()
+        g = np.where(inside, offset_field(d, k), -h).astype(np.float32)
+        self._tick("offset", t)
+        t = time.perf_counter()
+        proxy = offset_field(self.chimney_proxy_d, k)
+        if self.inner is not None:
+            g, proxy = self._apply_constraints(k, blocks, d, g, proxy, exact)
+        self._tick("constraints", t)
+        t = time.perf_counter()
+        proxy = np.where(self.chimney_proxy_inside, proxy, -h)
+        row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
+        row_of_block[blocks] = np.arange(len(blocks))
+        pb, pl, pr = self.chimney_pairs
+        g[row_of_block[pb], pl] = proxy[pr]
+        gb, gl, gr = self.guard_pairs
+        rows = row_of_block[gb]
+        g[rows, gl] = np.minimum(g[rows, gl], self.guard_values[gr])
+        constant = np.full(lat.n_blocks, -h, dtype=np.float32)
+        deep = ~self.block_mixed & self.block_inside & (self.block_d - lat.radius > k + m)
+        constant[deep] = h
+        self._tick("cavity_mask", t)
+        out = (blocks, g, constant)
+        self._fields = {(k, exact): out}  # one k at a time: the solver moves on
+        return out
 
     # --- volumes ------------------------------------------------------------------------------
     def surrogate(self, k: float) -> float:
-        """Cheap V(k) in mm³: marching cubes of the same field and an exact boolean."""
-        self._surrogate_mode = True
-        try:
-            g = self.cavity_field(k)
-        finally:
-            self._surrogate_mode = False
+        """Cheap V(k) in mm³: the shell minus the cell-fraction volume of the cavity field."""
+        blocks, g, constant = self.field(k)
         t = time.perf_counter()
-        cavity = marching_cubes_surface(g, self.grid)
-        result = self.shell_hull - to_manifold(cavity, what="cavity isosurface")
+        h = self.h
+        frac = np.clip(0.5 + g[:, OWN] / h, 0.0, 1.0)
+        deep = constant > 0
+        deep[blocks] = False
+        cavity = h**3 * (float(frac.sum(dtype=np.float64)) + BLOCK**3 * int(deep.sum()))
         self._tick("surrogate", t)
-        return float(result.volume())
+        return self.hull_volume - cavity
 
     def build(self, k: float) -> Connected:
         """The full vessel for wall offset k: Mesh_3 cavity, CGAL corefinement with the shell."""
-        g = self.cavity_field(k)
+        blocks, g, constant = self.field(k, exact=True)
         t = time.perf_counter()
-        cavity = self.mesh_cavity(g)
+        cavity = self.mesh_cavity(blocks, g, constant)
         self._tick("isosurface", t)
         t = time.perf_counter()
+        hv, hf = self._hull_arrays
         try:
-            v, f = _native().difference(self._hull_vertices, self._hull_faces, cavity.vertices, cavity.faces)
+            v, f = _native().difference(hv, hf, cavity.vertices, cavity.faces)
             # Kept as CGAL built it: S's vertices and triangles stay exactly as given.
             result = largest_mesh_part(trimesh.Trimesh(v, f, process=False), what="CGAL corefinement result")
             self.connect_method = "cgal-corefinement"
@@ -172,14 +454,35 @@ class CgalEngine(VoxelEngine):
         self._tick("connect_repair", t)
         return result
 
-    def mesh_cavity(self, g: np.ndarray) -> trimesh.Trimesh:
-        """Closed cavity surface of {g > 0} by CGAL Mesh_3, on the sub-grid that holds it."""
-        h = self.grid.spacing
-        pos = np.argwhere(g > 0)
-        lo = np.maximum(pos.min(axis=0) - 2, 0)
-        hi = np.minimum(pos.max(axis=0) + 3, np.asarray(self.grid.shape))
-        sub = np.ascontiguousarray(g[lo[0] : hi[0], lo[1] : hi[1], lo[2] : hi[2]], dtype=np.float64)
-        origin = np.asarray(self.grid.origin) + h * lo
-        v, f = _native().isosurface(sub, origin, h, FACET_SIZE_CELLS * h, FACET_DISTANCE_CELLS * h, FACET_ANGLE_DEG, 1e-6)
-        return trimesh.Trimesh(v, f, process=False)
-
+    def mesh_cavity(self, blocks: np.ndarray, g: np.ndarray, constant: np.ndarray) -> trimesh.Trimesh:
+        """Closed cavity surface of {g > 0} by CGAL Mesh_3, its parts that reach the mouth only."""
+        lat, h = self.lattice, self.h
+        slot = np.full(lat.n_blocks, -1, dtype=np.int32)
+        slot[blocks] = np.arange(len(blocks), dtype=np.int32)
+        pos = np.union1d(blocks, np.flatnonzero(constant > 0))
+        corners = lat.corners(pos)
+        lo = self.grid.node_points(corners.min(axis=0) - 1)
+        hi = self.grid.node_points(corners.max(axis=0) + BLOCK + 1)
+        centre = 0.5 * (lo + hi)
+        radius = 0.5 * float(np.linalg.norm(hi - lo)) + h
+        v, f = _native().isosurface_blocks(
+            slot.reshape(lat.shape),
+            constant.reshape(lat.shape),
+            g.reshape(len(blocks), NODES, NODES, NODES),
+            np.asarray(self.grid.origin),
+            h,
+            centre,
+            radius,
+            facet_size_cells(self.resolution) * h,
+            FACET_DISTANCE_CELLS * h,
+            FACET_ANGLE_DEG,
+            1e-6,
+        )
+        cavity = trimesh.Trimesh(v, f, process=False)
+        # Enclosed voids hold no liquid: keep the parts that pass through the mouth.
+        parts = cavity.split(only_watertight=False)
+        if len(parts) > 1:
+            keep = [p for p in parts if not self.exterior_hull.inside(p.vertices).all()]
+            if keep:
+                cavity = trimesh.util.concatenate(keep) if len(keep) > 1 else keep[0]
+        return cavity

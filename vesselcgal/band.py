@@ -1,0 +1,216 @@
+"""Narrow-band storage of node fields: blocks of 8³ cells, only where needed.
+
+The CGAL engine never holds a dense r³ array. The grid is tiled by blocks of
+``BLOCK`` cells per side; a block is *active* when the zero set of the cavity
+field can pass through it, and only active blocks keep their (BLOCK+1)³ node
+values. Every other block is one constant whose sign is known from a
+Lipschitz bound: a distance field changes by at most the distance moved, so
+the exact distance d at a block's centre bounds every node of the block to
+[d - ρ, d + ρ], ρ being the block's half-diagonal.
+
+Inside an active block the exact distances are computed where they decide
+the field: first on a lattice of spacing 4h, then on the spacing-2h lattice
+and last on every node, each only when its parent on the coarser lattice
+(with the parent's own uncertainty) does not already prove it to lie outside
+the band of interest. A node left out keeps its parent's value and the
+radius of its uncertainty. Memory and work
+are therefore O(band), not O(r³).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .grid import Grid
+
+#: Cells per block side.
+BLOCK = 8
+#: Nodes per block side (shared with the neighbouring blocks).
+NODES = BLOCK + 1
+
+
+def _local_offsets() -> np.ndarray:
+    i = np.arange(NODES)
+    return np.stack(np.meshgrid(i, i, i, indexing="ij"), axis=-1).reshape(-1, 3)
+
+
+#: Local (i, j, k) of the nodes of a block, in C order of its (NODES,)*3 array.
+LOCAL = _local_offsets()
+#: Nodes with all local indices even: the spacing-2 lattice.
+EVEN = np.all(LOCAL % 2 == 0, axis=1)
+#: Nodes with all local indices multiples of 4: the spacing-4 lattice, always exact.
+COARSE = np.all(LOCAL % 4 == 0, axis=1)
+#: For every node, the flat local index of its even "parent" (indices rounded down to even).
+PARENT = np.ravel_multi_index(tuple((LOCAL - LOCAL % 2).T), (NODES,) * 3)
+#: Distance from a node to its parent, in cells (0, 1, √2 or √3).
+PARENT_CELLS = np.sqrt((LOCAL % 2).sum(axis=1)).astype(np.float64)
+#: For even nodes, the coarse parent (indices rounded down to multiples of 4) and its distance.
+COARSE_PARENT = np.ravel_multi_index(tuple((LOCAL - LOCAL % 4).T), (NODES,) * 3)
+COARSE_PARENT_CELLS = np.sqrt(((LOCAL % 4) ** 2).sum(axis=1)).astype(np.float64)
+#: Refinement levels after the coarse lattice: (nodes, their parents, distance in cells).
+LEVELS = (
+    (np.flatnonzero(EVEN & ~COARSE), COARSE_PARENT, COARSE_PARENT_CELLS),
+    (np.flatnonzero(~EVEN), PARENT, PARENT_CELLS),
+)
+#: Nodes a block owns for volume sums (its far faces belong to the next block).
+OWN = np.all(LOCAL < BLOCK, axis=1)
+
+
+class BlockLattice:
+    """The block tiling of a grid.
+
+    Parameters
+    ----------
+    grid : Grid
+        The node grid; blocks may reach past its last nodes (those points are
+        just further out, which is harmless).
+    """
+
+    def __init__(self, grid: Grid):
+        self.grid = grid
+        self.h = grid.spacing
+        self.shape = tuple(int(math.ceil((n - 1) / BLOCK)) for n in grid.shape)
+        self.n_blocks = int(np.prod(self.shape))
+        #: Half-diagonal of a block (mm): the Lipschitz radius around its centre.
+        self.radius = math.sqrt(3.0) * 0.5 * BLOCK * self.h
+
+    def corners(self, blocks: np.ndarray) -> np.ndarray:
+        """Node index (n, 3) of each block's first node."""
+        return np.stack(np.unravel_index(np.asarray(blocks, dtype=np.int64), self.shape), axis=1) * BLOCK
+
+    def centres(self, blocks: np.ndarray | None = None) -> np.ndarray:
+        """Centre points (n, 3) of the given blocks (all when None)."""
+        if blocks is None:
+            blocks = np.arange(self.n_blocks)
+        return self.grid.node_points(self.corners(blocks) + 0.5 * BLOCK)
+
+    def points(self, blocks: np.ndarray, local: np.ndarray | None = None) -> np.ndarray:
+        """Positions (n * m, 3) of the local nodes ``local`` (flat indices, default all) of each block."""
+        sel = LOCAL if local is None else LOCAL[local]
+        idx = self.corners(blocks)[:, None, :] + sel[None, :, :]
+        return self.grid.node_points(idx.reshape(-1, 3))
+
+    def blocks_of_nodes(self, nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every (block, flat local index, node row) holding the given nodes (n, 3).
+
+        A node on a block face is shared by up to eight blocks; values written
+        there must be written in all of them.
+        """
+        nodes = np.asarray(nodes, dtype=np.int64)
+        rows, blocks, locals_ = [], [], []
+        for dx in (0, 1):
+            for dy in (0, 1):
+                for dz in (0, 1):
+                    d = np.array([dx, dy, dz])
+                    b = nodes // BLOCK - d
+                    loc = nodes - b * BLOCK
+                    ok = np.all((b >= 0) & (b < np.asarray(self.shape)) & (loc <= BLOCK), axis=1)
+                    # A shift is only a different block where the node sits on its face.
+                    ok &= np.all((d == 0) | (nodes % BLOCK == 0), axis=1)
+                    r = np.flatnonzero(ok)
+                    rows.append(r)
+                    blocks.append(np.ravel_multi_index(tuple(b[r].T), self.shape))
+                    locals_.append(np.ravel_multi_index(tuple(loc[r].T), (NODES,) * 3))
+        return np.concatenate(blocks), np.concatenate(locals_), np.concatenate(rows)
+
+
+class BandDistance:
+    """Exact distances to a surface at the nodes of active blocks, computed lazily.
+
+    Parameters
+    ----------
+    lattice : BlockLattice
+    distances : callable
+        ``distances(points (n, 3)) -> (n,)`` exact distances (a CGAL AABB tree).
+    """
+
+    def __init__(self, lattice: BlockLattice, distances):
+        self.lattice = lattice
+        self._distances = distances
+        self.slot = np.full(lattice.n_blocks, -1, dtype=np.int64)
+        self.values = np.zeros((0, NODES**3), dtype=np.float32)
+        #: Uncertainty of each value: 0 where exact, else D lies in [value - radius, value + radius].
+        self.radius = np.zeros((0, NODES**3), dtype=np.float32)
+        #: Per slot, the distance interval in which every node is exact.
+        self.covered = np.zeros((0, 2), dtype=np.float64)
+        self.block_of_slot = np.zeros(0, dtype=np.int64)
+        self.n_slots = 0
+        self.queries = 0
+
+    def _grow(self, n_new: int) -> None:
+        n = len(self.values)
+        if self.n_slots + n_new <= n:
+            return
+        cap = max(self.n_slots + n_new, 2 * n, 64)
+        self.values = np.concatenate([self.values, np.zeros((cap - n, NODES**3), np.float32)])
+        self.radius = np.concatenate([self.radius, np.zeros((cap - n, NODES**3), np.float32)])
+        self.covered = np.concatenate([self.covered, np.zeros((cap - n, 2))])
+        self.block_of_slot = np.concatenate([self.block_of_slot, np.zeros(cap - n, np.int64)])
+
+    def ensure(self, blocks: np.ndarray, lo: float, hi: float) -> np.ndarray:
+        """Make every node of ``blocks`` exact where its distance may lie in [lo, hi]; return their slots."""
+        blocks = np.asarray(blocks, dtype=np.int64)
+        new = blocks[self.slot[blocks] < 0]
+        if len(new):
+            self._add(new, lo, hi)
+        slots = self.slot[blocks]
+        cov = self.covered[slots]
+        stale = (cov[:, 0] > lo) | (cov[:, 1] < hi)
+        if stale.any():
+            s = slots[stale]
+            self._refine(s, np.minimum(cov[stale, 0], lo), np.maximum(cov[stale, 1], hi))
+        return slots
+
+    def _add(self, blocks: np.ndarray, lo: float, hi: float) -> None:
+        n0 = self.n_slots
+        self._grow(len(blocks))
+        slots = np.arange(n0, n0 + len(blocks))
+        self.slot[blocks] = slots
+        self.block_of_slot[slots] = blocks
+        self.n_slots = n0 + len(blocks)
+        coarse = np.flatnonzero(COARSE)
+        for part in np.array_split(np.arange(len(blocks)), max(1, len(blocks) // 2048)):
+            d = self._distances(self.lattice.points(blocks[part], coarse))
+            self.queries += len(d)
+            self.values[np.ix_(slots[part], coarse)] = d.reshape(len(part), -1)
+            self.radius[np.ix_(slots[part], coarse)] = 0.0
+        self.radius[np.ix_(slots, np.flatnonzero(~COARSE))] = np.inf
+        self.covered[slots] = (np.inf, -np.inf)
+        self._refine(slots, np.full(len(slots), lo), np.full(len(slots), hi))
+
+    @property
+    def exact(self) -> np.ndarray:
+        return self.radius == 0
+
+    def _refine(self, slots: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
+        h = self.lattice.h
+        for part in np.array_split(np.arange(len(slots)), max(1, len(slots) // 2048)):
+            s = slots[part]
+            vals = self.values[s]
+            rad = self.radius[s]
+            lo_p, hi_p = lo[part, None], hi[part, None]
+            for nodes, parents, cells in LEVELS:
+                pv = vals[:, parents[nodes]]
+                pr = rad[:, parents[nodes]] + (cells[nodes] * h)[None, :]
+                open_ = rad[:, nodes] > 0
+                need = open_ & (pv + pr >= lo_p) & (pv - pr <= hi_p)
+                skip = open_ & ~need
+                sub_v = vals[:, nodes]
+                sub_r = rad[:, nodes]
+                sub_v[skip] = pv[skip]
+                sub_r[skip] = pr[skip]
+                r, c = np.nonzero(need)
+                if len(r):
+                    idx = self.lattice.corners(self.block_of_slot[s[r]]) + LOCAL[nodes[c]]
+                    d = self._distances(self.lattice.grid.node_points(idx))
+                    self.queries += len(d)
+                    sub_v[r, c] = d
+                    sub_r[r, c] = 0.0
+                vals[:, nodes] = sub_v
+                rad[:, nodes] = sub_r
+            self.values[s] = vals
+            self.radius[s] = rad
+            self.covered[s, 0] = lo[part]
+            self.covered[s, 1] = hi[part]
