@@ -39,3 +39,22 @@ def test_reports_no_progress_on_a_jump():
 def test_reports_max_iterations():
     res = solve_wall_offset(shell_volume, shell_volume(3.0), epsilon=1e-15, k_min=0.1, k_max=49.0, k_start=5.0, max_iterations=4)
     assert not res.converged and len(res.iterations) == 4
+
+
+def test_nlopt_root_stops_at_the_tolerance_and_reports_its_code():
+    from vesselcgal.solver import bracket_root, nlopt_root
+
+    f = lambda k: k**3 + k - 10.0  # noqa: E731  root at k = 2
+    lo, flo, hi, fhi = bracket_root(f, 0.5, k_min=0.01, k_max=50.0, slope=1.0)
+    assert lo <= 2.0 <= hi and flo <= 0 <= fhi
+    k, fk, code = nlopt_root(f, lo, hi, 0.5 * (lo + hi), tol=1e-6)
+    assert abs(fk) <= 1e-6 and k == pytest.approx(2.0, abs=1e-6)
+    assert code == "STOPVAL_REACHED"
+
+
+def test_bracket_root_names_an_unreachable_target():
+    from vesselcgal.errors import InfeasibleTargetError
+    from vesselcgal.solver import bracket_root
+
+    with pytest.raises(InfeasibleTargetError, match="above the largest"):
+        bracket_root(lambda k: k - 100.0, 1.0, k_min=0.1, k_max=5.0, slope=1.0)

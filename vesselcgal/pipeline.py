@@ -62,7 +62,9 @@ def target_volume(target_volume_cm3: float | None, weight_g: float | None, densi
 
 
 #: Peak bytes per grid node of the dense engines (measured ~60-100; kept on the safe side).
-BYTES_PER_NODE = 120
+#: Peak bytes per grid node: the voxel engine holds dense r³ arrays; the CGAL
+#: engine only its band of blocks (measured: ~750 MB at r = 300, see benchmarks).
+BYTES_PER_NODE = {"voxel": 120, "cgal": 24}
 
 
 def available_memory_bytes() -> int:
@@ -77,13 +79,13 @@ def available_memory_bytes() -> int:
     return 16 * 1024**3
 
 
-def check_memory_budget(bounds: np.ndarray, resolution: int) -> None:
+def check_memory_budget(bounds: np.ndarray, resolution: int, engine: str = "voxel") -> None:
     """Refuse, before any work, a resolution whose grid would not fit in memory."""
     from .engines.voxel import PAD_CELLS
     from .grid import Grid
 
     grid = Grid.around(bounds[0], bounds[1], resolution, PAD_CELLS)
-    need = grid.n_nodes * BYTES_PER_NODE
+    need = grid.n_nodes * BYTES_PER_NODE[engine]
     have = available_memory_bytes()
     if need > 0.8 * have:
         raise BadInputError(
@@ -262,7 +264,7 @@ def reconstruct(
         )
     timings["load"] = time.perf_counter() - t
 
-    check_memory_budget(inputs.shell.bounds, int(resolution))
+    check_memory_budget(inputs.shell.bounds, int(resolution), engine)
     eng = make_engine(engine, inputs, int(resolution))
     h = eng.grid.spacing
     builds: dict[float, Any] = {}

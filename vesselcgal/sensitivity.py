@@ -385,7 +385,7 @@ def density_sensitivity(
             f"every target volume ({min(targets):.4g} to {max(targets):.4g} cm³) exceeds the volume enclosed "
             f"by the shell, {hull_cm3:.4g} cm³: are the units {units}, the weight and the densities right?"
         )
-    check_memory_budget(inputs.shell.bounds, int(resolution))
+    check_memory_budget(inputs.shell.bounds, int(resolution), engine)
     eng = _make_engine(engine, inputs, int(resolution))
     h = eng.grid.spacing
     area = float(inputs.exterior.area)

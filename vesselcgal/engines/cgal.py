@@ -418,6 +418,7 @@ class CgalEngine:
         self._tick("cavity_mask", t)
         out = (blocks, g, constant)
         self._fields = {(k, exact): out}  # one k at a time: the solver moves on
+        self._field_inside = inside
         return out
 
     # --- volumes ------------------------------------------------------------------------------
@@ -426,7 +427,8 @@ class CgalEngine:
         blocks, g, constant = self.field(k)
         t = time.perf_counter()
         h = self.h
-        frac = np.clip(0.5 + g[:, OWN] / h, 0.0, 1.0)
+        # Inside B_inner only: the chimney above the mouth is not part of the vessel.
+        frac = np.clip(0.5 + g[:, OWN] / h, 0.0, 1.0) * self._field_inside[:, OWN]
         deep = constant > 0
         deep[blocks] = False
         cavity = h**3 * (float(frac.sum(dtype=np.float64)) + BLOCK**3 * int(deep.sum()))

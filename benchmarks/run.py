@@ -1,0 +1,204 @@
+"""Benchmark: the CGAL engine against the voxel reference, in one run.
+
+Every generated vessel (and the real closed scans, interior cut away as in
+the tests) is reconstructed by both engines at each resolution, each run in
+a fresh subprocess so that its peak memory is its own. Then one vessel is
+reconstructed by the CGAL engine at increasing r for the scaling table.
+
+    python -m benchmarks.run                       # everything (long: the voxel engine at r = 300)
+    python -m benchmarks.run --quick               # 3 vessels, r = 150, scaling up to 300
+    python -m benchmarks.run --out benchmarks/results
+
+Prints the tables and writes ``bench.md`` and ``bench.json`` into ``--out``.
+Seconds are wall-clock, load to written report; ratio = voxel s / cgal s.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+SCANS = ("coffeemug_closed_scan.ply", "room_essentials_mug_closed_scan.ply")
+SCALING = (100, 200, 300, 450, 600)
+
+
+def _scans_dir() -> Path:
+    return Path(__file__).resolve().parents[1].parent / "shared" / "data" / "scans"
+
+
+def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
+    """Input files and target volume (cm³) of a catalogue vessel or a real scan."""
+    import trimesh
+
+    if name.endswith(".ply"):
+        from vesselcgal.prepare import cut_interior
+
+        mesh = trimesh.load(_scans_dir() / name, process=False)
+        mesh.merge_vertices()
+        split = cut_interior(mesh, band_mm=15.0)
+        s, i = workdir / f"{name}.S.ply", workdir / f"{name}.I.ply"
+        split.shell.export(s)
+        split.inner.export(i)
+        return [str(s), str(i)], float(mesh.volume / 1000.0)
+    from vesselcgal.data import build_vessel
+
+    v = build_vessel(name)
+    paths = []
+    for part in ("shell", "inner", "exterior"):
+        m = getattr(v, part)
+        p = workdir / f"{name}.{part}.ply"
+        if m is not None:
+            m.export(p)
+        paths.append(str(p) if m is not None else "")
+    return paths, float(v.info["material_volume_cm3"])
+
+
+def run_one(name: str, engine: str, resolution: int, workdir: Path) -> dict:
+    """One reconstruction in a subprocess: seconds, peak memory, report fields."""
+    paths, target = _inputs(name, workdir)
+    out = workdir / f"{name}.{engine}.{resolution}.ply"
+    cmd = [sys.executable, "-m", "benchmarks.run", "--child", engine, str(resolution), str(target), str(out), *paths]
+    t = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=Path(__file__).resolve().parents[1])
+    wall = time.perf_counter() - t
+    if proc.returncode != 0:
+        return {"vessel": name, "engine": engine, "resolution": resolution, "error": proc.stderr.strip()[-400:]}
+    row = json.loads(proc.stdout.strip().splitlines()[-1])
+    row.update(vessel=name, engine=engine, resolution=resolution, wall_s=wall)
+    return row
+
+
+def _child(argv: list[str]) -> None:
+    """Run inside the subprocess: reconstruct, write, print one JSON line."""
+    engine, resolution, target, out, *paths = argv
+    t = time.perf_counter()
+    import trimesh
+
+    import vesselcgal
+    from vesselcgal.io import write_json, write_mesh
+
+    shell, inner, exterior = (trimesh.load(p, process=False) if p else None for p in (paths + ["", "", ""])[:3])
+    res = vesselcgal.reconstruct(shell, inner, exterior, target_volume_cm3=float(target), resolution=int(resolution), engine=engine)
+    write_mesh(res.mesh, Path(out))
+    write_json(res.report, Path(out).with_suffix(".json"))
+    seconds = time.perf_counter() - t
+    rep = res.report
+    print(json.dumps({
+        "seconds": seconds,
+        "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+        "full_builds": rep.get("full_builds"),
+        "surrogate_evaluations": rep.get("surrogate_evaluations"),
+        "converged": rep["converged"],
+        "valid": rep["valid"],
+        "relative_error": rep["relative_error"],
+        "k_mm": rep["k_mm"],
+        "triangles": len(res.mesh.faces),
+        "stages": rep["timings_s"],
+    }))
+
+
+def _stages(row: dict) -> str:
+    st = row.get("stages", {})
+    groups = {
+        "dist": ("distance_field",), "inside": ("inside_mask",), "constr": ("constraints", "constraints_setup"),
+        "iso": ("isosurface",), "connect": ("connect_repair",), "cap": ("capacity",),
+    }
+    return " ".join(f"{g} {sum(st.get(k, 0.0) for k in keys):.1f}" for g, keys in groups.items())
+
+
+def comparison_table(rows: list[dict]) -> str:
+    lines = ["| vessel | r | cgal s | voxel s | ratio | cgal builds / surrogate | cgal MB | voxel MB | cgal stages (s) | valid |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    by = {(r["vessel"], r["resolution"], r["engine"]): r for r in rows}
+    for (name, res, eng), c in sorted(by.items(), key=lambda x: (x[0][1], x[0][0])):
+        if eng != "cgal":
+            continue
+        v = by.get((name, res, "voxel"), {})
+        if "error" in c:
+            lines.append(f"| {name} | {res} | error: {c['error'][:80]} | | | | | | | |")
+            continue
+        ratio = v["seconds"] / c["seconds"] if "seconds" in v else math.nan
+        lines.append(
+            f"| {name} | {res} | {c['seconds']:.1f} | {v.get('seconds', math.nan):.1f} | {ratio:.1f} | "
+            f"{c['full_builds']} / {c['surrogate_evaluations']} | {c['peak_mb']:.0f} | {v.get('peak_mb', math.nan):.0f} | "
+            f"{_stages(c)} | {c['valid']} / {v.get('valid', '-')} |"
+        )
+    for res in sorted({r["resolution"] for r in rows}):
+        cg = [r["seconds"] for r in rows if r["engine"] == "cgal" and r["resolution"] == res and "seconds" in r]
+        vx = [r["seconds"] for r in rows if r["engine"] == "voxel" and r["resolution"] == res and "seconds" in r]
+        if cg:
+            line = f"\nr = {res}: cgal median {statistics.median(cg):.1f} s, max {max(cg):.1f} s"
+            if vx:
+                line += f"; voxel median {statistics.median(vx):.1f} s; ratio of medians {statistics.median(vx) / statistics.median(cg):.1f}"
+            lines.append(line)
+    return "\n".join(lines)
+
+
+def scaling_table(rows: list[dict]) -> str:
+    lines = ["| r | seconds | peak MB | triangles | full builds |", "|---|---|---|---|---|"]
+    ok = [r for r in rows if "seconds" in r]
+    for r in rows:
+        if "seconds" in r:
+            lines.append(f"| {r['resolution']} | {r['seconds']:.1f} | {r['peak_mb']:.0f} | {r['triangles']} | {r['full_builds']} |")
+        else:
+            lines.append(f"| {r['resolution']} | error: {r['error'][:80]} | | | |")
+    pairs = [(a, b) for a, b in zip(ok, ok[1:])]
+    if pairs:
+        exps = [f"{a['resolution']}→{b['resolution']}: {math.log(b['seconds'] / a['seconds']) / math.log(b['resolution'] / a['resolution']):.2f}" for a, b in pairs]
+        lines.append("\ngrowth exponent of seconds in r: " + ", ".join(exps))
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] == "--child":
+        _child(argv[1:])
+        return 0
+    from vesselcgal.data import catalogue_names
+
+    p = argparse.ArgumentParser(prog="python -m benchmarks.run", description=__doc__.splitlines()[0])
+    p.add_argument("--quick", action="store_true", help="3 vessels at r = 150, scaling up to r = 300")
+    p.add_argument("--resolutions", default=None, help="comma-separated r for the comparison (default 150,300)")
+    p.add_argument("--vessels", default=None, help="comma-separated catalogue names / scan files")
+    p.add_argument("--scaling-vessel", default="mug_handle")
+    p.add_argument("--no-voxel", action="store_true", help="skip the voxel reference (no ratios)")
+    p.add_argument("--out", type=Path, default=Path("benchmarks/results"))
+    a = p.parse_args(argv)
+    resolutions = [int(x) for x in (a.resolutions or ("150" if a.quick else "150,300")).split(",")]
+    vessels = a.vessels.split(",") if a.vessels else (
+        ["cylinder_cup", "mug_handle", "beaker_thick_floor"] if a.quick else [*catalogue_names(), *SCANS])
+    scaling = [r for r in SCALING if not a.quick or r <= 300]
+    engines = ["cgal"] if a.no_voxel else ["cgal", "voxel"]
+    rows, scale_rows = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        for res in resolutions:
+            for name in vessels:
+                for eng in engines:
+                    row = run_one(name, eng, res, work)
+                    rows.append(row)
+                    print(f"{name} r={res} {eng}: " + (f"{row['seconds']:.1f} s" if "seconds" in row else row["error"][:200]), flush=True)
+        for res in scaling:
+            row = run_one(a.scaling_vessel, "cgal", res, work)
+            scale_rows.append(row)
+            print(f"scaling {a.scaling_vessel} r={res}: " + (f"{row['seconds']:.1f} s" if "seconds" in row else row["error"][:200]), flush=True)
+    text = (f"# Benchmark ({time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores)\n\n## CGAL vs voxel\n\n"
+            f"{comparison_table(rows)}\n\n## Scaling ({a.scaling_vessel}, CGAL)\n\n{scaling_table(scale_rows)}\n")
+    print(text)
+    a.out.mkdir(parents=True, exist_ok=True)
+    (a.out / "bench.md").write_text(text)
+    (a.out / "bench.json").write_text(json.dumps({"comparison": rows, "scaling": scale_rows}, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

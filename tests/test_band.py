@@ -1,0 +1,80 @@
+"""The narrow band of blocks: exact where it decides, honest bounds elsewhere."""
+
+import numpy as np
+import pytest
+import trimesh
+
+from vesselcgal._native_loader import load_native
+from vesselcgal.band import BLOCK, LOCAL, NODES, OWN, BandDistance, BlockLattice
+from vesselcgal.grid import Grid
+
+
+@pytest.fixture(scope="module")
+def sphere_setup():
+    sphere = trimesh.creation.icosphere(subdivisions=4, radius=20.0)
+    grid = Grid.around(sphere.bounds[0], sphere.bounds[1], 60, 6)
+    lat = BlockLattice(grid)
+    tree = load_native().DistanceTree(np.asarray(sphere.vertices, float), np.asarray(sphere.faces, np.int64))
+    return sphere, grid, lat, tree
+
+
+def test_band_is_exact_inside_and_bounded_outside(sphere_setup):
+    sphere, grid, lat, tree = sphere_setup
+    band = BandDistance(lat, lambda p: tree.distances(p, 2))
+    lo, hi = 3.0, 4.0
+    blocks = np.arange(lat.n_blocks)
+    slots = band.ensure(blocks, lo, hi)
+    pts = lat.points(blocks)
+    truth = tree.distances(pts, 2).reshape(len(blocks), -1)
+    vals, rad = band.values[slots], band.radius[slots]
+    in_band = (truth >= lo) & (truth <= hi)
+    assert in_band.sum() > 1000
+    assert np.all(rad[in_band] == 0)
+    assert np.allclose(vals[rad == 0], truth[rad == 0], atol=1e-4)
+    # Left-out nodes: outside the band, and inside their stated uncertainty.
+    out = rad > 0
+    assert not np.any(in_band & out)
+    assert np.all(np.abs(vals[out] - truth[out]) <= rad[out] + 1e-4)
+    # Fewer queries than nodes: the coarse lattices prune the rest.
+    assert band.queries < 0.5 * len(blocks) * NODES**3
+    # Widening the band later makes the newly needed nodes exact too.
+    band.ensure(blocks, 2.0, 4.0)
+    vals, rad = band.values[slots], band.radius[slots]
+    need = (truth >= 2.0) & (truth <= 4.0)
+    assert np.all(rad[need] == 0) and np.allclose(vals[need], truth[need], atol=1e-4)
+
+
+def test_shared_nodes_map_to_every_block_that_holds_them(sphere_setup):
+    _, grid, lat, _ = sphere_setup
+    nodes = np.array([[BLOCK, BLOCK, BLOCK], [BLOCK + 3, 2, 5]])
+    blocks, local, rows = lat.blocks_of_nodes(nodes)
+    assert np.bincount(rows).tolist() == [8, 1]
+    for b, l, r in zip(blocks, local, rows):
+        assert np.array_equal(lat.corners([b])[0] + LOCAL[l], nodes[r])
+    assert OWN.sum() == BLOCK**3
+
+
+def test_mesh3_on_a_block_field_meshes_the_sphere(sphere_setup):
+    _, grid, lat, _ = sphere_setup
+    # Analytic field of a ball of radius 15 mm, positive inside, kept on the blocks near its surface.
+    centres = lat.centres()
+    near = np.flatnonzero(np.abs(np.linalg.norm(centres, axis=1) - 15.0) <= lat.radius + grid.spacing)
+    values = (15.0 - np.linalg.norm(lat.points(near), axis=1)).astype(np.float32).reshape(len(near), NODES, NODES, NODES)
+    slot = np.full(lat.n_blocks, -1, np.int32)
+    slot[near] = np.arange(len(near), dtype=np.int32)
+    constant = np.where(np.linalg.norm(centres, axis=1) < 15.0, 1.0, -1.0).astype(np.float32)
+    h = grid.spacing
+    v, f = load_native().isosurface_blocks(slot.reshape(lat.shape), constant.reshape(lat.shape), values,
+                                           np.asarray(grid.origin), h, np.zeros(3), 20.0, h, 0.1 * h)
+    mesh = trimesh.Trimesh(v, f, process=False)
+    assert mesh.is_watertight
+    assert mesh.volume == pytest.approx(4 / 3 * np.pi * 15.0**3, rel=5e-3)
+    assert np.allclose(np.linalg.norm(mesh.vertices, axis=1), 15.0, atol=0.05 * h + 1e-3)
+
+
+def test_isosurface_blocks_rejects_bad_slots(sphere_setup):
+    _, grid, lat, _ = sphere_setup
+    slot = np.full(lat.shape, 5, np.int32)
+    with pytest.raises(ValueError, match="slot index out of range"):
+        load_native().isosurface_blocks(slot, np.zeros(lat.shape, np.float32), np.zeros((1, NODES, NODES, NODES), np.float32),
+                                        np.zeros(3), 1.0, np.zeros(3), 10.0, 1.0, 0.1)
