@@ -144,31 +144,38 @@ py::tuple py_isosurface(const DoubleArray& field, const DoubleArray& origin, dou
   return plain_to_arrays(m);
 }
 
-py::tuple py_isosurface_blocks(const SlotArray& slot, const FloatArray& constant, const FloatArray& values,
-                               const DoubleArray& origin, double spacing, const DoubleArray& centre, double radius,
-                               double facet_size, double facet_distance, double facet_angle, double relative_error) {
+BlockGridView block_view(const SlotArray& slot, const FloatArray& constant, const FloatArray& values,
+                         const DoubleArray& origin, double spacing) {
   if (slot.ndim() != 3) throw std::invalid_argument("slot must be a 3-D array");
   if (constant.ndim() != 3 || constant.shape(0) != slot.shape(0) || constant.shape(1) != slot.shape(1) ||
       constant.shape(2) != slot.shape(2))
     throw std::invalid_argument("constant must have the shape of slot");
   if (values.ndim() != 4 || values.shape(1) != values.shape(2) || values.shape(1) != values.shape(3) || values.shape(1) < 2)
     throw std::invalid_argument("values must have shape (n, B+1, B+1, B+1)");
-  if (origin.ndim() != 1 || origin.shape(0) != 3 || centre.ndim() != 1 || centre.shape(0) != 3)
-    throw std::invalid_argument("origin and centre must have shape (3,)");
+  if (origin.ndim() != 1 || origin.shape(0) != 3) throw std::invalid_argument("origin must have shape (3,)");
   if (!(spacing > 0)) throw std::invalid_argument("spacing must be > 0");
   const std::int64_t n_slots = values.shape(0);
   const std::int32_t* sp = slot.data();
   for (std::int64_t i = 0; i < slot.size(); ++i)
     if (sp[i] >= n_slots) throw std::invalid_argument("slot index out of range");
-  BlockGridView g{sp,
-                  constant.data(),
-                  values.data(),
-                  {slot.shape(0), slot.shape(1), slot.shape(2)},
-                  static_cast<int>(values.shape(1) - 1),
-                  {origin.at(0), origin.at(1), origin.at(2)},
-                  spacing,
-                  {centre.at(0), centre.at(1), centre.at(2)},
-                  radius};
+  return BlockGridView{sp,
+                       constant.data(),
+                       values.data(),
+                       {slot.shape(0), slot.shape(1), slot.shape(2)},
+                       static_cast<int>(values.shape(1) - 1),
+                       {origin.at(0), origin.at(1), origin.at(2)},
+                       spacing,
+                       {0.0, 0.0, 0.0},
+                       0.0};
+}
+
+py::tuple py_isosurface_blocks(const SlotArray& slot, const FloatArray& constant, const FloatArray& values,
+                               const DoubleArray& origin, double spacing, const DoubleArray& centre, double radius,
+                               double facet_size, double facet_distance, double facet_angle, double relative_error) {
+  BlockGridView g = block_view(slot, constant, values, origin, spacing);
+  if (centre.ndim() != 1 || centre.shape(0) != 3) throw std::invalid_argument("centre must have shape (3,)");
+  for (int a = 0; a < 3; ++a) g.centre[a] = centre.at(a);
+  g.radius = radius;
   IsosurfaceOptions opt{facet_size, facet_distance, facet_angle, relative_error};
   PlainMesh m;
   {
@@ -176,6 +183,21 @@ py::tuple py_isosurface_blocks(const SlotArray& slot, const FloatArray& constant
     m = mesh_isosurface_blocks(g, opt);
   }
   return plain_to_arrays(m);
+}
+
+py::tuple py_sample_blocks(const SlotArray& slot, const FloatArray& constant, const FloatArray& values,
+                           const DoubleArray& origin, double spacing, const DoubleArray& points, int threads) {
+  BlockGridView g = block_view(slot, constant, values, origin, spacing);
+  auto pv = points_view(points, "points");
+  py::array_t<double> vals(pv.n);
+  py::array_t<double> grads({pv.n, static_cast<std::int64_t>(3)});
+  double* vp = vals.mutable_data();
+  double* gp = grads.mutable_data();
+  {
+    py::gil_scoped_release release;
+    sample_blocks(g, pv, threads, vp, gp);
+  }
+  return py::make_tuple(vals, grads);
 }
 
 py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const DoubleArray& VB, const IndexArray& FB) {
@@ -225,6 +247,10 @@ PYBIND11_MODULE(_native, m) {
         py::arg("facet_distance"), py::arg("facet_angle") = 25.0, py::arg("relative_error") = 1e-6,
         "Closed surface of {field > 0} for a block-stored field (see BlockGridView) by CGAL Mesh_3.");
 
+  m.def("sample_blocks", &py_sample_blocks, py::arg("slot"), py::arg("constant"), py::arg("values"), py::arg("origin"),
+        py::arg("spacing"), py::arg("points"), py::arg("threads") = 0,
+        "Values (n,) and gradients (n, 3) of a block-stored field (trilinear) at points.");
+
   py::class_<DistanceTree>(m, "DistanceTree", "CGAL AABB tree of a triangle soup, for repeated distance queries.")
       .def(py::init([](const DoubleArray& V, const IndexArray& F) {
              auto pv = points_view(V, "vertices");
@@ -246,7 +272,34 @@ PYBIND11_MODULE(_native, m) {
             }
             return out;
           },
-          py::arg("queries"), py::arg("threads") = 0, "Exact distance (n,) of each query point to the soup.");
+          py::arg("queries"), py::arg("threads") = 0, "Exact distance (n,) of each query point to the soup.")
+      .def(
+          "refine_blocks",
+          [](const DistanceTree& t, py::array_t<float, py::array::c_style> values,
+             py::array_t<float, py::array::c_style> radius, const IndexArray& corners, const DoubleArray& origin,
+             double h, int block, const DoubleArray& lo, const DoubleArray& hi, int threads) {
+            const std::int64_t n = corners.ndim() == 2 ? corners.shape(0) : -1;
+            const std::int64_t nodes = static_cast<std::int64_t>(block + 1) * (block + 1) * (block + 1);
+            if (n < 0 || corners.shape(1) != 3) throw std::invalid_argument("corners must have shape (n, 3)");
+            if (values.ndim() != 2 || values.shape(0) != n || values.shape(1) != nodes || radius.ndim() != 2 ||
+                radius.shape(0) != n || radius.shape(1) != nodes)
+              throw std::invalid_argument("values and radius must have shape (n, (block+1)^3)");
+            if (lo.size() != n || hi.size() != n || origin.size() != 3)
+              throw std::invalid_argument("lo and hi must have n entries, origin 3");
+            if (!(h > 0)) throw std::invalid_argument("spacing must be > 0");
+            float* v = values.mutable_data();
+            float* r = radius.mutable_data();
+            const double o[3] = {origin.at(0), origin.at(1), origin.at(2)};
+            std::int64_t queries = 0;
+            {
+              py::gil_scoped_release release;
+              t.refine_blocks(v, r, corners.data(), n, o, h, block, lo.data(), hi.data(), threads, &queries);
+            }
+            return queries;
+          },
+          py::arg("values"), py::arg("radius"), py::arg("corners"), py::arg("origin"), py::arg("spacing"),
+          py::arg("block"), py::arg("lo"), py::arg("hi"), py::arg("threads") = 0,
+          "Narrow-band refinement of node blocks in place (see vesselcgal.band); returns the number of queries.");
 
   py::class_<InsideTest>(m, "InsideTest", "Side_of_triangle_mesh of a closed mesh, for repeated queries.")
       .def(py::init([](const DoubleArray& V, const IndexArray& F) {

@@ -25,6 +25,16 @@ class DistanceTree {
   void distances(PointsView queries, int threads, double* distance_out) const;
   std::int64_t n_triangles() const;
 
+  // Narrow-band refinement of blocks of (B+1)^3 grid nodes (values, radius: (n, (B+1)^3), C order;
+  // block i's first node at origin + h * corners[i]). A node is exact where radius == 0. The others
+  // are decided coarse to fine (lattices of B/2, ..., 1 cells): the node's interval from the corners
+  // of its coarser cell, [max(v - r) - d, min(v + r) + d] (distances are 1-Lipschitz), decides:
+  // exact distance when it meets [lo[i], hi[i]], else its midpoint and half-width. Nodes of the
+  // coarsest lattice with radius != 0 are always made exact.
+  void refine_blocks(float* values, float* radius, const std::int64_t* corners, std::int64_t n, const double origin[3],
+                     double h, int B, const double* lo, const double* hi, int threads,
+                     std::int64_t* queries) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -16,6 +16,18 @@ namespace vessel {
 
 namespace {
 
+// Trilinear interpolation in one cell; at(a, b, c) reads the corner at offset (a, b, c) in {0, 1}^3.
+template <class At>
+double trilinear(const At& at, double fx, double fy, double fz) {
+  const double c00 = at(0, 0, 0) * (1 - fx) + at(1, 0, 0) * fx;
+  const double c10 = at(0, 1, 0) * (1 - fx) + at(1, 1, 0) * fx;
+  const double c01 = at(0, 0, 1) * (1 - fx) + at(1, 0, 1) * fx;
+  const double c11 = at(0, 1, 1) * (1 - fx) + at(1, 1, 1) * fx;
+  const double c0 = c00 * (1 - fy) + c10 * fy;
+  const double c1 = c01 * (1 - fy) + c11 * fy;
+  return c0 * (1 - fz) + c1 * fz;
+}
+
 // Trilinear interpolation of the grid; Mesh_3's implicit domain is {f < 0}.
 struct NegatedTrilinear {
   const GridView* g;
@@ -28,16 +40,8 @@ struct NegatedTrilinear {
     std::int64_t j = std::min<std::int64_t>(static_cast<std::int64_t>(y), g->ny - 2);
     std::int64_t k = std::min<std::int64_t>(static_cast<std::int64_t>(z), g->nz - 2);
     const double fx = x - i, fy = y - j, fz = z - k;
-    auto at = [&](std::int64_t a, std::int64_t b, std::int64_t c) {
-      return g->values[(a * g->ny + b) * g->nz + c];
-    };
-    const double c00 = at(i, j, k) * (1 - fx) + at(i + 1, j, k) * fx;
-    const double c10 = at(i, j + 1, k) * (1 - fx) + at(i + 1, j + 1, k) * fx;
-    const double c01 = at(i, j, k + 1) * (1 - fx) + at(i + 1, j, k + 1) * fx;
-    const double c11 = at(i, j + 1, k + 1) * (1 - fx) + at(i + 1, j + 1, k + 1) * fx;
-    const double c0 = c00 * (1 - fy) + c10 * fy;
-    const double c1 = c01 * (1 - fy) + c11 * fy;
-    return -(c0 * (1 - fz) + c1 * fz);
+    auto at = [&](int a, int b, int c) { return g->values[((i + a) * g->ny + j + b) * g->nz + k + c]; };
+    return -trilinear(at, fx, fy, fz);
   }
 };
 
@@ -63,14 +67,8 @@ struct NegatedBlockTrilinear {
     const double fx = lx - i, fy = ly - j, fz = lz - k;
     const int n = B + 1;
     const float* v = g->values + static_cast<std::int64_t>(s) * n * n * n;
-    auto at = [&](int a, int b2, int c) { return static_cast<double>(v[(a * n + b2) * n + c]); };
-    const double c00 = at(i, j, k) * (1 - fx) + at(i + 1, j, k) * fx;
-    const double c10 = at(i, j + 1, k) * (1 - fx) + at(i + 1, j + 1, k) * fx;
-    const double c01 = at(i, j, k + 1) * (1 - fx) + at(i + 1, j, k + 1) * fx;
-    const double c11 = at(i, j + 1, k + 1) * (1 - fx) + at(i + 1, j + 1, k + 1) * fx;
-    const double c0 = c00 * (1 - fy) + c10 * fy;
-    const double c1 = c01 * (1 - fy) + c11 * fy;
-    return -(c0 * (1 - fz) + c1 * fz);
+    auto at = [&](int a, int b2, int c) { return static_cast<double>(v[((i + a) * n + j + b2) * n + k + c]); };
+    return -trilinear(at, fx, fy, fz);
   }
 };
 
@@ -107,6 +105,51 @@ PlainMesh mesh_isosurface(const GridView& grid, const IsosurfaceOptions& opt) {
   const Point centre(grid.origin[0] + 0.5 * ext[0], grid.origin[1] + 0.5 * ext[1], grid.origin[2] + 0.5 * ext[2]);
   const double r2 = 0.25 * (ext[0] * ext[0] + ext[1] * ext[1] + ext[2] * ext[2]) * 1.0001;
   return mesh_implicit(NegatedTrilinear{&grid}, centre, r2, opt);
+}
+
+void sample_blocks(const BlockGridView& g, PointsView points, int threads, double* values, double* gradients) {
+  const int B = g.block, n = B + 1;
+  parallel_for(points.n, threads, 4096, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t q = begin; q < end; ++q) {
+      const double* p = points.data + 3 * q;
+      double* grad = gradients + 3 * q;
+      grad[0] = grad[1] = grad[2] = 0.0;
+      values[q] = -1.0;
+      const double x = (p[0] - g.origin[0]) / g.spacing, y = (p[1] - g.origin[1]) / g.spacing,
+                   z = (p[2] - g.origin[2]) / g.spacing;
+      if (!(x >= 0 && y >= 0 && z >= 0)) continue;
+      const std::int64_t bi = static_cast<std::int64_t>(x) / B, bj = static_cast<std::int64_t>(y) / B,
+                         bk = static_cast<std::int64_t>(z) / B;
+      if (bi >= g.nb[0] || bj >= g.nb[1] || bk >= g.nb[2]) continue;
+      const std::int64_t b = (bi * g.nb[1] + bj) * g.nb[2] + bk;
+      const std::int32_t s = g.slot[b];
+      if (s < 0) {
+        values[q] = g.constant[b];
+        continue;
+      }
+      const double lx = x - bi * B, ly = y - bj * B, lz = z - bk * B;
+      const int i = std::min(static_cast<int>(lx), B - 1), j = std::min(static_cast<int>(ly), B - 1),
+                k = std::min(static_cast<int>(lz), B - 1);
+      const double fx = lx - i, fy = ly - j, fz = lz - k;
+      const float* v = g.values + static_cast<std::int64_t>(s) * n * n * n;
+      auto at = [&](int a, int b2, int c) { return static_cast<double>(v[((i + a) * n + j + b2) * n + k + c]); };
+      values[q] = trilinear(at, fx, fy, fz);
+      // d/dx of the trilinear form: the difference of the two x-faces, interpolated in y, z.
+      auto face = [&](int axis, int side) {
+        auto at2 = [&](int a, int b2, int c) {
+          const int o[3] = {a, b2, c};
+          int t[3] = {o[0], o[1], o[2]};
+          t[axis] = side;
+          return at(t[0], t[1], t[2]);
+        };
+        const double f[3] = {fx, fy, fz};
+        double w[3] = {f[0], f[1], f[2]};
+        w[axis] = 0.0;
+        return trilinear(at2, w[0], w[1], w[2]);
+      };
+      for (int a = 0; a < 3; ++a) grad[a] = (face(a, 1) - face(a, 0)) / g.spacing;
+    }
+  });
 }
 
 PlainMesh mesh_isosurface_blocks(const BlockGridView& grid, const IsosurfaceOptions& opt) {

@@ -34,6 +34,10 @@ struct BlockGridView {
   double radius;
 };
 
+// Values and gradients of the block-stored field (trilinear in each cell) at points;
+// outside the blocks the value is -1 and the gradient 0.
+void sample_blocks(const BlockGridView& grid, PointsView points, int threads, double* values, double* gradients);
+
 // The closed surface of {field > 0} for a block-stored field (trilinear in each
 // cell), meshed by Mesh_3; outside the blocks the field counts as negative.
 PlainMesh mesh_isosurface_blocks(const BlockGridView& grid, const IsosurfaceOptions& opt);

@@ -20,7 +20,7 @@ def sphere_setup():
 
 def test_band_is_exact_inside_and_bounded_outside(sphere_setup):
     sphere, grid, lat, tree = sphere_setup
-    band = BandDistance(lat, lambda p: tree.distances(p, 2))
+    band = BandDistance(lat, tree, threads=2)
     lo, hi = 3.0, 4.0
     blocks = np.arange(lat.n_blocks)
     slots = band.ensure(blocks, lo, hi)

@@ -38,22 +38,7 @@ def _local_offsets() -> np.ndarray:
 
 #: Local (i, j, k) of the nodes of a block, in C order of its (NODES,)*3 array.
 LOCAL = _local_offsets()
-#: Nodes with all local indices even: the spacing-2 lattice.
-EVEN = np.all(LOCAL % 2 == 0, axis=1)
-#: Nodes with all local indices multiples of 4: the spacing-4 lattice, always exact.
-COARSE = np.all(LOCAL % 4 == 0, axis=1)
-#: For every node, the flat local index of its even "parent" (indices rounded down to even).
-PARENT = np.ravel_multi_index(tuple((LOCAL - LOCAL % 2).T), (NODES,) * 3)
-#: Distance from a node to its parent, in cells (0, 1, √2 or √3).
-PARENT_CELLS = np.sqrt((LOCAL % 2).sum(axis=1)).astype(np.float64)
-#: For even nodes, the coarse parent (indices rounded down to multiples of 4) and its distance.
-COARSE_PARENT = np.ravel_multi_index(tuple((LOCAL - LOCAL % 4).T), (NODES,) * 3)
-COARSE_PARENT_CELLS = np.sqrt(((LOCAL % 4) ** 2).sum(axis=1)).astype(np.float64)
-#: Refinement levels after the coarse lattice: (nodes, their parents, distance in cells).
-LEVELS = (
-    (np.flatnonzero(EVEN & ~COARSE), COARSE_PARENT, COARSE_PARENT_CELLS),
-    (np.flatnonzero(~EVEN), PARENT, PARENT_CELLS),
-)
+
 #: Nodes a block owns for volume sums (its far faces belong to the next block).
 OWN = np.all(LOCAL < BLOCK, axis=1)
 
@@ -122,13 +107,21 @@ class BandDistance:
     Parameters
     ----------
     lattice : BlockLattice
-    distances : callable
-        ``distances(points (n, 3)) -> (n,)`` exact distances (a CGAL AABB tree).
+    tree : vesselcgal._native.DistanceTree
+        The surface's CGAL AABB tree; its ``refine_blocks`` does the
+        coarse-to-fine decisions and the exact queries, threaded.
+    headroom : float
+        Extra width (mm) on each side when a band is widened: the solver's
+        next few k then need no new pass over the blocks.
+    threads : int
+        Worker threads (0: all cores).
     """
 
-    def __init__(self, lattice: BlockLattice, distances):
+    def __init__(self, lattice: BlockLattice, tree, headroom: float = 0.0, threads: int = 0):
         self.lattice = lattice
-        self._distances = distances
+        self.tree = tree
+        self.headroom = float(headroom)
+        self.threads = int(threads)
         self.slot = np.full(lattice.n_blocks, -1, dtype=np.int64)
         self.values = np.zeros((0, NODES**3), dtype=np.float32)
         #: Uncertainty of each value: 0 where exact, else D lies in [value - radius, value + radius].
@@ -149,68 +142,45 @@ class BandDistance:
         self.covered = np.concatenate([self.covered, np.zeros((cap - n, 2))])
         self.block_of_slot = np.concatenate([self.block_of_slot, np.zeros(cap - n, np.int64)])
 
+    @property
+    def exact(self) -> np.ndarray:
+        return self.radius == 0
+
     def ensure(self, blocks: np.ndarray, lo: float, hi: float) -> np.ndarray:
         """Make every node of ``blocks`` exact where its distance may lie in [lo, hi]; return their slots."""
         blocks = np.asarray(blocks, dtype=np.int64)
         new = blocks[self.slot[blocks] < 0]
         if len(new):
-            self._add(new, lo, hi)
+            n0 = self.n_slots
+            self._grow(len(new))
+            slots = np.arange(n0, n0 + len(new))
+            self.slot[new] = slots
+            self.block_of_slot[slots] = new
+            self.n_slots = n0 + len(new)
+            self.radius[slots] = np.inf
+            self.covered[slots] = (np.inf, -np.inf)
+            self._refine(slots, np.full(len(slots), lo), np.full(len(slots), hi))
         slots = self.slot[blocks]
         cov = self.covered[slots]
         stale = (cov[:, 0] > lo) | (cov[:, 1] < hi)
         if stale.any():
             s = slots[stale]
-            self._refine(s, np.minimum(cov[stale, 0], lo), np.maximum(cov[stale, 1], hi))
+            pad = self.headroom
+            self._refine(s, np.minimum(cov[stale, 0], lo - pad), np.maximum(cov[stale, 1], hi + pad))
         return slots
 
-    def _add(self, blocks: np.ndarray, lo: float, hi: float) -> None:
-        n0 = self.n_slots
-        self._grow(len(blocks))
-        slots = np.arange(n0, n0 + len(blocks))
-        self.slot[blocks] = slots
-        self.block_of_slot[slots] = blocks
-        self.n_slots = n0 + len(blocks)
-        coarse = np.flatnonzero(COARSE)
-        for part in np.array_split(np.arange(len(blocks)), max(1, len(blocks) // 2048)):
-            d = self._distances(self.lattice.points(blocks[part], coarse))
-            self.queries += len(d)
-            self.values[np.ix_(slots[part], coarse)] = d.reshape(len(part), -1)
-            self.radius[np.ix_(slots[part], coarse)] = 0.0
-        self.radius[np.ix_(slots, np.flatnonzero(~COARSE))] = np.inf
-        self.covered[slots] = (np.inf, -np.inf)
-        self._refine(slots, np.full(len(slots), lo), np.full(len(slots), hi))
-
-    @property
-    def exact(self) -> np.ndarray:
-        return self.radius == 0
-
     def _refine(self, slots: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
-        h = self.lattice.h
-        for part in np.array_split(np.arange(len(slots)), max(1, len(slots) // 2048)):
-            s = slots[part]
-            vals = self.values[s]
-            rad = self.radius[s]
-            lo_p, hi_p = lo[part, None], hi[part, None]
-            for nodes, parents, cells in LEVELS:
-                pv = vals[:, parents[nodes]]
-                pr = rad[:, parents[nodes]] + (cells[nodes] * h)[None, :]
-                open_ = rad[:, nodes] > 0
-                need = open_ & (pv + pr >= lo_p) & (pv - pr <= hi_p)
-                skip = open_ & ~need
-                sub_v = vals[:, nodes]
-                sub_r = rad[:, nodes]
-                sub_v[skip] = pv[skip]
-                sub_r[skip] = pr[skip]
-                r, c = np.nonzero(need)
-                if len(r):
-                    idx = self.lattice.corners(self.block_of_slot[s[r]]) + LOCAL[nodes[c]]
-                    d = self._distances(self.lattice.grid.node_points(idx))
-                    self.queries += len(d)
-                    sub_v[r, c] = d
-                    sub_r[r, c] = 0.0
-                vals[:, nodes] = sub_v
-                rad[:, nodes] = sub_r
-            self.values[s] = vals
-            self.radius[s] = rad
-            self.covered[s, 0] = lo[part]
-            self.covered[s, 1] = hi[part]
+        # Contiguous when the slots are (new blocks): refine in place, no copies.
+        run = len(slots) and slots[-1] - slots[0] + 1 == len(slots) and np.all(np.diff(slots) == 1)
+        sl = slice(int(slots[0]), int(slots[-1]) + 1) if run else slots
+        vals, rad = self.values[sl], self.radius[sl]  # views when contiguous, else copies
+        corners = self.lattice.corners(self.block_of_slot[slots]).astype(np.int64)
+        self.queries += self.tree.refine_blocks(
+            vals, rad, corners, np.asarray(self.lattice.grid.origin, dtype=np.float64), self.lattice.h, BLOCK,
+            np.ascontiguousarray(lo, dtype=np.float64), np.ascontiguousarray(hi, dtype=np.float64), self.threads,
+        )
+        if not run:
+            self.values[slots] = vals
+            self.radius[slots] = rad
+        self.covered[slots, 0] = lo
+        self.covered[slots, 1] = hi

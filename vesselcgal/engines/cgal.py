@@ -43,6 +43,9 @@ EXACT_BAND_CELLS = 2.0
 FACET_SIZE_CELLS = 1.0  # at r = 100; it grows with r (see facet_size_cells)
 FACET_DISTANCE_CELLS = 0.1
 FACET_ANGLE_DEG = 25.0
+#: A later build within this many cells of k of the last Mesh_3 build moves that
+#: mesh's vertices onto the new isosurface instead of meshing again.
+PROJECT_CELLS = 0.5
 
 
 def facet_size_cells(resolution: int) -> float:
@@ -106,7 +109,7 @@ class InnerPatchField:
         self.engine = engine
         inner = engine.inner
         self.surface = _Surface(inner, closed=False)
-        self.band = BandDistance(engine.lattice, self.surface.distances)
+        self.band = BandDistance(engine.lattice, self.surface.tree, threads=default_threads())
         self.kdtree = cKDTree(inner.vertices)
         self.min_wall = float(engine.inner_wall.min())
         # Aligned with ``band``'s slots: distance u to I, height s, lateral excess l
@@ -203,7 +206,7 @@ class CgalEngine:
         h = self.h = grid.spacing
         self.margin = EXACT_BAND_CELLS * h
         self.distance_surface = _Surface(inputs.distance_surface, closed=False)
-        self.band = BandDistance(lat, self.distance_surface.distances)
+        self.band = BandDistance(lat, self.distance_surface.tree, headroom=0.5 * h, threads=default_threads())
         centres = lat.centres()
         self.block_d = self.distance_surface.distances(centres)
         self._tick("distance_field", t)
@@ -239,7 +242,12 @@ class CgalEngine:
             self.block_inner_d = self.inner_field.surface.distances(centres)
         self._tick("constraints_setup", t)
         self.connect_method = "cgal-corefinement"
-        self._fields: dict[float, tuple] = {}
+        self._fields: dict[tuple, tuple] = {}
+        self._fields_inside: dict[tuple, np.ndarray] = {}
+        self._last_mesh3: tuple | None = None
+        #: Cavity meshes made by Mesh_3, and by moving the last one's vertices.
+        self.isosurface_runs = 0
+        self.projections = 0
 
     def _tick(self, stage: str, t0: float) -> None:
         self.timings[stage] = self.timings.get(stage, 0.0) + time.perf_counter() - t0
@@ -361,7 +369,7 @@ class CgalEngine:
             # Only where the result can be near zero: a max with I_in where D(k) is
             # not already above the band, a min with I_out where it is not below it.
             for sd, solid, matters in ((sd_in, i_in, g_rows <= m), (sd_out, i_out, g_rows >= -m)):
-                near = np.flatnonzero((np.abs(sd) <= 2 * m) & matters)
+                near = np.flatnonzero((np.abs(sd) <= m) & matters)
                 if len(near):
                     if pts is None:
                         pts = lat.grid.node_points(lat.corners(blocks[rows]) + _local(cols))
@@ -385,6 +393,7 @@ class CgalEngine:
         blocks take ``constant`` (+h cavity, -h wall or outside).
         """
         if (k, exact) in self._fields:
+            self._field_inside = self._fields_inside.get((k, exact), self._field_inside)
             return self._fields[(k, exact)]
         lat, h, m = self.lattice, self.h, self.margin
         t = time.perf_counter()
@@ -417,8 +426,12 @@ class CgalEngine:
         constant[deep] = h
         self._tick("cavity_mask", t)
         out = (blocks, g, constant)
-        self._fields = {(k, exact): out}  # one k at a time: the solver moves on
-        self._field_inside = inside
+        self._fields[(k, exact)] = out
+        self._fields_inside[(k, exact)] = self._field_inside = inside
+        # A few fields: the projection of a build reads the last exact one and two surrogate ones.
+        for key in list(self._fields)[:-4]:
+            del self._fields[key]
+            self._fields_inside.pop(key, None)
         return out
 
     # --- volumes ------------------------------------------------------------------------------
@@ -437,10 +450,17 @@ class CgalEngine:
 
     def build(self, k: float) -> Connected:
         """The full vessel for wall offset k: Mesh_3 cavity, CGAL corefinement with the shell."""
-        blocks, g, constant = self.field(k, exact=True)
-        t = time.perf_counter()
-        cavity = self.mesh_cavity(blocks, g, constant)
-        self._tick("isosurface", t)
+        last = self._last_mesh3
+        cavity = None
+        if last is not None and abs(k - last[0]) <= PROJECT_CELLS * self.h:
+            cavity = self.project_cavity(k)
+        if cavity is None:
+            blocks, g, constant = self.field(k, exact=True)
+            t = time.perf_counter()
+            cavity = self.mesh_cavity(blocks, g, constant)
+            self._tick("isosurface", t)
+            self._last_mesh3 = (k, cavity, self._tables(blocks, g, constant))
+            self.isosurface_runs += 1
         t = time.perf_counter()
         hv, hf = self._hull_arrays
         try:
@@ -455,6 +475,54 @@ class CgalEngine:
             self.connect_method = "manifold3d-boolean"
         self._tick("connect_repair", t)
         return result
+
+    def _tables(self, blocks: np.ndarray, g: np.ndarray, constant: np.ndarray) -> tuple:
+        """A field as the native block view wants it: (slot, constant, values)."""
+        lat = self.lattice
+        slot = np.full(lat.n_blocks, -1, dtype=np.int32)
+        slot[blocks] = np.arange(len(blocks), dtype=np.int32)
+        return slot.reshape(lat.shape), constant.reshape(lat.shape), g.reshape(len(blocks), NODES, NODES, NODES)
+
+    def _sample(self, tables: tuple, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return _native().sample_blocks(*tables, np.asarray(self.grid.origin), self.h,
+                                       np.ascontiguousarray(points, dtype=np.float64), default_threads())
+
+    def project_cavity(self, k: float) -> trimesh.Trimesh | None:
+        """The last Mesh_3 cavity with its vertices moved onto the isosurface of wall offset k.
+
+        For a small change of k the surface moves but its triangulation need
+        not change: Newton steps along the gradient of the field, with the
+        field at k taken as the exact field of the last build plus the change
+        of the k-parametric field between the two offsets. None when the moved
+        surface would cross itself.
+        """
+        t = time.perf_counter()
+        k1, cavity, exact1 = self._last_mesh3
+        model1 = self._tables(*self.field(k1))
+        model2 = self._tables(*self.field(k))
+        p = np.asarray(cavity.vertices, dtype=np.float64).copy()
+        # No vertex needs to move much farther than the offset changed.
+        limit = max(2.0 * abs(k - k1), 0.05 * self.h)
+        # Along the mesh's vertex normals (smooth across the sharp edges of the
+        # cavity, where the field's gradient jumps), a secant step per pass.
+        normal = np.asarray(cavity.vertex_normals, dtype=np.float64)
+        offset = np.zeros(len(p))
+        for _ in range(2):
+            q = p + offset[:, None] * normal
+            g1, grad = self._sample(exact1, q)
+            value = g1 + self._sample(model2, q)[0] - self._sample(model1, q)[0]
+            slope = (grad * normal).sum(axis=1)  # the field grows inward: slope < 0
+            step = np.where(slope < -0.2, -value / np.minimum(slope, -0.2), 0.0)
+            offset = np.clip(offset + step, -limit, limit)
+        p = p + offset[:, None] * normal
+        self._tick("isosurface", t)
+        moved = trimesh.Trimesh(p, cavity.faces, process=False)
+        # Where the field has kinks (constraint edges, the mouth) the moved
+        # triangles could cross: then mesh again rather than return a bad mesh.
+        if len(_native().self_intersections(p, np.asarray(cavity.faces, dtype=np.int64), 1)):
+            return None
+        self.projections += 1
+        return moved
 
     def mesh_cavity(self, blocks: np.ndarray, g: np.ndarray, constant: np.ndarray) -> trimesh.Trimesh:
         """Closed cavity surface of {g > 0} by CGAL Mesh_3, its parts that reach the mouth only."""
