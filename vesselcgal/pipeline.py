@@ -330,6 +330,10 @@ def reconstruct(
         geometry=geometry,
         grid={"spacing_mm": h, "shape": list(eng.grid.shape)},
     )
+    if hasattr(eng, "isosurface_runs"):
+        # Full builds are complete meshes; Mesh_3 ran for some, the others moved its vertices.
+        report["isosurface_meshings"] = int(eng.isosurface_runs)
+        report["isosurface_projections"] = int(eng.projections)
     # Back to the caller's frame and units.
     out = mesh.copy()
     out.vertices = (np.asarray(out.vertices) @ rotation) / scale

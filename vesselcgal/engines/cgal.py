@@ -127,12 +127,12 @@ class InnerPatchField:
             self.lateral = np.concatenate([self.lateral, np.zeros((grow, NODES**3), np.float32)])
             self.wall = np.concatenate([self.wall, np.zeros((grow, NODES**3), np.float32)])
 
-    def node_params(self, blocks: np.ndarray, d: np.ndarray, k: float, reach_in: float, reach_out: float):
+    def node_params(self, blocks: np.ndarray, d: np.ndarray, k_lo: float, k_hi: float, reach_in: float, reach_out: float):
         """(rows, cols, s, l, wall) of the nodes where I_in or I_out can change the field.
 
-        ``d`` is D_E at the nodes of ``blocks``. I_in (a max) matters only where
-        D(k) <= margin, on I's cavity side: D_E in [min wall - m, k + m]; I_out
-        (a min) only where D(k) >= -margin: D_E >= k - m. Distances to I are
+        ``d`` is D_E at the nodes of ``blocks``, for any k in [k_lo, k_hi]. I_in
+        (a max) matters only where D(k) <= margin, on I's cavity side: D_E in
+        [min wall - m, k + m]; I_out (a min) only where D(k) >= -margin: D_E >= k - m. Distances to I are
         exact on the even nodes first; the others are asked only when their
         even neighbour allows them within reach.
         """
@@ -140,8 +140,8 @@ class InnerPatchField:
         ub = self.band.ensure(blocks, -np.inf, -np.inf)
         self._grow()
         u_even = self.band.values[ub] - self.band.radius[ub]  # a lower bound of u
-        use_in = (d >= self.min_wall - m) & (d <= k + m) & (u_even <= reach_in)
-        use_out = (d >= k - m) & (u_even <= reach_out)
+        use_in = (d >= self.min_wall - m) & (d <= k_hi + m) & (u_even <= reach_in)
+        use_out = (d >= k_lo - m) & (u_even <= reach_out)
         cand = use_in | use_out
         todo = cand & np.isnan(self.u[ub])
         r, c = np.nonzero(todo)
@@ -245,6 +245,7 @@ class CgalEngine:
         self._fields: dict[tuple, tuple] = {}
         self._fields_inside: dict[tuple, np.ndarray] = {}
         self._last_mesh3: tuple | None = None
+        self._constraint_window: tuple | None = None
         #: Cavity meshes made by Mesh_3, and by moving the last one's vertices.
         self.isosurface_runs = 0
         self.projections = 0
@@ -351,13 +352,22 @@ class CgalEngine:
     def _apply_constraints(self, k, blocks, d, g, proxy, exact: bool):
         """Eq. 3, D_new = max(min(D(k), D_out), -D_in), at the nodes I can reach."""
         lat, m = self.lattice, self.margin
-        out_depth = self._out_depth(k)
-        reach = max(k, float(out_depth.max())) + m
-        sel = np.flatnonzero(self.block_inner_d[blocks] <= lat.radius + reach)
-        if len(sel) == 0:
+        win = self._constraint_window
+        if win is None or not (win[0] <= k <= win[1]):
+            # The nodes that matter for every k in a window around k, found once.
+            k_lo, k_hi = k - 0.5 * self.h, k + 0.5 * self.h
+            depth = float(self._out_depth(k_lo).max())
+            reach = max(k_hi, depth) + m
+            sel = np.flatnonzero(self.block_inner_d[blocks] <= lat.radius + reach)
+            r_, c_, s_, l_, w_ = self.inner_field.node_params(blocks[sel], d[sel], k_lo, k_hi, k_hi + m, depth + m)
+            win = self._constraint_window = (k_lo, k_hi, blocks[sel][r_], c_, s_, l_, w_)
+        row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
+        row_of_block[blocks] = np.arange(len(blocks))
+        rows = row_of_block[win[2]]
+        ok = rows >= 0
+        rows, cols, s_, l_, wall = rows[ok], win[3][ok], win[4][ok], win[5][ok], win[6][ok]
+        if len(rows) == 0:
             return g, proxy
-        r_, cols, s_, l_, wall = self.inner_field.node_params(blocks[sel], d[sel], k, k + m, float(out_depth.max()) + m)
-        rows = sel[r_]
         h = self.h
         sd_in = InnerPatchField.slab(s_, l_, 0.0, k)
         sd_out = InnerPatchField.slab(s_, l_, -(np.maximum(wall - k, 0.0) + 2.0 * h), 0.0)
