@@ -289,7 +289,9 @@ def solve_with_surrogate(
             else:
                 # Start from the secant point of the bracket: nlopt then needs few samples.
                 k0 = lo - flo * (hi - lo) / (fhi - flo)
-                k, _, code = nlopt_root(g, lo, hi, k0, tol / 10)
+                # The first round only needs to be as close as the surrogate's bias
+                # (about a percent); the corrected rounds go to ε/10.
+                k, _, code = nlopt_root(g, lo, hi, k0, tol / 10 if full else max(tol / 10, 1e-3 * target_cm3))
         t0 = time.perf_counter()
         v = volume_of(k)
         it = Iteration(k, v, (v - target_cm3) / target_cm3, time.perf_counter() - t0)

@@ -48,6 +48,20 @@ FACET_ANGLE_DEG = 25.0
 PROJECT_CELLS = 0.5
 
 
+def _nearest_coarse() -> tuple[np.ndarray, np.ndarray]:
+    from ..band import LOCAL
+
+    near = np.clip(np.round(LOCAL / 4.0).astype(int) * 4, 0, BLOCK)
+    flat = np.ravel_multi_index(tuple(near.T), (NODES,) * 3)
+    return flat, np.linalg.norm(LOCAL - near, axis=1)
+
+
+#: For every node of a block, its nearest node of the spacing-4 lattice and the distance in cells.
+NEAREST_COARSE, NEAREST_COARSE_CELLS = _nearest_coarse()
+COARSE_MASK = NEAREST_COARSE_CELLS == 0
+COARSE_NODES = np.flatnonzero(COARSE_MASK)
+
+
 def facet_size_cells(resolution: int) -> float:
     """Mesh_3's facet size bound in cells: one cell per 100 of r.
 
@@ -213,15 +227,19 @@ class CgalEngine:
 
         t = time.perf_counter()
         self.exterior_hull = _Surface(inputs.exterior_hull, closed=True)
-        shell_hull = inputs.shell_hull
+        shell_hull = self.shell_hull_mesh = inputs.shell_hull  # a property that caps anew: once
         self._hull_arrays = _arrays(shell_hull)
         self.shell_hull = to_manifold(shell_hull, what="shell S with its openings capped")
         self.hull_volume = float(self.shell_hull.volume())
         # A block farther from B_inner's boundary than its half-diagonal is all on one side.
         self.block_inside = self.exterior_hull.inside(centres)
         self.block_mixed = self.exterior_hull.distances(centres) <= lat.radius
+        caps = _Surface(inputs.opening_caps, closed=False)
+        self.block_near_cap = caps.distances(centres) <= lat.radius + 2 * math.sqrt(3.0) * h
         self._node_inside = np.zeros((0, NODES**3), dtype=bool)
         self._node_inside_done = np.zeros((0, NODES**3), dtype=bool)
+        #: Per slot: every node with D_E >= this has been tested (inf: none, -inf: uniform block).
+        self._inside_floor = np.zeros(0)
         inner_blocks = self.block_inside | self.block_mixed
         self.k_max = float(self.block_d[inner_blocks].max() + lat.radius) if inner_blocks.any() else h
         self._tick("inside_mask", t)
@@ -270,7 +288,7 @@ class CgalEngine:
         d_cap, near_cap = _native().unsigned_distance(cv, cf, pts, default_threads(), True)
         near = d_cap <= CHIMNEY_CELLS * h
         shell = _Surface(inputs.shell, closed=False)
-        shell_hull = _Surface(inputs.shell_hull, closed=True)
+        shell_hull = _Surface(self.shell_hull_mesh, closed=True)
         d_shell_near = shell.distances(pts[near])
         inside_near = shell_hull.inside(pts[near])
         chim = (d_cap[near] < d_shell_near) & (~inside_near | (d_cap[near] < h))
@@ -288,14 +306,19 @@ class CgalEngine:
         self.chimney_pairs = lat.blocks_of_nodes(nodes)
 
         # Guard: nodes of the sub-box within two cells of S (blocks near S first).
-        sub_blocks = np.unique(np.ravel_multi_index(tuple(np.clip(
-            (np.stack(np.unravel_index(np.arange(sub.n_nodes), sub.shape), axis=1) + start) // BLOCK,
-            0, np.asarray(lat.shape) - 1).T), lat.shape))
+        # The blocks that overlap the sub-box.
+        b_lo = start // BLOCK
+        b_hi = np.minimum((start + np.asarray(sub.shape) - 1) // BLOCK, np.asarray(lat.shape) - 1)
+        ranges = [np.arange(a, b + 1) for a, b in zip(b_lo, b_hi)]
+        sub_blocks = np.ravel_multi_index(tuple(g.ravel() for g in np.meshgrid(*ranges, indexing="ij")), lat.shape)
         d_blk = shell.distances(lat.centres(sub_blocks))
         cand = sub_blocks[d_blk <= lat.radius + 2 * h]
         gnodes = (lat.corners(cand)[:, None, :] + _local(np.arange(NODES**3))[None]).reshape(-1, 3)
         inbox = np.all((gnodes >= start) & (gnodes < start + np.asarray(sub.shape)), axis=1)
-        gnodes = np.unique(gnodes[inbox], axis=0)
+        # Unique nodes by flat index (np.unique on rows is slow).
+        big = np.asarray(lat.shape) * BLOCK + 1
+        flat = np.unique(np.ravel_multi_index(tuple(gnodes[inbox].T), tuple(big)))
+        gnodes = np.stack(np.unravel_index(flat, tuple(big)), axis=1)
         d_g = shell.distances(grid.node_points(gnodes)) - SHELL_GUARD_CELLS * h
         keep = d_g < h
         self.guard_values = d_g[keep].astype(np.float32)
@@ -327,18 +350,45 @@ class CgalEngine:
             grow = len(self.band.values) - len(self._node_inside)
             self._node_inside = np.concatenate([self._node_inside, np.zeros((grow, NODES**3), bool)])
             self._node_inside_done = np.concatenate([self._node_inside_done, np.zeros((grow, NODES**3), bool)])
+            self._inside_floor = np.concatenate([self._inside_floor, np.full(grow, np.inf)])
+        # Below k - margin a node is wall whichever side of B_inner it is on
+        # (unless I_in reaches there: it carves from the thinnest wall at I on).
+        floor = np.full(len(blocks), k - 2 * self.margin)
+        if self.inner is not None:
+            reach = max(k, float(self._out_depth(k).max())) + 2 * self.margin
+            near_i = self.block_inner_d[blocks] <= self.lattice.radius + reach
+            floor[near_i] = min(k, self.inner_field.min_wall) - 2 * self.margin
         mixed = self.block_mixed[blocks]
-        uniform = slots[~mixed]
-        self._node_inside[uniform] = self.block_inside[blocks[~mixed]][:, None]
-        self._node_inside_done[uniform] = True
-        # Below k - margin a node is wall whichever side of B_inner it is on.
-        need = mixed[:, None] & ~self._node_inside_done[slots] & (d >= k - 2 * self.margin)
+        fresh = ~mixed & (self._inside_floor[slots] > -np.inf)
+        self._node_inside[slots[fresh]] = self.block_inside[blocks[fresh]][:, None]
+        self._inside_floor[slots[fresh]] = -np.inf
+        # Only the mixed blocks whose tested depth does not reach this floor yet.
+        todo = np.flatnonzero(mixed & (floor < self._inside_floor[slots]))
+        if len(todo):
+            st = slots[todo]
+            need = ~self._node_inside_done[st] & (d[todo] >= floor[todo, None])
+            # The coarse lattice first; a node farther from E than from its nearest
+            # coarse node is on that node's side (no surface between them). Near
+            # the opening caps, which D_E does not see, every node is tested.
+            need[:, COARSE_NODES] |= ~self._node_inside_done[st][:, COARSE_NODES]
+            self._test_inside(blocks[todo], st, need & COARSE_MASK[None, :])
+            lower = self.band.values[st] - self.band.radius[st]
+            follows = (lower > NEAREST_COARSE_CELLS[None, :] * self.h) & ~self.block_near_cap[blocks[todo], None]
+            follows &= need & ~COARSE_MASK[None, :]
+            r, c = np.nonzero(follows)
+            self._node_inside[st[r], c] = self._node_inside[st[r], NEAREST_COARSE[c]]
+            self._node_inside_done[st[r], c] = True
+            self._test_inside(blocks[todo], st, need & ~follows & ~COARSE_MASK[None, :])
+            self._inside_floor[st] = floor[todo]
+        # Nodes never tested are below every floor asked so far: wall, False is right.
+        return self._node_inside[slots]
+
+    def _test_inside(self, blocks: np.ndarray, slots: np.ndarray, need: np.ndarray) -> None:
         r, c = np.nonzero(need)
         if len(r):
             pts = self.grid.node_points(self.lattice.corners(blocks[r]) + _local(c))
             self._node_inside[slots[r], c] = self.exterior_hull.inside(pts)
             self._node_inside_done[slots[r], c] = True
-        return self._node_inside[slots] & self._node_inside_done[slots]
 
     def _constraint_solids(self, k: float) -> tuple[_Surface, _Surface]:
         n = _native()
@@ -349,7 +399,7 @@ class CgalEngine:
             solids.append(_Surface(trimesh.Trimesh(sv, sf, process=False), closed=True))
         return solids[0], solids[1]
 
-    def _apply_constraints(self, k, blocks, d, g, proxy, exact: bool):
+    def _apply_constraints(self, k, blocks, d, inside, g, proxy, exact: bool):
         """Eq. 3, D_new = max(min(D(k), D_out), -D_in), at the nodes I can reach."""
         lat, m = self.lattice, self.margin
         win = self._constraint_window
@@ -359,7 +409,9 @@ class CgalEngine:
             depth = float(self._out_depth(k_lo).max())
             reach = max(k_hi, depth) + m
             sel = np.flatnonzero(self.block_inner_d[blocks] <= lat.radius + reach)
-            r_, c_, s_, l_, w_ = self.inner_field.node_params(blocks[sel], d[sel], k_lo, k_hi, k_hi + m, depth + m)
+            # Outside B_inner the field is -h whatever the constraints say.
+            dd = np.where(inside[sel], d[sel], -np.inf)
+            r_, c_, s_, l_, w_ = self.inner_field.node_params(blocks[sel], dd, k_lo, k_hi, k_hi + m, depth + m)
             win = self._constraint_window = (k_lo, k_hi, blocks[sel][r_], c_, s_, l_, w_)
         row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
         row_of_block[blocks] = np.arange(len(blocks))
@@ -420,7 +472,7 @@ class CgalEngine:
         t = time.perf_counter()
         proxy = offset_field(self.chimney_proxy_d, k)
         if self.inner is not None:
-            g, proxy = self._apply_constraints(k, blocks, d, g, proxy, exact)
+            g, proxy = self._apply_constraints(k, blocks, d, inside, g, proxy, exact)
         self._tick("constraints", t)
         t = time.perf_counter()
         proxy = np.where(self.chimney_proxy_inside, proxy, -h)
