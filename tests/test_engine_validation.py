@@ -4,12 +4,31 @@ import pytest
 
 from vesselcgal.validate import validate_generated
 
-VESSELS = ["cylinder_cup", "mug_handle", "goblet_stem", "amphora_two_handles"]
+from vesselcgal.data import catalogue_names
+
+#: Engine agreement, validity and S kept exactly: every generated vessel.
+VESSELS = catalogue_names()
+#: Against the ground truth: the vessels where the paper's uniform offset can
+#: reach it (the thick-floor beaker, the lobed vase and the tumbler without I
+#: are off by 5-10 % at a quarter height: see the README's validation notes).
+GROUND_TRUTH = ["cylinder_cup", "bowl", "mug_handle", "goblet_stem", "oval_jar", "amphora_two_handles"]
+_ROWS: dict = {}
 
 
-@pytest.fixture(scope="module", params=VESSELS)
+def _row(name):
+    if name not in _ROWS:
+        _ROWS[name] = validate_generated(name, resolution=150)
+    return _ROWS[name]
+
+
+@pytest.fixture(params=VESSELS)
 def row(request):
-    return validate_generated(request.param, resolution=150)
+    return _row(request.param)
+
+
+@pytest.fixture(params=GROUND_TRUTH)
+def truth_row(request):
+    return _row(request.param)
 
 
 def test_both_engines_converge_to_valid_meshes(row):
@@ -33,7 +52,8 @@ def test_cgal_keeps_shell_exactly_and_passes_through_inner_patches(row):
         assert c["inner_vertex_distance_cells"] <= 0.25
 
 
-def test_against_ground_truth(row):
+def test_against_ground_truth(truth_row):
+    row = truth_row
     c = row["cgal"]
     limit = 0.015 if row["uniform_wall"] else 0.05
     assert c["curve_error_max"] <= limit
