@@ -63,13 +63,19 @@ DistanceTree::~DistanceTree() = default;
 
 std::int64_t DistanceTree::n_triangles() const { return static_cast<std::int64_t>(impl_->soup.size()); }
 
-void DistanceTree::distances(PointsView queries, int threads, double* distance_out) const {
+void DistanceTree::distances(PointsView queries, int threads, double* distance_out, double* closest_out) const {
   const Tree& tree = impl_->tree;
   parallel_for(queries.n, threads, 1024, [&](std::int64_t begin, std::int64_t end) {
     for (std::int64_t i = begin; i < end; ++i) {
       const double* q = queries.data + 3 * i;
       Point qp(q[0], q[1], q[2]);
-      distance_out[i] = std::sqrt(CGAL::squared_distance(qp, tree.closest_point(qp)));
+      Point c = tree.closest_point(qp);
+      distance_out[i] = std::sqrt(CGAL::squared_distance(qp, c));
+      if (closest_out) {
+        closest_out[3 * i] = c.x();
+        closest_out[3 * i + 1] = c.y();
+        closest_out[3 * i + 2] = c.z();
+      }
     }
   });
 }
@@ -140,25 +146,7 @@ void DistanceTree::refine_blocks(float* values, float* radius, const std::int64_
 
 void unsigned_distance(PointsView pts, TrianglesView tris, PointsView queries, int threads,
                        double* distance_out, double* closest_out) {
-  std::vector<Triangle> soup = triangle_soup(pts, tris);
-  Tree tree(soup.begin(), soup.end());
-  tree.build();
-  // Must happen before the threads start: it builds the search structure lazily otherwise.
-  tree.accelerate_distance_queries();
-
-  parallel_for(queries.n, threads, 1024, [&](std::int64_t begin, std::int64_t end) {
-    for (std::int64_t i = begin; i < end; ++i) {
-      const double* q = queries.data + 3 * i;
-      Point qp(q[0], q[1], q[2]);
-      Point c = tree.closest_point(qp);
-      distance_out[i] = std::sqrt(CGAL::squared_distance(qp, c));
-      if (closest_out) {
-        closest_out[3 * i] = c.x();
-        closest_out[3 * i + 1] = c.y();
-        closest_out[3 * i + 2] = c.z();
-      }
-    }
-  });
+  DistanceTree(pts, tris).distances(queries, threads, distance_out, closest_out);
 }
 
 }  // namespace vessel

@@ -21,8 +21,9 @@ class DistanceTree {
   ~DistanceTree();
   DistanceTree(const DistanceTree&) = delete;
   DistanceTree& operator=(const DistanceTree&) = delete;
-  // distance_out[i] = distance of queries[i] to the soup; thread-safe.
-  void distances(PointsView queries, int threads, double* distance_out) const;
+  // distance_out[i] = distance of queries[i] to the soup, closest_out (n, 3) the
+  // closest points when not null; thread-safe.
+  void distances(PointsView queries, int threads, double* distance_out, double* closest_out = nullptr) const;
   std::int64_t n_triangles() const;
 
   // Narrow-band refinement of blocks of (B+1)^3 grid nodes (values, radius: (n, (B+1)^3), C order;
