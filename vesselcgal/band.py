@@ -71,11 +71,14 @@ class BlockLattice:
             blocks = np.arange(self.n_blocks)
         return self.grid.node_points(self.corners(blocks) + 0.5 * BLOCK)
 
-    def points(self, blocks: np.ndarray, local: np.ndarray | None = None) -> np.ndarray:
-        """Positions (n * m, 3) of the local nodes ``local`` (flat indices, default all) of each block."""
-        sel = LOCAL if local is None else LOCAL[local]
-        idx = self.corners(blocks)[:, None, :] + sel[None, :, :]
+    def points(self, blocks: np.ndarray) -> np.ndarray:
+        """Positions (n * NODES³, 3) of every node of each block."""
+        idx = self.corners(blocks)[:, None, :] + LOCAL[None, :, :]
         return self.grid.node_points(idx.reshape(-1, 3))
+
+    def node_points(self, blocks: np.ndarray, local: np.ndarray) -> np.ndarray:
+        """Positions (n, 3) of node ``local[i]`` (flat local index) of block ``blocks[i]``."""
+        return self.grid.node_points(self.corners(blocks) + LOCAL[local])
 
     def blocks_of_nodes(self, nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Every (block, flat local index, node row) holding the given nodes (n, 3).

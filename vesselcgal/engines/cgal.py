@@ -27,7 +27,7 @@ import time
 import numpy as np
 import trimesh
 
-from ..band import BLOCK, NODES, OWN, BandDistance, BlockLattice
+from ..band import BLOCK, LOCAL, NODES, OWN, BandDistance, BlockLattice
 from ..connect import Connected, largest_mesh_part, subtract_cavity
 from ..constraints import inner_patch_normals
 from ..grid import Grid
@@ -49,8 +49,6 @@ PROJECT_CELLS = 0.5
 
 
 def _nearest_coarse() -> tuple[np.ndarray, np.ndarray]:
-    from ..band import LOCAL
-
     near = np.clip(np.round(LOCAL / 4.0).astype(int) * 4, 0, BLOCK)
     flat = np.ravel_multi_index(tuple(near.T), (NODES,) * 3)
     return flat, np.linalg.norm(LOCAL - near, axis=1)
@@ -146,11 +144,12 @@ class InnerPatchField:
 
         ``d`` is D_E at the nodes of ``blocks``, for any k in [k_lo, k_hi]. I_in
         (a max) matters only where D(k) <= margin, on I's cavity side: D_E in
-        [min wall - m, k + m]; I_out (a min) only where D(k) >= -margin: D_E >= k - m. Distances to I are
-        exact on the even nodes first; the others are asked only when their
-        even neighbour allows them within reach.
+        [min wall - m, k + m]; I_out (a min) only where D(k) >= -margin: D_E >= k - m.
+        A lower bound of the distance to I (the coarse lattice of ``band``)
+        picks the candidates; CGAL closest points then give each its exact
+        distance, height and foot, once.
         """
-        eng, m, h = self.engine, self.engine.margin, self.engine.h
+        eng, m = self.engine, self.engine.margin
         ub = self.band.ensure(blocks, -np.inf, -np.inf)
         self._grow()
         u_even = self.band.values[ub] - self.band.radius[ub]  # a lower bound of u
@@ -160,7 +159,7 @@ class InnerPatchField:
         todo = cand & np.isnan(self.u[ub])
         r, c = np.nonzero(todo)
         if len(r):
-            pts = eng.lattice.grid.node_points(eng.lattice.corners(blocks[r]) + _local(c))
+            pts = eng.lattice.node_points(blocks[r], c)
             v, f = eng._inner_arrays
             uu, foot = _native().unsigned_distance(v, f, pts, default_threads(), True)
             _, nearest = self.kdtree.query(foot)
@@ -188,12 +187,6 @@ def exact_signed_distance(solid: _Surface, points: np.ndarray) -> np.ndarray:
     """Signed distance to a closed solid (negative inside), CGAL AABB tree + Side_of_triangle_mesh."""
     d = solid.distances(points)
     return np.where(solid.inside(points), -d, d)
-
-
-def _local(c: np.ndarray) -> np.ndarray:
-    from ..band import LOCAL
-
-    return LOCAL[c]
 
 
 class CgalEngine:
@@ -260,8 +253,8 @@ class CgalEngine:
             self.block_inner_d = self.inner_field.surface.distances(centres)
         self._tick("constraints_setup", t)
         self.connect_method = "cgal-corefinement"
+        #: (k, exact) -> (blocks, node values, constant per block, B_inner at the nodes).
         self._fields: dict[tuple, tuple] = {}
-        self._fields_inside: dict[tuple, np.ndarray] = {}
         self._last_mesh3: tuple | None = None
         self._constraint_window: tuple | None = None
         #: Cavity meshes made by Mesh_3, and by moving the last one's vertices.
@@ -313,7 +306,7 @@ class CgalEngine:
         sub_blocks = np.ravel_multi_index(tuple(g.ravel() for g in np.meshgrid(*ranges, indexing="ij")), lat.shape)
         d_blk = shell.distances(lat.centres(sub_blocks))
         cand = sub_blocks[d_blk <= lat.radius + 2 * h]
-        gnodes = (lat.corners(cand)[:, None, :] + _local(np.arange(NODES**3))[None]).reshape(-1, 3)
+        gnodes = (lat.corners(cand)[:, None, :] + LOCAL[None]).reshape(-1, 3)
         inbox = np.all((gnodes >= start) & (gnodes < start + np.asarray(sub.shape)), axis=1)
         # Unique nodes by flat index (np.unique on rows is slow).
         big = np.asarray(lat.shape) * BLOCK + 1
@@ -326,9 +319,16 @@ class CgalEngine:
         self.forced_blocks = np.unique(np.concatenate([self.chimney_pairs[0], self.guard_pairs[0]]))
 
     # --- the cavity field on the active blocks --------------------------------------------------
-    def _out_depth(self, k: float) -> np.ndarray:
-        # I_out reaches from I to the offset wall, else a floor patch thicker than k floats free.
-        return np.maximum(self.inner_wall - k, 0.0) + 2.0 * self.h
+    def _out_depth(self, k: float, wall: np.ndarray | None = None) -> np.ndarray:
+        """Depth of I_out at walls ``wall`` (default: at I's vertices).
+
+        I_out reaches from I to the offset wall, else a floor patch thicker than k floats free.
+        """
+        return np.maximum((self.inner_wall if wall is None else wall) - k, 0.0) + 2.0 * self.h
+
+    def _inner_reach(self, k: float) -> float:
+        """How far from I the constraint solids reach for wall offset k."""
+        return max(k, float(self._out_depth(k).max()))
 
     def active_blocks(self, k: float) -> np.ndarray:
         lat, m = self.lattice, self.margin
@@ -338,8 +338,7 @@ class CgalEngine:
         near = np.abs(d - k) <= r + m
         near |= self.block_mixed & (d + r >= k - m)
         if self.inner is not None:
-            reach = max(k, float(self._out_depth(k).max())) + m
-            near |= self.block_inner_d <= r + reach
+            near |= self.block_inner_d <= r + self._inner_reach(k) + m
         act = near & ~outside
         act[self.forced_blocks] = True
         return np.flatnonzero(act)
@@ -355,8 +354,7 @@ class CgalEngine:
         # (unless I_in reaches there: it carves from the thinnest wall at I on).
         floor = np.full(len(blocks), k - 2 * self.margin)
         if self.inner is not None:
-            reach = max(k, float(self._out_depth(k).max())) + 2 * self.margin
-            near_i = self.block_inner_d[blocks] <= self.lattice.radius + reach
+            near_i = self.block_inner_d[blocks] <= self.lattice.radius + self._inner_reach(k) + 2 * self.margin
             floor[near_i] = min(k, self.inner_field.min_wall) - 2 * self.margin
         mixed = self.block_mixed[blocks]
         fresh = ~mixed & (self._inside_floor[slots] > -np.inf)
@@ -386,7 +384,7 @@ class CgalEngine:
     def _test_inside(self, blocks: np.ndarray, slots: np.ndarray, need: np.ndarray) -> None:
         r, c = np.nonzero(need)
         if len(r):
-            pts = self.grid.node_points(self.lattice.corners(blocks[r]) + _local(c))
+            pts = self.lattice.node_points(blocks[r], c)
             self._node_inside[slots[r], c] = self.exterior_hull.inside(pts)
             self._node_inside_done[slots[r], c] = True
 
@@ -399,7 +397,7 @@ class CgalEngine:
             solids.append(_Surface(trimesh.Trimesh(sv, sf, process=False), closed=True))
         return solids[0], solids[1]
 
-    def _apply_constraints(self, k, blocks, d, inside, g, proxy, exact: bool):
+    def _apply_constraints(self, k, blocks, row_of_block, d, inside, g, proxy, exact: bool):
         """Eq. 3, D_new = max(min(D(k), D_out), -D_in), at the nodes I can reach."""
         lat, m = self.lattice, self.margin
         win = self._constraint_window
@@ -413,16 +411,13 @@ class CgalEngine:
             dd = np.where(inside[sel], d[sel], -np.inf)
             r_, c_, s_, l_, w_ = self.inner_field.node_params(blocks[sel], dd, k_lo, k_hi, k_hi + m, depth + m)
             win = self._constraint_window = (k_lo, k_hi, blocks[sel][r_], c_, s_, l_, w_)
-        row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
-        row_of_block[blocks] = np.arange(len(blocks))
         rows = row_of_block[win[2]]
         ok = rows >= 0
         rows, cols, s_, l_, wall = rows[ok], win[3][ok], win[4][ok], win[5][ok], win[6][ok]
         if len(rows) == 0:
             return g, proxy
-        h = self.h
         sd_in = InnerPatchField.slab(s_, l_, 0.0, k)
-        sd_out = InnerPatchField.slab(s_, l_, -(np.maximum(wall - k, 0.0) + 2.0 * h), 0.0)
+        sd_out = InnerPatchField.slab(s_, l_, -self._out_depth(k, wall), 0.0)
         if exact:
             # Near the solids' surfaces, exact distances to the PMP::extrude_mesh solids.
             i_in, i_out = self._constraint_solids(k)
@@ -434,15 +429,12 @@ class CgalEngine:
                 near = np.flatnonzero((np.abs(sd) <= m) & matters)
                 if len(near):
                     if pts is None:
-                        pts = lat.grid.node_points(lat.corners(blocks[rows]) + _local(cols))
+                        pts = lat.node_points(blocks[rows], cols)
                     sd[near] = exact_signed_distance(solid, pts[near])
+            # The chimney's proxies too (the surrogate leaves them unconstrained).
             p_in, p_out = exact_signed_distance(i_in, self.chimney_proxy), exact_signed_distance(i_out, self.chimney_proxy)
-        else:
-            p_in = np.full(len(proxy), np.inf)
-            p_out = np.full(len(proxy), np.inf)
-        vals = g[rows, cols]
-        g[rows, cols] = np.maximum(np.minimum(vals, sd_out), -sd_in)
-        proxy = np.maximum(np.minimum(proxy, p_out), -p_in)
+            proxy = np.maximum(np.minimum(proxy, p_out), -p_in)
+        g[rows, cols] = np.maximum(np.minimum(g[rows, cols], sd_out), -sd_in)
         return g, proxy
 
     def field(self, k: float, exact: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -454,8 +446,11 @@ class CgalEngine:
         Positive in the cavity. Node values are (n, NODES³) float32; inactive
         blocks take ``constant`` (+h cavity, -h wall or outside).
         """
+        return self._field(k, exact)[:3]
+
+    def _field(self, k: float, exact: bool = False) -> tuple:
+        """:meth:`field` and B_inner at the active nodes, cached for the last few (k, exact)."""
         if (k, exact) in self._fields:
-            self._field_inside = self._fields_inside.get((k, exact), self._field_inside)
             return self._fields[(k, exact)]
         lat, h, m = self.lattice, self.h, self.margin
         t = time.perf_counter()
@@ -470,14 +465,14 @@ class CgalEngine:
         g = np.where(inside, offset_field(d, k), -h).astype(np.float32)
         self._tick("offset", t)
         t = time.perf_counter()
+        row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
+        row_of_block[blocks] = np.arange(len(blocks))
         proxy = offset_field(self.chimney_proxy_d, k)
         if self.inner is not None:
-            g, proxy = self._apply_constraints(k, blocks, d, inside, g, proxy, exact)
+            g, proxy = self._apply_constraints(k, blocks, row_of_block, d, inside, g, proxy, exact)
         self._tick("constraints", t)
         t = time.perf_counter()
         proxy = np.where(self.chimney_proxy_inside, proxy, -h)
-        row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
-        row_of_block[blocks] = np.arange(len(blocks))
         pb, pl, pr = self.chimney_pairs
         g[row_of_block[pb], pl] = proxy[pr]
         gb, gl, gr = self.guard_pairs
@@ -487,23 +482,20 @@ class CgalEngine:
         deep = ~self.block_mixed & self.block_inside & (self.block_d - lat.radius > k + m)
         constant[deep] = h
         self._tick("cavity_mask", t)
-        out = (blocks, g, constant)
-        self._fields[(k, exact)] = out
-        self._fields_inside[(k, exact)] = self._field_inside = inside
+        out = self._fields[(k, exact)] = (blocks, g, constant, inside)
         # A few fields: the projection of a build reads the last exact one and two surrogate ones.
         for key in list(self._fields)[:-4]:
             del self._fields[key]
-            self._fields_inside.pop(key, None)
         return out
 
     # --- volumes ------------------------------------------------------------------------------
     def surrogate(self, k: float) -> float:
         """Cheap V(k) in mm³: the shell minus the cell-fraction volume of the cavity field."""
-        blocks, g, constant = self.field(k)
+        blocks, g, constant, inside = self._field(k)
         t = time.perf_counter()
         h = self.h
         # Inside B_inner only: the chimney above the mouth is not part of the vessel.
-        frac = np.clip(0.5 + g[:, OWN] / h, 0.0, 1.0) * self._field_inside[:, OWN]
+        frac = np.clip(0.5 + g[:, OWN] / h, 0.0, 1.0) * inside[:, OWN]
         deep = constant > 0
         deep[blocks] = False
         cavity = h**3 * (float(frac.sum(dtype=np.float64)) + BLOCK**3 * int(deep.sum()))
@@ -553,9 +545,9 @@ class CgalEngine:
         """The last Mesh_3 cavity with its vertices moved onto the isosurface of wall offset k.
 
         For a small change of k the surface moves but its triangulation need
-        not change: Newton steps along the gradient of the field, with the
-        field at k taken as the exact field of the last build plus the change
-        of the k-parametric field between the two offsets. None when the moved
+        not change: two secant steps along each vertex normal, with the field
+        at k taken as the exact field of the last build plus the change of the
+        k-parametric field between the two offsets. None when the moved
         surface would cross itself.
         """
         t = time.perf_counter()
@@ -589,8 +581,6 @@ class CgalEngine:
     def mesh_cavity(self, blocks: np.ndarray, g: np.ndarray, constant: np.ndarray) -> trimesh.Trimesh:
         """Closed cavity surface of {g > 0} by CGAL Mesh_3, its parts that reach the mouth only."""
         lat, h = self.lattice, self.h
-        slot = np.full(lat.n_blocks, -1, dtype=np.int32)
-        slot[blocks] = np.arange(len(blocks), dtype=np.int32)
         pos = np.union1d(blocks, np.flatnonzero(constant > 0))
         corners = lat.corners(pos)
         lo = self.grid.node_points(corners.min(axis=0) - 1)
@@ -598,9 +588,7 @@ class CgalEngine:
         centre = 0.5 * (lo + hi)
         radius = 0.5 * float(np.linalg.norm(hi - lo)) + h
         v, f = _native().isosurface_blocks(
-            slot.reshape(lat.shape),
-            constant.reshape(lat.shape),
-            g.reshape(len(blocks), NODES, NODES, NODES),
+            *self._tables(blocks, g, constant),
             np.asarray(self.grid.origin),
             h,
             centre,
