@@ -91,51 +91,99 @@ void DistanceTree::refine_blocks(float* values, float* radius, const std::int64_
   parallel_for(n, threads, 16, [&](std::int64_t begin, std::int64_t end) {
     const int slot = next_slot++;
     std::int64_t count = 0;
+    std::vector<Point> closest(static_cast<std::size_t>(N) * N * N);
+    std::vector<char> has_closest(closest.size(), 0);
     for (std::int64_t b = begin; b < end; ++b) {
       float* v = values + b * N * N * N;
       float* r = radius + b * N * N * N;
       const std::int64_t* c0 = corners + 3 * b;
-      auto exact = [&](int i, int j, int k) {
+      // Closest points of the nodes decided so far: a finer node starts its
+      // AABB search from a coarser neighbour's, a far tighter first sphere
+      // than the tree's own hint (a sampled vertex).
+      auto exact = [&](int i, int j, int k, int from) {
         Point q(origin[0] + h * (c0[0] + i), origin[1] + h * (c0[1] + j), origin[2] + h * (c0[2] + k));
         ++count;
-        return static_cast<float>(std::sqrt(CGAL::squared_distance(q, tree.closest_point(q))));
+        const Point c = from >= 0 && has_closest[from] ? tree.closest_point(q, closest[from]) : tree.closest_point(q);
+        const int idx = (i * N + j) * N + k;
+        closest[idx] = c;
+        has_closest[idx] = 1;
+        return static_cast<float>(std::sqrt(CGAL::squared_distance(q, c)));
       };
-      for (int step = B / 2; step >= 1; step /= 2) {
-        for (int i = 0; i < N; i += step)
-          for (int j = 0; j < N; j += step)
-            for (int k = 0; k < N; k += step) {
-              const int idx = (i * N + j) * N + k;
-              if (r[idx] == 0.0f) continue;
-              const bool coarsest = step == B / 2;
-              const int oi = (i % (2 * step)) != 0, oj = (j % (2 * step)) != 0, ok = (k % (2 * step)) != 0;
-              if (coarsest || !(oi || oj || ok)) {
-                if (coarsest && (i % step == 0) && (j % step == 0) && (k % step == 0)) {
-                  v[idx] = exact(i, j, k);
-                  r[idx] = 0.0f;
-                }
-                continue;  // belongs to a coarser lattice, already decided there
-              }
-              double lower = -1e300, upper = 1e300;
-              for (int a = -oi; a <= oi; a += 2)
-                for (int bb = -oj; bb <= oj; bb += 2)
-                  for (int cc = -ok; cc <= ok; cc += 2) {
-                    const int ci = i + a * step, cj = j + bb * step, ck = k + cc * step;
-                    const int cidx = (ci * N + cj) * N + ck;
-                    lower = std::max(lower, static_cast<double>(v[cidx]) - r[cidx]);
-                    upper = std::min(upper, static_cast<double>(v[cidx]) + r[cidx]);
-                  }
-              const double d = step * h * std::sqrt(static_cast<double>(oi + oj + ok));
-              lower -= d;
-              upper += d;
-              if (upper >= lo[b] && lower <= hi[b]) {
-                v[idx] = exact(i, j, k);
-                r[idx] = 0.0f;
-              } else {
-                v[idx] = static_cast<float>(0.5 * (lower + upper));
-                // Kept > 0: a left-out node stays marked as not exact.
-                r[idx] = static_cast<float>(std::max(0.5 * (upper - lower), 1e-6 * h));
-              }
+      std::fill(has_closest.begin(), has_closest.end(), 0);
+      const int top = B / 2;
+      for (int i = 0; i < N; i += top)
+        for (int j = 0; j < N; j += top)
+          for (int k = 0; k < N; k += top) {
+            const int idx = (i * N + j) * N + k;
+            if (r[idx] != 0.0f) {
+              v[idx] = exact(i, j, k, -1);
+              r[idx] = 0.0f;
             }
+          }
+      // Each finer lattice in three passes: edge midpoints from their 2 neighbours
+      // on the coarser lattice, then face centres from 4 edge midpoints, then cell
+      // centres from 6 face centres; every neighbour is `step` away.
+      for (int step = top / 2; step >= 1; step /= 2) {
+        const double d = step * h;
+        for (int odd_axes = 1; odd_axes <= 3; ++odd_axes) {
+          for (int i = 0; i < N; i += step)
+            for (int j = 0; j < N; j += step)
+              for (int k = 0; k < N; k += step) {
+                const int odd[3] = {(i % (2 * step)) != 0, (j % (2 * step)) != 0, (k % (2 * step)) != 0};
+                if (odd[0] + odd[1] + odd[2] != odd_axes) continue;
+                const int idx = (i * N + j) * N + k;
+                if (r[idx] == 0.0f) continue;
+                double lower = 0.0, upper = 1e300, mean_sq = 0.0;
+                int hint = -1, count_n = 0;
+                for (int axis = 0; axis < 3; ++axis) {
+                  if (!odd[axis]) continue;
+                  for (int sign = -1; sign <= 1; sign += 2) {
+                    int c[3] = {i, j, k};
+                    c[axis] += sign * step;
+                    const int cidx = (c[0] * N + c[1]) * N + c[2];
+                    if (hint < 0 && has_closest[cidx]) hint = cidx;
+                    const double low = std::max(static_cast<double>(v[cidx]) - r[cidx], 0.0);
+                    lower = std::max(lower, low);
+                    upper = std::min(upper, static_cast<double>(v[cidx]) + r[cidx]);
+                    mean_sq += low * low;
+                    ++count_n;
+                  }
+                }
+                // Lipschitz: |D(p) - D(c)| <= |p - c|. And |x|^2 - D(x)^2 is convex for the
+                // distance to any set, so at the neighbours' mean, D(p)^2 >= mean D(c)^2 - d^2:
+                // far tighter below where D is large against d (the cavity side).
+                mean_sq /= count_n;
+                lower = std::max(lower - d, std::sqrt(std::max(mean_sq - d * d, 0.0)));
+                upper += d;
+                if (odd_axes > 1) {
+                  // The same two bounds from the coarser lattice's corners, which are
+                  // exact more often than the neighbours just decided.
+                  const double dc = d * std::sqrt(static_cast<double>(odd_axes));
+                  double c_lower = 0.0, c_upper = 1e300, c_sq = 0.0;
+                  for (int a = -odd[0]; a <= odd[0]; a += 2)
+                    for (int bb = -odd[1]; bb <= odd[1]; bb += 2)
+                      for (int cc = -odd[2]; cc <= odd[2]; cc += 2) {
+                        const int cidx = ((i + a * step) * N + (j + bb * step)) * N + (k + cc * step);
+                        const double low = std::max(static_cast<double>(v[cidx]) - r[cidx], 0.0);
+                        c_lower = std::max(c_lower, low);
+                        c_upper = std::min(c_upper, static_cast<double>(v[cidx]) + r[cidx]);
+                        c_sq += low * low;
+                      }
+                  c_sq /= static_cast<double>(1 << odd_axes);
+                  lower = std::max({lower, c_lower - dc, std::sqrt(std::max(c_sq - dc * dc, 0.0))});
+                  upper = std::min(upper, c_upper + dc);
+                }
+                lower *= 1.0 - 1e-6;  // float32 storage of the neighbours' values
+                if (upper >= lo[b] && lower <= hi[b]) {
+                  v[idx] = exact(i, j, k, hint);
+                  r[idx] = 0.0f;
+                } else {
+                  v[idx] = static_cast<float>(0.5 * (lower + upper));
+                  // Kept > 0: a left-out node stays marked as not exact.
+                  r[idx] = static_cast<float>(std::max(0.5 * (upper - lower), 1e-6 * h));
+                }
+              }
+        }
       }
     }
     counts[static_cast<std::size_t>(slot)] += count;
