@@ -558,23 +558,41 @@ def capacity_at(mesh: MeshLike, height: float) -> float:
 def _volumes_below(liquid: manifold3d.Manifold, heights: np.ndarray, top: float) -> np.ndarray:
     """Volumes (mm^3) of ``liquid`` below each height; ``liquid`` fills up to ``top``.
 
-    The heights are processed from the highest down and each cut is applied to
-    the previous (smaller) result, which is exact and about twice as fast as
-    cutting the whole liquid every time.
+    Exact and without booleans: by the divergence theorem with F = (0, 0, z - t),
+    which vanishes on the cut plane z = t, the volume below t is the sum over
+    the closed surface's triangles of the integral of (z - t) n_z dA over each
+    triangle's part below t. That part is a corner triangle or the triangle
+    minus one, so each term has a closed form in the vertex heights.
     """
     heights = np.asarray(heights, dtype=np.float64)
-    floor = float(_bbox(liquid)[0, 2])
+    mesh = liquid.to_mesh64()
+    v = np.asarray(mesh.vert_properties[:, :3], dtype=np.float64)
+    tri = v[np.asarray(mesh.tri_verts, dtype=np.int64)]
+    # Signed projected area A n_z of each triangle, and its vertex heights sorted.
+    e1, e2 = tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]
+    area_z = 0.5 * (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
+    z0, z1, z2 = np.sort(tri[:, :, 2], axis=1).T
+    zc = (z0 + z1 + z2) / 3.0
+    floor = float(z0.min()) if len(z0) else 0.0
     out = np.empty(len(heights))
-    cur = liquid
-    for i in np.argsort(-heights, kind="stable"):
-        h = float(heights[i])
-        if h <= floor:
-            out[i] = 0.0
-        elif h >= top:
-            out[i] = liquid.volume()
-        else:
-            cur = cur.trim_by_plane((0.0, 0.0, -1.0), -h)
-            out[i] = cur.volume()
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for i, t in enumerate(heights):
+            t = float(t)
+            if t <= floor:
+                out[i] = 0.0
+                continue
+            if t >= top:
+                t = float(top)
+            # Fraction of the triangle's area below t and that part's mean height.
+            low = (t - z0) ** 2 / ((z1 - z0) * (z2 - z0))  # corner at z0 (z0 < t <= z1)
+            high = (z2 - t) ** 2 / ((z2 - z1) * (z2 - z0))  # corner at z2 cut off (z1 < t < z2)
+            term = np.where(
+                t >= z2,
+                zc - t,
+                np.where(t > z1, (zc - t) - high * ((z2 + 2.0 * t) / 3.0 - t),
+                         np.where(t > z0, low * ((z0 + 2.0 * t) / 3.0 - t), 0.0)),
+            )
+            out[i] = float(np.dot(area_z, term))
     return out
 
 
