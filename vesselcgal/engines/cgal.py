@@ -399,21 +399,18 @@ class CgalEngine:
 
     def _apply_constraints(self, k, blocks, row_of_block, d, inside, g, proxy, exact: bool):
         """Eq. 3, D_new = max(min(D(k), D_out), -D_in), at the nodes I can reach."""
-        lat, m = self.lattice, self.margin
+        lat, m, h = self.lattice, self.margin, self.h
         win = self._constraint_window
         if win is None or not (win[0] <= k <= win[1]):
-            # The nodes that matter for every k in a window around k, found once.
-            k_lo, k_hi = k - 0.5 * self.h, k + 0.5 * self.h
-            depth = float(self._out_depth(k_lo).max())
-            reach = max(k_hi, depth) + m
-            sel = np.flatnonzero(self.block_inner_d[blocks] <= lat.radius + reach)
-            # Outside B_inner the field is -h whatever the constraints say.
-            dd = np.where(inside[sel], d[sel], -np.inf)
-            r_, c_, s_, l_, w_ = self.inner_field.node_params(blocks[sel], dd, k_lo, k_hi, k_hi + m, depth + m)
-            win = self._constraint_window = (k_lo, k_hi, blocks[sel][r_], c_, s_, l_, w_)
-        rows = row_of_block[win[2]]
+            win = self._constraint_window = self._constraint_nodes(k, blocks, d, inside, g)
+        _, _, near_blocks, cols, s_, l_, wall, fixed_blocks, fixed_cols, fixed_values = win
+        # Nodes whose sign the constraints decide, far from zero for the whole window.
+        rows = row_of_block[fixed_blocks]
         ok = rows >= 0
-        rows, cols, s_, l_, wall = rows[ok], win[3][ok], win[4][ok], win[5][ok], win[6][ok]
+        g[rows[ok], fixed_cols[ok]] = fixed_values[ok]
+        rows = row_of_block[near_blocks]
+        ok = rows >= 0
+        rows, cols, s_, l_, wall = rows[ok], cols[ok], s_[ok], l_[ok], wall[ok]
         if len(rows) == 0:
             return g, proxy
         sd_in = InnerPatchField.slab(s_, l_, 0.0, k)
@@ -436,6 +433,39 @@ class CgalEngine:
             proxy = np.maximum(np.minimum(proxy, p_out), -p_in)
         g[rows, cols] = np.maximum(np.minimum(g[rows, cols], sd_out), -sd_in)
         return g, proxy
+
+    def _constraint_nodes(self, k, blocks, d, inside, g) -> tuple:
+        """The nodes where I_in / I_out matter for every offset within half a cell of k.
+
+        The field and each constraint are 1-Lipschitz in k, so from their
+        values at k: a node whose constrained value stays within the exact
+        band for some k of the window is evaluated per k (slab distances);
+        one the constraints push across zero, or into the band, but that stays
+        beyond it takes its value at k (only its sign and being beyond the band
+        matter); one whose value the constraints leave beyond the band on the
+        same side is dropped.
+        """
+        lat, m, h = self.lattice, self.margin, self.h
+        pad = 0.5 * h
+        k_lo, k_hi = k - pad, k + pad
+        depth = float(self._out_depth(k_lo).max())
+        reach = max(k_hi, depth) + m
+        sel = np.flatnonzero(self.block_inner_d[blocks] <= lat.radius + reach)
+        # Outside B_inner the field is -h whatever the constraints say.
+        dd = np.where(inside[sel], d[sel], -np.inf)
+        r_, c_, s_, l_, w_ = self.inner_field.node_params(blocks[sel], dd, k_lo, k_hi, k_hi + m, depth + m)
+        rows = sel[r_]
+        g_k = g[rows, c_].astype(np.float64)
+        sd_in = InnerPatchField.slab(s_, l_, 0.0, k)
+        sd_out = InnerPatchField.slab(s_, l_, -self._out_depth(k, w_), 0.0)
+        value = np.maximum(np.minimum(g_k, sd_out), -sd_in)
+        near = np.abs(value) <= m + pad
+        beyond = m + pad
+        same = (np.sign(value) == np.sign(g_k)) & (np.abs(g_k) > beyond)
+        fixed = ~near & ~same
+        nb = blocks[rows]
+        return (k_lo, k_hi, nb[near], c_[near], s_[near], l_[near], w_[near],
+                nb[fixed], c_[fixed], value[fixed].astype(np.float32))
 
     def field(self, k: float, exact: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The cavity field for wall offset k: (active blocks, their node values, constant per block).
