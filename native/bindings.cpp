@@ -274,18 +274,47 @@ PYBIND11_MODULE(_native, m) {
           },
           py::arg("queries"), py::arg("threads") = 0, "Exact distance (n,) of each query point to the soup.")
       .def(
+          "heights",
+          [](const DistanceTree& t, const DoubleArray& Q, const DoubleArray& normals, const DoubleArray& values,
+             int threads) {
+            auto qv = points_view(Q, "queries");
+            auto nv = points_view(normals, "normals");
+            if (nv.n != t.n_vertices() || values.ndim() != 1 || values.shape(0) != nv.n)
+              throw std::invalid_argument("normals and values must have one entry per vertex of the tree's mesh");
+            py::array_t<double> u(qv.n), s(qv.n), l(qv.n), w(qv.n);
+            double *pu = u.mutable_data(), *ps = s.mutable_data(), *pl = l.mutable_data(), *pw = w.mutable_data();
+            const double *pn = nv.data, *pval = values.data();
+            {
+              py::gil_scoped_release release;
+              t.heights(qv, pn, pval, threads, pu, ps, pl, pw);
+            }
+            return py::make_tuple(u, s, l, w);
+          },
+          py::arg("queries"), py::arg("normals"), py::arg("values"), py::arg("threads") = 0,
+          "(distance, height, lateral, value) of each query over the surface (see distance.h).")
+      .def(
           "refine_blocks",
           [](const DistanceTree& t, py::array_t<float, py::array::c_style> values,
-             py::array_t<float, py::array::c_style> radius, const IndexArray& corners, const DoubleArray& origin,
-             double h, int block, const DoubleArray& lo, const DoubleArray& hi, int threads) {
-            const std::int64_t n = corners.ndim() == 2 ? corners.shape(0) : -1;
+             py::array_t<float, py::array::c_style> radius, const IndexArray& slots, const IndexArray& blocks,
+             const IndexArray& slot_table, const IndexArray& shape, const DoubleArray& origin, double h, int block,
+             const DoubleArray& lo, const DoubleArray& hi, int threads) {
+            const std::int64_t n = slots.size();
             const std::int64_t nodes = static_cast<std::int64_t>(block + 1) * (block + 1) * (block + 1);
-            if (n < 0 || corners.shape(1) != 3) throw std::invalid_argument("corners must have shape (n, 3)");
-            if (values.ndim() != 2 || values.shape(0) != n || values.shape(1) != nodes || radius.ndim() != 2 ||
-                radius.shape(0) != n || radius.shape(1) != nodes)
-              throw std::invalid_argument("values and radius must have shape (n, (block+1)^3)");
-            if (lo.size() != n || hi.size() != n || origin.size() != 3)
-              throw std::invalid_argument("lo and hi must have n entries, origin 3");
+            if (values.ndim() != 2 || values.shape(1) != nodes || radius.ndim() != 2 ||
+                radius.shape(0) != values.shape(0) || radius.shape(1) != nodes)
+              throw std::invalid_argument("values and radius must have shape (slots, (block+1)^3)");
+            if (blocks.size() != n || lo.size() != n || hi.size() != n || origin.size() != 3 || shape.size() != 3)
+              throw std::invalid_argument("blocks, lo and hi must have one entry per slot; origin and shape 3");
+            const std::int64_t sh[3] = {shape.at(0), shape.at(1), shape.at(2)};
+            if (slot_table.size() != sh[0] * sh[1] * sh[2])
+              throw std::invalid_argument("slot_table must have one entry per block of the lattice");
+            const std::int64_t rows = values.shape(0);
+            for (std::int64_t i = 0; i < n; ++i)
+              if (slots.data()[i] < 0 || slots.data()[i] >= rows || blocks.data()[i] < 0 ||
+                  blocks.data()[i] >= slot_table.size() || slot_table.data()[blocks.data()[i]] != slots.data()[i])
+                throw std::invalid_argument("slot " + std::to_string(i) + " does not match slot_table");
+            for (std::int64_t i = 0; i < slot_table.size(); ++i)
+              if (slot_table.data()[i] >= rows) throw std::invalid_argument("slot_table refers past the rows");
             if (!(h > 0)) throw std::invalid_argument("spacing must be > 0");
             float* v = values.mutable_data();
             float* r = radius.mutable_data();
@@ -293,12 +322,14 @@ PYBIND11_MODULE(_native, m) {
             std::int64_t queries = 0;
             {
               py::gil_scoped_release release;
-              t.refine_blocks(v, r, corners.data(), n, o, h, block, lo.data(), hi.data(), threads, &queries);
+              t.refine_blocks(v, r, slots.data(), blocks.data(), n, slot_table.data(), sh, o, h, block, lo.data(),
+                              hi.data(), threads, &queries);
             }
             return queries;
           },
-          py::arg("values"), py::arg("radius"), py::arg("corners"), py::arg("origin"), py::arg("spacing"),
-          py::arg("block"), py::arg("lo"), py::arg("hi"), py::arg("threads") = 0,
+          py::arg("values"), py::arg("radius"), py::arg("slots"), py::arg("blocks"), py::arg("slot_table"),
+          py::arg("shape"), py::arg("origin"), py::arg("spacing"), py::arg("block"), py::arg("lo"), py::arg("hi"),
+          py::arg("threads") = 0,
           "Narrow-band refinement of node blocks in place (see vesselcgal.band); returns the number of queries.");
 
   py::class_<InsideTest>(m, "InsideTest", "Side_of_triangle_mesh of a closed mesh, for repeated queries.")

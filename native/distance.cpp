@@ -5,6 +5,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
@@ -21,7 +22,8 @@ using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
 // A soup of triangles, not a Surface_mesh: the distance surface may be
 // non-manifold (e.g. a shell plus hole caps) and that is fine here.
-std::vector<Triangle> triangle_soup(PointsView pts, TrianglesView tris) {
+std::vector<Triangle> triangle_soup(PointsView pts, TrianglesView tris,
+                                    std::vector<std::array<std::int64_t, 3>>* corners) {
   if (tris.n == 0) throw std::invalid_argument("mesh has no triangles");
   std::vector<Triangle> soup;
   soup.reserve(static_cast<std::size_t>(tris.n));
@@ -38,7 +40,9 @@ std::vector<Triangle> triangle_soup(PointsView pts, TrianglesView tris) {
       p[c] = Point(v[0], v[1], v[2]);
     }
     Triangle tri(p[0], p[1], p[2]);
-    if (!tri.is_degenerate()) soup.push_back(tri);  // degenerate ones add no surface
+    if (tri.is_degenerate()) continue;  // adds no surface
+    soup.push_back(tri);
+    corners->push_back({t[0], t[1], t[2]});
   }
   if (soup.empty()) throw std::invalid_argument("mesh has only degenerate triangles");
   return soup;
@@ -48,11 +52,15 @@ std::vector<Triangle> triangle_soup(PointsView pts, TrianglesView tris) {
 
 struct DistanceTree::Impl {
   std::vector<Triangle> soup;
+  // The mesh's vertex indices of each soup triangle (degenerate ones are left out).
+  std::vector<std::array<std::int64_t, 3>> corners;
+  std::int64_t n_vertices = 0;
   Tree tree;
 };
 
 DistanceTree::DistanceTree(PointsView pts, TrianglesView tris) : impl_(new Impl) {
-  impl_->soup = triangle_soup(pts, tris);
+  impl_->soup = triangle_soup(pts, tris, &impl_->corners);
+  impl_->n_vertices = pts.n;
   impl_->tree.insert(impl_->soup.begin(), impl_->soup.end());
   impl_->tree.build();
   // Must happen before any thread queries: it builds the search structure lazily otherwise.
@@ -60,6 +68,8 @@ DistanceTree::DistanceTree(PointsView pts, TrianglesView tris) : impl_(new Impl)
 }
 
 DistanceTree::~DistanceTree() = default;
+
+std::int64_t DistanceTree::n_vertices() const { return impl_->n_vertices; }
 
 std::int64_t DistanceTree::n_triangles() const { return static_cast<std::int64_t>(impl_->soup.size()); }
 
@@ -80,23 +90,106 @@ void DistanceTree::distances(PointsView queries, int threads, double* distance_o
   });
 }
 
-void DistanceTree::refine_blocks(float* values, float* radius, const std::int64_t* corners, std::int64_t n,
+void DistanceTree::heights(PointsView queries, const double* normals, const double* values, int threads,
+                           double* distance_out, double* height_out, double* lateral_out, double* value_out) const {
+  const Tree& tree = impl_->tree;
+  const auto& soup = impl_->soup;
+  const auto& corners = impl_->corners;
+  parallel_for(queries.n, threads, 1024, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t i = begin; i < end; ++i) {
+      const double* q = queries.data + 3 * i;
+      const Point p(q[0], q[1], q[2]);
+      const auto hit = tree.closest_point_and_primitive(p);
+      const Point& c = hit.first;
+      const std::size_t f = static_cast<std::size_t>(hit.second - soup.begin());
+      std::int64_t v = corners[f][0];
+      double best = CGAL::squared_distance(c, soup[f].vertex(0));
+      for (int j = 1; j < 3; ++j) {
+        const double dj = CGAL::squared_distance(c, soup[f].vertex(j));
+        if (dj < best) best = dj, v = corners[f][j];
+      }
+      const double dx = q[0] - c.x(), dy = q[1] - c.y(), dz = q[2] - c.z();
+      const double u2 = dx * dx + dy * dy + dz * dz, u = std::sqrt(u2);
+      const double* n = normals + 3 * v;
+      const double along = dx * n[0] + dy * n[1] + dz * n[2];
+      const bool interior = along * along >= 0.99 * u2;
+      distance_out[i] = u;
+      height_out[i] = interior ? (along >= 0 ? u : -u) : along;
+      lateral_out[i] = interior ? 0.0 : std::sqrt(std::max(u2 - along * along, 0.0));
+      value_out[i] = values[v];
+    }
+  });
+}
+
+void DistanceTree::refine_blocks(float* values, float* radius, const std::int64_t* slots, const std::int64_t* blocks,
+                                 std::int64_t n, const std::int64_t* slot_table, const std::int64_t shape[3],
                                  const double origin[3], double h, int B, const double* lo, const double* hi,
                                  int threads, std::int64_t* queries) const {
   if (B < 2 || (B & (B - 1)) != 0) throw std::invalid_argument("block size must be a power of two >= 2");
   const int N = B + 1;
+  const std::int64_t NNN = static_cast<std::int64_t>(N) * N * N;
   const Tree& tree = impl_->tree;
-  std::vector<std::int64_t> counts(static_cast<std::size_t>(resolve_threads(threads)) + 1, 0);
-  std::atomic<int> next_slot{0};
-  parallel_for(n, threads, 16, [&](std::int64_t begin, std::int64_t end) {
-    const int slot = next_slot++;
+  // Blocks in 8 colours by the parity of their coordinates: two blocks of one
+  // colour share no node, so a colour's blocks are refined in parallel while
+  // reading exact face nodes from the colours before it. The result does not
+  // depend on the thread count or schedule.
+  std::vector<std::vector<std::int64_t>> colours(8);
+  for (std::int64_t b = 0; b < n; ++b) {
+    const std::int64_t id = blocks[b];
+    const std::int64_t x = id / (shape[1] * shape[2]), y = (id / shape[2]) % shape[1], z = id % shape[2];
+    colours[static_cast<std::size_t>(((x & 1) << 2) | ((y & 1) << 1) | (z & 1))].push_back(b);
+  }
+  const int n_threads = resolve_threads(threads);
+  std::vector<std::int64_t> counts(static_cast<std::size_t>(n_threads), 0);
+  for (const auto& group : colours) {
+    if (group.empty()) continue;
+    std::atomic<std::int64_t> next{0};
+    const std::int64_t chunk = 4;
+    parallel_for(n_threads, n_threads, 1, [&](std::int64_t t0, std::int64_t t1) {
+      for (std::int64_t tid = t0; tid < t1; ++tid) {
     std::int64_t count = 0;
-    std::vector<Point> closest(static_cast<std::size_t>(N) * N * N);
+    std::vector<Point> closest(static_cast<std::size_t>(NNN));
     std::vector<char> has_closest(closest.size(), 0);
-    for (std::int64_t b = begin; b < end; ++b) {
-      float* v = values + b * N * N * N;
-      float* r = radius + b * N * N * N;
-      const std::int64_t* c0 = corners + 3 * b;
+    for (std::int64_t g0 = next.fetch_add(chunk); g0 < static_cast<std::int64_t>(group.size()); g0 = next.fetch_add(chunk)) {
+     for (std::int64_t gi = g0; gi < std::min<std::int64_t>(g0 + chunk, group.size()); ++gi) {
+      const std::int64_t b = group[gi];
+      const std::int64_t slot_b = slots[b];
+      float* v = values + slot_b * NNN;
+      float* r = radius + slot_b * NNN;
+      const std::int64_t bc[3] = {blocks[b] / (shape[1] * shape[2]), (blocks[b] / shape[2]) % shape[1],
+                                  blocks[b] % shape[2]};
+      const std::int64_t c0[3] = {bc[0] * B, bc[1] * B, bc[2] * B};
+      // Nodes on the block's faces that a neighbouring block already knows exactly.
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j)
+          for (int k = 0; k < N; ++k) {
+            const int loc[3] = {i, j, k};
+            if (i % B && j % B && k % B) continue;  // not on a face
+            const int idx = (i * N + j) * N + k;
+            if (r[idx] == 0.0f) continue;
+            bool found = false;
+            for (int di = (i == 0 ? -1 : 0); di <= (i == B ? 1 : 0) && !found; ++di)
+              for (int dj = (j == 0 ? -1 : 0); dj <= (j == B ? 1 : 0) && !found; ++dj)
+                for (int dk = (k == 0 ? -1 : 0); dk <= (k == B ? 1 : 0) && !found; ++dk) {
+                  const int d[3] = {di, dj, dk};
+                  if (!di && !dj && !dk) continue;
+                  std::int64_t nb[3];
+                  bool inside = true;
+                  for (int a = 0; a < 3; ++a) {
+                    nb[a] = bc[a] + d[a];
+                    inside &= nb[a] >= 0 && nb[a] < shape[a];
+                  }
+                  if (!inside) continue;
+                  const std::int64_t ns = slot_table[(nb[0] * shape[1] + nb[1]) * shape[2] + nb[2]];
+                  if (ns < 0) continue;
+                  const int nidx = ((loc[0] - d[0] * B) * N + (loc[1] - d[1] * B)) * N + (loc[2] - d[2] * B);
+                  if (radius[ns * NNN + nidx] == 0.0f) {
+                    v[idx] = values[ns * NNN + nidx];
+                    r[idx] = 0.0f;
+                    found = true;
+                  }
+                }
+          }
       // Closest points of the nodes decided so far: a finer node starts its
       // AABB search from a coarser neighbour's, a far tighter first sphere
       // than the tree's own hint (a sampled vertex).
@@ -185,9 +278,12 @@ void DistanceTree::refine_blocks(float* values, float* radius, const std::int64_
               }
         }
       }
+     }
     }
-    counts[static_cast<std::size_t>(slot)] += count;
-  });
+    counts[static_cast<std::size_t>(tid)] += count;
+      }
+    });
+  }
   if (queries)
     for (auto c : counts) *queries += c;
 }

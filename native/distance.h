@@ -25,15 +25,28 @@ class DistanceTree {
   // closest points when not null; thread-safe.
   void distances(PointsView queries, int threads, double* distance_out, double* closest_out = nullptr) const;
   std::int64_t n_triangles() const;
+  std::int64_t n_vertices() const;
 
-  // Narrow-band refinement of blocks of (B+1)^3 grid nodes (values, radius: (n, (B+1)^3), C order;
-  // block i's first node at origin + h * corners[i]). A node is exact where radius == 0. The others
-  // are decided coarse to fine (lattices of B/2, ..., 1 cells): the node's interval from the corners
-  // of its coarser cell, [max(v - r) - d, min(v + r) + d] (distances are 1-Lipschitz), decides:
-  // exact distance when it meets [lo[i], hi[i]], else its midpoint and half-width. Nodes of the
-  // coarsest lattice with radius != 0 are always made exact.
-  void refine_blocks(float* values, float* radius, const std::int64_t* corners, std::int64_t n, const double origin[3],
-                     double h, int B, const double* lo, const double* hi, int threads,
+  // Height of each query over the surface, for a patch swept along its normals.
+  // With q the closest point and v the vertex of q's triangle nearest to q:
+  // distance_out = |p - q|; along = (p - q) . normals[v]; when p lies over the
+  // triangle's interior (along^2 >= 0.99 |p - q|^2) height_out = sign(along) |p - q| and
+  // lateral_out = 0, else height_out = along and lateral_out = the rest of |p - q|
+  // (> 0: beyond the patch's border); value_out = values[v]. normals, values: per vertex.
+  void heights(PointsView queries, const double* normals, const double* values, int threads, double* distance_out,
+               double* height_out, double* lateral_out, double* value_out) const;
+
+  // Narrow-band refinement of blocks of (B+1)^3 grid nodes. values, radius: (slots, (B+1)^3), C order;
+  // block blocks[i] (a flat index into the block lattice of `shape`, its first node at
+  // origin + h * B * coords) is stored in row slots[i]; slot_table maps every block of the lattice
+  // to its row (-1: none). A node is exact where radius == 0. The others are decided coarse to fine
+  // (lattices of B/2, ..., 1 cells) from intervals of their coarser neighbours (distances are
+  // 1-Lipschitz, |x|^2 - D^2 is convex): exact distance when the interval meets [lo[i], hi[i]], else
+  // its midpoint and half-width. Nodes of the coarsest lattice with radius != 0 are always made exact;
+  // face nodes a neighbouring block holds exactly are copied, not queried again.
+  void refine_blocks(float* values, float* radius, const std::int64_t* slots, const std::int64_t* blocks,
+                     std::int64_t n, const std::int64_t* slot_table, const std::int64_t shape[3],
+                     const double origin[3], double h, int B, const double* lo, const double* hi, int threads,
                      std::int64_t* queries) const;
 
  private:

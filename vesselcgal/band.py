@@ -173,17 +173,13 @@ class BandDistance:
         return slots
 
     def _refine(self, slots: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
-        # Contiguous when the slots are (new blocks): refine in place, no copies.
-        run = len(slots) and slots[-1] - slots[0] + 1 == len(slots) and np.all(np.diff(slots) == 1)
-        sl = slice(int(slots[0]), int(slots[-1]) + 1) if run else slots
-        vals, rad = self.values[sl], self.radius[sl]  # views when contiguous, else copies
-        corners = self.lattice.corners(self.block_of_slot[slots]).astype(np.int64)
+        # In place on the whole slot arrays: the native side reads neighbouring blocks' face nodes.
+        slots = np.ascontiguousarray(slots, dtype=np.int64)
         self.queries += self.tree.refine_blocks(
-            vals, rad, corners, np.asarray(self.lattice.grid.origin, dtype=np.float64), self.lattice.h, BLOCK,
-            np.ascontiguousarray(lo, dtype=np.float64), np.ascontiguousarray(hi, dtype=np.float64), self.threads,
+            self.values, self.radius, slots, np.ascontiguousarray(self.block_of_slot[slots]), self.slot,
+            np.asarray(self.lattice.shape, dtype=np.int64), np.asarray(self.lattice.grid.origin, dtype=np.float64),
+            self.lattice.h, BLOCK, np.ascontiguousarray(lo, dtype=np.float64),
+            np.ascontiguousarray(hi, dtype=np.float64), self.threads,
         )
-        if not run:
-            self.values[slots] = vals
-            self.radius[slots] = rad
         self.covered[slots, 0] = lo
         self.covered[slots, 1] = hi

@@ -108,21 +108,21 @@ class InnerPatchField:
 
     I_in(k) is I swept along its normals by k and I_out(k) against them by
     the local wall thickness minus k (plus 2 cells). For a node p with
-    closest point q on I, the height s = (p - q)·n(q) and the lateral
-    excess l (> 0 beyond I's border) do not depend on k, so each solid's
+    closest point q on I (n(q): the normal of q's triangle's vertex nearest
+    to q), the height s = (p - q)·n(q) and the lateral excess l (> 0 beyond
+    I's border) do not depend on k, so each solid's
     signed distance is a slab distance in s: computed once per node, then
     evaluated for any k in numpy. Full builds replace it near the solids'
     surfaces by exact distances to the ``PMP::extrude_mesh`` solids.
     """
 
     def __init__(self, engine: "CgalEngine"):
-        from scipy.spatial import cKDTree
-
         self.engine = engine
         inner = engine.inner
         self.surface = _Surface(inner, closed=False)
         self.band = BandDistance(engine.lattice, self.surface.tree, threads=default_threads())
-        self.kdtree = cKDTree(inner.vertices)
+        self._normals = np.ascontiguousarray(engine.inner_normals, dtype=np.float64)
+        self._walls = np.ascontiguousarray(engine.inner_wall, dtype=np.float64)
         self.min_wall = float(engine.inner_wall.min())
         # Aligned with ``band``'s slots: distance u to I, height s, lateral excess l
         # and wall at the foot; NaN in u: not computed yet.
@@ -160,16 +160,11 @@ class InnerPatchField:
         r, c = np.nonzero(todo)
         if len(r):
             pts = eng.lattice.node_points(blocks[r], c)
-            v, f = eng._inner_arrays
-            uu, foot = _native().unsigned_distance(v, f, pts, default_threads(), True)
-            _, nearest = self.kdtree.query(foot)
-            n = eng.inner_normals[nearest]
-            along = ((pts - foot) * n).sum(axis=1)
-            interior = along**2 >= 0.99 * uu**2
+            uu, ss, ll, ww = self.surface.tree.heights(pts, self._normals, self._walls, default_threads())
             self.u[ub[r], c] = uu
-            self.s[ub[r], c] = np.where(interior, np.sign(along) * uu, along)
-            self.lateral[ub[r], c] = np.where(interior, 0.0, np.sqrt(np.maximum(uu**2 - along**2, 0.0)))
-            self.wall[ub[r], c] = eng.inner_wall[nearest]
+            self.s[ub[r], c] = ss
+            self.lateral[ub[r], c] = ll
+            self.wall[ub[r], c] = ww
         u = self.u[ub]
         keep = cand & ((use_in & (u <= reach_in)) | (use_out & (u <= reach_out)))
         r, c = np.nonzero(keep)
