@@ -41,7 +41,7 @@ from .voxel import CHIMNEY_CELLS, PAD_CELLS, SHELL_GUARD_CELLS, opening_cap_fram
 EXACT_BAND_CELLS = 2.0
 #: Mesh_3 facet criteria, in cells: size bound and distance bound.
 FACET_SIZE_CELLS = 1.0  # at r = 100; it grows with r (see facet_size_cells)
-FACET_DISTANCE_CELLS = 0.1
+FACET_DISTANCE_CELLS = 0.2
 FACET_ANGLE_DEG = 25.0
 #: A later build within this many cells of k of the last Mesh_3 build moves that
 #: mesh's vertices onto the new isosurface instead of meshing again.
@@ -63,7 +63,7 @@ COARSE_NODES = np.flatnonzero(COARSE_MASK)
 def facet_size_cells(resolution: int) -> float:
     """Mesh_3's facet size bound in cells: one cell per 100 of r.
 
-    The distance bound (0.1 cell) keeps the facets on the isosurface at every
+    The distance bound (0.2 cell) keeps the facets on the isosurface at every
     r; the size bound only caps the triangle count, which then stays about that
     of r = 100 instead of growing as r² (docs/ISOSURFACE.md measures the choice).
     """
@@ -246,6 +246,12 @@ class CgalEngine:
             self.inner_wall = self.distance_surface.distances(self.inner.vertices)
             self.inner_field = InnerPatchField(self)
             self.block_inner_d = self.inner_field.surface.distances(centres)
+            # A lower bound of each chimney proxy's distance to I, from its block's centre.
+            cell = np.floor((self.chimney_proxy - np.asarray(grid.origin)) / (h * BLOCK)).astype(np.int64)
+            cell = np.clip(cell, 0, np.asarray(lat.shape) - 1)
+            proxy_blocks = np.ravel_multi_index(tuple(cell.T), lat.shape)
+            centre_gap = np.linalg.norm(self.chimney_proxy - centres[proxy_blocks], axis=1)
+            self.chimney_proxy_inner_lower = self.block_inner_d[proxy_blocks] - centre_gap
         self._tick("constraints_setup", t)
         self.connect_method = "cgal-corefinement"
         #: (k, exact) -> (blocks, node values, constant per block, B_inner at the nodes).
@@ -423,9 +429,16 @@ class CgalEngine:
                     if pts is None:
                         pts = lat.node_points(blocks[rows], cols)
                     sd[near] = exact_signed_distance(solid, pts[near])
-            # The chimney's proxies too (the surrogate leaves them unconstrained).
-            p_in, p_out = exact_signed_distance(i_in, self.chimney_proxy), exact_signed_distance(i_out, self.chimney_proxy)
-            proxy = np.maximum(np.minimum(proxy, p_out), -p_in)
+            # The chimney's proxies too (the surrogate leaves them unconstrained),
+            # those the solids can reach: farther than reach + m from I, both
+            # solids are beyond the band and leave the proxy's side unchanged.
+            reach = self._inner_reach(k) + m
+            near = np.flatnonzero(self.chimney_proxy_inner_lower <= reach)
+            if len(near):
+                pts = self.chimney_proxy[near]
+                p_in, p_out = exact_signed_distance(i_in, pts), exact_signed_distance(i_out, pts)
+                proxy = proxy.copy()
+                proxy[near] = np.maximum(np.minimum(proxy[near], p_out), -p_in)
         g[rows, cols] = np.maximum(np.minimum(g[rows, cols], sd_out), -sd_in)
         return g, proxy
 
