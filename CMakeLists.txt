@@ -27,6 +27,7 @@ pybind11_add_module(_native MODULE
   native/extrude.cpp
   native/isosurface.cpp
   native/boolean.cpp
+  native/field.cpp
 )
 target_include_directories(_native PRIVATE native)
 target_link_libraries(_native PRIVATE CGAL::CGAL CGAL::Eigen3_support Threads::Threads)

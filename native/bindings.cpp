@@ -13,6 +13,7 @@
 #include "boolean.h"
 #include "distance.h"
 #include "extrude.h"
+#include "field.h"
 #include "hole_filling.h"
 #include "inside.h"
 #include "isosurface.h"
@@ -25,6 +26,7 @@ using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecas
 using IndexArray = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using SlotArray = py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>;
+using BoolArray = py::array_t<bool, py::array::c_style | py::array::forcecast>;
 
 namespace {
 
@@ -247,6 +249,48 @@ PYBIND11_MODULE(_native, m) {
         py::arg("facet_distance"), py::arg("facet_angle") = 25.0, py::arg("relative_error") = 1e-6,
         "Closed surface of {field > 0} for a block-stored field (see BlockGridView) by CGAL Mesh_3.");
 
+  m.def(
+      "offset_values",
+      [](const FloatArray& d, const BoolArray& inside, double k, float outside, int threads) {
+        if (d.ndim() != inside.ndim() || d.size() != inside.size())
+          throw std::invalid_argument("distances and inside must have the same shape");
+        for (py::ssize_t a = 0; a < d.ndim(); ++a)
+          if (d.shape(a) != inside.shape(a)) throw std::invalid_argument("distances and inside must have the same shape");
+        if (!(k > 0)) throw std::invalid_argument("wall offset k must be > 0");
+        std::vector<py::ssize_t> shape(d.shape(), d.shape() + d.ndim());
+        py::array_t<float> g(shape);
+        float* out = g.mutable_data();
+        const float* pd = d.data();
+        const bool* pi = inside.data();
+        const std::int64_t n = d.size();
+        {
+          py::gil_scoped_release release;
+          offset_values(pd, pi, n, k, outside, threads, out);
+        }
+        return g;
+      },
+      py::arg("distances"), py::arg("inside"), py::arg("k"), py::arg("outside"), py::arg("threads") = 0,
+      "float32 D(k) = |d - k/2| - k/2 where inside, else `outside` (paper Eq. 2 over the nodes).");
+  m.def(
+      "cavity_fractions",
+      [](const FloatArray& g, const BoolArray& inside, const BoolArray& own, double h, int threads) {
+        if (g.ndim() != 2 || inside.ndim() != 2 || g.shape(0) != inside.shape(0) || g.shape(1) != inside.shape(1) ||
+            own.size() != g.shape(1))
+          throw std::invalid_argument("g and inside must be (rows, nodes) and own (nodes,)");
+        if (!(h > 0)) throw std::invalid_argument("spacing must be > 0");
+        py::array_t<double> out(g.shape(0));
+        double* po = out.mutable_data();
+        const float* pg = g.data();
+        const bool *pi = inside.data(), *pown = own.data();
+        const std::int64_t rows = g.shape(0), nodes = g.shape(1);
+        {
+          py::gil_scoped_release release;
+          cavity_fractions(pg, pi, rows, nodes, pown, h, threads, po);
+        }
+        return out;
+      },
+      py::arg("g"), py::arg("inside"), py::arg("own"), py::arg("spacing"), py::arg("threads") = 0,
+      "Per row: sum over own & inside nodes of clip(1/2 + g / h, 0, 1) (the cell-fraction volume / h^3).");
   m.def("sample_blocks", &py_sample_blocks, py::arg("slot"), py::arg("constant"), py::arg("values"), py::arg("origin"),
         py::arg("spacing"), py::arg("points"), py::arg("threads") = 0,
         "Values (n,) and gradients (n, 3) of a block-stored field (trilinear) at points.");

@@ -78,3 +78,59 @@ def test_isosurface_blocks_rejects_bad_slots(sphere_setup):
     with pytest.raises(ValueError, match="slot index out of range"):
         load_native().isosurface_blocks(slot, np.zeros(lat.shape, np.float32), np.zeros((1, NODES, NODES, NODES), np.float32),
                                         np.zeros(3), 1.0, np.zeros(3), 10.0, 1.0, 0.1)
+
+
+def test_band_in_two_batches_matches_one_and_reuses_shared_face_nodes(sphere_setup):
+    _, _, lat, tree = sphere_setup
+    blocks = np.arange(lat.n_blocks)
+    one = BandDistance(lat, tree, threads=2)
+    one_slots = one.ensure(blocks, 3.0, 4.0)
+    two = BandDistance(lat, tree, threads=1)
+    half = blocks[::2]
+    two.ensure(half, 3.0, 4.0)
+    queries_first = two.queries
+    two_slots = two.ensure(blocks, 3.0, 4.0)
+    exact_one, exact_two = one.radius[one_slots] == 0, two.radius[two_slots] == 0
+    # Every node needed is exact either way, with the same value.
+    both = exact_one & exact_two
+    assert np.array_equal(one.values[one_slots][both], two.values[two_slots][both])
+    truth = tree.distances(lat.points(blocks), 2).reshape(len(blocks), -1)
+    need = (truth >= 3.0) & (truth <= 4.0)
+    assert np.all(exact_two[need])
+    # The second batch borders the first on every face: its face nodes come from there.
+    independent = BandDistance(lat, tree, threads=2)
+    independent.ensure(blocks[1::2], 3.0, 4.0)
+    assert two.queries - queries_first < independent.queries
+
+
+def test_offset_values_and_cavity_fractions_match_numpy():
+    rng = np.random.default_rng(3)
+    d = rng.uniform(0, 10, size=(50, NODES**3)).astype(np.float32)
+    inside = rng.random((50, NODES**3)) < 0.7
+    k, h = 4.0, 0.5
+    n = load_native()
+    g = n.offset_values(d, inside, k, -h, 2)
+    assert g.dtype == np.float32
+    assert np.array_equal(g, np.where(inside, np.abs(d - k / 2) - k / 2, -h).astype(np.float32))
+    frac = n.cavity_fractions(g, inside, OWN, h, 2)
+    expect = (np.clip(0.5 + g.astype(np.float64) / h, 0, 1) * (inside & OWN[None, :])).sum(axis=1)
+    assert np.allclose(frac, expect, rtol=1e-12)
+    assert np.array_equal(frac, n.cavity_fractions(g, inside, OWN, h, 1))  # independent of threads
+    with pytest.raises(ValueError):
+        n.offset_values(d, inside[:, :10], k, -h, 2)
+
+
+def test_heights_over_a_patch_interior_and_beyond_its_border():
+    # A flat 10 x 10 mm patch at z = 0 with normals +z; per-vertex values 0..3.
+    v = np.array([[0, 0, 0], [10, 0, 0], [10, 10, 0], [0, 10, 0]], float)
+    f = np.array([[0, 1, 2], [0, 2, 3]], np.int64)
+    tree = load_native().DistanceTree(v, f)
+    normals = np.tile([0.0, 0.0, 1.0], (4, 1))
+    q = np.array([[5, 5, 2.0], [5, 5, -3.0], [13, 5, 4.0], [1, 1, 1.0]])
+    u, s, lateral, value = tree.heights(q, normals, np.arange(4.0), 2)
+    assert np.allclose(u, [2, 3, 5, 1])
+    assert np.allclose(s, [2, -3, 4, 1])
+    assert np.allclose(lateral, [0, 0, 3, 0])
+    assert value[3] == 0.0  # the vertex of the closest triangle nearest the foot (0, 0)
+    with pytest.raises(ValueError):
+        tree.heights(q, normals[:3], np.arange(3.0), 2)

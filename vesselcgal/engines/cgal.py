@@ -446,12 +446,12 @@ class CgalEngine:
         """The nodes where I_in / I_out matter for every offset within half a cell of k.
 
         The field and each constraint are 1-Lipschitz in k, so from their
-        values at k: a node whose constrained value stays within the exact
-        band for some k of the window is evaluated per k (slab distances);
-        one the constraints push across zero, or into the band, but that stays
-        beyond it takes its value at k (only its sign and being beyond the band
-        matter); one whose value the constraints leave beyond the band on the
-        same side is dropped.
+        values at k: a node where neither constraint can bind within the
+        window, or whose value they leave beyond the band on the same side, is
+        dropped; one whose constrained value can be within the exact band is
+        evaluated per k (slab distances); one the constraints push across zero,
+        or into the band, but that stays beyond it takes its value at k (only
+        its sign and being beyond the band matter).
         """
         lat, m, h = self.lattice, self.margin, self.h
         pad = 0.5 * h
@@ -467,10 +467,12 @@ class CgalEngine:
         sd_in = InnerPatchField.slab(s_, l_, 0.0, k)
         sd_out = InnerPatchField.slab(s_, l_, -self._out_depth(k, w_), 0.0)
         value = np.maximum(np.minimum(g_k, sd_out), -sd_in)
-        near = np.abs(value) <= m + pad
+        # Each term moves by at most pad over the window.
+        inactive = (sd_out - g_k >= 2 * pad) & (g_k + sd_in >= 2 * pad)
         beyond = m + pad
-        same = (np.sign(value) == np.sign(g_k)) & (np.abs(g_k) > beyond)
-        fixed = ~near & ~same
+        same = (np.sign(value) == np.sign(g_k)) & (np.abs(g_k) > beyond) & (np.abs(value) > beyond)
+        near = (np.abs(value) <= beyond) & ~inactive
+        fixed = ~near & ~same & ~inactive
         nb = blocks[rows]
         return (k_lo, k_hi, nb[near], c_[near], s_[near], l_[near], w_[near],
                 nb[fixed], c_[fixed], value[fixed].astype(np.float32))
@@ -500,7 +502,7 @@ class CgalEngine:
         inside = self._inside_of(blocks, slots, d, k)
         self._tick("inside_mask", t)
         t = time.perf_counter()
-        g = np.where(inside, offset_field(d, k), -h).astype(np.float32)
+        g = _native().offset_values(d, inside, k, -h, default_threads())
         self._tick("offset", t)
         t = time.perf_counter()
         row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
@@ -533,10 +535,10 @@ class CgalEngine:
         t = time.perf_counter()
         h = self.h
         # Inside B_inner only: the chimney above the mouth is not part of the vessel.
-        frac = np.clip(0.5 + g[:, OWN] / h, 0.0, 1.0) * inside[:, OWN]
+        frac = _native().cavity_fractions(g, inside, OWN, h, default_threads())
         deep = constant > 0
         deep[blocks] = False
-        cavity = h**3 * (float(frac.sum(dtype=np.float64)) + BLOCK**3 * int(deep.sum()))
+        cavity = h**3 * (math.fsum(frac) + BLOCK**3 * int(deep.sum()))
         self._tick("surrogate", t)
         return self.hull_volume - cavity
 

@@ -1,0 +1,33 @@
+#include "field.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mesh_io.h"  // parallel_for
+
+namespace vessel {
+
+void offset_values(const float* d, const bool* inside, std::int64_t n, double k, float outside, int threads,
+                   float* g) {
+  const float half = static_cast<float>(0.5 * k);
+  parallel_for(n, threads, 1 << 16, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t i = begin; i < end; ++i) g[i] = inside[i] ? std::fabs(d[i] - half) - half : outside;
+  });
+}
+
+void cavity_fractions(const float* g, const bool* inside, std::int64_t rows, std::int64_t nodes, const bool* own,
+                      double h, int threads, double* out) {
+  const double inv_h = 1.0 / h;
+  parallel_for(rows, threads, 256, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t r = begin; r < end; ++r) {
+      const float* gr = g + r * nodes;
+      const bool* ir = inside + r * nodes;
+      double sum = 0.0;
+      for (std::int64_t j = 0; j < nodes; ++j)
+        if (own[j] && ir[j]) sum += std::clamp(0.5 + gr[j] * inv_h, 0.0, 1.0);
+      out[r] = sum;
+    }
+  });
+}
+
+}  // namespace vessel
