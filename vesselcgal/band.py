@@ -41,6 +41,7 @@ LOCAL = _local_offsets()
 
 #: Nodes a block owns for volume sums (its far faces belong to the next block).
 OWN = np.all(LOCAL < BLOCK, axis=1)
+_LOCAL_F = LOCAL.astype(np.float64)
 
 
 class BlockLattice:
@@ -60,6 +61,7 @@ class BlockLattice:
         self.n_blocks = int(np.prod(self.shape))
         #: Half-diagonal of a block (mm): the Lipschitz radius around its centre.
         self.radius = math.sqrt(3.0) * 0.5 * BLOCK * self.h
+        self._corner_table: np.ndarray | None = None
 
     def corners(self, blocks: np.ndarray) -> np.ndarray:
         """Node index (n, 3) of each block's first node."""
@@ -78,7 +80,14 @@ class BlockLattice:
 
     def node_points(self, blocks: np.ndarray, local: np.ndarray) -> np.ndarray:
         """Positions (n, 3) of node ``local[i]`` (flat local index) of block ``blocks[i]``."""
-        return self.grid.node_points(self.corners(blocks) + LOCAL[local])
+        # Gathers from per-block and per-node tables: unravel_index and stacking cost more.
+        if self._corner_table is None:
+            self._corner_table = self.corners(np.arange(self.n_blocks)).astype(np.float64)
+        out = self._corner_table[np.asarray(blocks, dtype=np.int64)]
+        out += _LOCAL_F[np.asarray(local, dtype=np.int64)]
+        out *= self.h
+        out += np.asarray(self.grid.origin)
+        return out
 
     def blocks_of_nodes(self, nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Every (block, flat local index, node row) holding the given nodes (n, 3).

@@ -353,10 +353,22 @@ class CgalEngine:
             self._inside_floor = np.concatenate([self._inside_floor, np.full(grow, np.inf)])
         # Below k - margin a node is wall whichever side of B_inner it is on
         # (unless I_in reaches there: it carves from the thinnest wall at I on).
-        floor = np.full(len(blocks), k - 2 * self.margin)
+        m = self.margin
+        floor = np.full(len(blocks), k - 2 * m)
         if self.inner is not None:
-            near_i = self.block_inner_d[blocks] <= self.lattice.radius + self._inner_reach(k) + 2 * self.margin
-            floor[near_i] = min(k, self.inner_field.min_wall) - 2 * self.margin
+            reach = self.lattice.radius + self._inner_reach(k) + 2 * m
+            near_i = np.flatnonzero(self.block_inner_d[blocks] <= reach)
+            # Walls at I of at least k - 2m put the floor at k - 4m; where a thinner
+            # one (e.g. at the rim) is within reach, at the thinnest wall.
+            floor[near_i] = k - 4 * m
+            thin = self.inner_wall < k - 2 * m
+            if thin.any() and len(near_i):
+                from scipy.spatial import cKDTree
+
+                gap, _ = cKDTree(self.inner.vertices[thin]).query(
+                    self.lattice.centres(blocks[near_i]), k=1, distance_upper_bound=reach
+                )
+                floor[near_i[np.isfinite(gap)]] = min(k, float(self.inner_wall[thin].min())) - 2 * m
         mixed = self.block_mixed[blocks]
         fresh = ~mixed & (self._inside_floor[slots] > -np.inf)
         self._node_inside[slots[fresh]] = self.block_inside[blocks[fresh]][:, None]
