@@ -283,17 +283,21 @@ def reconstruct(
     else:
         solve = solve_wall_offset(volume_of, vt, max_iterations=max_iterations, **bounds)
     best = builds[solve.k_mm]
+    mesh = best.mesh()  # the CGAL engine's corefinement runs here, for this build only
     timings.update(eng.timings)
 
     t = time.perf_counter()
-    mesh = best.mesh()
     checks = mesh_checks(mesh)
     # A self-intersecting input shell makes the output self-intersect too: say whose fault it is.
-    try:
-        shell_pairs = load_native().self_intersections(inputs.shell.vertices, inputs.shell.faces, 1000)
-        checks["input_shell_self_intersecting_faces"] = int(len(np.unique(shell_pairs))) if len(shell_pairs) else 0
-    except ValueError:
-        checks["input_shell_self_intersecting_faces"] = -1
+    # The CGAL corefinement keeps all of S's surface in the output, so a clean output has a clean S.
+    if checks.get("self_intersecting_faces") == 0 and getattr(eng, "connect_method", "") == "cgal-corefinement":
+        checks["input_shell_self_intersecting_faces"] = 0
+    else:
+        try:
+            shell_pairs = load_native().self_intersections(inputs.shell.vertices, inputs.shell.faces, 1000)
+            checks["input_shell_self_intersecting_faces"] = int(len(np.unique(shell_pairs))) if len(shell_pairs) else 0
+        except ValueError:
+            checks["input_shell_self_intersecting_faces"] = -1
     timings["checks"] = time.perf_counter() - t
     t = time.perf_counter()
     capacity = None
@@ -314,7 +318,8 @@ def reconstruct(
         resolution=int(resolution),
         epsilon=float(epsilon),
         target_cm3=vt,
-        material_cm3=best.volume_mm3 / 1000.0,
+        # The output mesh's own volume (the solver's came from the same solid).
+        material_cm3=(checks["volume_mm3"] if checks.get("manifold") else best.volume_mm3) / 1000.0,
         solve=solve,
         checks=checks,
         capacity=capacity,

@@ -184,6 +184,39 @@ def exact_signed_distance(solid: _Surface, points: np.ndarray) -> np.ndarray:
     return np.where(solid.inside(points), -d, d)
 
 
+class CorefinedVessel:
+    """A full build: volume and manifold from manifold3d, mesh from CGAL when asked.
+
+    ``mesh()`` runs the CGAL corefinement once, so only the build that is
+    output pays for it; the volume of the two booleans agrees to rounding.
+    """
+
+    def __init__(self, engine: "CgalEngine", cavity: trimesh.Trimesh, approx: Connected):
+        self._engine, self._cavity, self._approx = engine, cavity, approx
+        self._exact: Connected | None = None
+
+    @property
+    def manifold(self):
+        return self._approx.manifold
+
+    @property
+    def volume_mm3(self) -> float:
+        return self._approx.volume_mm3
+
+    @property
+    def dropped_components(self) -> int:
+        return (self._exact or self._approx).dropped_components
+
+    @property
+    def dropped_volume_mm3(self) -> float:
+        return (self._exact or self._approx).dropped_volume_mm3
+
+    def mesh(self) -> trimesh.Trimesh:
+        if self._exact is None:
+            self._exact = self._engine.corefine(self._cavity)
+        return self._exact.mesh()
+
+
 class CgalEngine:
     """Exact-geometry engine; ``surrogate(k)`` is cheap, ``build(k)`` is the full mesh.
 
@@ -554,7 +587,7 @@ class CgalEngine:
         self._tick("surrogate", t)
         return self.hull_volume - cavity
 
-    def build(self, k: float) -> Connected:
+    def build(self, k: float) -> CorefinedVessel:
         """The full vessel for wall offset k: Mesh_3 cavity, CGAL corefinement with the shell."""
         last = self._last_mesh3
         cavity = None
@@ -568,10 +601,18 @@ class CgalEngine:
             self._last_mesh3 = (k, cavity, self._tables(blocks, g, constant))
             self.isosurface_runs += 1
         t = time.perf_counter()
+        # V(k) from manifold3d's exact boolean (a fraction of CGAL's time, the same
+        # volume); CGAL's corefinement makes the output mesh, for the build kept only.
+        result = CorefinedVessel(self, cavity, subtract_cavity(self.shell_hull, cavity))
+        self._tick("connect_repair", t)
+        return result
+
+    def corefine(self, cavity: trimesh.Trimesh) -> Connected:
+        """Capped shell minus cavity by CGAL corefinement, which keeps S's triangles as they are."""
+        t = time.perf_counter()
         hv, hf = self._hull_arrays
         try:
             v, f = _native().difference(hv, hf, cavity.vertices, cavity.faces)
-            # Kept as CGAL built it: S's vertices and triangles stay exactly as given.
             result = largest_mesh_part(trimesh.Trimesh(v, f, process=False), what="CGAL corefinement result")
             self.connect_method = "cgal-corefinement"
         except ValueError:
