@@ -171,7 +171,9 @@ class BandDistance:
             self.n_slots = n0 + len(new)
             self.radius[slots] = np.inf
             self.covered[slots] = (np.inf, -np.inf)
-            self._refine(slots, np.full(len(slots), lo), np.full(len(slots), hi))
+            # With the headroom too: the solver's next k is usually a fraction of a cell away.
+            pad = self.headroom
+            self._refine(slots, np.full(len(slots), lo - pad), np.full(len(slots), hi + pad))
         slots = self.slot[blocks]
         cov = self.covered[slots]
         stale = (cov[:, 0] > lo) | (cov[:, 1] < hi)

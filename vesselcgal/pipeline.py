@@ -11,6 +11,7 @@ import trimesh
 
 from .errors import BadInputError, InfeasibleTargetError
 from .io import drop_stray_pieces, load_mesh, units_scale
+from .offset import steiner_offset
 from .solver import Iteration, solve_wall_offset, solve_with_surrogate
 
 EngineName = Literal["voxel", "cgal"]
@@ -274,12 +275,14 @@ def reconstruct(
         builds[k] = built
         return built.volume_mm3 / 1000.0
 
-    area = float(inputs.exterior.area)
-    k_start = min(max(vt * 1000.0 / area, 1.5 * h), 0.5 * eng.k_max)
+    # Steiner's parallel-body formula for the first k and dV/dk (the solid parts outside E's enclosure are fixed).
+    fixed = float(inputs.shell_hull.volume - inputs.exterior_hull.volume)
+    k_guess, slope = steiner_offset(inputs.exterior, vt * 1000.0, max(fixed, 0.0))
+    k_start = min(max(k_guess, 1.5 * h), 0.5 * eng.k_max)
     bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=eng.k_max, k_start=k_start, on_iteration=on_iteration)
     if hasattr(eng, "surrogate"):
-        # dV/dk is about the area of the inner surface, which is about E's.
-        solve = solve_with_surrogate(volume_of, lambda k: eng.surrogate(k) / 1000.0, vt, slope=area / 1000.0, **bounds)
+        # dV/dk: the inner surface's area, from the same formula.
+        solve = solve_with_surrogate(volume_of, lambda k: eng.surrogate(k) / 1000.0, vt, slope=slope / 1000.0, **bounds)
     else:
         solve = solve_wall_offset(volume_of, vt, max_iterations=max_iterations, **bounds)
     best = builds[solve.k_mm]
