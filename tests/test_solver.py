@@ -1,5 +1,7 @@
 import math
 
+import numpy as np
+
 import pytest
 
 from vesselcgal.errors import InfeasibleTargetError
@@ -58,3 +60,24 @@ def test_bracket_root_names_an_unreachable_target():
 
     with pytest.raises(InfeasibleTargetError, match="above the largest"):
         bracket_root(lambda k: k - 100.0, 1.0, k_min=0.1, k_max=5.0, slope=1.0)
+
+
+def test_steiner_offset_guesses_the_wall_of_a_spherical_shell():
+    import trimesh
+
+    from vesselcgal.offset import steiner_offset
+
+    R, k = 30.0, 3.0
+    sphere = trimesh.creation.icosphere(subdivisions=5, radius=R)
+    shell = 4.0 / 3.0 * np.pi * (R**3 - (R - k) ** 3)
+    guess, slope = steiner_offset(sphere, shell)
+    # Exact up to the k³ term (4π/3 k³ ≈ 0.4 % of the shell here) and the mesh's facets.
+    assert abs(guess - k) < 0.02 * k
+    assert slope == pytest.approx(4 * np.pi * (R - k) ** 2, rel=0.03)
+    # A fixed part (a solid stem) is not offset.
+    g2, _ = steiner_offset(sphere, shell + 5000.0, fixed_mm3=5000.0)
+    assert g2 == pytest.approx(guess)
+    # A thin plate: its edges hold little curvature, so about V/A.
+    plate = trimesh.creation.box((100.0, 100.0, 1e-3))
+    g3, s3 = steiner_offset(plate, 1000.0)
+    assert g3 == pytest.approx(1000.0 / plate.area, rel=5e-3)
