@@ -150,7 +150,8 @@ class InnerPatchField:
         distance, height and foot, once.
         """
         eng, m = self.engine, self.engine.margin
-        ub = self.band.ensure(blocks, -np.inf, -np.inf)
+        # Exact near the two reach levels: the lower bounds below then pick the candidates tightly.
+        ub = self.band.ensure(blocks, max(reach_in, reach_out), max(reach_in, reach_out))
         self._grow()
         u_even = self.band.values[ub] - self.band.radius[ub]  # a lower bound of u
         use_in = (d >= self.min_wall - m) & (d <= k_hi + m) & (u_even <= reach_in)
@@ -312,19 +313,39 @@ class CgalEngine:
         box, sub = grid.sub_box(caps.bounds[0], caps.bounds[1], int(CHIMNEY_CELLS) + 3)
         start = np.array([b.start for b in box])
         pts = sub.all_points()
-        d_cap, near_cap = _native().unsigned_distance(cv, cf, pts, default_threads(), True)
-        near = d_cap <= CHIMNEY_CELLS * h
+        normals, centroids = opening_cap_frames(inputs)
+        reach = CHIMNEY_CELLS * h
+        rows = np.arange(len(pts))
+        if len(centroids) == 1:
+            # One cap lies in a slab about its plane: the distance to the slab bounds
+            # the distance to the cap from below, so far layers need no query.
+            flat = float(np.abs((cv - centroids[0]) @ normals[0]).max())
+            rows = np.flatnonzero(np.abs((pts - centroids[0]) @ normals[0]) - flat <= reach)
+        d_cap, near_cap = _native().unsigned_distance(cv, cf, pts[rows], default_threads(), True)
+        near = d_cap <= reach
+        rows, d_cap, near_cap = rows[near], d_cap[near], near_cap[near]
         shell = _Surface(inputs.shell, closed=False)
         shell_hull = _Surface(self.shell_hull_mesh, closed=True)
-        d_shell_near = shell.distances(pts[near])
-        inside_near = shell_hull.inside(pts[near])
-        chim = (d_cap[near] < d_shell_near) & (~inside_near | (d_cap[near] < h))
-        rows = np.flatnonzero(near)[chim]
+        inside_near = shell_hull.inside(pts[rows])
+        # The shell's distance only decides where it may be below the cap's: bound it
+        # from below by the distance at the node's block centre first.
+        b_lo = start // BLOCK
+        b_hi = np.minimum((start + np.asarray(sub.shape) - 1) // BLOCK, np.asarray(lat.shape) - 1)
+        ranges = [np.arange(a, b + 1) for a, b in zip(b_lo, b_hi)]
+        sub_blocks = np.ravel_multi_index(tuple(g.ravel() for g in np.meshgrid(*ranges, indexing="ij")), lat.shape)
+        d_blk = np.full(lat.n_blocks, np.nan)
+        d_blk[sub_blocks] = shell.distances(lat.centres(sub_blocks))
+        node_idx = np.stack(np.unravel_index(rows, sub.shape), axis=1) + start
+        blk = np.ravel_multi_index(tuple(np.minimum(node_idx // BLOCK, np.asarray(lat.shape) - 1).T), lat.shape)
+        d_shell = d_blk[blk] - np.linalg.norm(pts[rows] - lat.centres(blk), axis=1)
+        close = np.flatnonzero(d_shell <= d_cap)
+        d_shell[close] = shell.distances(pts[rows[close]])
+        chim = (d_cap < d_shell) & (~inside_near | (d_cap < h))
+        rows, near_cap = rows[chim], near_cap[chim]
         if len(rows) == 0:
             raise RuntimeError("no grid node lies above the mouth; increase the resolution")
         nodes = np.stack(np.unravel_index(rows, sub.shape), axis=1) + start
-        normals, centroids = opening_cap_frames(inputs)
-        p = near_cap[rows]
+        p = near_cap
         which = np.argmin(np.linalg.norm(p[:, None, :] - centroids[None, :, :], axis=2), axis=1)
         proxy = p - 1.5 * h * normals[which]
         self.chimney_proxy = proxy
@@ -333,13 +354,7 @@ class CgalEngine:
         self.chimney_pairs = lat.blocks_of_nodes(nodes)
 
         # Guard: nodes of the sub-box within two cells of S (blocks near S first).
-        # The blocks that overlap the sub-box.
-        b_lo = start // BLOCK
-        b_hi = np.minimum((start + np.asarray(sub.shape) - 1) // BLOCK, np.asarray(lat.shape) - 1)
-        ranges = [np.arange(a, b + 1) for a, b in zip(b_lo, b_hi)]
-        sub_blocks = np.ravel_multi_index(tuple(g.ravel() for g in np.meshgrid(*ranges, indexing="ij")), lat.shape)
-        d_blk = shell.distances(lat.centres(sub_blocks))
-        cand = sub_blocks[d_blk <= lat.radius + 2 * h]
+        cand = sub_blocks[d_blk[sub_blocks] <= lat.radius + 2 * h]
         gnodes = (lat.corners(cand)[:, None, :] + LOCAL[None]).reshape(-1, 3)
         inbox = np.all((gnodes >= start) & (gnodes < start + np.asarray(sub.shape)), axis=1)
         # Unique nodes by flat index (np.unique on rows is slow).
