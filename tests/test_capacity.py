@@ -287,3 +287,23 @@ def test_inverted_mesh_is_fixed(cup, cup_result):
     assert inv.volume < 0
     r = cap.measure_capacity(inv, fill_height_mm=H, n_curve=50)
     assert r.capacity_ml == pytest.approx(cup_result.capacity_ml, rel=1e-9)
+
+
+@pytest.mark.parametrize("name", ["mug_handle", "goblet_stem"])
+def test_spill_hint_gives_the_searched_result_or_falls_back(name):
+    from vesselcgal.data import build_vessel
+
+    v = build_vessel(name)
+    rim = float(min(v.shell.vertices[:, 2].max(), v.truth.vertices[:, 2].max()))
+    searched = cap.measure_capacity(v.truth)
+    vessel = cap.prepare_vessel(v.truth)
+    # At the rim: verified with two cuts, the same level and volume as the search.
+    assert cap._spill_at(vessel, searched.fill_plane_height_mm) is not None
+    hinted = cap.measure_capacity(v.truth, spill_hint_mm=searched.fill_plane_height_mm)
+    assert hinted.capacity_ml == searched.capacity_ml
+    assert hinted.fill_plane_height_mm == searched.fill_plane_height_mm
+    # Half-way up the liquid does not spill yet: the hint is refused, the search runs.
+    low = searched.floor_height_mm + 0.5 * searched.inner_height_mm
+    assert cap._spill_at(vessel, low) is None
+    assert cap.measure_capacity(v.truth, spill_hint_mm=low).capacity_ml == searched.capacity_ml
+    assert rim >= searched.fill_plane_height_mm - 1e-9

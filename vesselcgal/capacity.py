@@ -489,8 +489,44 @@ def _given_fill(vessel: PreparedVessel, fill_height_mm: float) -> tuple[float, l
     return h, pk
 
 
-def _fill(vessel: PreparedVessel, fill_height_mm: float | None) -> tuple[float, manifold3d.Manifold]:
-    if fill_height_mm is None:
+def _spill_at(vessel: PreparedVessel, hint: float) -> tuple[float, list[manifold3d.Manifold]] | None:
+    """The spill level if it is the highest vertex height at or below ``hint``, else None.
+
+    Liquid can only break out at a vertex height, and between two vertex
+    heights the cut topology does not change: if the largest pocket held at
+    vertex height h0 has no pocket at least as large (covering it) just above,
+    between h0 and the next vertex height, then h0 is where it spills.
+    """
+    vz, eps = vessel.vertex_z, vessel.z_eps
+    i = int(np.searchsorted(vz, hint + eps, side="right")) - 1
+    if i < 0:
+        return None
+    h0 = float(vz[i])
+    held = _pockets(vessel, h0)
+    if held and i + 1 == len(vz):
+        return h0, held  # the top of the vessel: above it all air is one
+    if not held:
+        return None
+    h1 = float(vz[i + 1])
+    ref = max(held, key=lambda p: p.volume())
+    ref_v, ref_bb = ref.volume(), _bbox(ref)
+    if ref_v <= vessel.tiny_volume:
+        return None
+    xy_tol = 1e-6 * max(float(np.max(vessel.bounds[1] - vessel.bounds[0])), 1.0)
+    for p in _pockets(vessel, 0.5 * (h0 + h1)):
+        bb = _bbox(p)
+        if p.volume() >= ref_v * (1.0 - 1e-9) - vessel.tiny_volume and np.all(bb[0, :2] <= ref_bb[0, :2] + xy_tol) \
+                and np.all(bb[1, :2] >= ref_bb[1, :2] - xy_tol):
+            return None  # still holds above: the spill level is higher
+    return h0, held
+
+
+def _fill(vessel: PreparedVessel, fill_height_mm: float | None,
+          spill_hint_mm: float | None = None) -> tuple[float, manifold3d.Manifold]:
+    found = _spill_at(vessel, spill_hint_mm) if fill_height_mm is None and spill_hint_mm is not None else None
+    if found is not None:
+        h, pk = found
+    elif fill_height_mm is None:
         h, pk = _search_spill(vessel, DEFAULT_REL_TOL)
     else:
         h, pk = _given_fill(vessel, fill_height_mm)
@@ -728,6 +764,7 @@ def measure_capacity(
     fill_height_mm: float | None = None,
     levels: Sequence[float] = (0.25, 0.5, 0.75, 1.0),
     n_curve: int = 64,
+    spill_hint_mm: float | None = None,
 ) -> CapacityResult:
     """Capacity, fill levels and filling curve of a vessel.
 
@@ -742,6 +779,11 @@ def measure_capacity(
         the volume is reported.
     n_curve : int
         Number of points of the filling curve, at least 2.
+    spill_hint_mm : float, optional
+        A height to try first for the spill level (e.g. the lowest point of
+        the shell's mouth): used when the vessel is verified to spill right
+        above the highest vertex height at or below it (two cuts instead of a
+        search); otherwise the full search runs. Ignored with ``fill_height_mm``.
 
     Returns
     -------
@@ -764,7 +806,7 @@ def measure_capacity(
         raise BadInputError(f"level fractions must be in [0, 1], got {bad}")
 
     vessel = prepare_vessel(mesh)
-    top, liquid = _fill(vessel, fill_height_mm)
+    top, liquid = _fill(vessel, fill_height_mm, spill_hint_mm)
     total = liquid.volume()
     floor = float(_bbox(liquid)[0, 2])
     inner = top - floor

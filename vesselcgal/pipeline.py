@@ -307,7 +307,7 @@ def reconstruct(
     try:
         # Brim-full at the spill level of the finished vessel: the rim's lowest
         # point, which may lie above S's cut boundary when S keeps the rim top.
-        capacity = capacity_mod.measure_capacity(mesh).to_dict()
+        capacity = capacity_mod.measure_capacity(mesh, spill_hint_mm=inputs.opening_min_height).to_dict()
     except BadInputError as exc:
         checks["capacity_error"] = str(exc)
     timings["capacity"] = time.perf_counter() - t
