@@ -148,7 +148,8 @@ class BandDistance:
         n = len(self.values)
         if self.n_slots + n_new <= n:
             return
-        cap = max(self.n_slots + n_new, 2 * n, 64)
+        # Room for the band to widen as k moves (a copy of every array per growth).
+        cap = max(int(1.25 * (self.n_slots + n_new)), 2 * n, 64)
         self.values = np.concatenate([self.values, np.zeros((cap - n, NODES**3), np.float32)])
         self.radius = np.concatenate([self.radius, np.zeros((cap - n, NODES**3), np.float32)])
         self.covered = np.concatenate([self.covered, np.zeros((cap - n, 2))])
