@@ -56,6 +56,10 @@ def _nearest_coarse() -> tuple[np.ndarray, np.ndarray]:
 
 #: For every node of a block, its nearest node of the spacing-4 lattice and the distance in cells.
 NEAREST_COARSE, NEAREST_COARSE_CELLS = _nearest_coarse()
+#: The same for the spacing-2 lattice (each odd coordinate rounded down).
+EVEN_MASK = np.all(LOCAL % 2 == 0, axis=1)
+NEAREST_EVEN = np.ravel_multi_index(tuple((LOCAL - LOCAL % 2).T), (NODES,) * 3)
+NEAREST_EVEN_CELLS = np.linalg.norm(LOCAL % 2, axis=1)
 COARSE_MASK = NEAREST_COARSE_CELLS == 0
 COARSE_NODES = np.flatnonzero(COARSE_MASK)
 
@@ -157,8 +161,25 @@ class InnerPatchField:
         use_in = (d >= self.min_wall - m) & (d <= k_hi + m) & (u_even <= reach_in)
         use_out = (d >= k_lo - m) & (u_even <= reach_out)
         cand = use_in | use_out
-        todo = cand & np.isnan(self.u[ub])
-        r, c = np.nonzero(todo)
+        # Two passes. Behind I (its wall side) I_in binds only within the band of I
+        # itself; so where the nearest node of the 2-cell lattice lies over I's
+        # interior, deeper behind it than that band plus twice the gap, a node
+        # that only I_in could need is left out.
+        self._compute(eng, blocks, ub, cand & (EVEN_MASK[None, :] | use_out))
+        h = eng.h
+        s_near, l_near = self.s[ub][:, NEAREST_EVEN], self.lateral[ub][:, NEAREST_EVEN]
+        behind = (s_near < -(m + 0.5 * h + 2.0 * NEAREST_EVEN_CELLS.max() * h)) & (l_near == 0)
+        behind &= ~np.isnan(self.u[ub][:, NEAREST_EVEN])
+        self._compute(eng, blocks, ub, cand & ~(behind & use_in & ~use_out))
+        u = self.u[ub]
+        keep = cand & ((use_in & (u <= reach_in)) | (use_out & (u <= reach_out)))
+        r, c = np.nonzero(keep)
+        sl = ub[r]
+        return r, c, self.s[sl, c].astype(np.float64), self.lateral[sl, c].astype(np.float64), self.wall[sl, c].astype(np.float64)
+
+    def _compute(self, eng, blocks: np.ndarray, ub: np.ndarray, want: np.ndarray) -> None:
+        """Distance, height, lateral excess and wall at the wanted nodes not computed yet."""
+        r, c = np.nonzero(want & np.isnan(self.u[ub]))
         if len(r):
             pts = eng.lattice.node_points(blocks[r], c)
             uu, ss, ll, ww = self.surface.tree.heights(pts, self._normals, self._walls, default_threads())
@@ -166,11 +187,6 @@ class InnerPatchField:
             self.s[ub[r], c] = ss
             self.lateral[ub[r], c] = ll
             self.wall[ub[r], c] = ww
-        u = self.u[ub]
-        keep = cand & ((use_in & (u <= reach_in)) | (use_out & (u <= reach_out)))
-        r, c = np.nonzero(keep)
-        sl = ub[r]
-        return r, c, self.s[sl, c].astype(np.float64), self.lateral[sl, c].astype(np.float64), self.wall[sl, c].astype(np.float64)
 
     @staticmethod
     def slab(s: np.ndarray, lateral: np.ndarray, lo: np.ndarray | float, hi: np.ndarray | float) -> np.ndarray:
