@@ -11,7 +11,11 @@ void offset_values(const float* d, const bool* inside, std::int64_t n, double k,
                    float* g) {
   const float half = static_cast<float>(0.5 * k);
   parallel_for(n, threads, 1 << 16, [&](std::int64_t begin, std::int64_t end) {
-    for (std::int64_t i = begin; i < end; ++i) g[i] = inside[i] ? std::fabs(d[i] - half) - half : outside;
+    // Both values, then a select: no branch on the mask, so the loop vectorises.
+    for (std::int64_t i = begin; i < end; ++i) {
+      const float v = std::fabs(d[i] - half) - half;
+      g[i] = inside[i] ? v : outside;
+    }
   });
 }
 
@@ -23,8 +27,10 @@ void cavity_fractions(const float* g, const bool* inside, std::int64_t rows, std
       const float* gr = g + r * nodes;
       const bool* ir = inside + r * nodes;
       double sum = 0.0;
-      for (std::int64_t j = 0; j < nodes; ++j)
-        if (own[j] && ir[j]) sum += std::clamp(0.5 + gr[j] * inv_h, 0.0, 1.0);
+      for (std::int64_t j = 0; j < nodes; ++j) {
+        const double f = std::clamp(0.5 + gr[j] * inv_h, 0.0, 1.0);
+        sum += (own[j] && ir[j]) ? f : 0.0;
+      }
       out[r] = sum;
     }
   });

@@ -578,7 +578,8 @@ class CgalEngine:
         inside = self._inside_of(blocks, slots, d, k)
         self._tick("inside_mask", t)
         t = time.perf_counter()
-        g = _native().offset_values(d, inside, k, -h, default_threads())
+        # One thread: writing a fresh array is bound by page faults, which a second thread only contends for.
+        g = _native().offset_values(d, inside, k, -h, 1)
         self._tick("offset", t)
         t = time.perf_counter()
         row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
