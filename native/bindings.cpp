@@ -249,48 +249,58 @@ PYBIND11_MODULE(_native, m) {
         py::arg("facet_distance"), py::arg("facet_angle") = 25.0, py::arg("relative_error") = 1e-6,
         "Closed surface of {field > 0} for a block-stored field (see BlockGridView) by CGAL Mesh_3.");
 
+  // Rows of per-slot node arrays, checked: every slot in range, shapes (slots, nodes).
+  auto check_slots = [](const IndexArray& slots, py::ssize_t n_slots) {
+    for (py::ssize_t i = 0; i < slots.size(); ++i)
+      if (slots.data()[i] < 0 || slots.data()[i] >= n_slots)
+        throw std::invalid_argument("slot " + std::to_string(slots.data()[i]) + " out of range");
+  };
   m.def(
       "offset_values",
-      [](const FloatArray& d, const BoolArray& inside, double k, float outside, int threads) {
-        if (d.ndim() != inside.ndim() || d.size() != inside.size())
-          throw std::invalid_argument("distances and inside must have the same shape");
-        for (py::ssize_t a = 0; a < d.ndim(); ++a)
-          if (d.shape(a) != inside.shape(a)) throw std::invalid_argument("distances and inside must have the same shape");
+      [check_slots](const FloatArray& d, const BoolArray& inside, const IndexArray& slots, double k, float outside,
+                    int threads) {
+        if (d.ndim() != 2 || inside.ndim() != 2 || d.shape(0) != inside.shape(0) || d.shape(1) != inside.shape(1))
+          throw std::invalid_argument("distances and inside must be (slots, nodes) alike");
         if (!(k > 0)) throw std::invalid_argument("wall offset k must be > 0");
-        std::vector<py::ssize_t> shape(d.shape(), d.shape() + d.ndim());
-        py::array_t<float> g(shape);
+        check_slots(slots, d.shape(0));
+        const std::int64_t rows = slots.size(), nodes = d.shape(1);
+        py::array_t<float> g({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(nodes)});
         float* out = g.mutable_data();
         const float* pd = d.data();
         const bool* pi = inside.data();
-        const std::int64_t n = d.size();
+        const std::int64_t* ps = slots.data();
         {
           py::gil_scoped_release release;
-          offset_values(pd, pi, n, k, outside, threads, out);
+          offset_values(pd, pi, ps, rows, nodes, k, outside, threads, out);
         }
         return g;
       },
-      py::arg("distances"), py::arg("inside"), py::arg("k"), py::arg("outside"), py::arg("threads") = 0,
-      "float32 D(k) = |d - k/2| - k/2 where inside, else `outside` (paper Eq. 2 over the nodes).");
+      py::arg("distances"), py::arg("inside"), py::arg("slots"), py::arg("k"), py::arg("outside"),
+      py::arg("threads") = 0,
+      "float32 (len(slots), nodes): D(k) = |d - k/2| - k/2 where inside, else `outside`, from rows `slots`.");
   m.def(
       "cavity_fractions",
-      [](const FloatArray& g, const BoolArray& inside, const BoolArray& own, double h, int threads) {
-        if (g.ndim() != 2 || inside.ndim() != 2 || g.shape(0) != inside.shape(0) || g.shape(1) != inside.shape(1) ||
-            own.size() != g.shape(1))
-          throw std::invalid_argument("g and inside must be (rows, nodes) and own (nodes,)");
+      [check_slots](const FloatArray& g, const BoolArray& inside, const IndexArray& slots, const BoolArray& own,
+                    double h, int threads) {
+        if (g.ndim() != 2 || inside.ndim() != 2 || g.shape(1) != inside.shape(1) || own.size() != g.shape(1) ||
+            slots.size() != g.shape(0))
+          throw std::invalid_argument("g (rows, nodes), inside (slots, nodes), slots (rows,), own (nodes,)");
         if (!(h > 0)) throw std::invalid_argument("spacing must be > 0");
+        check_slots(slots, inside.shape(0));
         py::array_t<double> out(g.shape(0));
         double* po = out.mutable_data();
         const float* pg = g.data();
         const bool *pi = inside.data(), *pown = own.data();
+        const std::int64_t* ps = slots.data();
         const std::int64_t rows = g.shape(0), nodes = g.shape(1);
         {
           py::gil_scoped_release release;
-          cavity_fractions(pg, pi, rows, nodes, pown, h, threads, po);
+          cavity_fractions(pg, pi, ps, rows, nodes, pown, h, threads, po);
         }
         return out;
       },
-      py::arg("g"), py::arg("inside"), py::arg("own"), py::arg("spacing"), py::arg("threads") = 0,
-      "Per row: sum over own & inside nodes of clip(1/2 + g / h, 0, 1) (the cell-fraction volume / h^3).");
+      py::arg("g"), py::arg("inside"), py::arg("slots"), py::arg("own"), py::arg("spacing"), py::arg("threads") = 0,
+      "Per row r: sum over own & inside[slots[r]] nodes of clip(1/2 + g / h, 0, 1) (cell-fraction volume / h^3).");
   m.def("sample_blocks", &py_sample_blocks, py::arg("slot"), py::arg("constant"), py::arg("values"), py::arg("origin"),
         py::arg("spacing"), py::arg("points"), py::arg("threads") = 0,
         "Values (n,) and gradients (n, 3) of a block-stored field (trilinear) at points.");

@@ -7,25 +7,30 @@
 
 namespace vessel {
 
-void offset_values(const float* d, const bool* inside, std::int64_t n, double k, float outside, int threads,
-                   float* g) {
+void offset_values(const float* d, const bool* inside, const std::int64_t* slots, std::int64_t rows,
+                   std::int64_t nodes, double k, float outside, int threads, float* g) {
   const float half = static_cast<float>(0.5 * k);
-  parallel_for(n, threads, 1 << 16, [&](std::int64_t begin, std::int64_t end) {
-    // Both values, then a select: no branch on the mask, so the loop vectorises.
-    for (std::int64_t i = begin; i < end; ++i) {
-      const float v = std::fabs(d[i] - half) - half;
-      g[i] = inside[i] ? v : outside;
+  parallel_for(rows, threads, 1024, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t r = begin; r < end; ++r) {
+      const float* dr = d + slots[r] * nodes;
+      const bool* ir = inside + slots[r] * nodes;
+      float* gr = g + r * nodes;
+      // Both values, then a select: no branch on the mask, so the loop vectorises.
+      for (std::int64_t j = 0; j < nodes; ++j) {
+        const float v = std::fabs(dr[j] - half) - half;
+        gr[j] = ir[j] ? v : outside;
+      }
     }
   });
 }
 
-void cavity_fractions(const float* g, const bool* inside, std::int64_t rows, std::int64_t nodes, const bool* own,
-                      double h, int threads, double* out) {
+void cavity_fractions(const float* g, const bool* inside, const std::int64_t* slots, std::int64_t rows,
+                      std::int64_t nodes, const bool* own, double h, int threads, double* out) {
   const double inv_h = 1.0 / h;
   parallel_for(rows, threads, 256, [&](std::int64_t begin, std::int64_t end) {
     for (std::int64_t r = begin; r < end; ++r) {
       const float* gr = g + r * nodes;
-      const bool* ir = inside + r * nodes;
+      const bool* ir = inside + slots[r] * nodes;
       double sum = 0.0;
       for (std::int64_t j = 0; j < nodes; ++j) {
         const double f = std::clamp(0.5 + gr[j] * inv_h, 0.0, 1.0);

@@ -7,13 +7,14 @@
 
 namespace vessel {
 
-// g[i] = inside[i] ? |d[i] - k/2| - k/2 : outside, for n values.
-void offset_values(const float* d, const bool* inside, std::int64_t n, double k, float outside, int threads,
-                   float* g);
+// Row r of g (rows x nodes) from row slots[r] of d and inside (both stored by slot):
+// g = inside ? |d - k/2| - k/2 : outside.
+void offset_values(const float* d, const bool* inside, const std::int64_t* slots, std::int64_t rows,
+                   std::int64_t nodes, double k, float outside, int threads, float* g);
 
-// Per block (rows of `nodes` values): the sum over its nodes with own[j] && inside of
+// Per row r of g: the sum over its nodes with own[j] && inside[slots[r]][j] of
 // clip(1/2 + g / h, 0, 1), summed in node order, so the result does not depend on threads.
-void cavity_fractions(const float* g, const bool* inside, std::int64_t rows, std::int64_t nodes, const bool* own,
-                      double h, int threads, double* out);
+void cavity_fractions(const float* g, const bool* inside, const std::int64_t* slots, std::int64_t rows,
+                      std::int64_t nodes, const bool* own, double h, int threads, double* out);
 
 }  // namespace vessel

@@ -107,17 +107,20 @@ def test_offset_values_and_cavity_fractions_match_numpy():
     rng = np.random.default_rng(3)
     d = rng.uniform(0, 10, size=(50, NODES**3)).astype(np.float32)
     inside = rng.random((50, NODES**3)) < 0.7
+    slots = np.array([7, 3, 3, 49, 0], dtype=np.int64)  # rows by slot, in any order
     k, h = 4.0, 0.5
     n = load_native()
-    g = n.offset_values(d, inside, k, -h, 2)
-    assert g.dtype == np.float32
-    assert np.array_equal(g, np.where(inside, np.abs(d - k / 2) - k / 2, -h).astype(np.float32))
-    frac = n.cavity_fractions(g, inside, OWN, h, 2)
-    expect = (np.clip(0.5 + g.astype(np.float64) / h, 0, 1) * (inside & OWN[None, :])).sum(axis=1)
+    g = n.offset_values(d, inside, slots, k, -h, 2)
+    assert g.dtype == np.float32 and g.shape == (5, NODES**3)
+    assert np.array_equal(g, np.where(inside, np.abs(d - k / 2) - k / 2, -h).astype(np.float32)[slots])
+    frac = n.cavity_fractions(g, inside, slots, OWN, h, 2)
+    expect = (np.clip(0.5 + g.astype(np.float64) / h, 0, 1) * (inside[slots] & OWN[None, :])).sum(axis=1)
     assert np.allclose(frac, expect, rtol=1e-12)
-    assert np.array_equal(frac, n.cavity_fractions(g, inside, OWN, h, 1))  # independent of threads
+    assert np.array_equal(frac, n.cavity_fractions(g, inside, slots, OWN, h, 1))  # independent of threads
     with pytest.raises(ValueError):
-        n.offset_values(d, inside[:, :10], k, -h, 2)
+        n.offset_values(d, inside[:, :10], slots, k, -h, 2)
+    with pytest.raises(ValueError):
+        n.offset_values(d, inside, np.array([50]), k, -h, 2)
 
 
 def test_heights_over_a_patch_interior_and_beyond_its_border():

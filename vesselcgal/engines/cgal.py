@@ -408,8 +408,8 @@ class CgalEngine:
         act[self.forced_blocks] = True
         return np.flatnonzero(act)
 
-    def _inside_of(self, blocks: np.ndarray, slots: np.ndarray, d: np.ndarray, k: float) -> np.ndarray:
-        """B_inner at the nodes of ``blocks``, tested where the node could be cavity (cached)."""
+    def _inside_of(self, blocks: np.ndarray, slots: np.ndarray, k: float) -> None:
+        """B_inner at the nodes of ``blocks`` (rows ``slots`` of ``_node_inside``), tested where the node could be cavity."""
         if len(self._node_inside) < len(self.band.values):
             grow = len(self.band.values) - len(self._node_inside)
             self._node_inside = np.concatenate([self._node_inside, np.zeros((grow, NODES**3), bool)])
@@ -441,7 +441,7 @@ class CgalEngine:
         todo = np.flatnonzero(mixed & (floor < self._inside_floor[slots]))
         if len(todo):
             st = slots[todo]
-            need = ~self._node_inside_done[st] & (d[todo] >= floor[todo, None])
+            need = ~self._node_inside_done[st] & (self.band.values[st] >= floor[todo, None])
             # The coarse lattice first; a node farther from E than from its nearest
             # coarse node is on that node's side (no surface between them). Near
             # the opening caps, which D_E does not see, every node is tested.
@@ -456,7 +456,6 @@ class CgalEngine:
             self._test_inside(blocks[todo], st, need & ~follows & ~COARSE_MASK[None, :])
             self._inside_floor[st] = floor[todo]
         # Nodes never tested are below every floor asked so far: wall, False is right.
-        return self._node_inside[slots]
 
     def _test_inside(self, blocks: np.ndarray, slots: np.ndarray, need: np.ndarray) -> None:
         r, c = np.nonzero(need)
@@ -474,12 +473,12 @@ class CgalEngine:
             solids.append(_Surface(trimesh.Trimesh(sv, sf, process=False), closed=True))
         return solids[0], solids[1]
 
-    def _apply_constraints(self, k, blocks, row_of_block, d, inside, g, proxy, exact: bool):
+    def _apply_constraints(self, k, blocks, row_of_block, slots, g, proxy, exact: bool):
         """Eq. 3, D_new = max(min(D(k), D_out), -D_in), at the nodes I can reach."""
         lat, m, h = self.lattice, self.margin, self.h
         win = self._constraint_window
         if win is None or not (win[0] <= k <= win[1]):
-            win = self._constraint_window = self._constraint_nodes(k, blocks, d, inside, g)
+            win = self._constraint_window = self._constraint_nodes(k, blocks, slots, g)
         _, _, near_blocks, cols, s_, l_, wall, fixed_blocks, fixed_cols, fixed_values = win
         # Nodes whose sign the constraints decide, far from zero for the whole window.
         rows = row_of_block[fixed_blocks]
@@ -518,7 +517,7 @@ class CgalEngine:
         g[rows, cols] = np.maximum(np.minimum(g[rows, cols], sd_out), -sd_in)
         return g, proxy
 
-    def _constraint_nodes(self, k, blocks, d, inside, g) -> tuple:
+    def _constraint_nodes(self, k, blocks, slots, g) -> tuple:
         """The nodes where I_in / I_out matter for every offset within half a cell of k.
 
         The field and each constraint are 1-Lipschitz in k, so from their
@@ -536,7 +535,7 @@ class CgalEngine:
         reach = max(k_hi, depth) + m
         sel = np.flatnonzero(self.block_inner_d[blocks] <= lat.radius + reach)
         # Outside B_inner the field is -h whatever the constraints say.
-        dd = np.where(inside[sel], d[sel], -np.inf)
+        dd = np.where(self._node_inside[slots[sel]], self.band.values[slots[sel]], -np.inf)
         r_, c_, s_, l_, w_ = self.inner_field.node_params(blocks[sel], dd, k_lo, k_hi, k_hi + m, depth + m)
         rows = sel[r_]
         g_k = g[rows, c_].astype(np.float64)
@@ -572,21 +571,21 @@ class CgalEngine:
         t = time.perf_counter()
         blocks = self.active_blocks(k)
         slots = self.band.ensure(blocks, k - m, k + m)
-        d = self.band.values[slots]
         self._tick("distance_field", t)
         t = time.perf_counter()
-        inside = self._inside_of(blocks, slots, d, k)
+        self._inside_of(blocks, slots, k)
         self._tick("inside_mask", t)
         t = time.perf_counter()
-        # One thread: writing a fresh array is bound by page faults, which a second thread only contends for.
-        g = _native().offset_values(d, inside, k, -h, 1)
+        # Straight from the slot-stored D_E and B_inner. One thread: writing a fresh
+        # array is bound by page faults, which a second thread only contends for.
+        g = _native().offset_values(self.band.values, self._node_inside, slots, k, -h, 1)
         self._tick("offset", t)
         t = time.perf_counter()
         row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
         row_of_block[blocks] = np.arange(len(blocks))
         proxy = offset_field(self.chimney_proxy_d, k)
         if self.inner is not None:
-            g, proxy = self._apply_constraints(k, blocks, row_of_block, d, inside, g, proxy, exact)
+            g, proxy = self._apply_constraints(k, blocks, row_of_block, slots, g, proxy, exact)
         self._tick("constraints", t)
         t = time.perf_counter()
         proxy = np.where(self.chimney_proxy_inside, proxy, -h)
@@ -599,7 +598,7 @@ class CgalEngine:
         deep = ~self.block_mixed & self.block_inside & (self.block_d - lat.radius > k + m)
         constant[deep] = h
         self._tick("cavity_mask", t)
-        out = self._fields[(k, exact)] = (blocks, g, constant, inside)
+        out = self._fields[(k, exact)] = (blocks, g, constant, slots)
         # A few fields: the projection of a build reads the last exact one and two surrogate ones.
         for key in list(self._fields)[:-4]:
             del self._fields[key]
@@ -608,11 +607,12 @@ class CgalEngine:
     # --- volumes ------------------------------------------------------------------------------
     def surrogate(self, k: float) -> float:
         """Cheap V(k) in mm³: the shell minus the cell-fraction volume of the cavity field."""
-        blocks, g, constant, inside = self._field(k)
+        blocks, g, constant, slots = self._field(k)
         t = time.perf_counter()
         h = self.h
-        # Inside B_inner only: the chimney above the mouth is not part of the vessel.
-        frac = _native().cavity_fractions(g, inside, OWN, h, default_threads())
+        # Inside B_inner only: the chimney above the mouth is not part of the vessel. (Nodes
+        # tested later can only turn inside where g was set as outside, -h: fraction 0 either way.)
+        frac = _native().cavity_fractions(g, self._node_inside, slots, OWN, h, default_threads())
         deep = constant > 0
         deep[blocks] = False
         cavity = h**3 * (math.fsum(frac) + BLOCK**3 * int(deep.sum()))
