@@ -407,7 +407,41 @@ PYBIND11_MODULE(_native, m) {
             }
             return out;
           },
-          py::arg("queries"), py::arg("threads") = 0, "Boolean (n,): query inside or on the mesh.");
+          py::arg("queries"), py::arg("threads") = 0, "Boolean (n,): query inside or on the mesh.")
+      .def(
+          "test_nodes",
+          [](const InsideTest& t, const IndexArray& blocks, const IndexArray& slots, const BoolArray& need,
+             const IndexArray& shape, const DoubleArray& origin, double h, int block,
+             py::array_t<bool, py::array::c_style> inside, py::array_t<bool, py::array::c_style> done, int threads) {
+            const std::int64_t n = slots.size();
+            const std::int64_t nodes = static_cast<std::int64_t>(block + 1) * (block + 1) * (block + 1);
+            if (blocks.size() != n || need.ndim() != 2 || need.shape(0) != n || need.shape(1) != nodes)
+              throw std::invalid_argument("blocks (n,), slots (n,) and need (n, (block+1)^3) must match");
+            if (inside.ndim() != 2 || done.ndim() != 2 || inside.shape(1) != nodes || done.shape(0) != inside.shape(0) ||
+                done.shape(1) != nodes)
+              throw std::invalid_argument("inside and done must be (slots, (block+1)^3)");
+            if (shape.size() != 3 || origin.size() != 3 || !(h > 0)) throw std::invalid_argument("bad lattice");
+            const std::int64_t sh[3] = {shape.at(0), shape.at(1), shape.at(2)};
+            std::vector<char> seen(static_cast<std::size_t>(inside.shape(0)), 0);
+            for (std::int64_t i = 0; i < n; ++i) {
+              const std::int64_t s = slots.data()[i], b = blocks.data()[i];
+              if (s < 0 || s >= inside.shape(0) || seen[static_cast<std::size_t>(s)]++)
+                throw std::invalid_argument("slots must be distinct and in range");
+              if (b < 0 || b >= sh[0] * sh[1] * sh[2]) throw std::invalid_argument("block out of range");
+            }
+            const double o[3] = {origin.at(0), origin.at(1), origin.at(2)};
+            auto* pi = reinterpret_cast<std::uint8_t*>(inside.mutable_data());
+            auto* pd = reinterpret_cast<std::uint8_t*>(done.mutable_data());
+            const auto* pn = reinterpret_cast<const std::uint8_t*>(need.data());
+            const std::int64_t *pb = blocks.data(), *ps = slots.data();
+            {
+              py::gil_scoped_release release;
+              t.test_nodes(pb, ps, n, pn, sh, o, h, block, threads, pi, pd);
+            }
+          },
+          py::arg("blocks"), py::arg("slots"), py::arg("need"), py::arg("shape"), py::arg("origin"),
+          py::arg("spacing"), py::arg("block"), py::arg("inside"), py::arg("done"), py::arg("threads") = 0,
+          "Test the needed nodes of blocks, writing inside/done rows `slots` in place (see inside.h).");
 
   m.def("difference", &py_difference, py::arg("a_vertices"), py::arg("a_faces"), py::arg("b_vertices"),
         py::arg("b_faces"), "A minus B for closed meshes (PMP::corefine_and_compute_difference).");

@@ -44,6 +44,34 @@ void InsideTest::inside(PointsView queries, int threads, std::uint8_t* out) cons
   });
 }
 
+void InsideTest::test_nodes(const std::int64_t* blocks, const std::int64_t* slots, std::int64_t n,
+                            const std::uint8_t* need, const std::int64_t shape[3], const double origin[3], double h,
+                            int B, int threads, std::uint8_t* inside, std::uint8_t* done) const {
+  const auto& side = *impl_->side;
+  const int N = B + 1;
+  const std::int64_t NNN = static_cast<std::int64_t>(N) * N * N;
+  parallel_for(n, threads, 64, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t r = begin; r < end; ++r) {
+      const std::int64_t id = blocks[r];
+      const std::int64_t c0 = B * (id / (shape[1] * shape[2])), c1 = B * ((id / shape[2]) % shape[1]),
+                         c2 = B * (id % shape[2]);
+      const std::uint8_t* nr = need + r * NNN;
+      std::uint8_t* ir = inside + slots[r] * NNN;
+      std::uint8_t* dr = done + slots[r] * NNN;
+      for (int i = 0, j = 0; i < N; ++i)
+        for (int a = 0; a < N; ++a)
+          for (int b = 0; b < N; ++b, ++j) {
+            if (!nr[j]) continue;
+            // (index * h) + origin, as BlockLattice.node_points computes it.
+            const Point p(static_cast<double>(c0 + i) * h + origin[0], static_cast<double>(c1 + a) * h + origin[1],
+                          static_cast<double>(c2 + b) * h + origin[2]);
+            ir[j] = side(p) != CGAL::ON_UNBOUNDED_SIDE ? 1 : 0;
+            dr[j] = 1;
+          }
+    }
+  });
+}
+
 void points_inside(PointsView pts, TrianglesView tris, PointsView queries, int threads, std::uint8_t* out) {
   InsideTest(pts, tris).inside(queries, threads, out);
 }

@@ -137,3 +137,22 @@ def test_heights_over_a_patch_interior_and_beyond_its_border():
     assert value[3] == 0.0  # the vertex of the closest triangle nearest the foot (0, 0)
     with pytest.raises(ValueError):
         tree.heights(q, normals[:3], np.arange(3.0), 2)
+
+
+def test_inside_test_nodes_matches_point_queries(sphere_setup):
+    sphere, grid, lat, _ = sphere_setup
+    side = load_native().InsideTest(np.asarray(sphere.vertices, float), np.asarray(sphere.faces, np.int64))
+    rng = np.random.default_rng(5)
+    blocks = rng.choice(lat.n_blocks, size=20, replace=False)
+    slots = np.arange(20)[::-1].copy()
+    need = rng.random((20, NODES**3)) < 0.5
+    inside = np.zeros((25, NODES**3), bool)
+    done = np.zeros((25, NODES**3), bool)
+    side.test_nodes(blocks, slots, need, np.asarray(lat.shape), np.asarray(grid.origin), lat.h, BLOCK, inside, done, 2)
+    r, c = np.nonzero(need)
+    expect = side.inside(lat.node_points(blocks[r], c), 1)
+    assert np.array_equal(inside[slots[r], c], expect) and expect.any() and not expect.all()
+    assert np.array_equal(done[slots], need)
+    with pytest.raises(ValueError):  # a slot twice would race
+        side.test_nodes(blocks[:2], np.array([1, 1]), need[:2], np.asarray(lat.shape), np.asarray(grid.origin),
+                        lat.h, BLOCK, inside, done, 2)

@@ -458,11 +458,13 @@ class CgalEngine:
         # Nodes never tested are below every floor asked so far: wall, False is right.
 
     def _test_inside(self, blocks: np.ndarray, slots: np.ndarray, need: np.ndarray) -> None:
-        r, c = np.nonzero(need)
-        if len(r):
-            pts = self.lattice.node_points(blocks[r], c)
-            self._node_inside[slots[r], c] = self.exterior_hull.inside(pts)
-            self._node_inside_done[slots[r], c] = True
+        # Native: node positions from the block lattice, results written in place.
+        lat = self.lattice
+        self.exterior_hull.side.test_nodes(
+            np.ascontiguousarray(blocks, dtype=np.int64), np.ascontiguousarray(slots, dtype=np.int64),
+            np.ascontiguousarray(need), np.asarray(lat.shape, dtype=np.int64), np.asarray(self.grid.origin),
+            self.h, BLOCK, self._node_inside, self._node_inside_done, default_threads(),
+        )
 
     def _constraint_solids(self, k: float) -> tuple[_Surface, _Surface]:
         n = _native()
