@@ -173,12 +173,13 @@ BlockGridView block_view(const SlotArray& slot, const FloatArray& constant, cons
 
 py::tuple py_isosurface_blocks(const SlotArray& slot, const FloatArray& constant, const FloatArray& values,
                                const DoubleArray& origin, double spacing, const DoubleArray& centre, double radius,
-                               double facet_size, double facet_distance, double facet_angle, double relative_error) {
+                               double facet_size, double facet_distance, double facet_angle, double relative_error,
+                               bool manifold) {
   BlockGridView g = block_view(slot, constant, values, origin, spacing);
   if (centre.ndim() != 1 || centre.shape(0) != 3) throw std::invalid_argument("centre must have shape (3,)");
   for (int a = 0; a < 3; ++a) g.centre[a] = centre.at(a);
   g.radius = radius;
-  IsosurfaceOptions opt{facet_size, facet_distance, facet_angle, relative_error};
+  IsosurfaceOptions opt{facet_size, facet_distance, facet_angle, relative_error, manifold};
   PlainMesh m;
   {
     py::gil_scoped_release release;
@@ -247,7 +248,9 @@ PYBIND11_MODULE(_native, m) {
   m.def("isosurface_blocks", &py_isosurface_blocks, py::arg("slot"), py::arg("constant"), py::arg("values"),
         py::arg("origin"), py::arg("spacing"), py::arg("centre"), py::arg("radius"), py::arg("facet_size"),
         py::arg("facet_distance"), py::arg("facet_angle") = 25.0, py::arg("relative_error") = 1e-6,
-        "Closed surface of {field > 0} for a block-stored field (see BlockGridView) by CGAL Mesh_3.");
+        py::arg("manifold") = true,
+        "Closed surface of {field > 0} for a block-stored field (see BlockGridView) by CGAL Mesh_3\n"
+        "(manifold: Mesh_3's manifold() topology criterion, else non_manifold()).");
 
   // Rows of per-slot node arrays, checked: every slot in range, shapes (slots, nodes).
   auto check_slots = [](const IndexArray& slots, py::ssize_t n_slots) {

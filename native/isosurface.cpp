@@ -89,8 +89,10 @@ PlainMesh mesh_implicit(const Function& f, const Point& centre, double r2, const
       CGAL::parameters::relative_error_bound = opt.relative_error, CGAL::parameters::p_rng = &rng);
   Criteria criteria(CGAL::parameters::facet_angle = opt.facet_angle, CGAL::parameters::facet_size = opt.facet_size,
                     CGAL::parameters::facet_distance = opt.facet_distance);
-  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
-                                      CGAL::parameters::manifold());
+  C3t3 c3t3 = opt.manifold ? CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(),
+                                                      CGAL::parameters::no_exude(), CGAL::parameters::manifold())
+                           : CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(),
+                                                      CGAL::parameters::no_exude(), CGAL::parameters::non_manifold());
   Mesh surface;
   CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, surface);
   if (surface.number_of_faces() == 0) throw std::runtime_error("Mesh_3 found no isosurface (the field has no positive part?)");

@@ -17,6 +17,7 @@ struct IsosurfaceOptions {
   double facet_distance;  // upper bound on the facet-to-surface distance (mm)
   double facet_angle;     // lower bound on facet angles (degrees)
   double relative_error;  // precision of the surface intersection search, relative to the domain
+  bool manifold = true;   // Mesh_3's manifold() topology criterion (about twice the time)
 };
 
 // A field stored by blocks of B^3 cells: blocks with slot >= 0 keep their

@@ -156,3 +156,15 @@ def test_inside_test_nodes_matches_point_queries(sphere_setup):
     with pytest.raises(ValueError):  # a slot twice would race
         side.test_nodes(blocks[:2], np.array([1, 1]), need[:2], np.asarray(lat.shape), np.asarray(grid.origin),
                         lat.h, BLOCK, inside, done, 2)
+
+
+def test_closed_manifold_check_before_skipping_mesh3s_manifold_criterion():
+    from vesselcgal.engines.cgal import _closed_manifold
+
+    box = trimesh.creation.box()
+    assert _closed_manifold(box)
+    assert not _closed_manifold(trimesh.Trimesh(box.vertices, box.faces[:-1], process=False))  # open
+    # Two boxes meeting at a corner, written as CGAL writes a non-manifold vertex: two coincident copies.
+    other = trimesh.creation.box()
+    other.vertices += box.vertices.max(0) - other.vertices.min(0)
+    assert not _closed_manifold(trimesh.util.concatenate([box, other]))

@@ -342,6 +342,7 @@ def reconstruct(
         # Full builds are complete meshes; Mesh_3 ran for some, the others moved its vertices.
         report["isosurface_meshings"] = int(eng.isosurface_runs)
         report["isosurface_projections"] = int(eng.projections)
+        report["isosurface_manifold_reruns"] = int(eng.manifold_reruns)
     # Back to the caller's frame and units.
     out = mesh.copy()
     out.vertices = (np.asarray(out.vertices) @ rotation) / scale

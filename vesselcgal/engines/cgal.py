@@ -195,6 +195,26 @@ class InnerPatchField:
         return np.where(lateral > 0, np.sqrt(lateral**2 + np.maximum(e, 0.0) ** 2), e)
 
 
+def _closed_manifold(mesh: trimesh.Trimesh) -> bool:
+    """Every edge in two faces, no two vertices at one point, and manifold3d accepts it.
+
+    CGAL writes a non-manifold Mesh_3 complex out by splitting its
+    non-manifold vertices and edges into coincident copies: those are what
+    the second test finds.
+    """
+    from ..checks import edge_use_counts
+
+    if len(mesh.faces) == 0 or not np.all(edge_use_counts(mesh.faces) == 2):
+        return False
+    if len(np.unique(np.asarray(mesh.vertices), axis=0)) != len(mesh.vertices):
+        return False
+    try:
+        to_manifold(mesh)
+    except Exception:  # manifold3d refuses: not a 2-manifold
+        return False
+    return True
+
+
 def exact_signed_distance(solid: _Surface, points: np.ndarray) -> np.ndarray:
     """Signed distance to a closed solid (negative inside), CGAL AABB tree + Side_of_triangle_mesh."""
     d = solid.distances(points)
@@ -311,6 +331,8 @@ class CgalEngine:
         #: Cavity meshes made by Mesh_3, and by moving the last one's vertices.
         self.isosurface_runs = 0
         self.projections = 0
+        #: Mesh_3 runs redone with its manifold() criterion (the first output was not a 2-manifold).
+        self.manifold_reruns = 0
 
     def _tick(self, stage: str, t0: float) -> None:
         self.timings[stage] = self.timings.get(stage, 0.0) + time.perf_counter() - t0
@@ -714,18 +736,18 @@ class CgalEngine:
         hi = self.grid.node_points(corners.max(axis=0) + BLOCK + 1)
         centre = 0.5 * (lo + hi)
         radius = 0.5 * float(np.linalg.norm(hi - lo)) + h
-        v, f = _native().isosurface_blocks(
-            *self._tables(blocks, g, constant),
-            np.asarray(self.grid.origin),
-            h,
-            centre,
-            radius,
-            facet_size_cells(self.resolution) * h,
-            FACET_DISTANCE_CELLS * h,
-            FACET_ANGLE_DEG,
-            1e-6,
-        )
+        tables = self._tables(blocks, g, constant)
+        args = (np.asarray(self.grid.origin), h, centre, radius, facet_size_cells(self.resolution) * h,
+                FACET_DISTANCE_CELLS * h, FACET_ANGLE_DEG, 1e-6)
+        # Mesh_3's manifold() criterion costs ~40 % of its time and, on every
+        # generated vessel, changes nothing: mesh without it, and again with it
+        # only when the result is not a closed 2-manifold.
+        v, f = _native().isosurface_blocks(*tables, *args, False)
         cavity = trimesh.Trimesh(v, f, process=False)
+        if not _closed_manifold(cavity):
+            self.manifold_reruns += 1
+            v, f = _native().isosurface_blocks(*tables, *args, True)
+            cavity = trimesh.Trimesh(v, f, process=False)
         # Enclosed voids hold no liquid: keep the parts that pass through the mouth.
         parts = cavity.split(only_watertight=False)
         if len(parts) > 1:
