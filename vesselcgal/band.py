@@ -150,8 +150,10 @@ class BandDistance:
             return
         # Room for the band to widen as k moves (a copy of every array per growth).
         cap = max(int(1.25 * (self.n_slots + n_new)), 2 * n, 64)
-        self.values = np.concatenate([self.values, np.zeros((cap - n, NODES**3), np.float32)])
-        self.radius = np.concatenate([self.radius, np.zeros((cap - n, NODES**3), np.float32)])
+        # Zeroed pages are only touched when written: spare rows cost nothing until used.
+        values, radius = np.zeros((cap, NODES**3), np.float32), np.zeros((cap, NODES**3), np.float32)
+        values[:n], radius[:n] = self.values, self.radius
+        self.values, self.radius = values, radius
         self.covered = np.concatenate([self.covered, np.zeros((cap - n, 2))])
         self.block_of_slot = np.concatenate([self.block_of_slot, np.zeros(cap - n, np.int64)])
 

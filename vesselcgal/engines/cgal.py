@@ -129,19 +129,22 @@ class InnerPatchField:
         self._walls = np.ascontiguousarray(engine.inner_wall, dtype=np.float64)
         self.min_wall = float(engine.inner_wall.min())
         # Aligned with ``band``'s slots: distance u to I, height s, lateral excess l
-        # and wall at the foot; NaN in u: not computed yet.
+        # and wall at the foot, where ``done``.
         self.u = np.zeros((0, NODES**3), np.float32)
         self.s = np.zeros((0, NODES**3), np.float32)
         self.lateral = np.zeros((0, NODES**3), np.float32)
         self.wall = np.zeros((0, NODES**3), np.float32)
+        self.done = np.zeros((0, NODES**3), bool)
 
     def _grow(self) -> None:
-        grow = len(self.band.values) - len(self.u)
-        if grow > 0:
-            self.u = np.concatenate([self.u, np.full((grow, NODES**3), np.nan, np.float32)])
-            self.s = np.concatenate([self.s, np.zeros((grow, NODES**3), np.float32)])
-            self.lateral = np.concatenate([self.lateral, np.zeros((grow, NODES**3), np.float32)])
-            self.wall = np.concatenate([self.wall, np.zeros((grow, NODES**3), np.float32)])
+        n, cap = len(self.u), len(self.band.values)
+        if cap > n:
+            # Zeroed pages are only touched when written: most rows never are.
+            for name in ("u", "s", "lateral", "wall", "done"):
+                old = getattr(self, name)
+                new = np.zeros((cap, NODES**3), old.dtype)
+                new[:n] = old
+                setattr(self, name, new)
 
     def node_params(self, blocks: np.ndarray, d: np.ndarray, k_lo: float, k_hi: float, reach_in: float, reach_out: float):
         """(rows, cols, s, l, wall) of the nodes where I_in or I_out can change the field.
@@ -169,17 +172,17 @@ class InnerPatchField:
         h = eng.h
         s_near, l_near = self.s[ub][:, NEAREST_EVEN], self.lateral[ub][:, NEAREST_EVEN]
         behind = (s_near < -(m + 0.5 * h + 2.0 * NEAREST_EVEN_CELLS.max() * h)) & (l_near == 0)
-        behind &= ~np.isnan(self.u[ub][:, NEAREST_EVEN])
+        behind &= self.done[ub][:, NEAREST_EVEN]
         self._compute(eng, blocks, ub, cand & ~(behind & use_in & ~use_out))
-        u = self.u[ub]
-        keep = cand & ((use_in & (u <= reach_in)) | (use_out & (u <= reach_out)))
+        u, done = self.u[ub], self.done[ub]
+        keep = cand & done & ((use_in & (u <= reach_in)) | (use_out & (u <= reach_out)))
         r, c = np.nonzero(keep)
         sl = ub[r]
         return r, c, self.s[sl, c].astype(np.float64), self.lateral[sl, c].astype(np.float64), self.wall[sl, c].astype(np.float64)
 
     def _compute(self, eng, blocks: np.ndarray, ub: np.ndarray, want: np.ndarray) -> None:
         """Distance, height, lateral excess and wall at the wanted nodes not computed yet."""
-        r, c = np.nonzero(want & np.isnan(self.u[ub]))
+        r, c = np.nonzero(want & ~self.done[ub])
         if len(r):
             pts = eng.lattice.node_points(blocks[r], c)
             uu, ss, ll, ww = self.surface.tree.heights(pts, self._normals, self._walls, default_threads())
@@ -187,6 +190,7 @@ class InnerPatchField:
             self.s[ub[r], c] = ss
             self.lateral[ub[r], c] = ll
             self.wall[ub[r], c] = ww
+            self.done[ub[r], c] = True
 
     @staticmethod
     def slab(s: np.ndarray, lateral: np.ndarray, lo: np.ndarray | float, hi: np.ndarray | float) -> np.ndarray:
