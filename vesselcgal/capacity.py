@@ -348,9 +348,13 @@ def liquid_below(mesh_or_manifold: MeshLike, height_mm: float) -> manifold3d.Man
 
 
 def _search_spill(
-    vessel: PreparedVessel, rel_tol: float
+    vessel: PreparedVessel, rel_tol: float, start: tuple[float, list[manifold3d.Manifold]] | None = None
 ) -> tuple[float, list[manifold3d.Manifold]]:
-    """Spill height and the pockets held at it."""
+    """Spill height and the pockets held at it.
+
+    ``start``: a height known to hold its largest pocket also just above it,
+    with its pockets: the search then bisects from there to the top.
+    """
     z0, H = vessel.z_min, vessel.height
     tiny = vessel.tiny_volume
     cache: dict[float, list[manifold3d.Manifold]] = {}
@@ -366,7 +370,10 @@ def _search_spill(
     # 1. scan for the level holding the most liquid: the last sample below the
     #    spill level of the main cavity (its volume grows until it spills).
     best_h, best_v, step = None, 0.0, H
-    for n in (_COARSE_SAMPLES, _FINE_SAMPLES):
+    if start is not None:
+        best_h, cache[start[0]] = start[0], start[1]
+        step = max(vessel.z_max - best_h, 1e-9 * H)
+    for n in (() if start is not None else (_COARSE_SAMPLES, _FINE_SAMPLES)):
         step = H / n
         for k in range(1, n + 1):
             h = z0 + H * k / n
@@ -495,7 +502,8 @@ def _spill_at(vessel: PreparedVessel, hint: float) -> tuple[float, list[manifold
     Liquid can only break out at a vertex height, and between two vertex
     heights the cut topology does not change: if the largest pocket held at
     vertex height h0 has no pocket at least as large (covering it) just above,
-    between h0 and the next vertex height, then h0 is where it spills.
+    between h0 and the next vertex height, then h0 is where it spills. When
+    it still holds above, the search continues from h0 (``_search_spill``).
     """
     vz, eps = vessel.vertex_z, vessel.z_eps
     i = int(np.searchsorted(vz, hint + eps, side="right")) - 1
@@ -517,7 +525,8 @@ def _spill_at(vessel: PreparedVessel, hint: float) -> tuple[float, list[manifold
         bb = _bbox(p)
         if p.volume() >= ref_v * (1.0 - 1e-9) - vessel.tiny_volume and np.all(bb[0, :2] <= ref_bb[0, :2] + xy_tol) \
                 and np.all(bb[1, :2] >= ref_bb[1, :2] - xy_tol):
-            return None  # still holds above: the spill level is higher
+            # Still holds above: the spill level is higher; bisect from h0 up.
+            return _search_spill(vessel, DEFAULT_REL_TOL, start=(h0, held))
     return h0, held
 
 
