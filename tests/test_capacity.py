@@ -302,8 +302,11 @@ def test_spill_hint_gives_the_searched_result_or_falls_back(name):
     hinted = cap.measure_capacity(v.truth, spill_hint_mm=searched.fill_plane_height_mm)
     assert hinted.capacity_ml == searched.capacity_ml
     assert hinted.fill_plane_height_mm == searched.fill_plane_height_mm
-    # Half-way up the liquid does not spill yet: the hint is refused, the search runs.
+    # Half-way up the liquid does not spill yet: the search goes on from there, to the same level.
     low = searched.floor_height_mm + 0.5 * searched.inner_height_mm
-    assert cap._spill_at(vessel, low) is None
+    level, _ = cap._spill_at(vessel, low)
+    assert level == searched.fill_plane_height_mm
     assert cap.measure_capacity(v.truth, spill_hint_mm=low).capacity_ml == searched.capacity_ml
+    # Below the floor nothing is held: the full search runs.
+    assert cap._spill_at(vessel, searched.floor_height_mm - 1.0) is None
     assert rim >= searched.fill_plane_height_mm - 1e-9
