@@ -347,6 +347,21 @@ def liquid_below(mesh_or_manifold: MeshLike, height_mm: float) -> manifold3d.Man
     return manifold3d.Manifold.compose(_pockets(vessel, h))
 
 
+def _still_held(vessel: PreparedVessel, pockets: list[manifold3d.Manifold], ref: manifold3d.Manifold) -> bool:
+    """Whether one of ``pockets`` is the pocket ``ref`` not spilled yet: as large, covering it in x, y."""
+    ref_v, ref_bb = ref.volume(), _bbox(ref)
+    tiny = vessel.tiny_volume
+    xy_tol = 1e-6 * max(float(np.max(vessel.bounds[1] - vessel.bounds[0])), 1.0)
+    for p in pockets:
+        v = p.volume()
+        if v <= tiny or v < ref_v * (1.0 - 1e-9) - tiny:
+            continue
+        bb = _bbox(p)
+        if np.all(bb[0, :2] <= ref_bb[0, :2] + xy_tol) and np.all(bb[1, :2] >= ref_bb[1, :2] - xy_tol):
+            return True
+    return False
+
+
 def _search_spill(
     vessel: PreparedVessel, rel_tol: float, start: tuple[float, list[manifold3d.Manifold]] | None = None
 ) -> tuple[float, list[manifold3d.Manifold]]:
@@ -356,7 +371,6 @@ def _search_spill(
     with its pockets: the search then bisects from there to the top.
     """
     z0, H = vessel.z_min, vessel.height
-    tiny = vessel.tiny_volume
     cache: dict[float, list[manifold3d.Manifold]] = {}
 
     def pockets(h: float) -> list[manifold3d.Manifold]:
@@ -391,18 +405,9 @@ def _search_spill(
 
     # 2. bisection on "the pocket held at `lo` still exists (has not spilled)".
     ref = max(pockets(best_h), key=lambda p: p.volume())
-    ref_v, ref_bb = ref.volume(), _bbox(ref)
-    xy_tol = 1e-6 * max(float(np.max(vessel.bounds[1] - vessel.bounds[0])), 1.0)
 
     def holds(h: float) -> bool:
-        for p in pockets(h):
-            v = p.volume()
-            if v <= tiny or v < ref_v * (1.0 - 1e-9) - tiny:
-                continue
-            bb = _bbox(p)
-            if np.all(bb[0, :2] <= ref_bb[0, :2] + xy_tol) and np.all(bb[1, :2] >= ref_bb[1, :2] - xy_tol):
-                return True
-        return False
+        return _still_held(vessel, pockets(h), ref)
 
     top = vessel.z_max + max(1e-3 * H, 10 * rel_tol * H)  # all air connected: never holds
     lo, hi = best_h, best_h + step  # the next scan sample normally no longer holds
@@ -517,16 +522,11 @@ def _spill_at(vessel: PreparedVessel, hint: float) -> tuple[float, list[manifold
         return None
     h1 = float(vz[i + 1])
     ref = max(held, key=lambda p: p.volume())
-    ref_v, ref_bb = ref.volume(), _bbox(ref)
-    if ref_v <= vessel.tiny_volume:
+    if ref.volume() <= vessel.tiny_volume:
         return None
-    xy_tol = 1e-6 * max(float(np.max(vessel.bounds[1] - vessel.bounds[0])), 1.0)
-    for p in _pockets(vessel, 0.5 * (h0 + h1)):
-        bb = _bbox(p)
-        if p.volume() >= ref_v * (1.0 - 1e-9) - vessel.tiny_volume and np.all(bb[0, :2] <= ref_bb[0, :2] + xy_tol) \
-                and np.all(bb[1, :2] >= ref_bb[1, :2] - xy_tol):
-            # Still holds above: the spill level is higher; bisect from h0 up.
-            return _search_spill(vessel, DEFAULT_REL_TOL, start=(h0, held))
+    if _still_held(vessel, _pockets(vessel, 0.5 * (h0 + h1)), ref):
+        # Still holds above: the spill level is higher; bisect from h0 up.
+        return _search_spill(vessel, DEFAULT_REL_TOL, start=(h0, held))
     return h0, held
 
 
