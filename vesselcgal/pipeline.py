@@ -276,7 +276,7 @@ def reconstruct(
         return built.volume_mm3 / 1000.0
 
     # Steiner's parallel-body formula for the first k and dV/dk (the solid parts outside E's enclosure are fixed).
-    fixed = float(inputs.shell_hull.volume - inputs.exterior_hull.volume)
+    fixed = hull_cm3 * 1000.0 - float(inputs.exterior_hull.volume)
     k_guess, slope = steiner_offset(inputs.exterior, vt * 1000.0, max(fixed, 0.0))
     k_start = min(max(k_guess, 1.5 * h), 0.5 * eng.k_max)
     bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=eng.k_max, k_start=k_start, on_iteration=on_iteration)

@@ -152,9 +152,9 @@ class InnerPatchField:
         ``d`` is D_E at the nodes of ``blocks``, for any k in [k_lo, k_hi]. I_in
         (a max) matters only where D(k) <= margin, on I's cavity side: D_E in
         [min wall - m, k + m]; I_out (a min) only where D(k) >= -margin: D_E >= k - m.
-        A lower bound of the distance to I (the coarse lattice of ``band``)
-        picks the candidates; CGAL closest points then give each its exact
-        distance, height and foot, once.
+        A lower bound of the distance to I (``band``, exact near the larger
+        reach) picks the candidates; CGAL closest points then give each its
+        exact distance, height and foot, once.
         """
         eng, m = self.engine, self.engine.margin
         # Exact near the two reach levels: the lower bounds below then pick the candidates tightly.
@@ -328,7 +328,7 @@ class CgalEngine:
             self.chimney_proxy_inner_lower = self.block_inner_d[proxy_blocks] - centre_gap
         self._tick("constraints_setup", t)
         self.connect_method = "cgal-corefinement"
-        #: (k, exact) -> (blocks, node values, constant per block, B_inner at the nodes).
+        #: (k, exact) -> (blocks, node values, constant per block, their band slots).
         self._fields: dict[tuple, tuple] = {}
         self._last_mesh3: tuple | None = None
         self._constraint_window: tuple | None = None
@@ -503,7 +503,7 @@ class CgalEngine:
 
     def _apply_constraints(self, k, blocks, row_of_block, slots, g, proxy, exact: bool):
         """Eq. 3, D_new = max(min(D(k), D_out), -D_in), at the nodes I can reach."""
-        lat, m, h = self.lattice, self.margin, self.h
+        lat, m = self.lattice, self.margin
         win = self._constraint_window
         if win is None or not (win[0] <= k <= win[1]):
             win = self._constraint_window = self._constraint_nodes(k, blocks, slots, g)
@@ -540,7 +540,6 @@ class CgalEngine:
             if len(near):
                 pts = self.chimney_proxy[near]
                 p_in, p_out = exact_signed_distance(i_in, pts), exact_signed_distance(i_out, pts)
-                proxy = proxy.copy()
                 proxy[near] = np.maximum(np.minimum(proxy[near], p_out), -p_in)
         g[rows, cols] = np.maximum(np.minimum(g[rows, cols], sd_out), -sd_in)
         return g, proxy
@@ -592,7 +591,7 @@ class CgalEngine:
         return self._field(k, exact)[:3]
 
     def _field(self, k: float, exact: bool = False) -> tuple:
-        """:meth:`field` and B_inner at the active nodes, cached for the last few (k, exact)."""
+        """:meth:`field` and the blocks' band slots (rows of D_E and B_inner), cached for the last few (k, exact)."""
         if (k, exact) in self._fields:
             return self._fields[(k, exact)]
         lat, h, m = self.lattice, self.h, self.margin
