@@ -52,9 +52,9 @@ void InsideTest::test_nodes(const std::int64_t* blocks, const std::int64_t* slot
   const std::int64_t NNN = static_cast<std::int64_t>(N) * N * N;
   parallel_for(n, threads, 64, [&](std::int64_t begin, std::int64_t end) {
     for (std::int64_t r = begin; r < end; ++r) {
-      const std::int64_t id = blocks[r];
-      const std::int64_t c0 = B * (id / (shape[1] * shape[2])), c1 = B * ((id / shape[2]) % shape[1]),
-                         c2 = B * (id % shape[2]);
+      std::int64_t bc[3];
+      block_coords(blocks[r], shape, bc);
+      const std::int64_t c0 = B * bc[0], c1 = B * bc[1], c2 = B * bc[2];
       const std::uint8_t* nr = need + r * NNN;
       std::uint8_t* ir = inside + slots[r] * NNN;
       std::uint8_t* dr = done + slots[r] * NNN;

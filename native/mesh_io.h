@@ -57,4 +57,11 @@ void parallel_for(std::int64_t n, int threads, std::int64_t grain, Body body) {
     if (e) std::rethrow_exception(e);
 }
 
+// Coordinates of block `id` (a flat C-order index) in a lattice of shape[0] x shape[1] x shape[2] blocks.
+inline void block_coords(std::int64_t id, const std::int64_t shape[3], std::int64_t out[3]) {
+  out[0] = id / (shape[1] * shape[2]);
+  out[1] = (id / shape[2]) % shape[1];
+  out[2] = id % shape[2];
+}
+
 }  // namespace vessel
