@@ -113,6 +113,17 @@ class BlockLattice:
         return np.concatenate(blocks), np.concatenate(locals_), np.concatenate(rows)
 
 
+def grown(array: np.ndarray, rows: int) -> np.ndarray:
+    """``array`` with zero rows appended up to ``rows``.
+
+    The new rows are freshly zeroed pages, touched only when written: spare
+    rows of per-slot storage cost nothing until a slot uses them.
+    """
+    out = np.zeros((rows, *array.shape[1:]), array.dtype)
+    out[: len(array)] = array
+    return out
+
+
 class BandDistance:
     """Exact distances to a surface at the nodes of active blocks, computed lazily.
 
@@ -150,12 +161,8 @@ class BandDistance:
             return
         # Room for the band to widen as k moves (a copy of every array per growth).
         cap = max(int(1.25 * (self.n_slots + n_new)), 2 * n, 64)
-        # Zeroed pages are only touched when written: spare rows cost nothing until used.
-        values, radius = np.zeros((cap, NODES**3), np.float32), np.zeros((cap, NODES**3), np.float32)
-        values[:n], radius[:n] = self.values, self.radius
-        self.values, self.radius = values, radius
-        self.covered = np.concatenate([self.covered, np.zeros((cap - n, 2))])
-        self.block_of_slot = np.concatenate([self.block_of_slot, np.zeros(cap - n, np.int64)])
+        self.values, self.radius = grown(self.values, cap), grown(self.radius, cap)
+        self.covered, self.block_of_slot = grown(self.covered, cap), grown(self.block_of_slot, cap)
 
     @property
     def exact(self) -> np.ndarray:

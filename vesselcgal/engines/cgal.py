@@ -27,7 +27,7 @@ import time
 import numpy as np
 import trimesh
 
-from ..band import BLOCK, LOCAL, NODES, OWN, BandDistance, BlockLattice
+from ..band import BLOCK, LOCAL, NODES, OWN, BandDistance, BlockLattice, grown
 from ..connect import Connected, largest_mesh_part, subtract_cavity
 from ..constraints import inner_patch_normals
 from ..grid import Grid
@@ -137,14 +137,10 @@ class InnerPatchField:
         self.done = np.zeros((0, NODES**3), bool)
 
     def _grow(self) -> None:
-        n, cap = len(self.u), len(self.band.values)
-        if cap > n:
-            # Zeroed pages are only touched when written: most rows never are.
+        cap = len(self.band.values)
+        if cap > len(self.u):
             for name in ("u", "s", "lateral", "wall", "done"):
-                old = getattr(self, name)
-                new = np.zeros((cap, NODES**3), old.dtype)
-                new[:n] = old
-                setattr(self, name, new)
+                setattr(self, name, grown(getattr(self, name), cap))
 
     def node_params(self, blocks: np.ndarray, d: np.ndarray, k_lo: float, k_hi: float, reach_in: float, reach_out: float):
         """(rows, cols, s, l, wall) of the nodes where I_in or I_out can change the field.
@@ -436,11 +432,12 @@ class CgalEngine:
 
     def _inside_of(self, blocks: np.ndarray, slots: np.ndarray, k: float) -> None:
         """B_inner at the nodes of ``blocks`` (rows ``slots`` of ``_node_inside``), tested where the node could be cavity."""
-        if len(self._node_inside) < len(self.band.values):
-            grow = len(self.band.values) - len(self._node_inside)
-            self._node_inside = np.concatenate([self._node_inside, np.zeros((grow, NODES**3), bool)])
-            self._node_inside_done = np.concatenate([self._node_inside_done, np.zeros((grow, NODES**3), bool)])
-            self._inside_floor = np.concatenate([self._inside_floor, np.full(grow, np.inf)])
+        cap = len(self.band.values)
+        if len(self._node_inside) < cap:
+            n = len(self._inside_floor)
+            self._node_inside, self._node_inside_done = grown(self._node_inside, cap), grown(self._node_inside_done, cap)
+            self._inside_floor = grown(self._inside_floor, cap)
+            self._inside_floor[n:] = np.inf
         # Below k - margin a node is wall whichever side of B_inner it is on
         # (unless I_in reaches there: it carves from the thinnest wall at I on).
         m = self.margin
