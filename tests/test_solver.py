@@ -81,3 +81,22 @@ def test_steiner_offset_guesses_the_wall_of_a_spherical_shell():
     plate = trimesh.creation.box((100.0, 100.0, 1e-3))
     g3, s3 = steiner_offset(plate, 1000.0)
     assert g3 == pytest.approx(1000.0 / plate.area, rel=5e-3)
+
+
+def test_surrogate_solve_corrects_a_bias_and_reuses_known_surrogate_values():
+    from vesselcgal.solver import _cached_bracket, solve_with_surrogate
+
+    # A biased surrogate of a spherical shell: the second round's goal moved by
+    # the bias is bracketed by values of the first round, not by new steps.
+    calls: list[float] = []
+
+    def surrogate(k: float) -> float:
+        calls.append(k)
+        return shell_volume(k) * 0.99
+
+    target = shell_volume(3.0)
+    res = solve_with_surrogate(shell_volume, surrogate, target, epsilon=1e-6, k_min=0.1, k_max=49.0, k_start=2.0)
+    assert res.converged and abs(res.k_mm - 3.0) < 1e-4
+    assert res.surrogate_evaluations == len(set(calls))
+    assert _cached_bracket({1.0: 1.0, 2.0: 5.0, 3.0: 9.0, 4.0: 20.0}, 7.0) == (2.0, -2.0, 3.0, 2.0)
+    assert _cached_bracket({1.0: 1.0, 2.0: 5.0}, 7.0) is None

@@ -73,6 +73,13 @@ class BlockLattice:
             blocks = np.arange(self.n_blocks)
         return self.grid.node_points(self.corners(blocks) + 0.5 * BLOCK)
 
+    def blocks_containing(self, points: np.ndarray) -> np.ndarray:
+        """The block holding each point (n, 3); points off the lattice take the nearest block."""
+        g = self.grid
+        cell = np.floor((np.asarray(points) - np.asarray(g.origin)) / (g.spacing * BLOCK)).astype(np.int64)
+        cell = np.clip(cell, 0, np.asarray(self.shape) - 1)
+        return np.ravel_multi_index(tuple(cell.T), self.shape)
+
     def points(self, blocks: np.ndarray) -> np.ndarray:
         """Positions (n * NODES³, 3) of every node of each block."""
         idx = self.corners(blocks)[:, None, :] + LOCAL[None, :, :]
@@ -96,20 +103,22 @@ class BlockLattice:
         there must be written in all of them.
         """
         nodes = np.asarray(nodes, dtype=np.int64)
+        sx, sy, sz = self.shape
+        base, rem = np.divmod(nodes, BLOCK)
+        # A shift by one block is only another holder where the node sits on that
+        # block's face (remainder 0), so shifts look at those nodes only.
+        face = rem == 0
+        on_face = np.flatnonzero(face.any(axis=1))
         rows, blocks, locals_ = [], [], []
-        for dx in (0, 1):
-            for dy in (0, 1):
-                for dz in (0, 1):
-                    d = np.array([dx, dy, dz])
-                    b = nodes // BLOCK - d
-                    loc = nodes - b * BLOCK
-                    ok = np.all((b >= 0) & (b < np.asarray(self.shape)) & (loc <= BLOCK), axis=1)
-                    # A shift is only a different block where the node sits on its face.
-                    ok &= np.all((d == 0) | (nodes % BLOCK == 0), axis=1)
-                    r = np.flatnonzero(ok)
-                    rows.append(r)
-                    blocks.append(np.ravel_multi_index(tuple(b[r].T), self.shape))
-                    locals_.append(np.ravel_multi_index(tuple(loc[r].T), (NODES,) * 3))
+        for d in np.ndindex(2, 2, 2):
+            r = np.flatnonzero(np.all(base < self.shape, axis=1)) if not any(d) else on_face
+            b, loc = base[r] - d, rem[r] + np.multiply(d, BLOCK)
+            if any(d):
+                ok = np.all(face[r] | (np.asarray(d) == 0), axis=1) & np.all(b >= 0, axis=1) & np.all(b < self.shape, axis=1)
+                r, b, loc = r[ok], b[ok], loc[ok]
+            rows.append(r)
+            blocks.append((b[:, 0] * sy + b[:, 1]) * sz + b[:, 2])
+            locals_.append((loc[:, 0] * NODES + loc[:, 1]) * NODES + loc[:, 2])
         return np.concatenate(blocks), np.concatenate(locals_), np.concatenate(rows)
 
 

@@ -10,8 +10,20 @@ def edge_use_counts(faces: np.ndarray) -> np.ndarray:
     """How many faces use each undirected edge."""
     faces = np.asarray(faces, dtype=np.int64)
     e = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
-    _, counts = np.unique(e, axis=0, return_counts=True)
+    # One integer per edge (row-wise unique is several times slower); same order.
+    n = int(faces.max()) + 1 if len(faces) else 1
+    _, counts = np.unique(e[:, 0] * n + e[:, 1], return_counts=True)
     return counts
+
+
+def has_coincident_vertices(vertices: np.ndarray) -> bool:
+    """Whether two vertices sit at exactly the same point."""
+    v = np.asarray(vertices)
+    if len(v) < 2:
+        return False
+    order = np.lexsort(v.T[::-1])
+    s = v[order]
+    return bool(np.any(np.all(s[1:] == s[:-1], axis=1)))
 
 
 def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000) -> dict:

@@ -192,6 +192,16 @@ def bracket_root(
     raise InfeasibleTargetError("could not bracket the target volume on the wall offset")
 
 
+def _cached_bracket(cache: dict[float, float], goal: float) -> tuple[float, float, float, float] | None:
+    """The tightest (k_lo, f_lo, k_hi, f_hi) around ``goal`` among known values of an increasing function."""
+    below = [(k, v - goal) for k, v in cache.items() if v - goal < 0]
+    above = [(k, v - goal) for k, v in cache.items() if v - goal > 0]
+    if not below or not above:
+        return None
+    (lo, flo), (hi, fhi) = max(below), min(above)
+    return (lo, flo, hi, fhi) if lo < hi else None
+
+
 def nlopt_root(
     f: Callable[[float], float], lo: float, hi: float, k0: float, tol: float, max_evaluations: int = 60
 ) -> tuple[float, float, str]:
@@ -283,7 +293,9 @@ def solve_with_surrogate(
             k = min(max(k, k_min), k_max)
         else:
             g = lambda x: surrogate(x) - goal  # noqa: E731
-            lo, flo, hi, fhi = bracket_root(g, k, k_min=k_min, k_max=k_max, slope=slope)
+            # A later round's goal moved by the bias only: the surrogate values
+            # already known often bracket it, sparing the bracketing steps.
+            lo, flo, hi, fhi = _cached_bracket(cache, goal) or bracket_root(g, k, k_min=k_min, k_max=k_max, slope=slope)
             if lo == hi:
                 k = lo
             else:

@@ -17,7 +17,9 @@ def boundary_edges(faces: np.ndarray) -> np.ndarray:
     faces = np.asarray(faces, dtype=np.int64)
     edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
     key = np.sort(edges, axis=1)
-    _, inverse, counts = np.unique(key, axis=0, return_inverse=True, return_counts=True)
+    # One integer per undirected edge: row-wise unique is several times slower.
+    n = int(faces.max()) + 1 if len(faces) else 1
+    _, inverse, counts = np.unique(key[:, 0] * n + key[:, 1], return_inverse=True, return_counts=True)
     return edges[counts[inverse.ravel()] == 1]
 
 

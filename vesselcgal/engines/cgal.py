@@ -39,6 +39,8 @@ from .voxel import CHIMNEY_CELLS, PAD_CELLS, SHELL_GUARD_CELLS, opening_cap_fram
 #: Half-width, in cells, of the band where node distances are exact. A cell
 #: crossed by the zero set has its 8 corners within √3 cells of it.
 EXACT_BAND_CELLS = 2.0
+#: Chimney values are capped here: cavity, and beyond the exact band (see _chimney_values).
+CHIMNEY_CAP_CELLS = EXACT_BAND_CELLS + 1.0
 #: Mesh_3 facet criteria, in cells: size bound and distance bound.
 FACET_SIZE_CELLS = 1.0  # at r = 100; it grows with r (see facet_size_cells)
 FACET_DISTANCE_CELLS = 0.2
@@ -57,6 +59,8 @@ def _nearest_coarse() -> tuple[np.ndarray, np.ndarray]:
 #: For every node of a block, its nearest node of the spacing-4 lattice and the distance in cells.
 NEAREST_COARSE, NEAREST_COARSE_CELLS = _nearest_coarse()
 #: The same for the spacing-2 lattice (each odd coordinate rounded down).
+#: Distance of each local node from its block's centre, in cells.
+LOCAL_CENTRE_CELLS = np.linalg.norm(LOCAL - 0.5 * BLOCK, axis=1)
 EVEN_MASK = np.all(LOCAL % 2 == 0, axis=1)
 NEAREST_EVEN = np.ravel_multi_index(tuple((LOCAL - LOCAL % 2).T), (NODES,) * 3)
 NEAREST_EVEN_CELLS = np.linalg.norm(LOCAL % 2, axis=1)
@@ -202,11 +206,11 @@ def _closed_manifold(mesh: trimesh.Trimesh) -> bool:
     non-manifold vertices and edges into coincident copies: those are what
     the second test finds.
     """
-    from ..checks import edge_use_counts
+    from ..checks import edge_use_counts, has_coincident_vertices
 
     if len(mesh.faces) == 0 or not np.all(edge_use_counts(mesh.faces) == 2):
         return False
-    if len(np.unique(np.asarray(mesh.vertices), axis=0)) != len(mesh.vertices):
+    if has_coincident_vertices(mesh.vertices):
         return False
     try:
         to_manifold(mesh)
@@ -317,9 +321,7 @@ class CgalEngine:
             self.inner_field = InnerPatchField(self)
             self.block_inner_d = self.inner_field.surface.distances(centres)
             # A lower bound of each chimney proxy's distance to I, from its block's centre.
-            cell = np.floor((self.chimney_proxy - np.asarray(grid.origin)) / (h * BLOCK)).astype(np.int64)
-            cell = np.clip(cell, 0, np.asarray(lat.shape) - 1)
-            proxy_blocks = np.ravel_multi_index(tuple(cell.T), lat.shape)
+            proxy_blocks = lat.blocks_containing(self.chimney_proxy)
             centre_gap = np.linalg.norm(self.chimney_proxy - centres[proxy_blocks], axis=1)
             self.chimney_proxy_inner_lower = self.block_inner_d[proxy_blocks] - centre_gap
         self._tick("constraints_setup", t)
@@ -350,21 +352,32 @@ class CgalEngine:
         cv, cf = _arrays(caps)
         box, sub = grid.sub_box(caps.bounds[0], caps.bounds[1], int(CHIMNEY_CELLS) + 3)
         start = np.array([b.start for b in box])
-        pts = sub.all_points()
         normals, centroids = opening_cap_frames(inputs)
         reach = CHIMNEY_CELLS * h
-        rows = np.arange(len(pts))
-        if len(centroids) == 1:
-            # One cap lies in a slab about its plane: the distance to the slab bounds
-            # the distance to the cap from below, so far layers need no query.
-            flat = float(np.abs((cv - centroids[0]) @ normals[0]).max())
-            rows = np.flatnonzero(np.abs((pts - centroids[0]) @ normals[0]) - flat <= reach)
-        d_cap, near_cap = _native().unsigned_distance(cv, cf, pts[rows], default_threads(), True)
-        near = d_cap <= reach
-        rows, d_cap, near_cap = rows[near], d_cap[near], near_cap[near]
         shell = _Surface(inputs.shell, closed=False)
         shell_hull = _Surface(self.shell_hull_mesh, closed=True)
-        inside_near = shell_hull.inside(pts[rows])
+        if len(centroids) == 1:
+            # One cap lies in a slab about its plane: the distance to the slab bounds
+            # the distance to the cap from below, so far layers need no query; nor do
+            # nodes inside the hull that the slab puts a cell or more off the cap
+            # (a chimney node inside the hull is within a cell of the cap).
+            n0, c0 = normals[0], centroids[0]
+            flat = float(np.abs((cv - c0) @ n0).max())
+            x, y, z = ((axis - c0[a]) * n0[a] for a, axis in enumerate(sub.axes()))
+            slab = (np.abs(x[:, None, None] + y[None, :, None] + z[None, None, :]) - flat).ravel()
+            tol = 1e-9 * h  # the sum's rounding: keep borderline nodes
+            rows = np.flatnonzero(slab <= reach + tol)
+            pts = sub.node_points(np.stack(np.unravel_index(rows, sub.shape), axis=1))
+            inside = shell_hull.inside(pts)
+            keep = ~inside | (slab[rows] < h + tol)
+            rows, pts, inside = rows[keep], pts[keep], inside[keep]
+        else:
+            pts = sub.all_points()
+            rows = np.arange(len(pts))
+            inside = shell_hull.inside(pts)
+        d_cap, near_cap = _native().unsigned_distance(cv, cf, pts, default_threads(), True)
+        near = d_cap <= reach
+        rows, pts, d_cap, near_cap, inside_near = rows[near], pts[near], d_cap[near], near_cap[near], inside[near]
         # The shell's distance only decides where it may be below the cap's: bound it
         # from below by the distance at the node's block centre first.
         b_lo = start // BLOCK
@@ -375,9 +388,9 @@ class CgalEngine:
         d_blk[sub_blocks] = shell.distances(lat.centres(sub_blocks))
         node_idx = np.stack(np.unravel_index(rows, sub.shape), axis=1) + start
         blk = np.ravel_multi_index(tuple(np.minimum(node_idx // BLOCK, np.asarray(lat.shape) - 1).T), lat.shape)
-        d_shell = d_blk[blk] - np.linalg.norm(pts[rows] - lat.centres(blk), axis=1)
+        d_shell = d_blk[blk] - np.linalg.norm(pts - lat.centres(blk), axis=1)
         close = np.flatnonzero(d_shell <= d_cap)
-        d_shell[close] = shell.distances(pts[rows[close]])
+        d_shell[close] = shell.distances(pts[close])
         chim = (d_cap < d_shell) & (~inside_near | (d_cap < h))
         rows, near_cap = rows[chim], near_cap[chim]
         if len(rows) == 0:
@@ -387,23 +400,50 @@ class CgalEngine:
         which = np.argmin(np.linalg.norm(p[:, None, :] - centroids[None, :, :], axis=2), axis=1)
         proxy = p - 1.5 * h * normals[which]
         self.chimney_proxy = proxy
-        self.chimney_proxy_d = self.distance_surface.distances(proxy)
-        self.chimney_proxy_inside = self.exterior_hull.inside(proxy)
+        # Most proxies lie deep in the cavity (a wide mouth's middle), where the exact
+        # distance is the AABB tree's slowest query and its value does not matter (see
+        # _chimney_values): bound D_E from the proxy's block centre, query it lazily.
+        pb = lat.blocks_containing(proxy)
+        self.chimney_proxy_lower = self.block_d[pb] - np.linalg.norm(proxy - lat.centres(pb), axis=1)
+        self.chimney_proxy_d = np.full(len(proxy), np.nan)
+        # A block off B_inner's boundary by more than its half-diagonal is all on one side.
+        self.chimney_proxy_inside = self.block_inside[pb].copy()
+        mixed = np.flatnonzero(self.block_mixed[pb])
+        self.chimney_proxy_inside[mixed] = self.exterior_hull.inside(proxy[mixed])
         self.chimney_pairs = lat.blocks_of_nodes(nodes)
 
         # Guard: nodes of the sub-box within two cells of S (blocks near S first).
-        cand = sub_blocks[d_blk[sub_blocks] <= lat.radius + 2 * h]
-        gnodes = (lat.corners(cand)[:, None, :] + LOCAL[None]).reshape(-1, 3)
+        guard_reach = (SHELL_GUARD_CELLS + 1.0) * h
+        cand = sub_blocks[d_blk[sub_blocks] <= lat.radius + guard_reach]
+        # Only the nodes the block-centre distance does not already put beyond reach.
+        b, c = np.nonzero(d_blk[cand][:, None] - LOCAL_CENTRE_CELLS[None, :] * h < guard_reach + 1e-9 * h)
+        gnodes = lat.corners(cand[b]) + LOCAL[c]
         inbox = np.all((gnodes >= start) & (gnodes < start + np.asarray(sub.shape)), axis=1)
         # Unique nodes by flat index (np.unique on rows is slow).
         big = np.asarray(lat.shape) * BLOCK + 1
         flat = np.unique(np.ravel_multi_index(tuple(gnodes[inbox].T), tuple(big)))
         gnodes = np.stack(np.unravel_index(flat, tuple(big)), axis=1)
         d_g = shell.distances(grid.node_points(gnodes)) - SHELL_GUARD_CELLS * h
-        keep = d_g < h
+        keep = d_g < guard_reach - SHELL_GUARD_CELLS * h
         self.guard_values = d_g[keep].astype(np.float32)
         self.guard_pairs = lat.blocks_of_nodes(gnodes[keep])
         self.forced_blocks = np.unique(np.concatenate([self.chimney_pairs[0], self.guard_pairs[0]]))
+
+    def _chimney_values(self, k: float) -> np.ndarray:
+        """D(k) at the chimney's proxies, capped at CHIMNEY_CAP_CELLS (beyond the exact band).
+
+        A capped value is cavity whatever its size, to Mesh_3 (which reads signs) and
+        to the cell fractions; the cap makes the field the same whether a deep proxy's
+        distance was queried (for an earlier, larger k) or not.
+        """
+        cap = CHIMNEY_CAP_CELLS * self.h
+        need = np.flatnonzero(np.isnan(self.chimney_proxy_d) & (self.chimney_proxy_lower <= k + cap))
+        if len(need):
+            self.chimney_proxy_d[need] = self.distance_surface.distances(self.chimney_proxy[need])
+        out = np.full(len(self.chimney_proxy_d), cap)
+        known = np.flatnonzero(self.chimney_proxy_lower <= k + cap)
+        out[known] = np.minimum(offset_field(self.chimney_proxy_d[known], k), cap)
+        return out
 
     # --- the cavity field on the active blocks --------------------------------------------------
     def _out_depth(self, k: float, wall: np.ndarray | None = None) -> np.ndarray:
@@ -607,7 +647,7 @@ class CgalEngine:
         t = time.perf_counter()
         row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
         row_of_block[blocks] = np.arange(len(blocks))
-        proxy = offset_field(self.chimney_proxy_d, k)
+        proxy = self._chimney_values(k)
         if self.inner is not None:
             g, proxy = self._apply_constraints(k, blocks, row_of_block, slots, g, proxy, exact)
         self._tick("constraints", t)
