@@ -162,14 +162,46 @@ std::int64_t refine_block(const Tree& tree, float* v, float* r, const std::int64
   };
   std::fill(has_closest.begin(), has_closest.end(), 0);
   const int top = B / 2;
+  // The block centre first: exact, it bounds every node of the block (D is
+  // 1-Lipschitz), so coarse nodes whose interval from it misses the band are
+  // left out like any other (far corners of a block the band only grazes).
+  const int centre = (top * N + top) * N + top;
+  if (r[centre] != 0.0f) {
+    v[centre] = exact(top, top, top, -1);
+    r[centre] = 0.0f;
+  }
+  const double vc = v[centre];
+  auto from_centre = [&](int i, int j, int k, double& lower, double& upper) {
+    const double di = i - top, dj = j - top, dk = k - top;
+    const double d = h * std::sqrt(di * di + dj * dj + dk * dk);
+    lower = std::max(lower, vc - d);
+    upper = std::min(upper, vc + d);
+  };
+  // A node left out by an earlier pass keeps its interval (it only tightens the new one).
+  auto own = [&](int idx, double& lower, double& upper) {
+    lower = std::max(lower, static_cast<double>(v[idx]) - r[idx]);
+    upper = std::min(upper, (static_cast<double>(v[idx]) + r[idx]) * (1.0 + 1e-6));
+  };
+  auto decide = [&](int i, int j, int k, int idx, double lower, double upper, int hint) {
+    lower *= 1.0 - 1e-6;  // float32 storage of the values bounding it
+    if (upper >= lo && lower <= hi) {
+      v[idx] = exact(i, j, k, hint);
+      r[idx] = 0.0f;
+    } else {
+      v[idx] = static_cast<float>(0.5 * (lower + upper));
+      // Kept > 0: a left-out node stays marked as not exact.
+      r[idx] = static_cast<float>(std::max(0.5 * (upper - lower), 1e-6 * h));
+    }
+  };
   for (int i = 0; i < N; i += top)
     for (int j = 0; j < N; j += top)
       for (int k = 0; k < N; k += top) {
         const int idx = (i * N + j) * N + k;
-        if (r[idx] != 0.0f) {
-          v[idx] = exact(i, j, k, -1);
-          r[idx] = 0.0f;
-        }
+        if (r[idx] == 0.0f) continue;
+        double lower = 0.0, upper = 1e300;
+        own(idx, lower, upper);
+        from_centre(i, j, k, lower, upper);
+        decide(i, j, k, idx, lower, upper, centre);
       }
   // Each finer lattice in three passes: edge midpoints from their 2 neighbours
   // on the coarser lattice, then face centres from 4 edge midpoints, then cell
@@ -211,15 +243,9 @@ std::int64_t refine_block(const Tree& tree, float* v, float* r, const std::int64
               lower = std::max(lower, corners.low(dc));
               upper = std::min(upper, corners.high(dc));
             }
-            lower *= 1.0 - 1e-6;  // float32 storage of the neighbours' values
-            if (upper >= lo && lower <= hi) {
-              v[idx] = exact(i, j, k, hint);
-              r[idx] = 0.0f;
-            } else {
-              v[idx] = static_cast<float>(0.5 * (lower + upper));
-              // Kept > 0: a left-out node stays marked as not exact.
-              r[idx] = static_cast<float>(std::max(0.5 * (upper - lower), 1e-6 * h));
-            }
+            own(idx, lower, upper);
+            from_centre(i, j, k, lower, upper);
+            decide(i, j, k, idx, lower, upper, hint >= 0 ? hint : centre);
           }
   }
   return count;

@@ -15,9 +15,13 @@ void offset_values(const float* d, const bool* inside, const std::int64_t* slots
       const float* dr = d + slots[r] * nodes;
       const bool* ir = inside + slots[r] * nodes;
       float* gr = g + r * nodes;
-      // Both values, then a select: no branch on the mask, so the loop vectorises.
+      // D(k) = |D_E - k/2| - k/2 where D_E >= k/2 (to the bit); nearer E the
+      // signed D_E - k instead: the same sign, but no spurious approach to zero at
+      // E itself, which would add a cavity sliver along E to the cell fractions
+      // and make them read D_E where it is only bounded. Both values, then a
+      // select: no branch on the mask, so the loop vectorises.
       for (std::int64_t j = 0; j < nodes; ++j) {
-        const float v = std::fabs(dr[j] - half) - half;
+        const float v = (dr[j] - half) - half;
         gr[j] = ir[j] ? v : outside;
       }
     }

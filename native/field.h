@@ -8,7 +8,8 @@
 namespace vessel {
 
 // Row r of g (rows x nodes) from row slots[r] of d and inside (both stored by slot):
-// g = inside ? |d - k/2| - k/2 : outside.
+// g = inside ? (d - k/2) - k/2 : outside: the paper's D(k) = |d - k/2| - k/2 where d >= k/2,
+// its sign (negative in the wall) nearer E.
 void offset_values(const float* d, const bool* inside, const std::int64_t* slots, std::int64_t rows,
                    std::int64_t nodes, double k, float outside, int threads, float* g);
 

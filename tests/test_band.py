@@ -112,7 +112,11 @@ def test_offset_values_and_cavity_fractions_match_numpy():
     n = load_native()
     g = n.offset_values(d, inside, slots, k, -h, 2)
     assert g.dtype == np.float32 and g.shape == (5, NODES**3)
-    assert np.array_equal(g, np.where(inside, np.abs(d - k / 2) - k / 2, -h).astype(np.float32)[slots])
+    assert np.array_equal(g, np.where(inside, (d - k / 2) - k / 2, -h).astype(np.float32)[slots])
+    # The paper's D(k) to the bit from the middle of the wall on; its sign nearer E.
+    far = (d[slots] >= k / 2) & inside[slots]
+    assert np.array_equal(g[far], (np.abs(d - k / 2) - k / 2)[slots][far])
+    assert np.all(np.sign(g[inside[slots]]) == np.sign(np.abs(d - k / 2) - k / 2)[slots][inside[slots]])
     frac = n.cavity_fractions(g, inside, slots, OWN, h, 2)
     expect = (np.clip(0.5 + g.astype(np.float64) / h, 0, 1) * (inside[slots] & OWN[None, :])).sum(axis=1)
     assert np.allclose(frac, expect, rtol=1e-12)

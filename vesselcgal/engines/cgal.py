@@ -146,10 +146,13 @@ class InnerPatchField:
             for name in ("u", "s", "lateral", "wall", "done"):
                 setattr(self, name, grown(getattr(self, name), cap))
 
-    def node_params(self, blocks: np.ndarray, d: np.ndarray, k_lo: float, k_hi: float, reach_in: float, reach_out: float):
+    def node_params(
+        self, blocks: np.ndarray, d_lo: np.ndarray, d_hi: np.ndarray, k_lo: float, k_hi: float, reach_in: float, reach_out: float
+    ):
         """(rows, cols, s, l, wall) of the nodes where I_in or I_out can change the field.
 
-        ``d`` is D_E at the nodes of ``blocks``, for any k in [k_lo, k_hi]. I_in
+        D_E at the nodes of ``blocks`` lies in [d_lo, d_hi] (exact in the band,
+        bounds elsewhere); the result holds for any k in [k_lo, k_hi]. I_in
         (a max) matters only where D(k) <= margin, on I's cavity side: D_E in
         [min wall - m, k + m]; I_out (a min) only where D(k) >= -margin: D_E >= k - m.
         A lower bound of the distance to I (``band``, exact near the larger
@@ -161,8 +164,8 @@ class InnerPatchField:
         ub = self.band.ensure(blocks, max(reach_in, reach_out), max(reach_in, reach_out))
         self._grow()
         u_even = self.band.values[ub] - self.band.radius[ub]  # a lower bound of u
-        use_in = (d >= self.min_wall - m) & (d <= k_hi + m) & (u_even <= reach_in)
-        use_out = (d >= k_lo - m) & (u_even <= reach_out)
+        use_in = (d_hi >= self.min_wall - m) & (d_lo <= k_hi + m) & (u_even <= reach_in)
+        use_out = (d_hi >= k_lo - m) & (u_even <= reach_out)
         cand = use_in | use_out
         # Two passes. Behind I (its wall side) I_in binds only within the band of I
         # itself; so where the nearest node of the 2-cell lattice lies over I's
@@ -504,7 +507,8 @@ class CgalEngine:
         todo = np.flatnonzero(mixed & (floor < self._inside_floor[slots]))
         if len(todo):
             st = slots[todo]
-            need = ~self._node_inside_done[st] & (self.band.values[st] >= floor[todo, None])
+            # A node left out of the exact band by its bounds may still be above the floor.
+            need = ~self._node_inside_done[st] & (self.band.values[st] + self.band.radius[st] >= floor[todo, None])
             # The coarse lattice first; a node farther from E than from its nearest
             # coarse node is on that node's side (no surface between them). Near
             # the opening caps, which D_E does not see, every node is tested.
@@ -599,8 +603,11 @@ class CgalEngine:
         reach = max(k_hi, depth) + m
         sel = np.flatnonzero(self.block_inner_d[blocks] <= lat.radius + reach)
         # Outside B_inner the field is -h whatever the constraints say.
-        dd = np.where(self._node_inside[slots[sel]], self.band.values[slots[sel]], -np.inf)
-        r_, c_, s_, l_, w_ = self.inner_field.node_params(blocks[sel], dd, k_lo, k_hi, k_hi + m, depth + m)
+        st = slots[sel]
+        inside = self._node_inside[st]
+        v, rad = self.band.values[st], self.band.radius[st]
+        d_lo, d_hi = np.where(inside, v - rad, -np.inf), np.where(inside, v + rad, -np.inf)
+        r_, c_, s_, l_, w_ = self.inner_field.node_params(blocks[sel], d_lo, d_hi, k_lo, k_hi, k_hi + m, depth + m)
         rows = sel[r_]
         g_k = g[rows, c_].astype(np.float64)
         sd_in = InnerPatchField.slab(s_, l_, 0.0, k)
