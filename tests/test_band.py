@@ -5,7 +5,7 @@ import pytest
 import trimesh
 
 from vesselcgal._native_loader import load_native
-from vesselcgal.band import BLOCK, LOCAL, NODES, OWN, BandDistance, BlockLattice
+from vesselcgal.band import BLOCK, LOCAL, NODES, OWN, BandDistance, BlockCentreDistance, BlockLattice
 from vesselcgal.grid import Grid
 
 
@@ -172,3 +172,25 @@ def test_closed_manifold_check_before_skipping_mesh3s_manifold_criterion():
     other = trimesh.creation.box()
     other.vertices += box.vertices.max(0) - other.vertices.min(0)
     assert not _closed_manifold(trimesh.util.concatenate([box, other]))
+
+
+def test_block_centre_distances_are_bounded_then_exact_where_asked(sphere_setup):
+    sphere, grid, lat, tree = sphere_setup
+    truth = tree.distances(lat.centres(), 2)
+    queried = []
+
+    def distances(points):
+        queried.append(len(points))
+        return tree.distances(points, 2)
+
+    bd = BlockCentreDistance(lat, distances)
+    # One query per 2x2x2 group, and bounds that hold the truth.
+    assert queried == [int(np.prod([-(-n // 2) for n in lat.shape]))]
+    assert np.all(bd.lower <= truth + 1e-9) and np.all(truth <= bd.upper + 1e-9)
+    assert np.allclose(bd.upper - bd.lower, 2 * lat.radius)
+    near = bd.lower <= 1.0
+    bd.exact_where(near)
+    assert queried[1] == near.sum() and np.array_equal(bd.exact, near)
+    assert np.array_equal(bd.lower[near], truth[near]) and np.array_equal(bd.upper[near], truth[near])
+    bd.exact_where(near)  # nothing new to ask
+    assert len(queried) == 2

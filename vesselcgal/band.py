@@ -122,6 +122,46 @@ class BlockLattice:
         return np.concatenate(blocks), np.concatenate(locals_), np.concatenate(rows)
 
 
+class BlockCentreDistance:
+    """A surface's distance at every block centre: exact where asked, bounded elsewhere.
+
+    The centres of 2×2×2 groups of blocks are queried first. A block's centre
+    is one block half-diagonal from its group's, so the distance there is known
+    to within that (it is 1-Lipschitz). Decisions its interval settles need no
+    query of its own; :meth:`exact_where` queries the others. Deep points (the
+    middle of a cavity) are the AABB tree's slowest queries, and the groups
+    spare most of them.
+
+    Parameters
+    ----------
+    lattice : BlockLattice
+    distances : callable
+        Points (n, 3) -> exact distances (n,).
+    """
+
+    def __init__(self, lattice: BlockLattice, distances) -> None:
+        self._distances = distances
+        self._centres = lattice.centres
+        coords = np.stack(np.unravel_index(np.arange(lattice.n_blocks), lattice.shape), axis=1)
+        gshape = tuple(-(-n // 2) for n in lattice.shape)
+        group = np.ravel_multi_index(tuple((coords // 2).T), gshape)
+        # A group's centre is the shared corner of its 2x2x2 blocks (outside the grid for a
+        # group cut by the lattice's edge, which is harmless).
+        g_corner = np.stack(np.unravel_index(np.arange(int(np.prod(gshape))), gshape), axis=1) * 2 * BLOCK + BLOCK
+        d_group = distances(lattice.grid.node_points(g_corner))
+        self.lower = d_group[group] - lattice.radius
+        self.upper = d_group[group] + lattice.radius
+        self.exact = np.zeros(lattice.n_blocks, dtype=bool)
+
+    def exact_where(self, mask: np.ndarray) -> None:
+        """Query the centres of the blocks in ``mask`` not known exactly yet."""
+        todo = np.flatnonzero(mask & ~self.exact)
+        if len(todo):
+            d = self._distances(self._centres(todo))
+            self.lower[todo] = self.upper[todo] = d
+            self.exact[todo] = True
+
+
 def grown(array: np.ndarray, rows: int) -> np.ndarray:
     """``array`` with zero rows appended up to ``rows``.
 

@@ -27,7 +27,7 @@ import time
 import numpy as np
 import trimesh
 
-from ..band import BLOCK, LOCAL, NODES, OWN, BandDistance, BlockLattice, grown
+from ..band import BLOCK, LOCAL, NODES, OWN, BandDistance, BlockCentreDistance, BlockLattice, grown
 from ..connect import Connected, largest_mesh_part, subtract_cavity
 from ..constraints import inner_patch_normals
 from ..grid import Grid
@@ -287,7 +287,8 @@ class CgalEngine:
         self.distance_surface = _Surface(inputs.distance_surface, closed=False)
         self.band = BandDistance(lat, self.distance_surface.tree, headroom=0.5 * h, threads=default_threads())
         centres = lat.centres()
-        self.block_d = self.distance_surface.distances(centres)
+        #: D_E at block centres, exact near the offset of the k asked (see _block_bounds).
+        self.block_d = BlockCentreDistance(lat, self.distance_surface.distances)
         self._tick("distance_field", t)
 
         t = time.perf_counter()
@@ -298,7 +299,9 @@ class CgalEngine:
         self.hull_volume = float(self.shell_hull.volume())
         # A block farther from B_inner's boundary than its half-diagonal is all on one side.
         self.block_inside = self.exterior_hull.inside(centres)
-        self.block_mixed = self.exterior_hull.distances(centres) <= lat.radius
+        hull_d = BlockCentreDistance(lat, self.exterior_hull.distances)
+        hull_d.exact_where(hull_d.lower <= lat.radius + h)
+        self.block_mixed = hull_d.exact & (hull_d.upper <= lat.radius)
         caps = _Surface(inputs.opening_caps, closed=False)
         self.block_near_cap = caps.distances(centres) <= lat.radius + 2 * math.sqrt(3.0) * h
         self._node_inside = np.zeros((0, NODES**3), dtype=bool)
@@ -306,7 +309,13 @@ class CgalEngine:
         #: Per slot: every node with D_E >= this has been tested (inf: none, -inf: uniform block).
         self._inside_floor = np.zeros(0)
         inner_blocks = self.block_inside | self.block_mixed
-        self.k_max = float(self.block_d[inner_blocks].max() + lat.radius) if inner_blocks.any() else h
+        if inner_blocks.any():
+            # The deepest centre: only blocks whose bound reaches the best lower bound can hold it.
+            bd = self.block_d
+            bd.exact_where(inner_blocks & (bd.upper >= bd.lower[inner_blocks].max()))
+            self.k_max = float(bd.upper[inner_blocks & bd.exact].max() + lat.radius)
+        else:
+            self.k_max = h
         self._tick("inside_mask", t)
 
         t = time.perf_counter()
@@ -322,11 +331,15 @@ class CgalEngine:
             # Exact local wall thickness at I.
             self.inner_wall = self.distance_surface.distances(self.inner.vertices)
             self.inner_field = InnerPatchField(self)
-            self.block_inner_d = self.inner_field.surface.distances(centres)
+            #: Distance to I at block centres, exact within reach of the k asked (see _block_bounds).
+            self.block_inner_d = BlockCentreDistance(lat, self.inner_field.surface.distances)
             # A lower bound of each chimney proxy's distance to I, from its block's centre.
             proxy_blocks = lat.blocks_containing(self.chimney_proxy)
+            in_proxy = np.zeros(lat.n_blocks, dtype=bool)
+            in_proxy[proxy_blocks] = True
+            self.block_inner_d.exact_where(in_proxy)
             centre_gap = np.linalg.norm(self.chimney_proxy - centres[proxy_blocks], axis=1)
-            self.chimney_proxy_inner_lower = self.block_inner_d[proxy_blocks] - centre_gap
+            self.chimney_proxy_inner_lower = self.block_inner_d.lower[proxy_blocks] - centre_gap
         self._tick("constraints_setup", t)
         self.connect_method = "cgal-corefinement"
         #: (k, exact) -> (blocks, node values, constant per block, their band slots).
@@ -407,7 +420,7 @@ class CgalEngine:
         # distance is the AABB tree's slowest query and its value does not matter (see
         # _chimney_values): bound D_E from the proxy's block centre, query it lazily.
         pb = lat.blocks_containing(proxy)
-        self.chimney_proxy_lower = self.block_d[pb] - np.linalg.norm(proxy - lat.centres(pb), axis=1)
+        self.chimney_proxy_lower = self.block_d.lower[pb] - np.linalg.norm(proxy - lat.centres(pb), axis=1)
         self.chimney_proxy_d = np.full(len(proxy), np.nan)
         # A block off B_inner's boundary by more than its half-diagonal is all on one side.
         self.chimney_proxy_inside = self.block_inside[pb].copy()
@@ -463,15 +476,32 @@ class CgalEngine:
     def active_blocks(self, k: float) -> np.ndarray:
         lat, m = self.lattice, self.margin
         r = lat.radius
-        d = self.block_d
+        self._block_bounds(k)
+        lo, hi = self.block_d.lower, self.block_d.upper
         outside = ~self.block_inside & ~self.block_mixed
-        near = np.abs(d - k) <= r + m
-        near |= self.block_mixed & (d + r >= k - m)
+        # Exact where the interval does not settle it (_block_bounds), so these are
+        # the tests on the exact centre distances.
+        near = (hi >= k - r - m) & (lo <= k + r + m)
+        near |= self.block_mixed & (hi + r >= k - m)
         if self.inner is not None:
-            near |= self.block_inner_d <= r + self._inner_reach(k) + m
+            near |= self.block_inner_d.lower <= r + self._inner_reach(k) + m
         act = near & ~outside
         act[self.forced_blocks] = True
         return np.flatnonzero(act)
+
+    def _block_bounds(self, k: float) -> None:
+        """Exact centre distances wherever a block's bounds leave a test for this k open.
+
+        Tests of D_E against k ± (half-diagonal + margin), and of the distance to I
+        against the reach of the constraints (all within one cell of these).
+        """
+        lat, m, h = self.lattice, self.margin, self.h
+        r = lat.radius
+        bd = self.block_d
+        bd.exact_where((bd.upper >= k - r - m - h) & (bd.lower <= k + r + m + h))
+        if self.inner is not None:
+            bi = self.block_inner_d
+            bi.exact_where(bi.lower <= r + self._inner_reach(k) + 2 * m + h)
 
     def _inside_of(self, blocks: np.ndarray, slots: np.ndarray, k: float) -> None:
         """B_inner at the nodes of ``blocks`` (rows ``slots`` of ``_node_inside``), tested where the node could be cavity."""
@@ -487,7 +517,7 @@ class CgalEngine:
         floor = np.full(len(blocks), k - 2 * m)
         if self.inner is not None:
             reach = self.lattice.radius + self._inner_reach(k) + 2 * m
-            near_i = np.flatnonzero(self.block_inner_d[blocks] <= reach)
+            near_i = np.flatnonzero(self.block_inner_d.lower[blocks] <= reach)
             # Walls at I of at least k - 2m put the floor at k - 4m; where a thinner
             # one (e.g. at the rim) is within reach, at the thinnest wall.
             floor[near_i] = k - 4 * m
@@ -601,7 +631,7 @@ class CgalEngine:
         k_lo, k_hi = k - pad, k + pad
         depth = float(self._out_depth(k_lo).max())
         reach = max(k_hi, depth) + m
-        sel = np.flatnonzero(self.block_inner_d[blocks] <= lat.radius + reach)
+        sel = np.flatnonzero(self.block_inner_d.lower[blocks] <= lat.radius + reach)
         # Outside B_inner the field is -h whatever the constraints say.
         st = slots[sel]
         inside = self._node_inside[st]
@@ -666,7 +696,7 @@ class CgalEngine:
         rows = row_of_block[gb]
         g[rows, gl] = np.minimum(g[rows, gl], self.guard_values[gr])
         constant = np.full(lat.n_blocks, -h, dtype=np.float32)
-        deep = ~self.block_mixed & self.block_inside & (self.block_d - lat.radius > k + m)
+        deep = ~self.block_mixed & self.block_inside & (self.block_d.lower - lat.radius > k + m)
         constant[deep] = h
         self._tick("cavity_mask", t)
         out = self._fields[(k, exact)] = (blocks, g, constant, slots)
