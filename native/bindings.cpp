@@ -350,6 +350,48 @@ PYBIND11_MODULE(_native, m) {
           py::arg("queries"), py::arg("normals"), py::arg("values"), py::arg("threads") = 0,
           "(distance, height, lateral, value) of each query over the surface (see distance.h).")
       .def(
+          "heights_nodes",
+          [](const DistanceTree& t, const IndexArray& blocks, const IndexArray& slots, const BoolArray& want,
+             const IndexArray& shape, const DoubleArray& origin, double h, int block, const DoubleArray& normals,
+             const DoubleArray& values, py::array_t<float, py::array::c_style> distance,
+             py::array_t<float, py::array::c_style> height, py::array_t<float, py::array::c_style> lateral,
+             py::array_t<float, py::array::c_style> value, py::array_t<bool, py::array::c_style> done, int threads) {
+            const std::int64_t n = slots.size();
+            const std::int64_t nodes = static_cast<std::int64_t>(block + 1) * (block + 1) * (block + 1);
+            if (blocks.size() != n || want.ndim() != 2 || want.shape(0) != n || want.shape(1) != nodes)
+              throw std::invalid_argument("blocks (n,), slots (n,) and want (n, (block+1)^3) must match");
+            for (const auto* a : {&distance, &height, &lateral, &value})
+              if (a->ndim() != 2 || a->shape(1) != nodes || a->shape(0) != done.shape(0))
+                throw std::invalid_argument("outputs must be (slots, (block+1)^3) like done");
+            if (done.ndim() != 2 || done.shape(1) != nodes) throw std::invalid_argument("done must be (slots, (block+1)^3)");
+            auto nv = points_view(normals, "normals");
+            if (nv.n != t.n_vertices() || values.ndim() != 1 || values.shape(0) != nv.n)
+              throw std::invalid_argument("normals and values must have one entry per vertex of the tree's mesh");
+            if (shape.size() != 3 || origin.size() != 3 || !(h > 0)) throw std::invalid_argument("bad lattice");
+            const std::int64_t sh[3] = {shape.at(0), shape.at(1), shape.at(2)};
+            std::vector<char> seen(static_cast<std::size_t>(done.shape(0)), 0);
+            for (std::int64_t i = 0; i < n; ++i) {
+              const std::int64_t s = slots.data()[i], b = blocks.data()[i];
+              if (s < 0 || s >= done.shape(0) || seen[static_cast<std::size_t>(s)]++)
+                throw std::invalid_argument("slots must be distinct and in range");
+              if (b < 0 || b >= sh[0] * sh[1] * sh[2]) throw std::invalid_argument("block out of range");
+            }
+            const double o[3] = {origin.at(0), origin.at(1), origin.at(2)};
+            const auto* pw = reinterpret_cast<const std::uint8_t*>(want.data());
+            auto* pd = reinterpret_cast<std::uint8_t*>(done.mutable_data());
+            float *pu = distance.mutable_data(), *ph = height.mutable_data(), *pl = lateral.mutable_data(),
+                  *pv = value.mutable_data();
+            const std::int64_t *pb = blocks.data(), *ps = slots.data();
+            {
+              py::gil_scoped_release release;
+              t.heights_nodes(pb, ps, n, pw, sh, o, h, block, nv.data, values.data(), threads, pu, ph, pl, pv, pd);
+            }
+          },
+          py::arg("blocks"), py::arg("slots"), py::arg("want"), py::arg("shape"), py::arg("origin"),
+          py::arg("spacing"), py::arg("block"), py::arg("normals"), py::arg("values"), py::arg("distance"),
+          py::arg("height"), py::arg("lateral"), py::arg("value"), py::arg("done"), py::arg("threads") = 0,
+          "heights() at the wanted nodes of blocks not done yet, in place in rows `slots` (see distance.h).")
+      .def(
           "refine_blocks",
           [](const DistanceTree& t, py::array_t<float, py::array::c_style> values,
              py::array_t<float, py::array::c_style> radius, const IndexArray& slots, const IndexArray& blocks,

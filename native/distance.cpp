@@ -90,33 +90,76 @@ void DistanceTree::distances(PointsView queries, int threads, double* distance_o
   });
 }
 
-void DistanceTree::heights(PointsView queries, const double* normals, const double* values, int threads,
-                           double* distance_out, double* height_out, double* lateral_out, double* value_out) const {
-  const Tree& tree = impl_->tree;
+DistanceTree::Height DistanceTree::height(double x, double y, double z, const double* normals,
+                                          const double* values) const {
   const auto& soup = impl_->soup;
   const auto& corners = impl_->corners;
+  const Point p(x, y, z);
+  const auto hit = impl_->tree.closest_point_and_primitive(p);
+  const Point& c = hit.first;
+  const std::size_t f = static_cast<std::size_t>(hit.second - soup.begin());
+  std::int64_t v = corners[f][0];
+  double best = CGAL::squared_distance(c, soup[f].vertex(0));
+  for (int j = 1; j < 3; ++j) {
+    const double dj = CGAL::squared_distance(c, soup[f].vertex(j));
+    if (dj < best) best = dj, v = corners[f][j];
+  }
+  const double dx = x - c.x(), dy = y - c.y(), dz = z - c.z();
+  const double u2 = dx * dx + dy * dy + dz * dz, u = std::sqrt(u2);
+  const double* n = normals + 3 * v;
+  const double along = dx * n[0] + dy * n[1] + dz * n[2];
+  const bool interior = along * along >= 0.99 * u2;
+  return {u, interior ? (along >= 0 ? u : -u) : along, interior ? 0.0 : std::sqrt(std::max(u2 - along * along, 0.0)),
+          values[v]};
+}
+
+void DistanceTree::heights(PointsView queries, const double* normals, const double* values, int threads,
+                           double* distance_out, double* height_out, double* lateral_out, double* value_out) const {
   parallel_for(queries.n, threads, 1024, [&](std::int64_t begin, std::int64_t end) {
     for (std::int64_t i = begin; i < end; ++i) {
       const double* q = queries.data + 3 * i;
-      const Point p(q[0], q[1], q[2]);
-      const auto hit = tree.closest_point_and_primitive(p);
-      const Point& c = hit.first;
-      const std::size_t f = static_cast<std::size_t>(hit.second - soup.begin());
-      std::int64_t v = corners[f][0];
-      double best = CGAL::squared_distance(c, soup[f].vertex(0));
-      for (int j = 1; j < 3; ++j) {
-        const double dj = CGAL::squared_distance(c, soup[f].vertex(j));
-        if (dj < best) best = dj, v = corners[f][j];
-      }
-      const double dx = q[0] - c.x(), dy = q[1] - c.y(), dz = q[2] - c.z();
-      const double u2 = dx * dx + dy * dy + dz * dz, u = std::sqrt(u2);
-      const double* n = normals + 3 * v;
-      const double along = dx * n[0] + dy * n[1] + dz * n[2];
-      const bool interior = along * along >= 0.99 * u2;
-      distance_out[i] = u;
-      height_out[i] = interior ? (along >= 0 ? u : -u) : along;
-      lateral_out[i] = interior ? 0.0 : std::sqrt(std::max(u2 - along * along, 0.0));
-      value_out[i] = values[v];
+      const Height r = height(q[0], q[1], q[2], normals, values);
+      distance_out[i] = r.distance;
+      height_out[i] = r.height;
+      lateral_out[i] = r.lateral;
+      value_out[i] = r.value;
+    }
+  });
+}
+
+void DistanceTree::heights_nodes(const std::int64_t* blocks, const std::int64_t* slots, std::int64_t n,
+                                 const std::uint8_t* want, const std::int64_t shape[3], const double origin[3],
+                                 double h, int B, const double* normals, const double* values, int threads,
+                                 float* distance, float* height_out, float* lateral, float* value,
+                                 std::uint8_t* done) const {
+  const int N = B + 1;
+  const std::int64_t NNN = static_cast<std::int64_t>(N) * N * N;
+  // Blocks handed out in chunks as threads free up: their wanted nodes vary a lot.
+  const int n_threads = resolve_threads(threads);
+  std::atomic<std::int64_t> next{0};
+  const std::int64_t chunk = 8;
+  parallel_for(n_threads, n_threads, 1, [&](std::int64_t, std::int64_t) {
+    for (std::int64_t r0 = next.fetch_add(chunk); r0 < n; r0 = next.fetch_add(chunk))
+    for (std::int64_t r = r0; r < std::min(r0 + chunk, n); ++r) {
+      std::int64_t bc[3];
+      block_coords(blocks[r], shape, bc);
+      const std::int64_t c0 = B * bc[0], c1 = B * bc[1], c2 = B * bc[2];
+      const std::uint8_t* wr = want + r * NNN;
+      const std::int64_t row = slots[r] * NNN;
+      for (int i = 0, j = 0; i < N; ++i)
+        for (int a = 0; a < N; ++a)
+          for (int b = 0; b < N; ++b, ++j) {
+            if (!wr[j] || done[row + j]) continue;
+            // (index * h) + origin, as BlockLattice.node_points computes it.
+            const Height e = height(static_cast<double>(c0 + i) * h + origin[0],
+                                    static_cast<double>(c1 + a) * h + origin[1],
+                                    static_cast<double>(c2 + b) * h + origin[2], normals, values);
+            distance[row + j] = static_cast<float>(e.distance);
+            height_out[row + j] = static_cast<float>(e.height);
+            lateral[row + j] = static_cast<float>(e.lateral);
+            value[row + j] = static_cast<float>(e.value);
+            done[row + j] = 1;
+          }
     }
   });
 }

@@ -35,6 +35,13 @@ class DistanceTree {
   // (> 0: beyond the patch's border); value_out = values[v]. normals, values: per vertex.
   void heights(PointsView queries, const double* normals, const double* values, int threads, double* distance_out,
                double* height_out, double* lateral_out, double* value_out) const;
+  // The same at the nodes of blocks (as in refine_blocks' lattice): node j of block blocks[r] where
+  // want[r][j] and not done[slots[r]][j]; results in row slots[r] of the (slots, (B+1)^3)
+  // arrays, done set. Slots must be distinct (rows are written by one thread each).
+  void heights_nodes(const std::int64_t* blocks, const std::int64_t* slots, std::int64_t n, const std::uint8_t* want,
+                     const std::int64_t shape[3], const double origin[3], double h, int B, const double* normals,
+                     const double* values, int threads, float* distance, float* height, float* lateral, float* value,
+                     std::uint8_t* done) const;
 
   // Narrow-band refinement of blocks of (B+1)^3 grid nodes. values, radius: (slots, (B+1)^3), C order;
   // block blocks[i] (a flat index into the block lattice of `shape`, its first node at
@@ -42,14 +49,18 @@ class DistanceTree {
   // to its row (-1: none). A node is exact where radius == 0. The others are decided coarse to fine
   // (lattices of B/2, ..., 1 cells) from intervals of their coarser neighbours (distances are
   // 1-Lipschitz, |x|^2 - D^2 is convex): exact distance when the interval meets [lo[i], hi[i]], else
-  // its midpoint and half-width. Nodes of the coarsest lattice with radius != 0 are always made exact;
-  // face nodes a neighbouring block holds exactly are copied, not queried again.
+  // its midpoint and half-width; the block's centre, made exact first, bounds every node (coarsest
+  // lattice included). Face nodes a neighbouring block holds exactly are copied, not queried again.
   void refine_blocks(float* values, float* radius, const std::int64_t* slots, const std::int64_t* blocks,
                      std::int64_t n, const std::int64_t* slot_table, const std::int64_t shape[3],
                      const double origin[3], double h, int B, const double* lo, const double* hi, int threads,
                      std::int64_t* queries) const;
 
  private:
+  struct Height {
+    double distance, height, lateral, value;
+  };
+  Height height(double x, double y, double z, const double* normals, const double* values) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -162,6 +162,33 @@ def test_inside_test_nodes_matches_point_queries(sphere_setup):
                         lat.h, BLOCK, inside, done, 2)
 
 
+def test_heights_at_block_nodes_match_point_queries(sphere_setup):
+    sphere, grid, lat, _ = sphere_setup
+    # The upper half of the sphere as a patch, normals outward, a value per vertex.
+    cap = sphere.submesh([np.flatnonzero(sphere.triangles_center[:, 2] > 0)], append=True)
+    tree = load_native().DistanceTree(np.asarray(cap.vertices, float), np.asarray(cap.faces, np.int64))
+    normals = np.ascontiguousarray(cap.vertex_normals, dtype=float)
+    values = np.arange(len(cap.vertices), dtype=float)
+    rng = np.random.default_rng(8)
+    blocks = rng.choice(lat.n_blocks, size=20, replace=False)
+    slots = np.arange(20)[::-1].copy()
+    want = rng.random((20, NODES**3)) < 0.5
+    out = [np.zeros((25, NODES**3), np.float32) for _ in range(4)]
+    done = np.zeros((25, NODES**3), bool)
+    done[slots[0], :10] = True  # done nodes are left as they are
+    args = (np.asarray(lat.shape), np.asarray(grid.origin), lat.h, BLOCK, normals, values)
+    tree.heights_nodes(blocks, slots, want, *args, *out, done, 2)
+    want[0, :10] = False
+    r, c = np.nonzero(want)
+    expect = tree.heights(lat.node_points(blocks[r], c), normals, values, 1)
+    for got, e in zip(out, expect):
+        assert np.array_equal(got[slots[r], c], e.astype(np.float32))
+    assert np.all(out[0][slots[0], :10] == 0) and done[slots][want].all()
+    assert (out[2][slots[r], c] > 0).any() and (out[2][slots[r], c] == 0).any()  # beyond the border, and over it
+    with pytest.raises(ValueError):  # a slot twice would race
+        tree.heights_nodes(blocks[:2], np.array([1, 1]), want[:2], *args, *out, done, 2)
+
+
 def test_closed_manifold_check_before_skipping_mesh3s_manifold_criterion():
     from vesselcgal.engines.cgal import _closed_manifold
 

@@ -185,15 +185,13 @@ class InnerPatchField:
 
     def _compute(self, eng, blocks: np.ndarray, ub: np.ndarray, want: np.ndarray) -> None:
         """Distance, height, lateral excess and wall at the wanted nodes not computed yet."""
-        r, c = np.nonzero(want & ~self.done[ub])
-        if len(r):
-            pts = eng.lattice.node_points(blocks[r], c)
-            uu, ss, ll, ww = self.surface.tree.heights(pts, self._normals, self._walls, default_threads())
-            self.u[ub[r], c] = uu
-            self.s[ub[r], c] = ss
-            self.lateral[ub[r], c] = ll
-            self.wall[ub[r], c] = ww
-            self.done[ub[r], c] = True
+        # Native: node positions from the block lattice, results in place.
+        lat = eng.lattice
+        self.surface.tree.heights_nodes(
+            np.ascontiguousarray(blocks, dtype=np.int64), np.ascontiguousarray(ub, dtype=np.int64),
+            np.ascontiguousarray(want), np.asarray(lat.shape, dtype=np.int64), np.asarray(eng.grid.origin), eng.h,
+            BLOCK, self._normals, self._walls, self.u, self.s, self.lateral, self.wall, self.done, default_threads(),
+        )
 
     @staticmethod
     def slab(s: np.ndarray, lateral: np.ndarray, lo: np.ndarray | float, hi: np.ndarray | float) -> np.ndarray:
