@@ -48,7 +48,7 @@ class DistanceTree {
   // origin + h * B * coords) is stored in row slots[i]; slot_table maps every block of the lattice
   // to its row (-1: none). A node is exact where radius == 0. The others are decided coarse to fine
   // (lattices of B/2, ..., 1 cells) from intervals of their coarser neighbours (distances are
-  // 1-Lipschitz, |x|^2 - D^2 is convex): exact distance when the interval meets [lo[i], hi[i]], else
+  // 1-Lipschitz, |x|^2 - D^2 is convex, and a decided node's closest point q gives D(p) <= |p - q|): exact distance when the interval meets [lo[i], hi[i]], else
   // its midpoint and half-width; the block's centre, made exact first, bounds every node (coarsest
   // lattice included). Face nodes a neighbouring block holds exactly are copied, not queried again.
   void refine_blocks(float* values, float* radius, const std::int64_t* slots, const std::int64_t* blocks,
