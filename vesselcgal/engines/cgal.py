@@ -58,9 +58,9 @@ def _nearest_coarse() -> tuple[np.ndarray, np.ndarray]:
 
 #: For every node of a block, its nearest node of the spacing-4 lattice and the distance in cells.
 NEAREST_COARSE, NEAREST_COARSE_CELLS = _nearest_coarse()
-#: The same for the spacing-2 lattice (each odd coordinate rounded down).
 #: Distance of each local node from its block's centre, in cells.
 LOCAL_CENTRE_CELLS = np.linalg.norm(LOCAL - 0.5 * BLOCK, axis=1)
+#: The same for the spacing-2 lattice (each odd coordinate rounded down).
 EVEN_MASK = np.all(LOCAL % 2 == 0, axis=1)
 NEAREST_EVEN = np.ravel_multi_index(tuple((LOCAL - LOCAL % 2).T), (NODES,) * 3)
 NEAREST_EVEN_CELLS = np.linalg.norm(LOCAL % 2, axis=1)
