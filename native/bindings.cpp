@@ -216,6 +216,19 @@ py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const Doubl
   return plain_to_arrays(m);
 }
 
+// Rows written in place by block: every slot in range and used once (rows are written by one
+// thread each), every block in the lattice of `shape`.
+void check_block_rows(const IndexArray& blocks, const IndexArray& slots, py::ssize_t n_slots,
+                      const std::int64_t shape[3]) {
+  std::vector<char> seen(static_cast<std::size_t>(n_slots), 0);
+  for (py::ssize_t i = 0; i < slots.size(); ++i) {
+    const std::int64_t s = slots.data()[i], b = blocks.data()[i];
+    if (s < 0 || s >= n_slots || seen[static_cast<std::size_t>(s)]++)
+      throw std::invalid_argument("slots must be distinct and in range");
+    if (b < 0 || b >= shape[0] * shape[1] * shape[2]) throw std::invalid_argument("block out of range");
+  }
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_native, m) {
@@ -369,13 +382,7 @@ PYBIND11_MODULE(_native, m) {
               throw std::invalid_argument("normals and values must have one entry per vertex of the tree's mesh");
             if (shape.size() != 3 || origin.size() != 3 || !(h > 0)) throw std::invalid_argument("bad lattice");
             const std::int64_t sh[3] = {shape.at(0), shape.at(1), shape.at(2)};
-            std::vector<char> seen(static_cast<std::size_t>(done.shape(0)), 0);
-            for (std::int64_t i = 0; i < n; ++i) {
-              const std::int64_t s = slots.data()[i], b = blocks.data()[i];
-              if (s < 0 || s >= done.shape(0) || seen[static_cast<std::size_t>(s)]++)
-                throw std::invalid_argument("slots must be distinct and in range");
-              if (b < 0 || b >= sh[0] * sh[1] * sh[2]) throw std::invalid_argument("block out of range");
-            }
+            check_block_rows(blocks, slots, done.shape(0), sh);
             const double o[3] = {origin.at(0), origin.at(1), origin.at(2)};
             const auto* pw = reinterpret_cast<const std::uint8_t*>(want.data());
             auto* pd = reinterpret_cast<std::uint8_t*>(done.mutable_data());
@@ -467,13 +474,7 @@ PYBIND11_MODULE(_native, m) {
               throw std::invalid_argument("inside and done must be (slots, (block+1)^3)");
             if (shape.size() != 3 || origin.size() != 3 || !(h > 0)) throw std::invalid_argument("bad lattice");
             const std::int64_t sh[3] = {shape.at(0), shape.at(1), shape.at(2)};
-            std::vector<char> seen(static_cast<std::size_t>(inside.shape(0)), 0);
-            for (std::int64_t i = 0; i < n; ++i) {
-              const std::int64_t s = slots.data()[i], b = blocks.data()[i];
-              if (s < 0 || s >= inside.shape(0) || seen[static_cast<std::size_t>(s)]++)
-                throw std::invalid_argument("slots must be distinct and in range");
-              if (b < 0 || b >= sh[0] * sh[1] * sh[2]) throw std::invalid_argument("block out of range");
-            }
+            check_block_rows(blocks, slots, inside.shape(0), sh);
             const double o[3] = {origin.at(0), origin.at(1), origin.at(2)};
             auto* pi = reinterpret_cast<std::uint8_t*>(inside.mutable_data());
             auto* pd = reinterpret_cast<std::uint8_t*>(done.mutable_data());
