@@ -36,6 +36,7 @@ import manifold3d
 import numpy as np
 import trimesh
 
+from .checks import edge_use_counts
 from .errors import BadInputError, InvalidOutputError
 from .volume import to_manifold
 
@@ -150,7 +151,7 @@ def _check_trimesh(mesh: trimesh.Trimesh, what: str) -> trimesh.Trimesh:
         if merged.is_watertight:
             mesh = merged
         else:
-            _, counts = np.unique(merged.edges_sorted, axis=0, return_counts=True)
+            counts = edge_use_counts(merged.faces)
             n_open = int(np.count_nonzero(counts == 1))
             n_nonman = int(np.count_nonzero(counts > 2))
             raise BadInputError(

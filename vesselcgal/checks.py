@@ -5,14 +5,12 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
+from .topology import face_edges
+
 
 def edge_use_counts(faces: np.ndarray) -> np.ndarray:
     """How many faces use each undirected edge."""
-    faces = np.asarray(faces, dtype=np.int64)
-    e = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
-    # One integer per edge (row-wise unique is several times slower); same order.
-    n = int(faces.max()) + 1 if len(faces) else 1
-    _, counts = np.unique(e[:, 0] * n + e[:, 1], return_counts=True)
+    _, counts = np.unique(face_edges(faces)[1], return_counts=True)
     return counts
 
 

@@ -21,6 +21,7 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 import trimesh
 
+from .checks import edge_use_counts
 from .errors import BadInputError, InvalidOutputError
 from .io import load_mesh, units_scale
 from .volume import to_manifold
@@ -139,7 +140,7 @@ def closed_volume_cm3(scan: Any, *, units: str = "mm", what: str = "scan") -> fl
     mesh = load_mesh(scan, what=what)
     if not isinstance(scan, trimesh.Trimesh):
         what = f"{what} ({scan})"
-    _, counts = np.unique(mesh.edges_sorted, axis=0, return_counts=True)
+    counts = edge_use_counts(mesh.faces)
     n_open = int(np.count_nonzero(counts == 1))
     n_nonman = int(np.count_nonzero(counts > 2))
     if n_open or n_nonman:

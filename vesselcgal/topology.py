@@ -12,14 +12,23 @@ import trimesh
 from .errors import BadInputError
 
 
-def boundary_edges(faces: np.ndarray) -> np.ndarray:
-    """Directed edges (m, 2) used by exactly one face, in the faces' orientation."""
+def face_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The faces' directed edges (3F, 2) and one integer per undirected edge (3F,).
+
+    The integers sort like the sorted vertex pairs; unique on them is several
+    times faster than row-wise unique on the pairs.
+    """
     faces = np.asarray(faces, dtype=np.int64)
     edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
     key = np.sort(edges, axis=1)
-    # One integer per undirected edge: row-wise unique is several times slower.
     n = int(faces.max()) + 1 if len(faces) else 1
-    _, inverse, counts = np.unique(key[:, 0] * n + key[:, 1], return_inverse=True, return_counts=True)
+    return edges, key[:, 0] * n + key[:, 1]
+
+
+def boundary_edges(faces: np.ndarray) -> np.ndarray:
+    """Directed edges (m, 2) used by exactly one face, in the faces' orientation."""
+    edges, ids = face_edges(faces)
+    _, inverse, counts = np.unique(ids, return_inverse=True, return_counts=True)
     return edges[counts[inverse.ravel()] == 1]
 
 
