@@ -437,9 +437,9 @@ class CgalEngine:
         big = np.asarray(lat.shape) * BLOCK + 1
         flat = np.unique(np.ravel_multi_index(tuple(gnodes[inbox].T), tuple(big)))
         gnodes = np.stack(np.unravel_index(flat, tuple(big)), axis=1)
-        d_g = shell.distances(grid.node_points(gnodes)) - SHELL_GUARD_CELLS * h
-        keep = d_g < guard_reach - SHELL_GUARD_CELLS * h
-        self.guard_values = d_g[keep].astype(np.float32)
+        d_guard = shell.distances(grid.node_points(gnodes))
+        keep = d_guard < guard_reach
+        self.guard_values = (d_guard[keep] - SHELL_GUARD_CELLS * h).astype(np.float32)
         self.guard_pairs = lat.blocks_of_nodes(gnodes[keep])
         self.forced_blocks = np.unique(np.concatenate([self.chimney_pairs[0], self.guard_pairs[0]]))
 
@@ -451,11 +451,11 @@ class CgalEngine:
         distance was queried (for an earlier, larger k) or not.
         """
         cap = CHIMNEY_CAP_CELLS * self.h
-        need = np.flatnonzero(np.isnan(self.chimney_proxy_d) & (self.chimney_proxy_lower <= k + cap))
+        known = np.flatnonzero(self.chimney_proxy_lower <= k + cap)
+        need = known[np.isnan(self.chimney_proxy_d[known])]
         if len(need):
             self.chimney_proxy_d[need] = self.distance_surface.distances(self.chimney_proxy[need])
         out = np.full(len(self.chimney_proxy_d), cap)
-        known = np.flatnonzero(self.chimney_proxy_lower <= k + cap)
         out[known] = np.minimum(offset_field(self.chimney_proxy_d[known], k), cap)
         return out
 
