@@ -103,7 +103,7 @@ class BlockLattice:
         there must be written in all of them.
         """
         nodes = np.asarray(nodes, dtype=np.int64)
-        sx, sy, sz = self.shape
+        _, sy, sz = self.shape
         base, rem = np.divmod(nodes, BLOCK)
         # A shift by one block is only another holder where the node sits on that
         # block's face (remainder 0), so shifts look at those nodes only.
@@ -111,11 +111,14 @@ class BlockLattice:
         on_face = np.flatnonzero(face.any(axis=1))
         rows, blocks, locals_ = [], [], []
         for d in np.ndindex(2, 2, 2):
-            r = np.flatnonzero(np.all(base < self.shape, axis=1)) if not any(d) else on_face
-            b, loc = base[r] - d, rem[r] + np.multiply(d, BLOCK)
-            if any(d):
-                ok = np.all(face[r] | (np.asarray(d) == 0), axis=1) & np.all(b >= 0, axis=1) & np.all(b < self.shape, axis=1)
-                r, b, loc = r[ok], b[ok], loc[ok]
+            if not any(d):  # the block the node's index falls in, when the lattice has it
+                r = np.flatnonzero(np.all(base < self.shape, axis=1))
+                b, loc = base[r], rem[r]
+            else:  # the block one back along each shifted axis, where the node is on that face
+                shift = np.asarray(d) == 1
+                b, loc = base[on_face] - d, rem[on_face] + np.multiply(d, BLOCK)
+                ok = np.all(face[on_face] | ~shift, axis=1) & np.all((b >= 0) & (b < self.shape), axis=1)
+                r, b, loc = on_face[ok], b[ok], loc[ok]
             rows.append(r)
             blocks.append((b[:, 0] * sy + b[:, 1]) * sz + b[:, 2])
             locals_.append((loc[:, 0] * NODES + loc[:, 1]) * NODES + loc[:, 2])
