@@ -194,8 +194,11 @@ std::int64_t refine_block(const Tree& tree, float* v, float* r, const std::int64
   // Closest points of the nodes decided so far: a finer node starts its AABB
   // search from a coarser neighbour's, a far tighter first sphere than the
   // tree's own hint (a sampled vertex).
+  auto node_point = [&](int i, int j, int k) {
+    return Point(origin[0] + h * (c0[0] + i), origin[1] + h * (c0[1] + j), origin[2] + h * (c0[2] + k));
+  };
   auto exact = [&](int i, int j, int k, int from) {
-    Point q(origin[0] + h * (c0[0] + i), origin[1] + h * (c0[1] + j), origin[2] + h * (c0[2] + k));
+    const Point q = node_point(i, j, k);
     ++count;
     const Point c = from >= 0 && has_closest[from] ? tree.closest_point(q, closest[from]) : tree.closest_point(q);
     const int idx = (i * N + j) * N + k;
@@ -223,10 +226,8 @@ std::int64_t refine_block(const Tree& tree, float* v, float* r, const std::int64
   // A decided node's closest point q_c lies on the surface, so |p - q_c| >= D(p): an
   // upper bound far tighter than D(c) + |p - c| where p - c runs along the surface
   // (the wall side of the band, near E, is mostly decided by it).
-  auto via_closest = [&](int i, int j, int k, int cidx, double& upper) {
-    if (!has_closest[cidx]) return;
-    const Point p(origin[0] + h * (c0[0] + i), origin[1] + h * (c0[1] + j), origin[2] + h * (c0[2] + k));
-    upper = std::min(upper, std::sqrt(CGAL::squared_distance(p, closest[cidx])) * (1.0 + 1e-6));
+  auto via_closest = [&](const Point& p, int cidx, double& upper) {
+    if (has_closest[cidx]) upper = std::min(upper, std::sqrt(CGAL::squared_distance(p, closest[cidx])) * (1.0 + 1e-6));
   };
   // A node left out by an earlier pass keeps its interval (it only tightens the new one).
   auto own = [&](int idx, double& lower, double& upper) {
@@ -252,7 +253,7 @@ std::int64_t refine_block(const Tree& tree, float* v, float* r, const std::int64
         double lower = 0.0, upper = 1e300;
         own(idx, lower, upper);
         from_centre(i, j, k, lower, upper);
-        via_closest(i, j, k, centre, upper);
+        via_closest(node_point(i, j, k), centre, upper);
         decide(i, j, k, idx, lower, upper, centre);
       }
   // Each finer lattice in three passes: edge midpoints from their 2 neighbours
@@ -269,6 +270,7 @@ std::int64_t refine_block(const Tree& tree, float* v, float* r, const std::int64
             const int idx = (i * N + j) * N + k;
             if (r[idx] == 0.0f) continue;
             NeighbourBounds near;
+            const Point p = node_point(i, j, k);
             double cp_upper = 1e300;
             int hint = -1;
             for (int axis = 0; axis < 3; ++axis) {
@@ -279,7 +281,7 @@ std::int64_t refine_block(const Tree& tree, float* v, float* r, const std::int64
                 const int cidx = (c[0] * N + c[1]) * N + c[2];
                 if (hint < 0 && has_closest[cidx]) hint = cidx;
                 near.add(v[cidx], r[cidx]);
-                via_closest(i, j, k, cidx, cp_upper);
+                via_closest(p, cidx, cp_upper);
               }
             }
             double lower = near.low(d), upper = near.high(d);
@@ -293,14 +295,14 @@ std::int64_t refine_block(const Tree& tree, float* v, float* r, const std::int64
                   for (int cc = -odd[2]; cc <= odd[2]; cc += 2) {
                     const int cidx = ((i + a * step) * N + (j + bb * step)) * N + (k + cc * step);
                     corners.add(v[cidx], r[cidx]);
-                    via_closest(i, j, k, cidx, cp_upper);
+                    via_closest(p, cidx, cp_upper);
                   }
               lower = std::max(lower, corners.low(dc));
               upper = std::min(upper, corners.high(dc));
             }
             own(idx, lower, upper);
             from_centre(i, j, k, lower, upper);
-            via_closest(i, j, k, centre, cp_upper);
+            via_closest(p, centre, cp_upper);
             decide(i, j, k, idx, lower, std::min(upper, cp_upper), hint >= 0 ? hint : centre);
           }
   }
