@@ -32,7 +32,7 @@ SCALING = (100, 200, 300, 450, 600)
 
 
 def _scans_dir() -> Path:
-    return Path(__file__).resolve().parents[1].parent / "shared" / "data" / "scans"
+    return Path(__file__).resolve().parents[1] / "data" / "scans"
 
 
 def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:

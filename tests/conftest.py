@@ -5,11 +5,11 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).parent))
-SCANS = ROOT.parent / "shared" / "data" / "scans"
+SCANS = ROOT / "data" / "scans"
 
 
 @pytest.fixture(scope="session")
 def scans_dir() -> Path:
     if not SCANS.is_dir():
-        pytest.fail(f"real scans not found at {SCANS} (../shared/data/scans must sit beside the repo)")
+        pytest.fail(f"real scans not found at {SCANS} (data/scans/ of the repository)")
     return SCANS

@@ -36,6 +36,7 @@ import manifold3d
 import numpy as np
 import trimesh
 
+from .volume import signed_volume
 from .checks import edge_use_counts
 from .errors import BadInputError, InvalidOutputError
 from .volume import to_manifold
@@ -161,7 +162,7 @@ def _check_trimesh(mesh: trimesh.Trimesh, what: str) -> trimesh.Trimesh:
             )
     if not mesh.is_winding_consistent:
         raise BadInputError(f"{what} has inconsistent face winding (some faces are flipped)")
-    if mesh.volume < 0:  # closed but inside-out: unambiguous, fix it
+    if signed_volume(mesh) < 0:  # closed but inside-out: unambiguous, fix it
         mesh = mesh.copy()
         mesh.invert()
     return mesh

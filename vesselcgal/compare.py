@@ -21,6 +21,7 @@ from typing import Any, Sequence
 import numpy as np
 import trimesh
 
+from .volume import signed_volume
 from .errors import BadInputError
 from .io import load_mesh, units_scale
 
@@ -252,7 +253,7 @@ def compare_vessels(
         m = load_mesh(src, what=f"vessel {name}" if isinstance(src, trimesh.Trimesh) else "vessel")
         m.vertices = (np.asarray(m.vertices) * scale) @ rotation.T
         volumes.append(closed_volume_cm3(m, units="mm", what=f"vessel {name}"))
-        if m.volume < 0:
+        if signed_volume(m) < 0:
             m.invert()
         caps.append(cap.measure_capacity(cap.prepare_vessel(m, what=f"vessel {name}"), levels=levels, n_curve=n_curve))
         meshes.append(m)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
+from .volume import signed_volume
 from .distance_field import voxel_distance
 from .grid import Grid
 from .inside_mask import parity_inside
@@ -45,7 +46,7 @@ def extrude_patch(vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray, 
     side = np.concatenate([np.stack([a, b, b + n], axis=1), np.stack([a, b + n, a + n], axis=1)])
     tris = np.concatenate([f[:, ::-1], f + n, side])
     solid = trimesh.Trimesh(np.concatenate([v, moved]), tris, process=False)
-    if solid.volume < 0:
+    if signed_volume(solid) < 0:
         solid.invert()
     return solid
 

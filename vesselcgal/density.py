@@ -21,6 +21,7 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 import trimesh
 
+from .volume import signed_volume
 from .checks import edge_use_counts
 from .errors import BadInputError, InvalidOutputError
 from .io import load_mesh, units_scale
@@ -152,7 +153,7 @@ def closed_volume_cm3(scan: Any, *, units: str = "mm", what: str = "scan") -> fl
     if not mesh.is_winding_consistent:
         raise BadInputError(f"{what} has inconsistent face winding (some faces are flipped); fix its orientation")
     mesh.vertices = np.asarray(mesh.vertices) * scale
-    if mesh.volume < 0:
+    if signed_volume(mesh) < 0:
         mesh.invert()
     try:
         vol = float(to_manifold(mesh, what=what).volume())

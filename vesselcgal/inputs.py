@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
+from .volume import signed_volume
 from .errors import BadInputError
 from .topology import boundary_loops, cap_faces_mesh, capped, match_loops
 from .volume import to_manifold
@@ -94,7 +95,7 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
         )
     hull = capped(shell, shell_loops)[0]
     to_manifold(hull, what="shell S with its openings capped")
-    if hull.volume <= 0:
+    if signed_volume(hull) <= 0:
         raise BadInputError("shell S is inside out (its normals point inwards); flip its faces")
     if exterior is None:
         exterior = shell

@@ -9,6 +9,7 @@ from typing import Any, Callable, Literal
 import numpy as np
 import trimesh
 
+from .volume import signed_volume
 from .errors import BadInputError, InfeasibleTargetError
 from .io import drop_stray_pieces, load_mesh, units_scale
 from .offset import steiner_offset
@@ -116,7 +117,7 @@ def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) ->
         from .topology import boundary_loops, capped
 
         hull = capped(mesh, boundary_loops(mesh))[0]
-        if hull.is_watertight and hull.volume < 0:
+        if hull.is_watertight and signed_volume(hull) < 0:
             mesh.invert()
             cleaning.append(f"{what}: was inside out (normals pointing inwards); flipped")
     except BadInputError:
@@ -257,7 +258,7 @@ def reconstruct(
     timings: dict[str, float] = {}
     t = time.perf_counter()
     inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up)
-    hull_cm3 = inputs.shell_hull.volume / 1000.0
+    hull_cm3 = signed_volume(inputs.shell_hull) / 1000.0
     if vt >= hull_cm3:
         raise InfeasibleTargetError(
             f"target {vt:.4g} cm³ exceeds the volume enclosed by the shell, {hull_cm3:.4g} cm³ "
@@ -276,7 +277,7 @@ def reconstruct(
         return built.volume_mm3 / 1000.0
 
     # Steiner's parallel-body formula for the first k and dV/dk (the solid parts outside E's enclosure are fixed).
-    fixed = hull_cm3 * 1000.0 - float(inputs.exterior_hull.volume)
+    fixed = hull_cm3 * 1000.0 - float(signed_volume(inputs.exterior_hull))
     k_guess, slope = steiner_offset(inputs.exterior, vt * 1000.0, max(fixed, 0.0))
     k_start = min(max(k_guess, 1.5 * h), 0.5 * eng.k_max)
     bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=eng.k_max, k_start=k_start, on_iteration=on_iteration)

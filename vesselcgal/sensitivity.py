@@ -30,6 +30,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
+from .volume import signed_volume
 from .errors import BadInputError, InfeasibleTargetError
 from .io import atomic_write_bytes
 from .solver import Iteration, solve_wall_offset, solve_with_surrogate
@@ -379,7 +380,7 @@ def density_sensitivity(
     if porosity is not None and not (0.0 <= float(porosity) < 1.0):
         raise BadInputError(f"porosity must be a volume fraction in [0, 1) (e.g. 0.05 for 5 %), got {porosity!r}")
     inputs, _ = load_inputs(shell, inner, exterior, units=units, up=up)
-    hull_cm3 = inputs.shell_hull.volume / 1000.0
+    hull_cm3 = signed_volume(inputs.shell_hull) / 1000.0
     if all(vt >= hull_cm3 for vt in targets):
         raise InfeasibleTargetError(
             f"every target volume ({min(targets):.4g} to {max(targets):.4g} cm³) exceeds the volume enclosed "

@@ -49,3 +49,18 @@ def from_manifold(m) -> trimesh.Trimesh:
 def manifold_volume(mesh: trimesh.Trimesh, *, what: str = "mesh") -> float:
     """Enclosed volume of a closed mesh in the mesh's units cubed."""
     return float(to_manifold(mesh, what=what).volume())
+
+
+def signed_volume(mesh: trimesh.Trimesh) -> float:
+    """Signed enclosed volume by the divergence theorem (negative when inside out).
+
+    ``trimesh.Trimesh.volume`` also computes a centre of mass, dividing by the
+    volume, and warns when a degenerate closed mesh encloses none; this does not.
+    """
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    f = np.asarray(mesh.faces, dtype=np.int64)
+    if len(f) == 0:
+        return 0.0
+    # Relative to the vertices' mean: no cancellation for meshes far from the origin.
+    tri = (v - v.mean(axis=0))[f]
+    return float(np.einsum("ij,ij->", tri[:, 0], np.cross(tri[:, 1], tri[:, 2])) / 6.0)
