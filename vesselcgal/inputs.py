@@ -118,6 +118,9 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
     if inner is not None and len(inner.faces) == 0:
         inner = None
     if inner is not None:
+        from .repair import clean_inner_patches
+
+        inner = clean_inner_patches(inner, cleaning)
         # The vote measures to the wall surface D_E uses: E and the caps of its
         # non-opening holes, never the mouth caps (I lies right below them).
         holes = [l for l, is_open in zip(ext_loops, opening) if not is_open]

@@ -125,6 +125,26 @@ def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) ->
     return mesh
 
 
+def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) -> trimesh.Trimesh:
+    """The mesh with its crossing faces repaired locally (S's crossings would pass into the output)."""
+    from .repair import repair_self_intersections
+
+    try:
+        fix = repair_self_intersections(mesh, what=what)
+    except BadInputError:
+        raise
+    except ValueError as exc:  # the native test refuses a mesh that is not edge-manifold
+        raise BadInputError(f"{what}: {exc}; repair the mesh (it must be a 2-manifold with boundary)") from None
+    if fix is None:
+        return mesh
+    cleaning.append(
+        f"{what}: crossed itself at {fix.intersecting_faces} faces; removed {fix.removed_faces} faces around "
+        f"the crossings and refilled the holes with {fix.filled_faces} (largest displacement "
+        f"{fix.max_displacement_mm:.3g} mm; every other vertex unchanged)"
+    )
+    return fix.mesh
+
+
 def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up: str = "+z"):
     """S, I, E read, cleaned, brought to millimetres with +z up and analysed.
 
@@ -149,10 +169,12 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
         return m
 
     s_mesh = consistent_winding(drop_stray_pieces(to_internal(shell, "shell S"), what="shell S", cleaning=cleaning), "shell S", cleaning)
+    s_mesh = without_self_intersections(s_mesh, "shell S", cleaning)
     i_mesh = to_internal(inner, "inner I")
     e_mesh = to_internal(exterior, "exterior E")
     if e_mesh is not None:
         e_mesh = consistent_winding(drop_stray_pieces(e_mesh, what="exterior E", cleaning=cleaning), "exterior E", cleaning)
+        e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning)
     inputs = prepare_inputs(s_mesh, i_mesh, e_mesh)
     cleaning.extend(inputs.cleaning)
     return inputs, cleaning

@@ -129,6 +129,21 @@ def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
     raise BadInputError("CGAL hole filling returned a cap that does not follow its loop")
 
 
+def _edge_keys(faces: np.ndarray, n_vertices: int) -> np.ndarray:
+    """One integer per undirected edge of each face (3F,), comparable across face sets."""
+    faces = np.asarray(faces, dtype=np.int64)
+    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    return edges[:, 0] * n_vertices + edges[:, 1]
+
+
+def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh_edges: np.ndarray, n_vertices: int) -> bool:
+    """Whether a cap uses, besides the loop's own edges, an edge the mesh already has."""
+    loop_edges = np.sort(np.stack([loop, np.roll(loop, -1)], axis=1), axis=1)
+    loop_keys = loop_edges[:, 0] * n_vertices + loop_edges[:, 1]
+    chords = np.setdiff1d(_edge_keys(tris, n_vertices), loop_keys)
+    return bool(np.isin(chords, mesh_edges).any())
+
+
 def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan") -> tuple[trimesh.Trimesh, np.ndarray]:
     """The mesh with the given loops closed, by fans (``"fan"``) or CGAL (``"cgal"``).
 
@@ -143,10 +158,19 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan") 
     faces = [np.asarray(mesh.faces, dtype=np.int64)]
     owner = []
     n = len(mesh.vertices)
+    mesh_edges = None
     for li, loop in enumerate(loops):
+        tris = None
         if method == "cgal":
+            if mesh_edges is None:
+                mesh_edges = np.unique(_edge_keys(faces[0], len(verts[0])))
             tris = cgal_cap_loop(verts[0], loop)
-        else:
+            # A cap triangle across the loop can reuse an edge the mesh already has
+            # between two loop vertices (a chord of a ragged scan boundary): the capped
+            # mesh would not be a 2-manifold. A fan from a new vertex cannot.
+            if _reuses_mesh_edge(tris, loop, mesh_edges, len(verts[0])):
+                tris = None
+        if tris is None:
             c, tris = cap_loop(verts[0], loop)
             tris = np.where(tris < 0, n, tris)
             verts.append(c[None, :])

@@ -1,0 +1,234 @@
+"""Local repairs of scanned input meshes, each reported in words for the report's ``cleaning``.
+
+Real scans come with defects the method's stages cannot take: an inner patch I
+with pinched vertices or edges in three faces cannot be extruded into a closed
+solid (I_in, I_out), and a shell S that crosses itself passes its crossings into
+the output, which must be free of self-intersections. Both repairs are local:
+every vertex outside a repaired region keeps its exact coordinates.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+
+from .errors import BadInputError
+from .topology import boundary_loops, cgal_cap_loop, face_edges
+
+
+def split_nonmanifold(mesh: trimesh.Trimesh) -> tuple[trimesh.Trimesh, int, int]:
+    """The mesh cut into sheets that are 2-manifolds with boundary.
+
+    Two faces stay joined across an edge only when exactly two faces use it, in
+    opposite directions. Everything else is cut: edges in three or more faces,
+    edges both faces traverse the same way (a non-orientable seam), and
+    vertices where several fans of faces meet (pinched vertices) get one copy
+    per fan. Positions are unchanged; only vertices are duplicated.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Any triangle mesh with shared vertices.
+
+    Returns
+    -------
+    mesh : trimesh.Trimesh
+        The same faces on (possibly) more vertices.
+    cut_edges : int
+        Undirected edges that were cut (used by != 2 faces or inconsistently).
+    split_vertices : int
+        Vertices that got more than one copy.
+    """
+    faces = np.asarray(mesh.faces, dtype=np.int64)
+    n_faces = len(faces)
+    if n_faces == 0:
+        return mesh, 0, 0
+    edges, ids = face_edges(faces)  # half-edge h = e * F + f: edge e (0..2) of face f
+    order = np.argsort(ids, kind="stable")
+    sorted_ids = ids[order]
+    starts = np.flatnonzero(np.r_[True, sorted_ids[1:] != sorted_ids[:-1]])
+    counts = np.diff(np.r_[starts, len(ids)])
+    # Joinable edges: exactly two half-edges, in opposite directions.
+    pair = starts[counts == 2]
+    h1, h2 = order[pair], order[pair + 1]
+    opposite = (edges[h1, 0] == edges[h2, 1]) & (edges[h1, 1] == edges[h2, 0])
+    h1, h2 = h1[opposite], h2[opposite]
+    cut_edges = int(len(starts) - np.count_nonzero(counts == 1) - len(h1))
+    # Corner c = 3 f + j holds vertex faces[f, j]. Half-edge (e, f) runs from corner
+    # (f, e) to corner (f, (e + 1) % 3); a joined pair unites the corners of each end.
+    f1, e1 = h1 % n_faces, h1 // n_faces
+    f2, e2 = h2 % n_faces, h2 // n_faces
+    a1, b1 = 3 * f1 + e1, 3 * f1 + (e1 + 1) % 3
+    a2, b2 = 3 * f2 + e2, 3 * f2 + (e2 + 1) % 3
+    rows = np.concatenate([a1, b1])
+    cols = np.concatenate([b2, a2])  # a1 and b2 hold the same vertex, as do b1 and a2
+    n_corners = 3 * n_faces
+    graph = coo_matrix((np.ones(len(rows), dtype=np.int8), (rows, cols)), shape=(n_corners, n_corners))
+    _, label = connected_components(graph, directed=False)
+    corner_vertex = faces.ravel()
+    # One new vertex per (vertex, fan); numbered in order of first corner for a stable result.
+    _, first = np.unique(label, return_index=True)
+    renumber = np.empty(len(first), dtype=np.int64)
+    renumber[np.argsort(first, kind="stable")] = np.arange(len(first))
+    new_corner = renumber[label]
+    new_vertex_of = np.empty(len(first), dtype=np.int64)
+    new_vertex_of[new_corner] = corner_vertex
+    copies = np.bincount(new_vertex_of, minlength=len(mesh.vertices))
+    split_vertices = int(np.count_nonzero(copies > 1))
+    if split_vertices == 0 and cut_edges == 0:
+        return mesh, 0, 0
+    out = trimesh.Trimesh(np.asarray(mesh.vertices)[new_vertex_of], new_corner.reshape(-1, 3), process=False)
+    return out, cut_edges, split_vertices
+
+
+def clean_inner_patches(inner: trimesh.Trimesh, cleaning: list[str]) -> trimesh.Trimesh:
+    """I as consistently wound, 2-manifold sheets that extrude into closed solids.
+
+    Faces are re-wound per connected piece where their orientation disagrees,
+    then the mesh is cut at what no extrusion can close (see
+    :func:`split_nonmanifold`); each change is appended to ``cleaning``.
+    """
+    mesh = inner.copy()
+    if not mesh.is_winding_consistent:
+        before = np.asarray(mesh.faces).copy()
+        trimesh.repair.fix_winding(mesh)
+        changed = int(np.any(np.asarray(mesh.faces) != before, axis=1).sum())
+        if changed:
+            cleaning.append(f"inner I: re-wound {changed} faces to a consistent orientation")
+    mesh, cut_edges, split_vertices = split_nonmanifold(mesh)
+    if cut_edges or split_vertices:
+        parts = []
+        if split_vertices:
+            parts.append(f"split {split_vertices} pinched vertices")
+        if cut_edges:
+            parts.append(f"cut {cut_edges} edges used by three or more faces or wound inconsistently")
+        cleaning.append(f"inner I: {' and '.join(parts)} so that every patch extrudes into a closed solid")
+    return mesh
+
+
+@dataclass(frozen=True)
+class SelfIntersectionRepair:
+    """What :func:`repair_self_intersections` did."""
+
+    mesh: trimesh.Trimesh
+    #: Faces that crossed another face in the input.
+    intersecting_faces: int
+    #: Input faces removed (the crossing ones and the rings around them).
+    removed_faces: int
+    #: Faces of the patches that fill the removed regions.
+    filled_faces: int
+    #: Largest distance of a removed input vertex from the repaired surface (mm).
+    max_displacement_mm: float
+
+
+def _self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    from ._native_loader import load_native
+
+    pairs = load_native().self_intersections(
+        np.ascontiguousarray(vertices, dtype=np.float64), np.ascontiguousarray(faces, dtype=np.int64), 0
+    )
+    return np.unique(pairs) if len(pairs) else np.zeros(0, dtype=np.int64)
+
+
+def _edge_manifold(faces: np.ndarray) -> bool:
+    """Every directed edge once and every undirected edge in at most two faces."""
+    edges, ids = face_edges(faces)
+    n = int(faces.max()) + 1
+    directed = edges[:, 0] * n + edges[:, 1]
+    return len(np.unique(directed)) == len(directed) and np.bincount(np.unique(ids, return_counts=True)[1]).size <= 3
+
+
+def _grow(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """The region plus every face sharing a vertex with it (one ring)."""
+    touched = np.zeros(int(faces.max()) + 1, dtype=bool)
+    touched[faces[region].ravel()] = True
+    grown = np.zeros(len(faces), dtype=bool)
+    grown[region] = True
+    grown |= touched[faces].any(axis=1)
+    return grown
+
+
+def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: int = 6) -> SelfIntersectionRepair | None:
+    """Remove the faces of a mesh that cross each other and fill the holes left, locally.
+
+    The crossing faces and ``ring`` rings of faces around them are removed; each
+    hole this opens is closed by CGAL's hole triangulation
+    (``PMP::triangulate_hole_polyline``), and the result is tested again. Rings
+    grow from 1 to ``max_rings`` until the mesh has no crossings and its
+    boundary is the one it had (openings stay open; faces on the original
+    boundary are never removed). Vertices outside the removed regions keep
+    their coordinates exactly.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        A mesh with consistently wound faces; may be open.
+    what : str
+        Name of the mesh, for the error message.
+
+    Returns
+    -------
+    SelfIntersectionRepair or None
+        None when the mesh does not intersect itself.
+
+    Raises
+    ------
+    BadInputError
+        When no repair within ``max_rings`` rings leaves the mesh free of crossings.
+    """
+    from .distance_field import exact_distance
+
+    vertices = np.asarray(mesh.vertices, dtype=np.float64)
+    faces = np.asarray(mesh.faces, dtype=np.int64)
+    crossing = _self_intersecting_faces(vertices, faces)
+    if len(crossing) == 0:
+        return None
+    original_loops = boundary_loops(mesh)
+    on_boundary = np.zeros(len(vertices), dtype=bool)
+    for loop in original_loops:
+        on_boundary[loop] = True
+    keep_always = on_boundary[faces].any(axis=1)
+    region = np.zeros(len(faces), dtype=bool)
+    region[crossing] = True
+    last_problem = ""
+    for _ring in range(1, max_rings + 1):
+        region = _grow(faces, np.flatnonzero(region)) & ~keep_always
+        kept = faces[~region]
+        holed = trimesh.Trimesh(vertices, kept, process=False)
+        try:
+            loops = boundary_loops(holed)
+        except BadInputError:
+            last_problem = "the removed region pinches the surface"
+            continue
+        new_loops = [l for l in loops if not on_boundary[l].all()]
+        try:
+            fills = [cgal_cap_loop(vertices, loop) for loop in new_loops]
+        except (ValueError, RuntimeError):
+            last_problem = "a hole could not be triangulated"
+            continue
+        repaired_faces = np.concatenate([kept] + fills) if fills else kept
+        repaired = trimesh.Trimesh(vertices, repaired_faces, process=False)
+        repaired.remove_unreferenced_vertices()
+        if not _edge_manifold(repaired.faces):
+            last_problem = "a filled hole reuses an edge of the surface"
+            continue
+        if len(_self_intersecting_faces(repaired.vertices, repaired.faces)):
+            last_problem = "the filled holes still cross the surface"
+            continue
+        if len(boundary_loops(repaired)) != len(original_loops) or not repaired.is_winding_consistent:
+            last_problem = "the filled holes do not join the surface consistently"
+            continue
+        removed_vertices = np.setdiff1d(np.unique(faces[region]), np.unique(kept))
+        shift = exact_distance(repaired.vertices, repaired.faces, vertices[removed_vertices]) if len(removed_vertices) else np.zeros(1)
+        return SelfIntersectionRepair(
+            repaired, int(len(crossing)), int(region.sum()), int(sum(len(f) for f in fills)), float(np.max(shift))
+        )
+    raise BadInputError(
+        f"{what} crosses itself at {len(crossing)} faces and a local repair (up to {max_rings} rings of faces "
+        f"around them removed and the holes refilled) failed: {last_problem}. Repair the scan first "
+        "(e.g. MeshLab's or MeshFix's self-intersection removal)"
+    )
