@@ -229,6 +229,10 @@ void check_block_rows(const IndexArray& blocks, const IndexArray& slots, py::ssi
   }
 }
 
+// vesselcgal.errors.NativeError and NativeInputError, set once at import.
+py::handle native_error;
+py::handle native_input_error;
+
 }  // namespace
 
 PYBIND11_MODULE(_native, m) {
@@ -236,7 +240,25 @@ PYBIND11_MODULE(_native, m) {
   // CGAL preconditions would otherwise abort the interpreter; make them throw.
   CGAL::set_error_behaviour(CGAL::THROW_EXCEPTION);
   CGAL::set_warning_behaviour(CGAL::CONTINUE);
-  py::register_exception<CGAL::Failure_exception>(m, "CGALFailure", PyExc_RuntimeError);
+  // Every failure of the core reaches Python as vesselcgal.errors.NativeError (a VesselError):
+  // NativeInputError (also a ValueError) for an argument the core refuses, NativeError for
+  // CGAL's exceptions and preconditions and for an algorithm that found no result.
+  {
+    py::module_ errors = py::module_::import("vesselcgal.errors");
+    native_error = py::object(errors.attr("NativeError")).release();  // held for the interpreter's life
+    native_input_error = py::object(errors.attr("NativeInputError")).release();
+  }
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const CGAL::Failure_exception& e) {
+      py::set_error(native_error, (std::string("CGAL failed: ") + e.what()).c_str());
+    } catch (const std::invalid_argument& e) {
+      py::set_error(native_input_error, e.what());
+    } catch (const std::runtime_error& e) {
+      py::set_error(native_error, e.what());
+    }
+  });
 
   m.attr("cgal_version") = CGAL_VERSION_STR;
   m.def("unsigned_distance", &py_unsigned_distance, py::arg("vertices"), py::arg("faces"),

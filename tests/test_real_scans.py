@@ -39,9 +39,9 @@ def test_coffee_mug_capacity_within_3_percent(coffee_mug):
     assert rep["capacity_ml"] == pytest.approx(truth_ml, rel=0.03)
     checks = rep["checks"]
     assert checks["closed"] and checks["manifold"] and checks["components"] == 1
-    # The scan itself has a few crossing triangles; the output adds none of its own.
-    assert checks["self_intersecting_faces"] <= 2 * checks["input_shell_self_intersecting_faces"] + 2
-    assert rep["valid"] == (checks["self_intersecting_faces"] == 0)
+    # The scan itself has three crossing triangles: repaired before the build, and reported.
+    assert checks["self_intersecting_faces"] == 0 and rep["valid"]
+    assert any("shell S: crossed itself at 3 faces" in c for c in rep["cleaning"])
 
 
 def test_inner_band_of_a_flared_mug_keeps_its_orientation(scans_dir):
@@ -55,3 +55,35 @@ def test_inner_band_of_a_flared_mug_keeps_its_orientation(scans_dir):
     inputs = prepare_inputs(split.shell, split.inner, None)
     assert inputs.cleaning == ()
     assert np.allclose(inputs.inner.face_normals, split.inner.face_normals)
+
+
+CLOSED_SCANS = ["coffeemug_closed_scan.ply", "room_essentials_mug_closed_scan.ply", "yellow_bowl_closed_scan.ply",
+                "goblet_cad_closed.ply"]
+
+
+@pytest.fixture(scope="module")
+def closed_scans(scans_dir):
+    out = {}
+    for name in CLOSED_SCANS:
+        mesh = trimesh.load(scans_dir / name, process=False)
+        mesh.merge_vertices()
+        out[name] = mesh, measure_capacity(mesh).capacity_ml
+    return out
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("band_mm", [3.0, 5.0, 10.0, 20.0, 30.0])
+@pytest.mark.parametrize("name", CLOSED_SCANS)
+def test_every_closed_scan_cut_at_any_band_gives_a_valid_vessel(name, band_mm, closed_scans):
+    """The sweep: interior cut away but a band (ragged, pinched, several pieces), reconstructed to
+    the scan's own material volume at r = 150: converged, valid, brim capacity within 1 %."""
+    from vesselcgal.volume import signed_volume
+
+    mesh, truth_ml = closed_scans[name]
+    split = cut_interior(mesh, band_mm=band_mm)
+    res = vesselcgal.reconstruct(split.shell, split.inner, target_volume_cm3=signed_volume(mesh) / 1000.0, resolution=150)
+    rep = res.report
+    assert rep["converged"] and abs(rep["relative_error"]) <= 1e-4
+    assert rep["valid"], rep["checks"]
+    assert rep["checks"]["self_intersecting_faces"] == 0 and rep["checks"]["components"] == 1
+    assert rep["capacity_ml"] == pytest.approx(truth_ml, rel=0.01)

@@ -9,7 +9,15 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
-from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError, VesselError
+from .errors import (
+    BadInputError,
+    InfeasibleTargetError,
+    InvalidOutputError,
+    NativeError,
+    NativeInputError,
+    NotConvergedError,
+    VesselError,
+)
 from .pipeline import Result, reconstruct
 
 __all__ = [
@@ -21,4 +29,6 @@ __all__ = [
     "InfeasibleTargetError",
     "NotConvergedError",
     "InvalidOutputError",
+    "NativeError",
+    "NativeInputError",
 ]

@@ -27,4 +27,8 @@ class InvalidOutputError(VesselError):
 
 
 class NativeError(VesselError, RuntimeError):
-    """The compiled CGAL core reported a failure (precondition or exception)."""
+    """The compiled CGAL core reported a failure (a CGAL exception or precondition, or no result)."""
+
+
+class NativeInputError(NativeError, ValueError):
+    """The compiled core refused an argument (e.g. a mesh that is not a 2-manifold)."""

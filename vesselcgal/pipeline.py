@@ -13,6 +13,7 @@ from .volume import signed_volume
 from .errors import BadInputError, InfeasibleTargetError
 from .io import drop_stray_pieces, load_mesh, units_scale
 from .offset import steiner_offset
+from .sanity import input_warnings, units_hint
 from .solver import Iteration, solve_wall_offset, solve_with_surrogate
 
 EngineName = Literal["voxel", "cgal"]
@@ -280,11 +281,13 @@ def reconstruct(
     timings: dict[str, float] = {}
     t = time.perf_counter()
     inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up)
+    warnings = input_warnings(inputs, rotation, up, units)
     hull_cm3 = signed_volume(inputs.shell_hull) / 1000.0
+    size_mm = float(np.ptp(np.asarray(inputs.shell.vertices), axis=0).max())
     if vt >= hull_cm3:
         raise InfeasibleTargetError(
             f"target {vt:.4g} cm³ exceeds the volume enclosed by the shell, {hull_cm3:.4g} cm³ "
-            f"(by {vt - hull_cm3:.4g} cm³) — are the units {units}?"
+            f"(by {vt - hull_cm3:.4g} cm³).{units_hint(size_mm, units, vt, hull_cm3)}"
         )
     timings["load"] = time.perf_counter() - t
 
@@ -303,11 +306,14 @@ def reconstruct(
     k_guess, slope = steiner_offset(inputs.exterior, vt * 1000.0, max(fixed, 0.0))
     k_start = min(max(k_guess, 1.5 * h), 0.5 * eng.k_max)
     bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=eng.k_max, k_start=k_start, on_iteration=on_iteration)
-    if hasattr(eng, "surrogate"):
-        # dV/dk: the inner surface's area, from the same formula.
-        solve = solve_with_surrogate(volume_of, lambda k: eng.surrogate(k) / 1000.0, vt, slope=slope / 1000.0, **bounds)
-    else:
-        solve = solve_wall_offset(volume_of, vt, max_iterations=max_iterations, **bounds)
+    try:
+        if hasattr(eng, "surrogate"):
+            # dV/dk: the inner surface's area, from the same formula.
+            solve = solve_with_surrogate(volume_of, lambda k: eng.surrogate(k) / 1000.0, vt, slope=slope / 1000.0, **bounds)
+        else:
+            solve = solve_wall_offset(volume_of, vt, max_iterations=max_iterations, **bounds)
+    except InfeasibleTargetError as exc:
+        raise InfeasibleTargetError(f"{exc}.{units_hint(size_mm, units, vt, hull_cm3)}".replace("..", ".")) from None
     best = builds[solve.k_mm]
     mesh = best.mesh()  # the CGAL engine's corefinement runs here, for this build only
     timings.update(eng.timings)
@@ -361,6 +367,7 @@ def reconstruct(
         geometry=geometry,
         grid={"spacing_mm": h, "shape": list(eng.grid.shape)},
     )
+    report["warnings"] = warnings
     if hasattr(eng, "isosurface_runs"):
         # Full builds are complete meshes; Mesh_3 ran for some, the others moved its vertices.
         report["isosurface_meshings"] = int(eng.isosurface_runs)

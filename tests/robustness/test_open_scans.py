@@ -23,30 +23,50 @@ def test_raw_open_scan_as_shell_is_a_clean_error(name, scans_dir):
     assert "shell S" in str(exc.value)
 
 
-@pytest.mark.parametrize("name", OPEN_SCANS)
-def test_prepared_open_scan_reconstructs_without_crash(name, scans_dir, tmp_path):
-    """After the documented preparation (prepare_open_scan) an open scan goes through
-    `check` and a reconstruction; validity is reported honestly."""
+@pytest.fixture(scope="module")
+def prepared(scans_dir):
+    """Each open scan prepared (prepare_open_scan) with the material volumes of a 2, 6 and 10 mm wall.
+
+    The targets are the CGAL engine's cell-fraction volume V(k) at r = 150 for k = 2, 6, 10 mm: where
+    the scan shows the inside (I), the wall is the scan's own, elsewhere it is k.
+    """
     import trimesh
 
-    from vesselcgal.checks import mesh_checks
-    from vesselcgal.errors import VesselError
+    from vesselcgal.pipeline import load_inputs, make_engine
     from vesselcgal.prepare import prepare_open_scan
+
+    out = {}
+    for name in OPEN_SCANS:
+        split = prepare_open_scan(trimesh.load(scans_dir / name, process=False))
+        inputs, _ = load_inputs(split.shell, split.inner, None)
+        engine = make_engine("cgal", inputs, 150)
+        out[name] = split, {wall: engine.surrogate(wall) / 1000.0 for wall in (2.0, 6.0, 10.0)}
+    return out
+
+
+# (engine, resolution, walls): every engine at r = 150 over the 2-10 mm range, and at r = 300.
+OPEN_CASES = [("cgal", 150, (2.0, 10.0)), ("voxel", 150, (2.0, 10.0)), ("cgal", 300, (6.0,)), ("voxel", 300, (6.0,))]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("engine,resolution,walls", OPEN_CASES, ids=[f"{e}-r{r}" for e, r, _ in OPEN_CASES])
+@pytest.mark.parametrize("name", OPEN_SCANS)
+def test_prepared_open_scan_gives_a_valid_vessel(name, engine, resolution, walls, prepared, tmp_path):
+    """After the documented preparation (prepare_open_scan) an open scan reconstructs into a valid
+    vessel: closed, 2-manifold, one piece, no crossing faces (the scan's own are repaired)."""
+    from vesselcgal.checks import mesh_checks
     from vesselcgal.topology import boundary_loops
 
-    split = prepare_open_scan(trimesh.load(scans_dir / name, process=False))
+    split, targets = prepared[name]
     assert len(boundary_loops(split.shell)) == 1  # open at the mouth only
-    split.shell.export(tmp_path / "S.ply")
-    assert main(["check", str(tmp_path / "S.ply")]) == 3  # an open shell is not a solid
-    target = split.shell.area * 10.0 / 1000.0  # a 10 mm wall, roughly
-    try:
-        res = vesselcgal.reconstruct(split.shell, split.inner, target_volume_cm3=target, resolution=64, epsilon=1e-3,
-                                     engine="voxel")
-    except VesselError as exc:
-        assert str(exc)
-        return
-    again = mesh_checks(res.mesh)
-    assert res.report["valid"] == again["valid"]
-    assert again["closed"] and again["manifold"] and again["components"] == 1
-    # Crossing triangles of the scan itself are kept, never added.
-    assert again["self_intersecting_faces"] <= 2 * res.report["checks"]["input_shell_self_intersecting_faces"]
+    for wall in walls:
+        res = vesselcgal.reconstruct(split.shell, split.inner, target_volume_cm3=targets[wall],
+                                     resolution=resolution, engine=engine)
+        rep = res.report
+        assert rep["converged"] and abs(rep["relative_error"]) <= 1e-4, (wall, rep["iterations"])
+        assert rep["valid"], (wall, rep["checks"])
+        again = mesh_checks(res.mesh)
+        assert again["valid"] and again["self_intersecting_faces"] == 0 and again["components"] == 1
+        # The engines agree with the surrogate that chose the target: k within a cell of the wall.
+        assert abs(rep["k_mm"] - wall) <= 1.5 * rep["grid"]["spacing_mm"]
+        assert rep["capacity_ml"] > 0

@@ -27,6 +27,7 @@ import time
 import numpy as np
 import trimesh
 
+from ..errors import BadInputError
 from ..band import BLOCK, LOCAL, NODES, OWN, BandDistance, BlockCentreDistance, BlockLattice, grown
 from ..connect import Connected, largest_mesh_part, subtract_cavity
 from ..constraints import inner_patch_normals
@@ -408,7 +409,7 @@ class CgalEngine:
         chim = (d_cap < d_shell) & (~inside_near | (d_cap < h))
         rows, near_cap = rows[chim], near_cap[chim]
         if len(rows) == 0:
-            raise RuntimeError("no grid node lies above the mouth; increase the resolution")
+            raise BadInputError("no grid node lies above the mouth at this resolution; increase --resolution")
         nodes = np.stack(np.unravel_index(rows, sub.shape), axis=1) + start
         p = near_cap
         which = np.argmin(np.linalg.norm(p[:, None, :] - centroids[None, :, :], axis=2), axis=1)

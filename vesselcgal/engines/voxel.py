@@ -17,6 +17,7 @@ import time
 import numpy as np
 from scipy import ndimage
 
+from ..errors import BadInputError
 from ..connect import Connected, subtract_cavity
 from ..constraints import apply_constraints, extrude_patch, inner_patch_normals, signed_distance_in_box
 from ..distance_field import voxel_distance
@@ -109,7 +110,7 @@ class VoxelEngine:
         self.guard_values = guard[near]
         del d_cap, near_cap, d_shell, inside_s
         if len(self.chimney_index) == 0:
-            raise RuntimeError("no grid node lies above the mouth; increase the resolution")
+            raise BadInputError("no grid node lies above the mouth at this resolution; increase --resolution")
         self.k_max = float(self.distance_e[self.inside_e].max()) if self.inside_e.any() else h
         self._tick("openings", t)
 

@@ -1,0 +1,73 @@
+"""What a 3D-print shop gets: the output as float32 STL stays valid, and a slicer's own tool agrees.
+
+admesh (Debian's package, installed by ./run) reads STL like slicers do: it matches facet edges
+exactly, then reports what it had to fix. A print-ready file needs none of it.
+"""
+
+import re
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+import trimesh
+
+from vesselcgal.checks import mesh_checks
+from vesselcgal.cli import main
+from vesselcgal.data import build_vessel, write_vessel
+from vesselcgal.prepare import cut_interior
+
+ADMESH_ZERO = ("Degenerate facets", "Edges fixed", "Facets removed", "Facets added", "Facets reversed", "Backwards edges")
+
+
+def admesh_stats(path) -> dict[str, float]:
+    exe = shutil.which("admesh")
+    assert exe, "admesh is not installed (./run installs the Debian package)"
+    out = subprocess.run([exe, str(path)], capture_output=True, text=True, check=True, timeout=120).stdout
+    stats = {}
+    for line in out.splitlines():
+        m = re.match(r"\s*([A-Za-z ]+?)\s*:\s*([-\d.]+)", line)
+        if m:
+            stats[m.group(1)] = float(m.group(2))
+    return stats
+
+
+def assert_print_ready(stl_path) -> None:
+    stl = trimesh.load(stl_path, process=False)
+    stl.merge_vertices(digits_vertex=None)  # weld only bit-identical float32 corners, as a slicer does
+    checks = mesh_checks(stl)
+    assert checks["closed"] and checks["manifold"] and checks["components"] == 1, checks
+    assert checks["self_intersecting_faces"] == 0 and checks["volume_mm3"] > 0, checks
+    stats = admesh_stats(stl_path)
+    for key in ADMESH_ZERO:
+        assert stats[key] == 0, (key, stats)
+    assert stats["Number of parts"] == 1
+    assert stats["Total disconnected facets"] == 0
+
+
+@pytest.mark.slow
+def test_generated_vessel_as_float32_stl_is_print_ready(tmp_path):
+    vessel = build_vessel("mug_handle")
+    paths = write_vessel(vessel, tmp_path / "in")
+    out = tmp_path / "mug.stl"
+    code = main(["reconstruct", "--shell", str(paths["S"]), "--inner", str(paths["I"]), "--exterior", str(paths["E"]),
+                 "--target-volume", str(vessel.info["material_volume_cm3"]), "--resolution", "80", "--out", str(out),
+                 "--quiet"])
+    assert code == 0
+    assert_print_ready(out)
+
+
+@pytest.mark.slow
+def test_self_crossing_real_scan_as_float32_stl_is_print_ready(scans_dir, tmp_path):
+    """coffeemug's scan crosses itself at three faces: repaired, the print file is clean."""
+    mesh = trimesh.load(scans_dir / "coffeemug_closed_scan.ply", process=False)
+    mesh.merge_vertices()
+    split = cut_interior(mesh, band_mm=10.0)
+    split.shell.export(tmp_path / "S.ply")
+    split.inner.export(tmp_path / "I.ply")
+    out = tmp_path / "coffeemug.stl"
+    code = main(["reconstruct", "--shell", str(tmp_path / "S.ply"), "--inner", str(tmp_path / "I.ply"),
+                 "--target-volume", f"{mesh.volume / 1000.0:.6f}", "--resolution", "120", "--out", str(out), "--quiet"])
+    assert code == 0
+    assert_print_ready(out)
+    assert np.isfinite(admesh_stats(out)["Volume"])

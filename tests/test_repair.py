@@ -1,0 +1,90 @@
+"""Local repairs of scanned inputs: inner patches cut into extrudable sheets, self-crossing shells mended."""
+
+import numpy as np
+import pytest
+import trimesh
+
+from vesselcgal._native_loader import load_native
+from vesselcgal.checks import edge_use_counts
+from vesselcgal.errors import NativeError, NativeInputError, VesselError
+from vesselcgal.prepare import cut_interior
+from vesselcgal.repair import clean_inner_patches, repair_self_intersections, split_nonmanifold
+from vesselcgal.topology import boundary_loops
+
+native = load_native()
+
+
+def _bowtie() -> trimesh.Trimesh:
+    """Two triangles fans touching at one vertex (0): a pinched vertex."""
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [-1, 0, 0], [-1, -1, 0]], dtype=float)
+    f = np.array([[0, 1, 2], [0, 3, 4]])
+    return trimesh.Trimesh(v, f, process=False)
+
+
+def _extrudes_closed(mesh: trimesh.Trimesh) -> bool:
+    offsets = np.tile([0.0, 0.0, 0.5], (len(mesh.vertices), 1))
+    sv, sf = native.extrude(mesh.vertices, mesh.faces, offsets)
+    native.InsideTest(sv, sf)  # refuses a solid that is not a closed 2-manifold
+    return bool(np.all(edge_use_counts(sf) == 2))
+
+
+def test_pinched_vertex_gets_one_copy_per_fan():
+    out, cut, split = split_nonmanifold(_bowtie())
+    assert (cut, split) == (0, 1)
+    assert len(out.vertices) == 6 and len(out.faces) == 2
+    assert np.array_equal(out.triangles, _bowtie().triangles)  # positions unchanged
+    assert _extrudes_closed(out)
+    with pytest.raises(NativeInputError, match="non-manifold"):
+        _extrudes_closed(_bowtie())
+
+
+def test_edge_in_three_faces_is_cut_and_clean_mesh_is_left_alone():
+    v = np.array([[0, 0, 0], [1, 0, 0], [0.5, 1, 0], [0.5, -1, 0], [0.5, 0, 1]], dtype=float)
+    f = np.array([[0, 1, 2], [1, 0, 3], [1, 0, 4]])  # edge 0-1 in three faces
+    out, cut, split = split_nonmanifold(trimesh.Trimesh(v, f, process=False))
+    assert cut == 1
+    assert np.all(edge_use_counts(out.faces) <= 2)
+    sphere = trimesh.creation.icosphere(2)
+    same, cut, split = split_nonmanifold(sphere)
+    assert (cut, split) == (0, 0) and same is sphere
+
+
+def test_ragged_inner_band_of_a_real_scan_is_cleaned_and_reported(scans_dir):
+    """Regression: room_essentials mug cut at 5 mm has a band with pinched vertices whose extrusion
+    was not a closed solid ('triangle 485 makes the mesh non-manifold')."""
+    mesh = trimesh.load(scans_dir / "room_essentials_mug_closed_scan.ply", process=False)
+    mesh.merge_vertices()
+    inner = cut_interior(mesh, band_mm=5.0).inner
+    notes: list[str] = []
+    cleaned = clean_inner_patches(inner, notes)
+    assert notes and "pinched" in notes[0]
+    assert np.isclose(cleaned.area, inner.area)
+    assert _extrudes_closed(cleaned)
+
+
+def test_self_crossing_scan_is_repaired_locally(scans_dir):
+    """coffeemug's scan has three crossing triangles; they would pass into the output."""
+    mesh = trimesh.load(scans_dir / "coffeemug_closed_scan.ply", process=False)
+    mesh.merge_vertices()
+    shell = cut_interior(mesh, band_mm=10.0).shell
+    assert len(native.self_intersections(shell.vertices, shell.faces, 0)) > 0
+    fix = repair_self_intersections(shell, what="shell S")
+    assert fix is not None and fix.intersecting_faces == 3
+    out = fix.mesh
+    assert len(native.self_intersections(out.vertices, out.faces, 0)) == 0
+    assert len(boundary_loops(out)) == len(boundary_loops(shell)) and out.is_winding_consistent
+    # Every vertex outside the repaired region is exactly where it was.
+    kept = set(map(tuple, out.vertices))
+    moved = sum(tuple(p) not in kept for p in shell.vertices)
+    assert moved <= fix.removed_faces
+    assert len(out.vertices) >= len(shell.vertices) - moved
+    assert 0 < fix.max_displacement_mm < 0.5
+    assert repair_self_intersections(out, what="shell S") is None
+
+
+def test_native_failures_are_vessel_errors():
+    with pytest.raises(NativeInputError, match="out of range") as info:
+        native.self_intersections(np.zeros((3, 3)), np.array([[0, 1, 5]]), 0)
+    assert isinstance(info.value, VesselError) and isinstance(info.value, ValueError)
+    with pytest.raises(NativeError, match="no triangulation"):
+        native.triangulate_loop(np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0]], dtype=float))
