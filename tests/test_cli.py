@@ -25,7 +25,7 @@ def test_reconstruct_writes_mesh_and_report(cup_files, tmp_path):
     rc = main(["reconstruct", "--shell", str(d / "S.ply"), "--inner", str(d / "I.stl"), "--target-volume",
                str(cup["material_cm3"]), "--resolution", "60", "--out", str(out), "--quiet"])
     assert rc == 0
-    rep = json.loads(out.with_suffix(".json").read_text())
+    rep = json.loads(out.with_name(out.name + ".json").read_text())
     assert rep["converged"] and rep["valid"] and rep["engine"] == "cgal"  # the default
     assert out.stat().st_size > 0
     # Existing output is not overwritten without --force.
@@ -41,7 +41,7 @@ def test_bad_input_exits_2_and_writes_nothing(cup_files, tmp_path, capsys):
     assert main(["reconstruct", "--shell", str(d / "S.ply"), "--target-volume", "1e6", "--out", str(out)]) == 2
     assert "exceeds the volume enclosed" in capsys.readouterr().err
     assert main(["reconstruct", "--shell", str(d / "S.ply"), "--weight", "100", "--out", str(out)]) == 2
-    assert not out.exists() and not out.with_suffix(".json").exists()
+    assert not out.exists() and not out.with_name(out.name + ".json").exists()
     with pytest.raises(SystemExit) as exc:
         main(["reconstruct", "--shell", str(d / "S.ply"), "--target-volume", "-3", "--out", str(out)])
     assert exc.value.code == 2
@@ -54,7 +54,7 @@ def test_not_converged_exits_3_and_still_writes(cup_files, tmp_path):
     rc = main(["reconstruct", "--shell", str(d / "S.ply"), "--target-volume", str(cup["material_cm3"]),
                "--resolution", "24", "--epsilon", "1e-13", "--out", str(out), "--quiet"])
     assert rc == 3
-    rep = json.loads(out.with_suffix(".json").read_text())
+    rep = json.loads(out.with_name(out.name + ".json").read_text())
     assert rep["converged"] is False and out.exists()
 
 

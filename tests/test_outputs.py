@@ -37,13 +37,13 @@ def test_report_has_geometry_and_filling_curve_file(tmp_path):
     assert main(["reconstruct", "--shell", str(tmp_path / "S.ply"), "--target-volume", str(cup["material_cm3"]),
                  "--resolution", "48", "--epsilon", "1e-3", "--engine", "voxel", "--porosity", "0.05",
                  "--out", str(out), "--quiet"]) == 0
-    rep = json.loads(out.with_suffix(".json").read_text())
+    rep = json.loads(out.with_name(out.name + ".json").read_text())
     geo = rep["geometry"]
     assert geo["shell_area_mm2"] < geo["surface_area_mm2"]
     wall = geo["wall_thickness_mm"]
     assert 0 < wall["min"] <= wall["median"] <= wall["max"]
     assert abs(wall["median"] - rep["k_mm"]) < 0.2 * rep["k_mm"]
-    curve = (tmp_path / "v_filling_curve.csv").read_text().splitlines()
+    curve = (tmp_path / "v.ply_filling_curve.csv").read_text().splitlines()
     assert curve[0] == "height_mm,volume_ml" and len(curve) >= 51
     assert rep["fill_plane_height_mm"] == pytest.approx(100.0)
     assert rep["capacity_porosity_corrected_ml"] < rep["capacity_ml"]

@@ -742,13 +742,15 @@ class CapacityResult:
             ],
         }
 
-    def write_curve_csv(self, path: str | Path) -> Path:
+    def write_curve_csv(self, path: str | Path, *, overwrite: bool = True) -> Path:
         """Write the filling curve as CSV with columns ``height_mm,volume_ml``.
 
         Parameters
         ----------
         path : str or pathlib.Path
-            Output file; replaced atomically.
+            Output file, written atomically.
+        overwrite : bool
+            Replace an existing file (else :class:`vesselcgal.errors.OutputExistsError`).
 
         Returns
         -------
@@ -765,7 +767,7 @@ class CapacityResult:
         w.writerow(["height_mm", "volume_ml"])
         for h, v in zip(self.curve_heights_mm, self.curve_ml):
             w.writerow([f"{float(h):.6f}", f"{float(v):.6f}"])
-        atomic_write_bytes(path, buf.getvalue().encode())
+        atomic_write_bytes(path, buf.getvalue().encode(), overwrite=overwrite)
         return path
 
 

@@ -24,30 +24,77 @@ def has_coincident_vertices(vertices: np.ndarray) -> bool:
     return bool(np.any(np.all(s[1:] == s[:-1], axis=1)))
 
 
+def self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 1000) -> tuple[int, str | None]:
+    """Number of faces in CGAL's self-intersecting pairs, for closed and open meshes alike.
+
+    CGAL's test needs a halfedge mesh: every edge used by at most two faces, in
+    opposite directions.  Open boundaries are fine; inconsistently wound faces
+    are re-wound on a copy first (an intersection does not depend on the
+    orientation).
+
+    Parameters
+    ----------
+    vertices : (V, 3) float
+    faces : (F, 3) int
+    limit : int
+        Stop after this many intersecting pairs (0: all).
+
+    Returns
+    -------
+    count : int
+        Faces taking part in an intersection (of at most ``limit`` pairs), or -1
+        when the mesh cannot be tested.
+    reason : str or None
+        Why it could not be tested (None when it was).
+    """
+    from ._native_loader import load_native
+
+    native = load_native()
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    try:
+        pairs = native.self_intersections(v, f, limit)
+    except ValueError:
+        over_used = int(np.sum(edge_use_counts(f) > 2))
+        if over_used:
+            return -1, f"not tested: {over_used} edges are shared by more than two faces (not a 2-manifold surface)"
+        rewound = trimesh.Trimesh(v, f, process=False)
+        trimesh.repair.fix_winding(rewound)
+        try:
+            pairs = native.self_intersections(v, np.asarray(rewound.faces, dtype=np.int64), limit)
+        except ValueError as exc:
+            return -1, f"not tested: CGAL cannot build a surface from this mesh ({exc})"
+    return (int(len(np.unique(pairs))) if len(pairs) else 0), None
+
+
 def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000) -> dict:
     """The checks reported for every output mesh.
 
     Returns
     -------
     dict
-        ``closed`` (every edge has two faces), ``manifold`` (manifold3d accepts
-        it), ``self_intersecting_faces`` (pairs found by CGAL, capped at the
-        limit), ``components`` (face-connected parts), ``volume_mm3``,
-        ``faces``, ``vertices``, and ``valid`` (all of them good, volume > 0).
+        ``closed`` (every edge has two faces), ``open_edges`` (edges with one
+        face), ``manifold`` (manifold3d accepts it as a closed 2-manifold),
+        ``self_intersecting_faces`` (faces in the pairs found by CGAL, capped
+        at the limit; tested on open meshes too, -1 only when the mesh cannot be
+        tested, with the reason in ``self_intersections_not_tested``),
+        ``components`` (face-connected parts), ``volume_mm3``, ``faces``,
+        ``vertices``, and ``valid`` (all of them good, volume > 0).
     """
     import manifold3d
 
-    from ._native_loader import load_native
     from .volume import to_manifold
 
     faces = np.asarray(mesh.faces, dtype=np.int64)
     verts = np.asarray(mesh.vertices, dtype=np.float64)
     out: dict = {"faces": int(len(faces)), "vertices": int(len(verts))}
     if len(faces) == 0:
-        out.update(closed=False, manifold=False, self_intersecting_faces=0, components=0, volume_mm3=0.0, valid=False)
+        out.update(closed=False, open_edges=0, manifold=False, self_intersecting_faces=0, components=0, volume_mm3=0.0,
+                   valid=False)
         return out
     counts = edge_use_counts(faces)
     out["closed"] = bool(np.all(counts == 2))
+    out["open_edges"] = int(np.sum(counts == 1))
     try:
         m = to_manifold(mesh)
         out["manifold"] = True
@@ -58,11 +105,9 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000) -
         out["volume_mm3"] = float(mesh.volume) if out["closed"] else 0.0
         out["manifold_status"] = str(exc)
     out["components"] = int(len(trimesh.graph.connected_components(mesh.face_adjacency, nodes=np.arange(len(faces)))))
-    if out["manifold"]:
-        pairs = load_native().self_intersections(verts, faces, self_intersection_limit)
-        out["self_intersecting_faces"] = int(len(np.unique(pairs))) if len(pairs) else 0
-    else:
-        out["self_intersecting_faces"] = -1  # not testable on a non-manifold mesh
+    out["self_intersecting_faces"], reason = self_intersecting_faces(verts, faces, limit=self_intersection_limit)
+    if reason:
+        out["self_intersections_not_tested"] = reason
     out["valid"] = bool(
         out["closed"] and out["manifold"] and out["components"] == 1 and out["self_intersecting_faces"] == 0 and out["volume_mm3"] > 0
     )

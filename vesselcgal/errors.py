@@ -14,15 +14,32 @@ class BadInputError(VesselError, ValueError):
     """An input mesh, file or parameter is unusable (CLI exit status 2)."""
 
 
+class OutputExistsError(BadInputError):
+    """An output file exists and overwriting was not allowed (``--force``)."""
+
+
 class InfeasibleTargetError(BadInputError):
     """The target volume cannot be reached by any wall offset."""
 
 
-class NotConvergedError(VesselError):
+class ResultError(VesselError):
+    """A reconstruction finished but is not usable as it is; ``result`` holds it.
+
+    Raised by ``reconstruct(..., check=True)``.  The best mesh and its report
+    are kept in :attr:`result` (a ``vesselcgal.Result``), so nothing computed
+    is lost.
+    """
+
+    def __init__(self, message: str, result: object = None) -> None:
+        super().__init__(message)
+        self.result = result
+
+
+class NotConvergedError(ResultError):
     """The wall-offset solver stopped before reaching the tolerance."""
 
 
-class InvalidOutputError(VesselError):
+class InvalidOutputError(ResultError):
     """The reconstructed mesh failed a validity check."""
 
 

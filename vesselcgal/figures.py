@@ -39,7 +39,11 @@ __all__ = [
     "plot_convergence",
     "plot_filling_curve",
     "write_figures",
+    "figure_paths",
 ]
+
+#: The PNG files :func:`write_figures` writes into its folder (convergence and filling curve when the report has them).
+FIGURE_FILES = ("cross_section.png", "convergence.png", "filling_curve.png")
 
 #: Face labels of :func:`face_origin`.
 RECONSTRUCTED, SHELL, INNER = 0, 1, 2
@@ -158,7 +162,7 @@ def color_by_origin(
     return out
 
 
-def write_coloured_mesh(mesh: trimesh.Trimesh, path: str | Path) -> Path:
+def write_coloured_mesh(mesh: trimesh.Trimesh, path: str | Path, *, overwrite: bool = True) -> Path:
     """Write a mesh coloured by :func:`color_by_origin`, atomically, by extension.
 
     PLY (and OFF) keep per-face colours on the shared vertices.  Formats that
@@ -170,13 +174,18 @@ def write_coloured_mesh(mesh: trimesh.Trimesh, path: str | Path) -> Path:
     mesh : trimesh.Trimesh
         A mesh with face colours.
     path : str or pathlib.Path
-        Output; the format follows the extension.
+        Output; the format follows the extension, one of :data:`vesselcgal.io.COLOURED_FORMATS`.
+    overwrite : bool
+        Replace an existing file (else :class:`vesselcgal.errors.OutputExistsError`).
 
     Returns
     -------
     pathlib.Path
     """
+    from .io import COLOURED_FORMATS, check_output_format
+
     path = Path(path)
+    check_output_format(path, option="coloured mesh", formats=COLOURED_FORMATS, why=" keeps no colours")
     ext = path.suffix.lower().lstrip(".")
     if ext in ("glb", "gltf", "obj"):
         colours = np.asarray(mesh.visual.face_colors)
@@ -184,7 +193,7 @@ def write_coloured_mesh(mesh: trimesh.Trimesh, path: str | Path) -> Path:
                                process=False)
         flat.visual.vertex_colors = np.repeat(colours, 3, axis=0)
         mesh = flat
-    return write_mesh(mesh, path)
+    return write_mesh(mesh, path, overwrite=overwrite)
 
 
 # --------------------------------------------------------------------------- #
@@ -223,7 +232,7 @@ def _mouth_centroid(shell: trimesh.Trimesh) -> np.ndarray:
     return (p * w[:, None]).sum(axis=0) / w.sum()
 
 
-def _save(fig: Any, path: Path) -> Path:
+def _save(fig: Any, path: Path, overwrite: bool = True) -> Path:
     import matplotlib.pyplot as plt
 
     buf = _stdio.BytesIO()
@@ -231,7 +240,7 @@ def _save(fig: Any, path: Path) -> Path:
         fig.savefig(buf, format="png")
     finally:
         plt.close(fig)
-    atomic_write_bytes(path, buf.getvalue())
+    atomic_write_bytes(path, buf.getvalue(), overwrite=overwrite)
     return path
 
 
@@ -253,6 +262,7 @@ def plot_cross_section(
     fill_plane_mm: float | None = None,
     floor_mm: float | None = None,
     title: str = "Cross-section through the axis (x–z plane)",
+    overwrite: bool = True,
 ) -> Path:
     """Cross-section of a vessel by the plane y = origin[1], segments coloured by origin.
 
@@ -313,10 +323,10 @@ def plot_cross_section(
     ax.grid(True, alpha=0.25)
     ax.legend(handles=handles, loc="upper center", fontsize=8, ncol=2, framealpha=0.9)
     fig.tight_layout()
-    return _save(fig, Path(path))
+    return _save(fig, Path(path), overwrite)
 
 
-def plot_convergence(report: dict, path: str | Path) -> Path:
+def plot_convergence(report: dict, path: str | Path, *, overwrite: bool = True) -> Path:
     """|δ| = |V(k) − V_t| / V_t per full build, log scale, with the tolerance ε.
 
     Parameters
@@ -358,10 +368,10 @@ def plot_convergence(report: dict, path: str | Path) -> Path:
     ax.grid(True, which="both", alpha=0.25)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    return _save(fig, Path(path))
+    return _save(fig, Path(path), overwrite)
 
 
-def plot_filling_curve(capacity: dict, path: str | Path, *, title: str | None = None) -> Path:
+def plot_filling_curve(capacity: dict, path: str | Path, *, title: str | None = None, overwrite: bool = True) -> Path:
     """Liquid volume against fill height, with the levels and the brim-full capacity.
 
     Parameters
@@ -408,7 +418,7 @@ def plot_filling_curve(capacity: dict, path: str | Path, *, title: str | None = 
     ax.grid(True, alpha=0.3)
     ax.legend(loc="upper left", fontsize=8)
     fig.tight_layout()
-    return _save(fig, Path(path))
+    return _save(fig, Path(path), overwrite)
 
 
 def write_figures(
@@ -421,6 +431,7 @@ def write_figures(
     units: str | None = None,
     up: str | None = None,
     coloured_mesh: str | None = "coloured.ply",
+    overwrite: bool = True,
 ) -> dict[str, Path]:
     """Write the figures of a reconstruction (PNG) and its mesh coloured by origin.
 
@@ -435,12 +446,16 @@ def write_figures(
     inner : path or trimesh.Trimesh or None
         I, likewise.
     out_dir : str or pathlib.Path
-        Directory (created); existing files of the same names are replaced.
+        Directory (created); existing files of the same names are replaced when ``overwrite``.
     units, up : str, optional
         Override the report's ``units`` and ``up``.
     coloured_mesh : str or None
         File name of the coloured mesh in ``out_dir`` (format by extension), or
         None for none.
+    overwrite : bool
+        Replace existing files (else :class:`vesselcgal.errors.OutputExistsError`
+        at the first one; :func:`figure_paths` lists them all, for a check before
+        any work).
 
     Returns
     -------
@@ -466,13 +481,19 @@ def write_figures(
     if coloured_mesh:
         coloured = trimesh.Trimesh(np.asarray(mesh.vertices), np.asarray(mesh.faces), process=False)
         coloured.visual.face_colors = ORIGIN_COLORS[labels]
-        out["coloured_mesh"] = write_coloured_mesh(coloured, out_dir / coloured_mesh)
+        out["coloured_mesh"] = write_coloured_mesh(coloured, out_dir / coloured_mesh, overwrite=overwrite)
     out["cross_section"] = plot_cross_section(
         mesh_z, labels, _mouth_centroid(s_z), out_dir / "cross_section.png",
-        fill_plane_mm=report.get("fill_plane_height_mm"), floor_mm=report.get("floor_height_mm"),
+        fill_plane_mm=report.get("fill_plane_height_mm"), floor_mm=report.get("floor_height_mm"), overwrite=overwrite,
     )
     if report.get("iterations"):
-        out["convergence"] = plot_convergence(report, out_dir / "convergence.png")
+        out["convergence"] = plot_convergence(report, out_dir / "convergence.png", overwrite=overwrite)
     if report.get("capacity"):
-        out["filling_curve"] = plot_filling_curve(report["capacity"], out_dir / "filling_curve.png")
+        out["filling_curve"] = plot_filling_curve(report["capacity"], out_dir / "filling_curve.png", overwrite=overwrite)
     return out
+
+
+def figure_paths(out_dir: str | Path, coloured_mesh: str | None = "coloured.ply") -> list[Path]:
+    """Every file :func:`write_figures` may write into ``out_dir`` (for a check before any work)."""
+    names = list(FIGURE_FILES) + ([coloured_mesh] if coloured_mesh else [])
+    return [Path(out_dir) / n for n in names]

@@ -6,15 +6,17 @@ import json
 import os
 import tempfile
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterable, Sequence
 
 import numpy as np
 import trimesh
 
-from .errors import BadInputError
+from .errors import BadInputError, OutputExistsError
+from .formats import COLOURED_FORMATS, MESH_FORMATS  # noqa: F401  (re-exported)
 
 #: Millimetres per unit of each accepted ``--units`` value.
 UNITS_TO_MM = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}
+
 
 
 def units_scale(units: str) -> float:
@@ -116,7 +118,38 @@ def _current_umask() -> int:
 _UMASK = _current_umask()
 
 
-def atomic_write_bytes(path: Path, data: bytes) -> None:
+def _publish_new(tmp: str, path: Path) -> None:
+    """Give the finished temporary file ``tmp`` the name ``path``, failing if ``path`` exists.
+
+    The existence test and the naming are one step (a hard link, or an
+    exclusive create where the file system has no hard links), so of two
+    processes writing the same new path exactly one succeeds.
+    """
+    try:
+        os.link(tmp, path)
+    except FileExistsError:
+        raise OutputExistsError(f"{path} exists; pass --force to overwrite it") from None
+    except OSError:  # no hard links here (some network and FAT file systems): claim the name, then replace it
+        try:
+            os.close(os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o666 & ~_UMASK))
+        except FileExistsError:
+            raise OutputExistsError(f"{path} exists; pass --force to overwrite it") from None
+        os.replace(tmp, path)
+
+
+def atomic_write_bytes(path: Path, data: bytes, *, overwrite: bool = True) -> None:
+    """Write ``data`` to ``path`` atomically: readers see the old file or the whole new one.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+    data : bytes
+    overwrite : bool
+        Replace an existing file; when False an existing ``path`` raises
+        :class:`OutputExistsError` and is left as it was (race-free: see
+        :func:`_publish_new`).
+    """
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
     try:
@@ -124,11 +157,97 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
         os.chmod(tmp, 0o666 & ~_UMASK)
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
+        if overwrite:
+            os.replace(tmp, path)
+        else:
+            _publish_new(tmp, path)
+    finally:
+        if os.path.lexists(tmp):
             os.unlink(tmp)
-        raise
+
+
+def refuse_existing(paths: Iterable[str | os.PathLike], *, force: bool) -> None:
+    """Before any work: fail if an output exists and overwriting is not allowed.
+
+    Parameters
+    ----------
+    paths : iterable of path-like
+        Every file the command is going to write.
+    force : bool
+        ``--force``: existing outputs may be replaced.
+
+    Raises
+    ------
+    OutputExistsError
+        Listing every existing output at once.
+    """
+    if force:
+        return
+    existing = sorted({str(p) for p in paths if Path(p).exists()})
+    if existing:
+        what = existing[0] + " exists" if len(existing) == 1 else ", ".join(existing) + " exist"
+        raise OutputExistsError(f"{what}; pass --force to overwrite {'it' if len(existing) == 1 else 'them'} "
+                                "(nothing was written)")
+
+
+def check_output_format(path: str | os.PathLike, *, option: str, formats: Sequence[str] = MESH_FORMATS,
+                        why: str = "") -> None:
+    """Fail, before any work, when ``path``'s extension is not one of ``formats``.
+
+    Raises
+    ------
+    BadInputError
+        Naming the option, the extension and the supported ones.
+    """
+    ext = Path(path).suffix.lower().lstrip(".")
+    if ext not in formats:
+        got = f"format {ext!r}" if ext else "no file extension"
+        raise BadInputError(f"{option} {path}: {got}{why}; use one of {', '.join('.' + f for f in formats)}")
+
+
+#: The PLY header comment that records the units of a mesh this package wrote.
+_PLY_UNITS_COMMENT = "comment units "
+
+
+def declared_units(path: str | os.PathLike) -> str | None:
+    """The units a PLY file records in its header (``comment units mm``), else None.
+
+    vesselcgal writes its meshes in millimetres and says so in the PLY header,
+    so that measuring them needs no ``--units``.
+    """
+    path = Path(path)
+    if path.suffix.lower() != ".ply" or not path.is_file():
+        return None
+    with open(path, "rb") as fh:
+        head = fh.read(4096)
+    if not head.startswith(b"ply"):
+        return None
+    for line in head.split(b"end_header")[0].decode("ascii", "replace").splitlines():
+        if line.startswith(_PLY_UNITS_COMMENT):
+            units = line[len(_PLY_UNITS_COMMENT):].strip()
+            return units if units in UNITS_TO_MM else None
+    return None
+
+
+def mesh_units(path: str | os.PathLike, given: str | None, *, option: str = "--units") -> tuple[str, str | None]:
+    """The units to read a mesh in: those it records, else ``given``, else millimetres.
+
+    Returns
+    -------
+    units : str
+    note : str or None
+        Set when ``given`` differs from the units the file records (the
+        file's own units are used; the note says so).
+    """
+    if given is not None:
+        units_scale(given)
+    declared = declared_units(path) if not hasattr(path, "vertices") else None
+    if declared is None:
+        return (given or "mm"), None
+    note = None
+    if given is not None and given != declared:
+        note = f"{path} records its units ({declared}); {option} {given} applies only to meshes that do not"
+    return declared, note
 
 
 def canonical_order(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
@@ -150,16 +269,17 @@ def canonical_order(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     return trimesh.Trimesh(v[order], f, process=False)
 
 
-def _binary_ply_double(mesh: trimesh.Trimesh) -> bytes:
-    """Binary little-endian PLY with float64 vertices.
+def _binary_ply_double(mesh: trimesh.Trimesh, units: str | None = None) -> bytes:
+    """Binary little-endian PLY with float64 vertices (and the units in a comment, if given).
 
     trimesh's PLY writer stores float32 coordinates; a measuring tool keeps
     the vertices it computed (a volume to 1e-4 and S's vertices exactly).
     """
     v = np.ascontiguousarray(mesh.vertices, dtype="<f8")
     f = np.asarray(mesh.faces, dtype="<i4")
+    units_line = f"{_PLY_UNITS_COMMENT}{units}\n" if units else ""
     header = (
-        "ply\nformat binary_little_endian 1.0\ncomment vesselcgal\n"
+        f"ply\nformat binary_little_endian 1.0\ncomment vesselcgal\n{units_line}"
         f"element vertex {len(v)}\nproperty double x\nproperty double y\nproperty double z\n"
         f"element face {len(f)}\nproperty list uchar int vertex_indices\nend_header\n"
     ).encode()
@@ -169,19 +289,30 @@ def _binary_ply_double(mesh: trimesh.Trimesh) -> bytes:
     return header + v.tobytes() + faces.tobytes()
 
 
-def write_mesh(mesh: trimesh.Trimesh, path: str | os.PathLike, **export_kwargs: Any) -> Path:
+def write_mesh(mesh: trimesh.Trimesh, path: str | os.PathLike, *, overwrite: bool = True, units: str | None = None,
+               **export_kwargs: Any) -> Path:
     """Write a mesh by file extension (binary where the format allows), atomically.
 
     Vertices and faces are written in :func:`canonical_order`; PLY keeps float64
     coordinates (unless colours or other attributes ask for trimesh's writer).
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+    path : path-like
+        Output; the extension (one of :data:`MESH_FORMATS`) chooses the format.
+    overwrite : bool
+        Replace an existing file (else :class:`OutputExistsError`).
+    units : str, optional
+        Units of the coordinates, recorded in a plain PLY's header
+        (``comment units mm``; :func:`declared_units` reads it back).
     """
     path = Path(path)
+    check_output_format(path, option="output")
     ext = path.suffix.lower().lstrip(".")
-    if not ext:
-        raise BadInputError(f"output {path}: no file extension to choose a format from")
     plain = not export_kwargs and mesh.visual.kind is None
     if ext == "ply" and plain:
-        atomic_write_bytes(path, _binary_ply_double(canonical_order(mesh)))
+        atomic_write_bytes(path, _binary_ply_double(canonical_order(mesh), units), overwrite=overwrite)
         return path
     if plain:
         mesh = canonical_order(mesh)
@@ -193,12 +324,12 @@ def write_mesh(mesh: trimesh.Trimesh, path: str | os.PathLike, **export_kwargs: 
         raise BadInputError(f"output {path}: cannot write format {ext!r}: {exc}") from exc
     if isinstance(data, str):
         data = data.encode()
-    atomic_write_bytes(path, data)
+    atomic_write_bytes(path, data, overwrite=overwrite)
     return path
 
 
-def write_json(obj: Any, path: str | os.PathLike) -> Path:
-    """Write JSON (sorted keys, stable formatting) atomically."""
+def write_json(obj: Any, path: str | os.PathLike, *, overwrite: bool = True) -> Path:
+    """Write JSON (sorted keys, stable formatting) atomically (``overwrite``: see :func:`atomic_write_bytes`)."""
     path = Path(path)
-    atomic_write_bytes(path, (json.dumps(obj, indent=2, sort_keys=True) + "\n").encode())
+    atomic_write_bytes(path, (json.dumps(obj, indent=2, sort_keys=True) + "\n").encode(), overwrite=overwrite)
     return path

@@ -10,7 +10,7 @@ import numpy as np
 import trimesh
 
 from .volume import signed_volume
-from .errors import BadInputError, InfeasibleTargetError
+from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
 from .io import drop_stray_pieces, load_mesh, units_scale
 from .offset import steiner_offset
 from .solver import Iteration, solve_wall_offset, solve_with_surrogate
@@ -81,14 +81,18 @@ def available_memory_bytes() -> int:
     return 16 * 1024**3
 
 
-def check_memory_budget(bounds: np.ndarray, resolution: int, engine: str = "voxel") -> None:
-    """Refuse, before any work, a resolution whose grid would not fit in memory."""
+def check_memory_budget(bounds: np.ndarray, resolution: int, engine: str = "voxel", *,
+                        memory_bytes: int | None = None) -> None:
+    """Refuse, before any work, a resolution whose grid would not fit in memory.
+
+    ``memory_bytes``: the memory the reconstruction may use (default: what the machine has available).
+    """
     from .engines.voxel import PAD_CELLS
     from .grid import Grid
 
     grid = Grid.around(bounds[0], bounds[1], resolution, PAD_CELLS)
     need = grid.n_nodes * BYTES_PER_NODE[engine]
-    have = available_memory_bytes()
+    have = available_memory_bytes() if memory_bytes is None else int(memory_bytes)
     if need > 0.8 * have:
         raise BadInputError(
             f"resolution {resolution} needs a {grid.shape[0]}×{grid.shape[1]}×{grid.shape[2]} grid, about "
@@ -158,6 +162,79 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     return inputs, cleaning
 
 
+@dataclass(frozen=True)
+class CheckedInputs:
+    """Inputs that passed every check :func:`reconstruct` makes before any work.
+
+    Attributes
+    ----------
+    inputs : VesselInputs
+        S, I, E cleaned, in millimetres with +z up.
+    cleaning : list of str
+        Every change made to the inputs.
+    target_cm3 : float
+        V_t.
+    hull_cm3 : float
+        Volume enclosed by the capped shell (V_t is below it).
+    """
+
+    inputs: Any
+    cleaning: list
+    target_cm3: float
+    hull_cm3: float
+
+
+def check_inputs(
+    shell: Any,
+    inner: Any = None,
+    exterior: Any = None,
+    *,
+    target_volume_cm3: float | None = None,
+    weight_g: float | None = None,
+    density_g_cm3: float | None = None,
+    resolution: int = 300,
+    epsilon: float = 1e-4,
+    engine: str = "cgal",
+    units: str = "mm",
+    up: str = "+z",
+    memory_bytes: int | None = None,
+) -> CheckedInputs:
+    """Every check :func:`reconstruct` makes before any work (no field, no mesh is built).
+
+    Options, the target, the meshes (read, cleaned, analysed), the target
+    against the volume the shell encloses and the grid against the memory.
+    ``vesselcgal batch`` runs it on every row before it starts.
+
+    Parameters
+    ----------
+    shell, inner, exterior, target_volume_cm3, weight_g, density_g_cm3, resolution, epsilon, engine, units, up
+        As for :func:`reconstruct`.
+    memory_bytes : int, optional
+        Memory the reconstruction may use (default: what the machine has available).
+
+    Returns
+    -------
+    CheckedInputs
+
+    Raises
+    ------
+    BadInputError, InfeasibleTargetError
+        Naming the input at fault.
+    """
+    check_options(engine, resolution, epsilon)
+    vt = target_volume(target_volume_cm3, weight_g, density_g_cm3)
+    units_scale(units)
+    inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up)
+    hull_cm3 = signed_volume(inputs.shell_hull) / 1000.0
+    if vt >= hull_cm3:
+        raise InfeasibleTargetError(
+            f"target {vt:.4g} cm³ exceeds the volume enclosed by the shell, {hull_cm3:.4g} cm³ "
+            f"(by {vt - hull_cm3:.4g} cm³) — are the units {units}?"
+        )
+    check_memory_budget(inputs.shell.bounds, int(resolution), engine, memory_bytes=memory_bytes)
+    return CheckedInputs(inputs, cleaning, vt, hull_cm3)
+
+
 def make_engine(engine: str, inputs, resolution: int):
     """The engine named ``engine`` with its k-independent work done."""
     if engine == "voxel":
@@ -198,6 +275,25 @@ def result_geometry(mesh: trimesh.Trimesh, inputs) -> dict:
     }
 
 
+def intersecting_faces_from_shell(mesh: trimesh.Trimesh, shell: trimesh.Trimesh, *, limit: int = 1000) -> int:
+    """How many of ``mesh``'s self-intersecting faces are triangles of the shell S (all three corners S's vertices).
+
+    The output keeps S's triangles unchanged, so these are S's own defects, not the reconstruction's.
+    """
+    from scipy.spatial import cKDTree
+
+    from ._native_loader import load_native
+
+    pairs = load_native().self_intersections(np.asarray(mesh.vertices, dtype=np.float64),
+                                             np.asarray(mesh.faces, dtype=np.int64), limit)
+    faces = np.unique(pairs)
+    if len(faces) == 0:
+        return 0
+    corners = np.asarray(mesh.vertices)[np.asarray(mesh.faces)[faces]].reshape(-1, 3)
+    dist, _ = cKDTree(np.asarray(shell.vertices)).query(corners)
+    return int(np.all((dist <= 1e-9).reshape(-1, 3), axis=1).sum())
+
+
 def reconstruct(
     shell: Any,
     inner: Any = None,
@@ -213,6 +309,7 @@ def reconstruct(
     up: str = "+z",
     max_iterations: int = 30,
     on_iteration: Callable[[Iteration], None] | None = None,
+    check: bool = False,
 ) -> Result:
     """Reconstruct the inner surface of a vessel so that its material volume is V_t.
 
@@ -232,9 +329,20 @@ def reconstruct(
         Relative volume tolerance ε.
     engine : {"voxel", "cgal"}
     units : {"mm", "cm", "m", "in"}
-        Units of the input meshes; the output keeps them.
+        Units of the input meshes; ``Result.mesh`` keeps them (the command line
+        writes millimetres).
     up : str
         Up axis of the inputs, e.g. "+z" or "-y".
+    max_iterations : int
+        Most full builds of the voxel engine's solver (regula falsi). The cgal
+        engine solves on its surrogate and needs 2–3 full builds (at most 5).
+    on_iteration : callable, optional
+        Called with each full build's :class:`vesselcgal.solver.Iteration`
+        (``k_mm``, ``volume_cm3``, ``delta``, ``seconds``) as it finishes.
+    check : bool
+        False (default): a result that did not converge or failed its validity
+        checks is returned, with ``converged`` / ``valid`` False in its report.
+        True: raise instead (the result is kept in the exception's ``result``).
 
     Returns
     -------
@@ -244,29 +352,30 @@ def reconstruct(
     ------
     BadInputError, InfeasibleTargetError
         Unusable inputs; nothing is computed.
+    NotConvergedError
+        Only with ``check=True``: the solver did not reach ε.
+    InvalidOutputError
+        Only with ``check=True``: the mesh failed a validity check (closed,
+        manifold, one piece, no self-intersections); the message names it.
     """
     from . import capacity as capacity_mod
-    from .checks import mesh_checks
-    from ._native_loader import load_native
+    from .checks import mesh_checks, self_intersecting_faces
 
     t_start = time.perf_counter()
-    check_options(engine, resolution, epsilon)
-    vt = target_volume(target_volume_cm3, weight_g, density_g_cm3)
+    if max_iterations < 1:
+        raise BadInputError(f"max_iterations must be at least 1, got {max_iterations!r}")
     scale = units_scale(units)
     rotation = capacity_mod.up_axis_rotation(up)
 
     timings: dict[str, float] = {}
     t = time.perf_counter()
-    inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up)
-    hull_cm3 = signed_volume(inputs.shell_hull) / 1000.0
-    if vt >= hull_cm3:
-        raise InfeasibleTargetError(
-            f"target {vt:.4g} cm³ exceeds the volume enclosed by the shell, {hull_cm3:.4g} cm³ "
-            f"(by {vt - hull_cm3:.4g} cm³) — are the units {units}?"
-        )
+    checked = check_inputs(
+        shell, inner, exterior, target_volume_cm3=target_volume_cm3, weight_g=weight_g, density_g_cm3=density_g_cm3,
+        resolution=resolution, epsilon=epsilon, engine=engine, units=units, up=up,
+    )
+    inputs, cleaning, vt, hull_cm3 = checked.inputs, checked.cleaning, checked.target_cm3, checked.hull_cm3
     timings["load"] = time.perf_counter() - t
 
-    check_memory_budget(inputs.shell.bounds, int(resolution), engine)
     eng = make_engine(engine, inputs, int(resolution))
     h = eng.grid.spacing
     builds: dict[float, Any] = {}
@@ -297,11 +406,9 @@ def reconstruct(
     if checks.get("self_intersecting_faces") == 0 and getattr(eng, "connect_method", "") == "cgal-corefinement":
         checks["input_shell_self_intersecting_faces"] = 0
     else:
-        try:
-            shell_pairs = load_native().self_intersections(inputs.shell.vertices, inputs.shell.faces, 1000)
-            checks["input_shell_self_intersecting_faces"] = int(len(np.unique(shell_pairs))) if len(shell_pairs) else 0
-        except ValueError:
-            checks["input_shell_self_intersecting_faces"] = -1
+        checks["input_shell_self_intersecting_faces"] = self_intersecting_faces(inputs.shell.vertices, inputs.shell.faces)[0]
+    if checks.get("self_intersecting_faces", 0) > 0:
+        checks["self_intersecting_faces_from_shell"] = intersecting_faces_from_shell(mesh, inputs.shell)
     timings["checks"] = time.perf_counter() - t
     t = time.perf_counter()
     capacity = None
@@ -347,4 +454,13 @@ def reconstruct(
     # Back to the caller's frame and units.
     out = mesh.copy()
     out.vertices = (np.asarray(out.vertices) @ rotation) / scale
-    return Result(out, report)
+    result = Result(out, report)
+    if check:
+        from .report import failed_checks
+
+        failed = failed_checks(report)
+        if not report["converged"]:
+            raise NotConvergedError("reconstruction " + "; ".join(failed), result)
+        if not report["valid"]:
+            raise InvalidOutputError("reconstruction is invalid: " + "; ".join(failed), result)
+    return result

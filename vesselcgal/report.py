@@ -73,3 +73,57 @@ def strip_timings(report: dict) -> dict:
     out = {k: v for k, v in report.items() if k not in ("timings_s", "total_s")}
     out["iterations"] = [{k: v for k, v in it.items() if k != "seconds"} for it in report["iterations"]]
     return out
+
+
+def failed_checks(report: dict) -> list[str]:
+    """What makes a reconstruction not ok, one phrase per failed check (empty when it is ok).
+
+    Says whether self-intersections come from the input shell S: the output
+    keeps S's triangles unchanged, so a self-intersecting S shows up in it
+    (``checks.self_intersecting_faces_from_shell`` counts those faces,
+    ``checks.input_shell_self_intersecting_faces`` S's own).
+
+    Parameters
+    ----------
+    report : dict
+        A reconstruction report (``converged``, ``solver_reason``, ``relative_error``,
+        ``epsilon``, ``checks``).
+
+    Returns
+    -------
+    list of str
+        E.g. ``["not converged (max_iterations; δ = +2.1e-03, ε = 1e-04)",
+        "3 self-intersecting faces, all from the input shell S"]``.
+    """
+    out: list[str] = []
+    if not report.get("converged", True):
+        out.append(f"not converged ({report.get('solver_reason', '?')}; δ = {report.get('relative_error', float('nan')):+.1e}, "
+                   f"ε = {report.get('epsilon', float('nan')):g})")
+    checks = report.get("checks", {})
+    if report.get("valid", True) and checks.get("valid", True):
+        return out
+    if not checks.get("closed", True):
+        out.append(f"not closed ({checks.get('open_edges', '?')} open edges)")
+    elif not checks.get("manifold", True):
+        out.append(f"not a 2-manifold ({checks.get('manifold_status', 'manifold3d refused it')})")
+    if checks.get("components", 1) > 1:
+        out.append(f"{checks['components']} separate pieces instead of one")
+    n = checks.get("self_intersecting_faces", 0)
+    if n > 0:
+        from_shell = checks.get("self_intersecting_faces_from_shell")
+        shell_own = checks.get("input_shell_self_intersecting_faces", 0)
+        text = f"{n} self-intersecting faces"
+        if from_shell is not None:
+            text += (", all from the input shell S" if from_shell == n else
+                     f", {from_shell} of them from the input shell S" if from_shell > 0 else
+                     ", none from the input shell S")
+        if shell_own and shell_own > 0:
+            text += f" (S itself has {shell_own}: repair S; `vesselcgal check --open S` finds them)"
+        out.append(text)
+    elif n < 0:
+        out.append("self-intersections " + checks.get("self_intersections_not_tested", "not tested"))
+    if checks.get("closed") and checks.get("manifold") and checks.get("volume_mm3", 1.0) <= 0:
+        out.append(f"volume {checks.get('volume_mm3')} mm³ is not positive (inside out?)")
+    if not out:
+        out.append("result mesh failed its checks")
+    return out

@@ -186,7 +186,7 @@ class SensitivityResult:
             "timings_s": {k: float(v) for k, v in sorted(self.timings.items())},
         }
 
-    def write_csv(self, path: str | Path) -> Path:
+    def write_csv(self, path: str | Path, *, overwrite: bool = True) -> Path:
         """Write the rows as CSV (columns :data:`CSV_COLUMNS`), atomically.
 
         Parameters
@@ -222,7 +222,7 @@ class SensitivityResult:
                 ]
             )
         path = Path(path)
-        atomic_write_bytes(path, buf.getvalue().encode())
+        atomic_write_bytes(path, buf.getvalue().encode(), overwrite=overwrite)
         return path
 
 
@@ -505,7 +505,8 @@ def density_sensitivity(
     )
 
 
-def plot_sensitivity(result: SensitivityResult, path: str | Path, *, title: str | None = None) -> Path:
+def plot_sensitivity(result: SensitivityResult, path: str | Path, *, title: str | None = None,
+                     overwrite: bool = True) -> Path:
     """Plot capacity against density (PNG, headless).
 
     Parameters
@@ -565,5 +566,5 @@ def plot_sensitivity(result: SensitivityResult, path: str | Path, *, title: str 
     finally:
         plt.close(fig)
     path = Path(path)
-    atomic_write_bytes(path, buf.getvalue())
+    atomic_write_bytes(path, buf.getvalue(), overwrite=overwrite)
     return path

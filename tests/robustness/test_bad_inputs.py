@@ -33,7 +33,7 @@ def expect_bad(capsys, tmp_path, args, needle):
     err = capsys.readouterr().err
     assert rc == 2, err
     assert needle in err
-    assert not out.exists() and not out.with_suffix(".json").exists()
+    assert not out.exists() and not out.with_name(out.name + ".json").exists()
 
 
 def test_corrupt_file(files, capsys):

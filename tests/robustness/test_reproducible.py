@@ -36,7 +36,7 @@ def test_same_bytes_for_one_and_two_threads(inputs):
     a = run(paths, target, d / "one.ply", 1)
     b = run(paths, target, d / "two.ply", 2)
     c = run(paths, target, d / "again.ply", 2)
-    reports = [strip_timings(json.loads((d / f"{n}.json").read_text())) for n in ("one", "two", "again")]
+    reports = [strip_timings(json.loads((d / f"{n}.ply.json").read_text())) for n in ("one", "two", "again")]
     for r in reports:
         r.pop("filling_curve_csv")  # named after the output
     assert reports[0] == reports[1] == reports[2]

@@ -8,6 +8,8 @@ times the ``--units`` scale).
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from ..errors import BadInputError
 from .common import EXIT_OK
 
@@ -26,7 +28,8 @@ def register(sub) -> None:
     c = sub.add_parser("capacity", help="filling capacity of a closed vessel mesh")
     c.add_argument("mesh", help="closed vessel mesh: a reconstruction or a complete scan")
     c.add_argument("--up", default="+z", help="up axis of the mesh, e.g. --up=-y (default +z)")
-    c.add_argument("--units", default="mm", help="units of the mesh: mm, cm, m, in (default mm)")
+    c.add_argument("--units", help="units of the mesh: mm, cm, m, in (default: the units a vesselcgal PLY records, "
+                   "else mm)")
     c.add_argument("--levels", default="0.25,0.5,0.75,1.0", help="fractions of the inner height, floor to fill plane")
     c.add_argument("--heights", help="absolute fill heights in mm along the up axis, e.g. 20,40")
     c.add_argument("--curve-points", type=int, default=64,
@@ -36,13 +39,16 @@ def register(sub) -> None:
                    "w/ρ_solid: also report C − φ/(1−φ)·V_solid")
     c.add_argument("--json", help="write the measurements as JSON")
     c.add_argument("--curve", help="write the filling curve as CSV (height_mm, volume_ml)")
+    c.add_argument("--force", action="store_true", help="overwrite existing --json / --curve files")
     c.set_defaults(run=run)
 
 
 def run(args) -> int:
     from ..capacity import DEFAULT_REL_TOL, capacity_at, measure_capacity, prepare_vessel, to_z_up
     from ..density import porosity_corrected_capacity
-    from ..io import load_mesh, units_scale, write_json
+    import sys
+
+    from ..io import load_mesh, mesh_units, refuse_existing, units_scale, write_json
 
     levels = _numbers(args.levels, "--levels")
     heights = _numbers(args.heights, "--heights") if args.heights else ()
@@ -50,7 +56,14 @@ def run(args) -> int:
         raise BadInputError(f"--curve-points must be at least {MIN_CURVE_POINTS}, got {args.curve_points}")
     if args.porosity is not None and not (0.0 <= args.porosity < 1.0):
         raise BadInputError(f"--porosity must be a fraction in [0, 1) (e.g. 0.05 for 5 %), got {args.porosity!r}")
-    scale = units_scale(args.units)
+    outputs = [p for p in (args.json, args.curve) if p]
+    if args.json and args.curve and Path(args.json).resolve() == Path(args.curve).resolve():
+        raise BadInputError(f"--json and --curve name the same file {args.json}")
+    refuse_existing(outputs, force=args.force)
+    units, note = mesh_units(args.mesh, args.units)
+    if note:
+        print(f"note: {note}", file=sys.stderr)
+    scale = units_scale(units)
     mesh = load_mesh(args.mesh, what="vessel mesh")
     mesh.vertices = mesh.vertices * scale
     mesh = to_z_up(mesh, args.up)
@@ -79,7 +92,7 @@ def run(args) -> int:
         print(f"  fill height {r['height_mm']:8.2f} mm: {r['ml']:10.3f} ml")
 
     out = res.to_dict()
-    out.update(mesh=str(args.mesh), units=args.units, up=args.up, material_volume_cm3=material_cm3, heights=rows)
+    out.update(mesh=str(args.mesh), units=units, up=args.up, material_volume_cm3=material_cm3, heights=rows)
     if args.porosity is not None:
         corrected = porosity_corrected_capacity(res.capacity_ml, material_cm3, args.porosity)
         print(f"porosity φ = {args.porosity:g}: corrected capacity {corrected:.3f} ml "
@@ -87,7 +100,7 @@ def run(args) -> int:
         out.update(porosity=float(args.porosity), capacity_raw_ml=float(res.capacity_ml),
                    capacity_porosity_corrected_ml=float(corrected))
     if args.json:
-        write_json(out, args.json)
+        write_json(out, args.json, overwrite=args.force)
     if args.curve:
-        res.write_curve_csv(args.curve)
+        res.write_curve_csv(args.curve, overwrite=args.force)
     return EXIT_OK

@@ -15,16 +15,20 @@ def register(sub) -> None:
     c.add_argument("a", metavar="A", help="reference vessel (closed mesh)")
     c.add_argument("b", metavar="B", help="vessel compared with A (closed mesh, same frame)")
     c.add_argument("--up", default="+z", help="up axis of both meshes, e.g. --up=-y (default +z)")
-    c.add_argument("--units", default="mm", help="units of both meshes: mm, cm, m, in (default mm)")
+    c.add_argument("--units", help="units of both meshes: mm, cm, m, in (default: the units a vesselcgal PLY records, "
+                   "else mm; a mesh that records its units is read in those)")
     c.add_argument("--levels", default="0.25,0.5,0.75,0.9", help="fractions of the inner height to compare")
-    c.add_argument("--samples", type=int, default=20000, help="surface samples per mesh (default 20000)")
+    c.add_argument("--samples", type=int, default=20000, help="surface samples per mesh, at least 100 (default 20000)")
     c.add_argument("--json", help="write the comparison as JSON")
+    c.add_argument("--force", action="store_true", help="overwrite an existing --json file")
     c.set_defaults(run=run)
 
 
 def run(args) -> int:
     from ..compare import compare_vessels
-    from ..io import write_json
+    import sys
+
+    from ..io import load_mesh, mesh_units, refuse_existing, units_scale, write_json
 
     try:
         levels = tuple(float(x) for x in args.levels.split(",") if x.strip())
@@ -32,7 +36,18 @@ def run(args) -> int:
         raise BadInputError(f"--levels must be comma-separated fractions, got {args.levels!r}") from None
     if args.samples < 100:
         raise BadInputError(f"--samples must be at least 100, got {args.samples}")
-    res = compare_vessels(args.a, args.b, units=args.units, up=args.up, levels=levels, n_samples=args.samples)
+    refuse_existing([args.json] if args.json else [], force=args.force)
+    (units_a, note_a), (units_b, note_b) = mesh_units(args.a, args.units), mesh_units(args.b, args.units)
+    for note in (note_a, note_b):
+        if note:
+            print(f"note: {note}", file=sys.stderr)
+    a, b, units = args.a, args.b, units_a
+    if units_a != units_b:
+        # Each mesh in its own units: both brought to millimetres here.
+        a, b = (load_mesh(m, what=w) for m, w in ((args.a, "mesh A"), (args.b, "mesh B")))
+        a.vertices, b.vertices, units = a.vertices * units_scale(units_a), b.vertices * units_scale(units_b), "mm"
+    res = compare_vessels(a, b, units=units, up=args.up, levels=levels, n_samples=args.samples,
+                          names=(str(args.a), str(args.b)))
     ca, cb = res.capacity_a, res.capacity_b
 
     def row(name: str, a: float, b: float, unit: str, fmt: str = ".3f") -> None:
@@ -53,6 +68,6 @@ def run(args) -> int:
         print(f"{name:30s} {d.mean_mm:12.4f} {d.p95_mm:12.4f} {d.max_mm:12.4f}")
     if args.json:
         out = res.to_dict()
-        out["units"], out["up"] = args.units, args.up
-        write_json(out, args.json)
+        out["units"], out["up"] = ({"a": units_a, "b": units_b} if units_a != units_b else units_a), args.up
+        write_json(out, args.json, overwrite=args.force)
     return EXIT_OK

@@ -12,18 +12,28 @@ def register(sub) -> None:
         description="ρ = w / V per scan (V: exact volume of the closed scan), with mean and sample std.",
     )
     d.add_argument("scans", nargs="+", metavar="SCAN:WEIGHT_G", help="closed scan and its weight in g, e.g. mug.ply:412.5")
-    d.add_argument("--units", default="mm", help="units of the scans: mm, cm, m, in (default mm)")
+    d.add_argument("--units", help="units of the scans: mm, cm, m, in (default: the units a vesselcgal PLY records, else mm)")
     d.add_argument("--json", help="write the densities as JSON")
+    d.add_argument("--force", action="store_true", help="overwrite an existing --json file")
     d.set_defaults(run=run)
 
 
 def run(args) -> int:
     from ..density import density_from_scan, parse_scan_weight, summarize_densities
-    from ..io import units_scale, write_json
+    import sys
 
-    units_scale(args.units)  # fail on bad units before reading any mesh
+    from ..io import mesh_units, refuse_existing, units_scale, write_json
+
+    if args.units is not None:
+        units_scale(args.units)  # fail on bad units before reading any mesh
+    refuse_existing([args.json] if args.json else [], force=args.force)
     pairs = [parse_scan_weight(text) for text in args.scans]
-    summary = summarize_densities(density_from_scan(path, w, units=args.units) for path, w in pairs)
+    units = {}
+    for path, _ in pairs:
+        units[path], note = mesh_units(path, args.units)
+        if note:
+            print(f"note: {note}", file=sys.stderr)
+    summary = summarize_densities(density_from_scan(path, w, units=units[path]) for path, w in pairs)
     width = max(12, *(len(m.name) for m in summary.measurements))
     print(f"{'scan':<{width}s} {'weight g':>10s} {'volume cm³':>11s} {'ρ g/cm³':>9s}")
     for m in summary.measurements:
@@ -34,6 +44,6 @@ def run(args) -> int:
         print(f"density: {summary.mean_g_cm3:.4f} ± {summary.std_g_cm3:.4f} g/cm³ (mean ± sample std, n = {summary.n})")
     if args.json:
         out = summary.to_dict()
-        out["units"] = args.units
-        write_json(out, args.json)
+        out["units"] = sorted(set(units.values()))[0] if len(set(units.values())) == 1 else units
+        write_json(out, args.json, overwrite=args.force)
     return EXIT_OK

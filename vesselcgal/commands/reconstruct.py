@@ -6,11 +6,19 @@ import sys
 from pathlib import Path
 
 from ..errors import BadInputError
+from ..formats import COLOURED_FORMATS, MESH_FORMATS
 from .common import EXIT_NOT_CONVERGED, EXIT_OK, add_reconstruction_options, iteration_printer, positive_float
 
 
 def register(sub) -> None:
-    r = sub.add_parser("reconstruct", help="reconstruct a vessel to a target material volume")
+    r = sub.add_parser(
+        "reconstruct",
+        help="reconstruct a vessel to a target material volume",
+        description="Writes OUT (in millimetres, whatever --units), the report (default OUT.json, e.g. v.ply.json) "
+        "and the filling curve beside the report (<report without .json>_filling_curve.csv). Exit status: 0 converged "
+        "and valid; 3 not converged or invalid (the outputs are written, the message says which check failed); "
+        "2 bad input or an existing output without --force (nothing written).",
+    )
     r.add_argument("--shell", required=True, help="outer shell S, open at the mouth (any format trimesh reads)")
     r.add_argument("--inner", help="known inner patches I, normals into the cavity")
     r.add_argument("--exterior", help="exterior E: S without solid parts (default: S)")
@@ -19,8 +27,8 @@ def register(sub) -> None:
     tgt.add_argument("--density", type=positive_float, help="material density in g/cm³")
     tgt.add_argument("--target-volume", type=positive_float, help="material volume in cm³")
     add_reconstruction_options(r)
-    r.add_argument("--out", required=True, help="output mesh (format by extension: .ply .stl .obj .off .glb .3mf)")
-    r.add_argument("--report", help="report JSON (default: OUT with .json)")
+    r.add_argument("--out", required=True, help=f"output mesh, in mm (format by extension: {extensions(MESH_FORMATS)})")
+    r.add_argument("--report", help="report JSON (default: OUT.json, e.g. vessel.ply.json)")
     r.add_argument("--force", action="store_true", help="overwrite existing output files")
     add_output_options(r)
     r.set_defaults(run=run)
@@ -28,36 +36,107 @@ def register(sub) -> None:
 
 def add_output_options(r) -> None:
     """Options for what is written besides the mesh and the report."""
-    r.add_argument("--figures", metavar="DIR", help="write PNG figures (cross-section, convergence, filling curve) to DIR")
-    r.add_argument("--coloured", metavar="PATH", help="also write a coloured mesh (.ply/.glb): inner red, shell yellow, I blue")
+    r.add_argument("--figures", metavar="DIR", help="write PNG figures (cross-section, convergence, filling curve) "
+                   "and coloured.ply to DIR")
+    r.add_argument("--coloured", metavar="PATH", help="also write a coloured mesh "
+                   f"({extensions(COLOURED_FORMATS)}): inner red, shell yellow, I blue")
     r.add_argument("--porosity", type=float, default=None, help="pore fraction of the material: also report the corrected capacity")
+
+
+def extensions(formats) -> str:
+    return " ".join("." + f for f in formats)
+
+
+def default_report_path(out: Path) -> Path:
+    """The report beside the mesh, its whole name plus ``.json`` (``v.ply`` → ``v.ply.json``).
+
+    Keeping the mesh's extension in the name means outputs of other formats
+    (``v.stl``, ``v.obj``) never share a report.
+    """
+    return out.with_name(out.name + ".json")
+
+
+def filling_curve_path(report_path: Path) -> Path:
+    """The filling-curve CSV written beside the report (``v.ply.json`` → ``v.ply_filling_curve.csv``)."""
+    return report_path.with_name(report_path.stem + "_filling_curve.csv")
 
 
 def run(args) -> int:
     out = Path(args.out)
-    report = Path(args.report) if args.report else out.with_suffix(".json")
+    report = Path(args.report) if args.report else default_report_path(out)
     return reconstruct_to_files(args, out, report, args.force)
 
 
-def write_curve(curve: list, path: Path) -> None:
+def write_curve(curve: list, path: Path, *, overwrite: bool = True) -> None:
     """Write [[height_mm, ml], ...] as CSV, atomically."""
     from ..io import atomic_write_bytes
 
     text = "height_mm,volume_ml\n" + "".join(f"{h:.6f},{v:.6f}\n" for h, v in curve)
-    atomic_write_bytes(path, text.encode())
+    atomic_write_bytes(path, text.encode(), overwrite=overwrite)
+
+
+def planned_outputs(args, out: Path, report_path: Path) -> list[Path]:
+    """Every file a reconstruction with these options writes; checked before any work.
+
+    Raises
+    ------
+    BadInputError
+        An unsupported format (``--out v.xyz``, ``--coloured c.stl``) or one
+        file named for two outputs.
+    """
+    from ..figures import figure_paths
+    from ..io import check_output_format
+
+    check_output_format(out, option="--out")
+    paths = [out, report_path, filling_curve_path(report_path)]
+    coloured = getattr(args, "coloured", None)
+    if coloured:
+        ext = Path(coloured).suffix.lower().lstrip(".")
+        check_output_format(coloured, option="--coloured", formats=COLOURED_FORMATS,
+                            why=" keeps no colours" if ext in MESH_FORMATS else "")
+        paths.append(Path(coloured))
+    if getattr(args, "figures", None):
+        fig_dir = Path(args.figures)
+        if fig_dir.exists() and not fig_dir.is_dir():
+            raise BadInputError(f"--figures {fig_dir} exists and is not a directory")
+        paths += figure_paths(fig_dir)
+    seen: dict[Path, Path] = {}
+    for p in paths:
+        key = p.resolve()
+        if key in seen:
+            raise BadInputError(f"{p} is named for two outputs; give each output its own file")
+        seen[key] = p
+    return paths
+
+
+def _in_mm(source, what: str, scale: float):
+    """A mesh (path or object) in millimetres; unchanged when it already is."""
+    if source is None or scale == 1.0:
+        return source
+    from ..io import load_mesh
+
+    m = load_mesh(source, what=what)
+    m.vertices = m.vertices * scale
+    return m
 
 
 def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int:
-    """Reconstruct with the options in ``args`` and write the mesh and the report."""
-    from ..io import write_json, write_mesh
+    """Reconstruct with the options in ``args`` and write the mesh, the report and the other outputs.
+
+    Every output is checked before any work (format, existence without
+    ``force``), and written without replacing an existing file unless
+    ``force`` (race-free: of two runs with the same outputs only one writes).
+    Meshes are written in millimetres.
+    """
+    from ..io import refuse_existing, units_scale, write_json, write_mesh
     from ..pipeline import reconstruct
+    from ..report import failed_checks
 
     porosity = getattr(args, "porosity", None)
     if porosity is not None and not 0 <= porosity < 1:
         raise BadInputError(f"--porosity must be a fraction in [0, 1), got {porosity}")
-    for path in (out, report_path):
-        if path.exists() and not force:
-            raise BadInputError(f"{path} exists; pass --force to overwrite it")
+    scale = units_scale(args.units)
+    refuse_existing(planned_outputs(args, out, report_path), force=force)
     if not args.quiet:
         print(f"reconstructing {args.shell} (engine {args.engine}, r = {args.resolution})", file=sys.stderr)
     result = reconstruct(
@@ -82,22 +161,30 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
 
         rep["porosity"] = porosity
         rep["capacity_porosity_corrected_ml"] = porosity_corrected_capacity(rep["capacity_ml"], rep["material_volume_cm3"], porosity)
-    write_mesh(result.mesh, out)
+    # Files are in millimetres whatever the input units (PLY says so in its header), so measuring them needs no --units.
+    mesh_mm = result.mesh.copy()
+    mesh_mm.vertices = mesh_mm.vertices * scale
+    rep["output_units"] = "mm"
+    # The mesh first: if another run wrote the same --out meanwhile, stop before writing anything else.
+    write_mesh(mesh_mm, out, overwrite=force, units="mm")
+    shell_mm = inner_mm = None
+    if getattr(args, "coloured", None) or getattr(args, "figures", None):
+        shell_mm, inner_mm = _in_mm(args.shell, "shell S", scale), _in_mm(args.inner, "inner I", scale)
     if getattr(args, "coloured", None):
         from ..figures import color_by_origin, write_coloured_mesh
 
-        write_coloured_mesh(color_by_origin(result.mesh, args.shell, args.inner), args.coloured)
+        write_coloured_mesh(color_by_origin(mesh_mm, shell_mm, inner_mm), args.coloured, overwrite=force)
     if getattr(args, "figures", None):
         from ..figures import write_figures
 
-        written = write_figures(result.mesh, rep, args.shell, args.inner, args.figures)
+        written = write_figures(mesh_mm, rep, shell_mm, inner_mm, args.figures, units="mm", overwrite=force)
         rep["figures"] = [str(p) for p in (written.values() if isinstance(written, dict) else written)]
     if rep.get("capacity") is not None:
         # The filling curve as its own file beside the report, for spreadsheets.
-        curve_path = report_path.with_name(report_path.stem + "_filling_curve.csv")
-        write_curve(rep["capacity"]["filling_curve"], curve_path)
+        curve_path = filling_curve_path(report_path)
+        write_curve(rep["capacity"]["filling_curve"], curve_path, overwrite=force)
         rep["filling_curve_csv"] = str(curve_path)
-    write_json(rep, report_path)
+    write_json(rep, report_path, overwrite=force)
     cap = rep.get("capacity_ml")
     cap_text = f"capacity {cap:.2f} ml" if cap is not None else "capacity n/a"
     print(
@@ -108,8 +195,7 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     if "capacity_porosity_corrected_ml" in rep:
         print(f"capacity corrected for porosity {porosity:.3f}: {rep['capacity_porosity_corrected_ml']:.2f} ml")
     if not rep["converged"] or not rep["valid"]:
-        why = [] if rep["converged"] else [f"not converged ({rep['solver_reason']})"]
-        why += [] if rep["valid"] else ["result mesh failed its checks"]
-        print("WARNING: " + "; ".join(why), file=sys.stderr)
+        print("WARNING: " + "; ".join(failed_checks(rep)) + f" (the mesh and the report are written: {out}, {report_path})",
+              file=sys.stderr)
         return EXIT_NOT_CONVERGED
     return EXIT_OK
