@@ -14,8 +14,11 @@ Each vessel is one Dask task.  Its outputs ``OUT/<id>/vessel.ply`` and
 ``OUT/<id>/report.json`` are written atomically by the submitting process, the
 report last: a vessel counts as done once its report exists and records the
 same ``input_sha256`` (SHA-256 over the input files' bytes and the row's
-effective parameters).  A re-run skips done vessels and computes the others, so
-a batch may be killed at any moment and re-run.  A vessel that fails records
+effective parameters).  A re-run skips done vessels and computes the others
+(those not done, failed, or made from other inputs or parameters, which are
+replaced), so a batch may be killed at any moment and re-run; SIGINT and
+SIGTERM shut the local cluster down first.  Before anything runs, every
+vessel to compute is checked as ``vesselcgal reconstruct`` checks its inputs.  A vessel that fails records
 ``OUT/<id>/error.json`` and is retried on the next run.  At the end,
 ``OUT/summary.csv`` and ``OUT/summary.png`` describe the whole collection.
 
@@ -26,20 +29,24 @@ the outputs are written only where the batch is started.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import hashlib
 import io as _stdio
 import json
+import logging
 import math
 import os
 import re
+import signal
 import sys
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Iterator, Sequence
 
-from .errors import BadInputError
+from .errors import BadInputError, VesselError
 from .io import UNITS_TO_MM, atomic_write_bytes, write_json, write_mesh
 
 __all__ = [
@@ -50,7 +57,9 @@ __all__ = [
     "load_manifest",
     "input_sha256",
     "run_batch",
+    "check_items",
     "default_workers",
+    "BatchInterrupted",
 ]
 
 #: Columns a manifest may have (case-insensitive); ``id`` and ``shell`` are required.
@@ -160,6 +169,9 @@ class BatchSummary:
         Wall time of the run.
     computed : list of str
         Ids computed in this run (the others were skipped).
+    changed : list of str
+        Ids whose earlier outputs were made from other inputs or parameters:
+        computed again in this run, their outputs replaced.
     """
 
     rows: list[dict]
@@ -168,6 +180,7 @@ class BatchSummary:
     png_path: Path | None
     wall_s: float
     computed: list[str] = field(default_factory=list)
+    changed: list[str] = field(default_factory=list)
     _not_ok: set[str] = field(default_factory=set, repr=False)
 
     @property
@@ -574,36 +587,111 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def _reporter(total: int, progress: bool) -> tuple[Callable[[dict], None], Callable[[], None]]:
-    """(update(row), close()) of a progress bar (tqdm if installed) or one line per vessel."""
-    if not progress or total == 0:
-        return (lambda row: None), (lambda: None)
-    try:
-        from tqdm import tqdm  # optional
-    except ImportError:
-        tqdm = None
-    if tqdm is not None:
-        bar = tqdm(total=total, unit="vessel", file=sys.stderr)
+def _row_text(row: dict) -> str:
+    """One vessel's outcome in a line: status, k, δ, capacity (or the error) and seconds."""
+    if row["status"] == "error":
+        what = row["error"]
+    else:
+        cap, k, rel = row["capacity_ml"], row["k_mm"], row["relative_error"]
+        what = ", ".join(t for t in (
+            f"k = {k:.3f} mm" if k is not None else "",
+            f"δ = {rel:+.1e}" if rel is not None else "",
+            f"capacity {'n/a' if cap is None else f'{cap:.2f} ml'}",
+        ) if t)
+    seconds = row["seconds"]
+    return what + (f"; {seconds:.1f} s" if isinstance(seconds, (int, float)) and math.isfinite(seconds) else "")
 
-        def update(row: dict) -> None:
-            bar.set_postfix_str(f"{row['id']}: {row['status']}")
-            bar.update(1)
 
-        return update, bar.close
-    done = [0]
+class _Progress:
+    """The batch's progress on stderr: a tqdm bar (vessels done of those to compute, running, failed,
+    elapsed and the estimate left) and one line per vessel, skipped ones included.
 
-    def update(row: dict) -> None:
-        done[0] += 1
+    Disabled (``enabled=False``), every method does nothing.
+    """
+
+    def __init__(self, total: int, enabled: bool) -> None:
+        self.enabled = enabled
+        self.running = 0
+        self.failed = 0
+        self.bar = None
+        if enabled:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, unit="vessel", desc="vessels", file=sys.stderr, dynamic_ncols=True,
+                            bar_format="{desc}: {n_fmt}/{total_fmt} done |{bar:20}| [{elapsed}<{remaining}]{postfix}")
+
+    def line(self, text: str) -> None:
+        if self.bar is not None:
+            self.bar.write(text, file=sys.stderr)
+
+    def stage(self, text: str) -> None:
+        """What the batch is doing before any vessel runs (checking inputs, starting the cluster)."""
+        if self.bar is not None:
+            self.bar.set_postfix_str(text)
+
+    def set_running(self, n: int) -> None:
+        self.running = n
+        if self.bar is not None:
+            self.bar.set_postfix_str(f"running {n}, failed {self.failed}")
+
+    def done(self, row: dict) -> None:
         if row["status"] == "error":
-            what = row["error"]
-        else:
-            cap = row["capacity_ml"]
-            what = (f"k = {row['k_mm']:.3f} mm, δ = {row['relative_error']:+.1e}, "
-                    f"capacity {'n/a' if cap is None else f'{cap:.2f} ml'}")
-        print(f"[{done[0]}/{total}] {row['id']}: {row['status']} ({what}; {row['seconds']:.1f} s)",
-              file=sys.stderr, flush=True)
+            self.failed += 1
+        self.running = max(0, self.running - 1)
+        if self.bar is not None:
+            self.bar.write(f"{row['id']}: {row['status']} ({_row_text(row)})", file=sys.stderr)
+            self.bar.set_postfix_str(f"running {self.running}, failed {self.failed}", refresh=False)
+            self.bar.update(1)
 
-    return update, (lambda: None)
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+class BatchInterrupted(VesselError):
+    """A batch stopped by SIGINT or SIGTERM after shutting its cluster down; finished vessels are kept.
+
+    Attributes
+    ----------
+    signum : int
+        The signal received.
+    finished : list of str
+        Ids finished (and written) in this run before the signal.
+    """
+
+    def __init__(self, signum: int, finished: list[str]) -> None:
+        name = signal.Signals(signum).name
+        super().__init__(f"interrupted by {name}: {len(finished)} vessel(s) finished in this run are kept; "
+                         "run the same command again to compute the rest")
+        self.signum = signum
+        self.finished = finished
+
+
+@contextlib.contextmanager
+def _signals_interrupt() -> Iterator[list[int]]:
+    """SIGINT and SIGTERM raise KeyboardInterrupt here (in the main thread), so the cluster is shut down cleanly.
+
+    Yields the list of signals received.  A second signal during the shutdown
+    takes its default action (a hard stop).
+    """
+    received: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield received
+        return
+    watched = (signal.SIGINT, signal.SIGTERM)
+
+    def handler(signum: int, frame: Any) -> None:
+        received.append(signum)
+        for s in watched:
+            signal.signal(s, signal.SIG_DFL)
+        raise KeyboardInterrupt
+
+    previous = {s: signal.signal(s, handler) for s in watched}
+    try:
+        yield received
+    finally:
+        for s, h in previous.items():
+            signal.signal(s, h)
 
 
 def _parse_memory_limit(memory_limit: str | int | float | None) -> str | int | None:
@@ -656,9 +744,12 @@ def run_batch(
     resolution, epsilon, units, up
         Defaults for rows that leave these cells empty.
     force : bool
-        Recompute every vessel, even done ones, and overwrite outputs made from other inputs.
+        Recompute every vessel, even those done with the same inputs and parameters.
+        (Without it, done vessels are kept and those whose inputs or parameters
+        changed are computed again; :attr:`BatchSummary.changed` lists them.)
     progress : bool
-        Show a progress bar (tqdm if installed, else one line per vessel on stderr).
+        Show a progress bar on stderr (vessels done, running, failed, elapsed, estimate)
+        and a line per vessel, skipped ones included.
 
     Returns
     -------
@@ -667,8 +758,12 @@ def run_batch(
     Raises
     ------
     BadInputError
-        Bad options, duplicate ids, outputs of other inputs without ``force``, or an
+        Bad options, duplicate ids, a vessel whose inputs a reconstruction would
+        refuse (every such vessel listed, see :func:`check_items`), or an
         unreachable scheduler; nothing is computed then.
+    BatchInterrupted
+        SIGINT or SIGTERM arrived (in the main thread): the cluster was shut
+        down, the vessels finished so far are kept; a re-run resumes.
     """
     from .pipeline import ENGINES
 
@@ -692,7 +787,7 @@ def run_batch(
     rows: dict[str, dict] = {}
     reports: dict[str, dict] = {}
     pending: list[BatchItem] = []
-    stale: list[str] = []
+    changed: list[str] = []
     for it in items:
         rep, is_stale = _load_done_report(out / it.id, digests[it.id])
         if rep is not None and not force:
@@ -700,19 +795,27 @@ def run_batch(
             reports[it.id] = rep
             continue
         if is_stale:
-            stale.append(it.id)
+            changed.append(it.id)  # made from other inputs or parameters: computed again, its outputs replaced
         pending.append(it)
-    if stale and not force:
-        shown = ", ".join(stale[:10]) + (f" and {len(stale) - 10} more" if len(stale) > 10 else "")
-        raise BadInputError(
-            f"{out}: outputs of {len(stale)} vessel(s) were made from other inputs or parameters "
-            f"({shown}); pass --force (force=True) to recompute them"
-        )
+
+    ui = _Progress(len(pending), progress)
+    try:
+        for rid in sorted(rows):
+            was = reports[rid].get("status") or _status_of(reports[rid])
+            ui.line(f"{rid}: skipped, done before ({was}; {_row_text(rows[rid])})")
+        if changed and not force:
+            ui.line(f"{len(changed)} vessel(s) changed inputs or parameters since their outputs were made, "
+                    f"computed again: {_shown(changed)}")
+        if pending:
+            ui.stage(f"checking the inputs of {len(pending)} vessel(s)")
+            check_items(pending, params, memory_bytes=mem if isinstance(mem, int) and mem > 0 else None)
+    except BaseException:
+        ui.close()
+        raise
 
     # OUT is created by the first write (after the cluster is reached), so a failed start leaves nothing.
     not_ok = {i for i, r in rows.items() if not (reports[i].get("converged") and reports[i].get("valid"))}
     computed: list[str] = []
-    update, close = _reporter(len(pending), progress)
 
     def finish(it: BatchItem, res: dict) -> None:
         vdir = out / it.id
@@ -731,8 +834,12 @@ def run_batch(
                 inputs={r: (None if getattr(it, r) is None else str(getattr(it, r)))
                         for r in ("shell", "inner", "exterior")},
                 parameters=params[it.id],
+                output_units="mm",
             )
-            write_mesh(res["mesh"], vdir / MESH_NAME)
+            # In millimetres whatever the row's units (the PLY header says so), like `vesselcgal reconstruct`.
+            mesh_mm = res["mesh"].copy()
+            mesh_mm.vertices = mesh_mm.vertices * UNITS_TO_MM[params[it.id]["units"]]
+            write_mesh(mesh_mm, vdir / MESH_NAME, units="mm")
             write_json(rep, vdir / REPORT_NAME)  # last: the report marks the vessel done
             (vdir / ERROR_NAME).unlink(missing_ok=True)
             reports[it.id] = rep
@@ -741,22 +848,71 @@ def run_batch(
             not_ok.add(it.id)
         rows[it.id] = row
         computed.append(it.id)
-        update(row)
+        ui.done(row)
 
-    try:
-        if pending:
-            for it in pending:
-                _remove_temp_files(out / it.id)
-            tasks = [(it, params[it.id], f"vessel-{it.id}-{digests[it.id][:16]}") for it in pending]
-            _run_on_dask(tasks, finish, workers=workers, scheduler=scheduler, memory_limit=mem)
-    finally:
-        close()
+    with _signals_interrupt() as received:
+        try:
+            if pending:
+                for it in pending:
+                    _remove_temp_files(out / it.id)
+                tasks = [(it, params[it.id], f"vessel-{it.id}-{digests[it.id][:16]}") for it in pending]
+                _run_on_dask(tasks, finish, workers=workers, scheduler=scheduler, memory_limit=mem,
+                             on_stage=ui.stage, on_running=ui.set_running)
+        except KeyboardInterrupt:
+            if not received:
+                raise  # not one of our signals (e.g. raised by code)
+            ui.close()
+            raise BatchInterrupted(received[0], list(computed)) from None
+        finally:
+            ui.close()
 
     ordered = [rows[i] for i in sorted(rows)]
     csv_path = write_summary_csv(ordered, out / "summary.csv")
     png_path = write_summary_png(ordered, reports, out / "summary.png")
     return BatchSummary(rows=ordered, out_dir=out, csv_path=csv_path, png_path=png_path,
-                        wall_s=time.perf_counter() - t0, computed=computed, _not_ok=not_ok)
+                        wall_s=time.perf_counter() - t0, computed=computed, changed=sorted(changed), _not_ok=not_ok)
+
+
+def _shown(ids: Sequence[str], limit: int = 10) -> str:
+    return ", ".join(ids[:limit]) + (f" and {len(ids) - limit} more" if len(ids) > limit else "")
+
+
+def check_items(items: Sequence[BatchItem], parameters: dict[str, dict], *, memory_bytes: int | None = None) -> None:
+    """Every check a reconstruction makes before any work, on every vessel; all problems in one error.
+
+    The same :func:`vesselcgal.pipeline.check_inputs` that ``vesselcgal reconstruct``
+    runs: each mesh is read and analysed, the target compared with the volume
+    the shell encloses, the grid with the memory (no field is computed).
+
+    Parameters
+    ----------
+    items : sequence of BatchItem
+    parameters : dict of str to dict
+        Effective parameters by id (:meth:`BatchItem.parameters`).
+    memory_bytes : int, optional
+        Memory a worker may use (default: what this machine has available).
+
+    Raises
+    ------
+    BadInputError
+        Listing each bad vessel with its manifest line and the reason.
+    """
+    from .pipeline import check_inputs
+
+    problems = []
+    for it in items:
+        prm = parameters[it.id]
+        try:
+            check_inputs(it.shell, it.inner, it.exterior, target_volume_cm3=prm["target_volume_cm3"],
+                         weight_g=prm["weight_g"], density_g_cm3=prm["density_g_cm3"], resolution=prm["resolution"],
+                         epsilon=prm["epsilon"], engine=prm["engine"], units=prm["units"], up=prm["up"],
+                         memory_bytes=memory_bytes)
+        except BadInputError as exc:
+            where = f"line {it.line} ({it.id})" if it.line else it.id
+            problems.append(f"{where}: {exc}")
+    if problems:
+        raise BadInputError(f"{len(problems)} vessel(s) cannot be reconstructed, nothing was started:\n  "
+                            + "\n  ".join(problems))
 
 
 def _run_on_dask(
@@ -766,27 +922,32 @@ def _run_on_dask(
     workers: int | None,
     scheduler: str | None,
     memory_limit: str | int | None,
+    on_stage: Callable[[str], None] = lambda text: None,
+    on_running: Callable[[int], None] = lambda n: None,
 ) -> None:
     """Submit one task per (item, parameters, key) and call ``finish(item, result)`` as each completes.
 
     The key holds the input hash, so the same computation submitted twice to a
     shared scheduler runs once, and different inputs never collide.
+    ``on_running(n)`` is told, about once a second, how many of the tasks are
+    being computed.  Leaving the function by an exception (KeyboardInterrupt
+    on a signal) closes the client and the local cluster.
     """
-    import contextlib
-
     import dask
     from distributed import Client, LocalCluster, as_completed
 
     with contextlib.ExitStack() as stack:
         if scheduler:
+            on_stage(f"connecting to {scheduler}")
             try:
                 client = stack.enter_context(Client(scheduler, timeout="20s", set_as_default=False))
             except (OSError, TimeoutError) as exc:
                 raise BadInputError(f"cannot connect to the Dask scheduler at {scheduler}: {exc}") from exc
         else:
             n = min(workers or default_workers(), len(tasks))
+            on_stage(f"starting a local cluster of {n} worker(s)")
             # A vessel that kills its worker (memory limit) is tried once more, then reported.
-            with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
+            with dask.config.set({"distributed.scheduler.allowed-failures": 1}), _children_ignore_sigint():
                 cluster = stack.enter_context(
                     LocalCluster(
                         n_workers=n,
@@ -794,6 +955,8 @@ def _run_on_dask(
                         processes=True,
                         memory_limit=memory_limit,
                         dashboard_address=None,
+                        # The workers' own warnings (a task cancelled by a shutdown) are no news to the user.
+                        silence_logs=logging.ERROR,
                         host="127.0.0.1",
                         # Share the cores between the workers' native threads (results do not
                         # depend on the thread count, only the CPU contention does).
@@ -805,11 +968,43 @@ def _run_on_dask(
         for it, prm, key in tasks:
             f = client.submit(reconstruct_item, it, prm, key=key, retries=0)
             futures[f.key] = (f, it)
-        for fut in as_completed([f for f, _ in futures.values()], loop=client.loop):
-            it = futures[fut.key][1]
-            try:
-                res = fut.result()
-            except Exception as exc:  # the worker died (e.g. memory limit) or the task could not run
-                res = {"status": "error", "error": f"{type(exc).__name__}: {exc}", "seconds": float("nan")}
-            finish(it, res)
-            fut.release()
+        ours = set(futures)
+        pending = as_completed([f for f, _ in futures.values()], loop=client.loop)
+        next_count = 0.0
+        while not pending.is_empty():
+            if time.monotonic() >= next_count:
+                try:
+                    # Tasks assigned to a worker beyond its threads are queued there, not running.
+                    threads = client.nthreads()
+                    on_running(sum(min(threads.get(w, 1), sum(k in ours for k in keys))
+                                   for w, keys in client.processing().items()))
+                except (OSError, TimeoutError):
+                    pass  # a count missed is no reason to stop
+                next_count = time.monotonic() + 1.0
+            if not pending.has_ready():
+                time.sleep(0.1)
+                continue
+            for fut in pending.next_batch(block=False):
+                it = futures[fut.key][1]
+                try:
+                    res = fut.result()
+                except Exception as exc:  # the worker died (e.g. memory limit) or the task could not run
+                    res = {"status": "error", "error": f"{type(exc).__name__}: {exc}", "seconds": float("nan")}
+                ours.discard(fut.key)
+                finish(it, res)
+                fut.release()
+
+
+@contextlib.contextmanager
+def _children_ignore_sigint() -> Iterator[None]:
+    """Worker processes started here ignore SIGINT (they inherit SIG_IGN), so a Ctrl-C at the terminal,
+    which reaches the whole process group, stops only the batch, which then closes the cluster itself.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)

@@ -26,8 +26,10 @@ def register(sub) -> None:
             "One manifest row per vessel: id, shell, inner, exterior, weight and density or target_volume, "
             "optional resolution, epsilon, up, units (empty cells take the options below). Relative paths "
             "resolve against the manifest's folder. Writes OUT/<id>/vessel.ply, OUT/<id>/report.json, "
-            "OUT/summary.csv and OUT/summary.png; a re-run skips vessels already done with the same inputs. "
-            "Exit status: 0 all ok, 3 any vessel not ok, 2 bad manifest or options (nothing started)."
+            "OUT/summary.csv and OUT/summary.png; a re-run skips vessels already done with the same inputs and "
+            "parameters and computes the others again (it says which changed). Every vessel's inputs are checked "
+            "first. Exit status: 0 all ok, 3 any vessel not ok, 2 bad manifest, options or inputs (nothing "
+            "started), 130 / 143 stopped by SIGINT / SIGTERM (finished vessels kept; re-run to resume)."
         ),
     )
     b.add_argument("manifest", help="CSV manifest, one row per vessel")
@@ -39,29 +41,36 @@ def register(sub) -> None:
                    help="memory limit per local worker, e.g. 4GB (default auto: RAM / workers; 0: none)")
     add_reconstruction_options(b)
     b.add_argument("--force", action="store_true",
-                   help="recompute every vessel and overwrite outputs made from other inputs")
+                   help="recompute every vessel, also those already done with the same inputs and parameters")
     b.set_defaults(run=run)
 
 
 def run(args) -> int:
-    from ..batch import load_manifest, run_batch
+    from ..batch import BatchInterrupted, load_manifest, run_batch
 
     items = load_manifest(args.manifest)
-    summary = run_batch(
-        items,
-        args.out,
-        workers=args.workers,
-        scheduler=args.scheduler,
-        memory_limit=args.memory_limit,
-        engine=args.engine,
-        resolution=args.resolution,
-        epsilon=args.epsilon,
-        units=args.units,
-        up=args.up,
-        force=args.force,
-        progress=not args.quiet,
-    )
+    try:
+        summary = run_batch(
+            items,
+            args.out,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            memory_limit=args.memory_limit,
+            engine=args.engine,
+            resolution=args.resolution,
+            epsilon=args.epsilon,
+            units=args.units,
+            up=args.up,
+            force=args.force,
+            progress=not args.quiet,
+            )
+    except BatchInterrupted as exc:
+        print(f"vesselcgal: {exc}", file=sys.stderr)
+        return 128 + exc.signum  # the shell's convention for "stopped by a signal"
     counts = ", ".join(f"{n} {s}" for s, n in summary.counts.items() if n)
+    if summary.changed:
+        print(f"computed again because their inputs or parameters changed: {', '.join(summary.changed)}; "
+              f"{summary.counts['skipped']} done vessel(s) kept")
     print(f"{len(summary.rows)} vessels ({counts}) in {summary.wall_s:.1f} s; wrote {summary.csv_path}"
           + (f" and {summary.png_path}" if summary.png_path else ""))
     if not summary.ok:
