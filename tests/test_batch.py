@@ -131,14 +131,53 @@ def _cell(v) -> str:
 
 
 @pytest.mark.slow
-def test_changed_parameters_need_force(batch_run, collection, tmp_path):
+def test_changed_rows_are_computed_again_the_rest_kept(batch_run, collection, tmp_path, capsys):
     d, rows = collection
-    _, out, _, mtimes = batch_run
+    _, out0, _, mtimes = batch_run
+    out = tmp_path / "out"
+    shutil.copytree(out0, out)  # keeps mtimes
     changed = write_manifest(d / "changed.csv", [r for n, r in rows.items() if n != "oval_jar"]
                              + [rows["oval_jar"][:-1] + [repr(float(rows["oval_jar"][-1]) * 1.01)]])
-    with pytest.raises(BadInputError, match=r"oval_jar.*--force"):
-        run_batch(load_manifest(changed), out, workers=1, progress=False, **OPTS)
-    assert (out / "oval_jar" / "report.json").stat().st_mtime_ns == mtimes["oval_jar"]
+    assert main(["batch", str(changed), "--out", str(out), "--workers", "1", *CLI_OPTS]) == 0
+    printed = capsys.readouterr()
+    assert "computed again because their inputs or parameters changed: oval_jar; 5 done vessel(s) kept" in printed.out
+    assert "force=" not in printed.out + printed.err
+    summary = read_summary(out)
+    assert summary["oval_jar"]["status"] == "ok"
+    assert {summary[n]["status"] for n in NAMES if n != "oval_jar"} == {"skipped"}
+    assert {n: (out / n / "report.json").stat().st_mtime_ns for n in NAMES if n != "oval_jar"} == \
+        {n: t for n, t in mtimes.items() if n != "oval_jar"}
+    rep = json.loads((out / "oval_jar" / "report.json").read_text())
+    assert rep["target_volume_cm3"] == pytest.approx(float(rows["oval_jar"][-1]) * 1.01)
+
+
+def test_every_bad_vessel_is_found_before_anything_runs(collection, tmp_path, capsys):
+    """Unreadable meshes and infeasible targets: exit 2 listing each, as a bare `reconstruct` would refuse them."""
+    d, rows = collection
+    manifest = write_manifest(d / "unrunnable.csv", [
+        rows["bowl"],                                                          # line 2: fine
+        ["corrupt", "scans/corrupt.ply", "", "", "", "", "50"],               # line 3: unreadable mesh
+        rows["cylinder_cup"][:-1] + ["1e6"],                                  # line 4: more than the shell holds
+        [*rows["oval_jar"][:4], "", "", repr(float(rows["oval_jar"][-1]))],   # line 5: fine
+    ])
+    out = tmp_path / "out"
+    assert main(["batch", str(manifest), "--out", str(out), *CLI_OPTS]) == 2
+    err = capsys.readouterr().err
+    assert "2 vessel(s) cannot be reconstructed, nothing was started" in err
+    assert "line 3 (corrupt): shell S" in err and "cannot read mesh" in err
+    assert "line 4 (cylinder_cup): target 1e+06 cm³ exceeds the volume enclosed by the shell" in err
+    assert "line 2" not in err and "line 5" not in err and "Traceback" not in err
+    assert not out.exists()
+
+
+def test_a_vessel_failing_at_run_time_is_an_error_row(collection):
+    """What the up-front check cannot see (here: a file that went bad after it) fails that vessel only."""
+    from vesselcgal.batch import reconstruct_item
+
+    d, _ = collection
+    item = BatchItem(id="corrupt", shell=d / "scans" / "corrupt.ply", target_volume_cm3=50.0)
+    res = reconstruct_item(item, item.parameters(**OPTS))
+    assert res["status"] == "error" and res["error"].startswith("BadInputError: shell S")
 
 
 def test_bad_manifest_lists_every_bad_row(collection, tmp_path, capsys):
@@ -192,26 +231,6 @@ def test_manifest_paths_and_overrides(collection):
 
 
 @pytest.mark.slow
-def test_broken_vessel_is_an_error_and_others_finish(batch_run, collection, tmp_path):
-    d, rows = collection
-    _, out0, _, mtimes = batch_run
-    out = tmp_path / "out"
-    shutil.copytree(out0, out)  # keeps mtimes; five vessels stay done...
-    shutil.rmtree(out / "tapered_tumbler")  # ...one is computed again, beside the broken one
-    manifest = write_manifest(d / "with_corrupt.csv", list(rows.values())
-                              + [["corrupt", "scans/corrupt.ply", "", "", "", "", "50"]])
-    assert main(["batch", str(manifest), "--out", str(out), "--workers", "2", "--memory-limit", "2GB",
-                 *CLI_OPTS]) == 3
-    summary = read_summary(out)
-    assert summary["corrupt"]["status"] == "error"
-    assert summary["corrupt"]["error"].startswith("BadInputError: shell S") and "cannot read mesh" in summary["corrupt"]["error"]
-    assert summary["tapered_tumbler"]["status"] == "ok"
-    assert {summary[n]["status"] for n in NAMES if n != "tapered_tumbler"} == {"skipped"}
-    assert json.loads((out / "corrupt" / "error.json").read_text())["status"] == "error"
-    assert not (out / "corrupt" / "report.json").exists()
-
-
-@pytest.mark.slow
 def test_killed_batch_resumes_without_recomputing(batch_run, collection, tmp_path):
     d, rows = collection
     _, out0, _, _ = batch_run
@@ -251,3 +270,59 @@ def test_killed_batch_resumes_without_recomputing(batch_run, collection, tmp_pat
     for n in names:
         assert same_result(summary[n], uninterrupted[n]), (summary[n], uninterrupted[n])
     assert not [p for p in out.rglob(".*")]  # no temp files of interrupted writes
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+def test_signal_shuts_the_cluster_down_cleanly(collection, tmp_path, signum):
+    """A progress bar from the start, a line per vessel; SIGTERM (a kill) or SIGINT to the whole process group
+    (Ctrl-C) stops the batch with no leaked semaphores, no traceback and no process left; a re-run resumes."""
+    import psutil
+
+    d, rows = collection
+    names = ["bowl", "cylinder_cup", "oval_jar"]
+    manifest = write_manifest(d / f"signal{int(signum)}.csv", [rows[n] for n in names])
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "vesselcgal", "batch", str(manifest), "--out", str(out), "--workers", "1",
+           "--memory-limit", "2GB", "--engine", "voxel", "--resolution", "48", "--epsilon", "1e-3"]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    err_path = tmp_path / "err.log"
+    with open(err_path, "wb") as err:
+        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err, env=env, start_new_session=True)
+        try:
+            deadline = time.monotonic() + 180
+            while "running 1" not in err_path.read_text():  # the bar shows from the start; wait for a vessel to run
+                assert proc.poll() is None, err_path.read_text()
+                assert time.monotonic() < deadline, err_path.read_text()
+                time.sleep(0.1)
+            family = [proc.pid] + [c.pid for c in psutil.Process(proc.pid).children(recursive=True)]
+            assert len(family) >= 2  # the worker processes
+            if signum == signal.SIGINT:
+                os.killpg(proc.pid, signum)  # as a Ctrl-C at the terminal: every process of the group
+            else:
+                os.kill(proc.pid, signum)
+            proc.wait(timeout=60)
+        finally:
+            if proc.poll() is None:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait()
+    text = err_path.read_text()
+    assert proc.returncode == 128 + signum, text
+    assert "leaked" not in text and "Traceback" not in text, text
+    assert f"interrupted by {signal.Signals(signum).name}" in text and "run the same command again" in text
+    assert "vessels: 0/3 done" in text  # the bar before the first vessel finished
+    time.sleep(0.5)
+    def running(pid: int) -> bool:
+        try:
+            return psutil.Process(pid).status() != psutil.STATUS_ZOMBIE  # a zombie has ended (its parent is gone)
+        except psutil.NoSuchProcess:
+            return False
+
+    assert [p for p in family if running(p)] == []
+    done = sorted(p.parent.name for p in out.glob("*/report.json"))
+    rerun = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=300)
+    assert rerun.returncode == 0, rerun.stderr
+    for n in done:
+        assert f"{n}: skipped, done before (ok; k = " in rerun.stderr
+    for n in set(names) - set(done):
+        assert f"{n}: ok (k = " in rerun.stderr
