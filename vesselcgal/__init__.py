@@ -9,7 +9,14 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
-from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError, VesselError
+from .errors import (
+    BadInputError,
+    InfeasibleTargetError,
+    InvalidOutputError,
+    NotConvergedError,
+    OutputExistsError,
+    VesselError,
+)
 from .pipeline import Result, reconstruct
 
 __all__ = [
@@ -21,4 +28,5 @@ __all__ = [
     "InfeasibleTargetError",
     "NotConvergedError",
     "InvalidOutputError",
+    "OutputExistsError",
 ]

@@ -798,20 +798,13 @@ def run_batch(
             changed.append(it.id)  # made from other inputs or parameters: computed again, its outputs replaced
         pending.append(it)
 
-    ui = _Progress(len(pending), progress)
-    try:
-        for rid in sorted(rows):
-            was = reports[rid].get("status") or _status_of(reports[rid])
-            ui.line(f"{rid}: skipped, done before ({was}; {_row_text(rows[rid])})")
-        if changed and not force:
-            ui.line(f"{len(changed)} vessel(s) changed inputs or parameters since their outputs were made, "
-                    f"computed again: {_shown(changed)}")
-        if pending:
-            ui.stage(f"checking the inputs of {len(pending)} vessel(s)")
-            check_items(pending, params, memory_bytes=mem if isinstance(mem, int) and mem > 0 else None)
-    except BaseException:
-        ui.close()
-        raise
+    ui = _Progress(len(pending), progress)  # closed by the `finally` below
+    for rid in sorted(rows):
+        was = reports[rid].get("status") or _status_of(reports[rid])
+        ui.line(f"{rid}: skipped, done before ({was}; {_row_text(rows[rid])})")
+    if changed and not force:
+        ui.line(f"{len(changed)} vessel(s) changed inputs or parameters since their outputs were made, "
+                f"computed again: {_shown(changed)}")
 
     # OUT is created by the first write (after the cluster is reached), so a failed start leaves nothing.
     not_ok = {i for i, r in rows.items() if not (reports[i].get("converged") and reports[i].get("valid"))}
@@ -853,6 +846,8 @@ def run_batch(
     with _signals_interrupt() as received:
         try:
             if pending:
+                ui.stage(f"checking the inputs of {len(pending)} vessel(s)")
+                check_items(pending, params, memory_bytes=mem if isinstance(mem, int) and mem > 0 else None)
                 for it in pending:
                     _remove_temp_files(out / it.id)
                 tasks = [(it, params[it.id], f"vessel-{it.id}-{digests[it.id][:16]}") for it in pending]
@@ -861,7 +856,7 @@ def run_batch(
         except KeyboardInterrupt:
             if not received:
                 raise  # not one of our signals (e.g. raised by code)
-            ui.close()
+            ui.close()  # before the caller prints the message
             raise BatchInterrupted(received[0], list(computed)) from None
         finally:
             ui.close()
