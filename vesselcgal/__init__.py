@@ -16,6 +16,7 @@ from .errors import (
     NativeError,
     NativeInputError,
     NotConvergedError,
+    OutputExistsError,
     VesselError,
 )
 from .pipeline import Result, reconstruct
@@ -31,4 +32,5 @@ __all__ = [
     "InvalidOutputError",
     "NativeError",
     "NativeInputError",
+    "OutputExistsError",
 ]

@@ -1,17 +1,19 @@
 """Command line: ``vesselcgal reconstruct | demo | capacity | check | ...``.
 
 Exit status: 0 success (converged and valid); 2 bad input (nothing written);
-3 not converged or invalid result (best mesh and report still written).
+3 not converged or invalid result (best mesh and report still written);
+1 an internal error (a bug), reported in one line.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import importlib
 import sys
 from typing import Sequence
 
-from .commands.common import EXIT_BAD_INPUT, EXIT_NOT_CONVERGED
+from .commands.common import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_NOT_CONVERGED
 from .errors import BadInputError, VesselError
 
 #: Subcommand modules in ``vesselcgal.commands``, in the order ``--help`` lists them.
@@ -65,6 +67,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     except VesselError as exc:
         print(f"vesselcgal: error: {exc}", file=sys.stderr)
         return EXIT_NOT_CONVERGED
+    except KeyboardInterrupt:
+        print("vesselcgal: interrupted; outputs are written whole or not at all", file=sys.stderr)
+        return 130
+    except Exception as exc:  # a bug: say so in one line instead of a traceback
+        print(
+            f"vesselcgal: internal error ({type(exc).__name__}: {exc}); this is a bug, please report it "
+            "with the command and its inputs (set VESSELCGAL_TRACEBACK=1 for the traceback)",
+            file=sys.stderr,
+        )
+        if os.environ.get("VESSELCGAL_TRACEBACK"):
+            raise
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":  # pragma: no cover

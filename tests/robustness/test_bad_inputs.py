@@ -33,7 +33,7 @@ def expect_bad(capsys, tmp_path, args, needle):
     err = capsys.readouterr().err
     assert rc == 2, err
     assert needle in err
-    assert not out.exists() and not out.with_suffix(".json").exists()
+    assert not out.exists() and not out.with_name(out.name + ".json").exists()
 
 
 def test_corrupt_file(files, capsys):
@@ -77,7 +77,7 @@ def test_wrong_units_make_an_infeasible_target(files, capsys):
     # A target 10^4 times too large (a weight in the wrong unit, a shell in the wrong unit): named, with a hint.
     rc, _ = run(tmp_path, "--shell", shell, "--target-volume", str(CUP["material_cm3"] * 1e4))
     err = capsys.readouterr().err
-    assert rc == 2 and "exceeds the volume enclosed by the shell" in err and "are the units mm?" in err
+    assert rc == 2 and "exceeds the volume enclosed by the shell" in err and "check the target" in err and "--units mm" in err
 
 
 def test_inner_outside_shell(files, capsys):

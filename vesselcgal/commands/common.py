@@ -8,6 +8,7 @@ import sys
 EXIT_OK = 0
 EXIT_BAD_INPUT = 2
 EXIT_NOT_CONVERGED = 3
+EXIT_INTERNAL = 1
 
 
 def positive_float(text: str) -> float:
