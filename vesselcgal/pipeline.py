@@ -136,8 +136,8 @@ def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[
 
     try:
         fix = repair_self_intersections(mesh, what=what)
-    except BadInputError:
-        raise
+    except BadInputError as exc:
+        raise BadInputError(str(exc) if str(exc).startswith(what) else f"{what}: {exc}") from None
     except ValueError as exc:  # the native test refuses a mesh that is not edge-manifold
         raise BadInputError(f"{what}: {exc}; repair the mesh (it must be a 2-manifold with boundary)") from None
     if fix is None:
