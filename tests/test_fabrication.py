@@ -25,10 +25,9 @@ def admesh_stats(path) -> dict[str, float]:
     assert exe, "admesh is not installed (./run installs the Debian package)"
     out = subprocess.run([exe, str(path)], capture_output=True, text=True, check=True, timeout=120).stdout
     stats = {}
-    for line in out.splitlines():
-        m = re.match(r"\s*([A-Za-z ]+?)\s*:\s*([-\d.]+)", line)
-        if m:
-            stats[m.group(1)] = float(m.group(2))
+    for line in out.splitlines():  # "Number of parts       :     1        Volume   :  33221.95"
+        for name, value in re.findall(r"([A-Za-z][A-Za-z ]*?)\s*:\s*([-\d.]+)", line):
+            stats[name.strip()] = float(value)
     return stats
 
 

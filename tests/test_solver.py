@@ -100,3 +100,45 @@ def test_surrogate_solve_corrects_a_bias_and_reuses_known_surrogate_values():
     assert res.surrogate_evaluations == len(set(calls))
     assert _cached_bracket({1.0: 1.0, 2.0: 5.0, 3.0: 9.0, 4.0: 20.0}, 7.0) == (2.0, -2.0, 3.0, 2.0)
     assert _cached_bracket({1.0: 1.0, 2.0: 5.0}, 7.0) is None
+
+
+def test_surrogate_whose_bias_changes_with_k_finishes_on_full_builds():
+    """Regression (plasticVase, a 10 mm wall): the full V(k) flattens where the cavity pinches off into
+    voids it fills, the surrogate does not; its bias varies faster than the rounds follow and their
+    secant wanders. The full builds bracket the target; regula falsi with bisection on them converges."""
+    import math
+
+    from vesselcgal.solver import solve_with_surrogate
+
+    def full(k: float) -> float:  # the shape measured on plasticVase at r = 150: flat past k = 8
+        return 3800.0 - 1650.0 * math.exp(-(k - 4.6) / 1.2)
+
+    def surrogate(k: float) -> float:  # ~110 cm³ low around k = 9, as measured
+        return full(k) - 110.0 * math.exp(-((k - 9.0) / 0.8) ** 2)
+
+    target = full(8.5)
+    opts = dict(epsilon=1e-4, k_min=0.5, k_max=40.0, k_start=9.0, max_full_builds=5)
+    stuck = solve_with_surrogate(full, surrogate, target, max_bracketed_builds=0, **opts)
+    assert not stuck.converged and stuck.reason == "maximum full builds reached"
+    res = solve_with_surrogate(full, surrogate, target, **opts)
+    assert res.converged and res.reason == "tolerance reached (bracketed full builds)", res.iterations
+    assert abs(full(res.k_mm) - target) <= 1e-4 * target and abs(res.k_mm - 8.5) < 0.05
+    assert len(res.iterations) <= 5 + 12
+
+
+def test_target_in_a_jump_of_the_volume_is_named():
+    """plasticVase: past k = 7.33 mm a large void closes off from the mouth and is filled, so V(k)
+    jumps by ~400 cm³; a target inside the jump is reached by no k, and the reason says so."""
+    from vesselcgal.solver import solve_with_surrogate
+
+    def full(k: float) -> float:
+        return 1000.0 + 300.0 * k + (400.0 if k > 7.33 else 0.0)
+
+    def surrogate(k: float) -> float:
+        return 1000.0 + 300.0 * k + 400.0 * min(1.0, max(0.0, k - 7.0))
+
+    target = full(7.33) + 150.0
+    res = solve_with_surrogate(full, surrogate, target, epsilon=1e-4, k_min=0.3, k_max=40.0, k_start=5.0)
+    assert not res.converged
+    assert res.reason.startswith("no wall offset reaches the target: V(k) jumps from")
+    assert "k = 7.33" in res.reason

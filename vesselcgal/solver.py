@@ -249,6 +249,7 @@ def solve_with_surrogate(
     k_start: float,
     slope: float | None = None,
     max_full_builds: int = 5,
+    max_bracketed_builds: int = 12,
     on_iteration: Callable[[Iteration], None] | None = None,
 ) -> SurrogateSolveResult:
     """Root-find on a cheap surrogate S(k) of V(k), correcting its bias with few full builds.
@@ -263,6 +264,10 @@ def solve_with_surrogate(
         k (mm) → V(k) (cm³): the full build and the surrogate.
     slope : float, optional
         A guess of dV/dk (cm³/mm) for the first bracketing steps.
+    max_full_builds : int
+        Full builds guided by the surrogate.
+    max_bracketed_builds : int
+        Further full builds, on full builds alone, once they bracket the target.
 
     Returns
     -------
@@ -315,5 +320,50 @@ def solve_with_surrogate(
         pairs.append((k, v))
         if len(pairs) == 1:
             bias = v - surrogate(k)
+    # The surrogate's bias can vary with k faster than its rounds can follow (a cavity that pinches
+    # off into enclosed voids, which the full build fills and the cell fractions do not). When full
+    # builds bracket the target, finish on them alone: regula falsi, bisecting whenever a step
+    # fails to halve the bracket, so each two builds at least halve it.
+    width = None
+    for _ in range(max_bracketed_builds):
+        bracket = _full_build_bracket(pairs, target_cm3)
+        if bracket is None:
+            break
+        (ka, va), (kb, vb) = bracket
+        if kb - ka <= JUMP_WIDTH * k_min and (vb - va) > 10 * tol:
+            # V(k) is not continuous here: a part of the cavity pinches off from the mouth
+            # (and is filled) as k grows past ka. No offset gives a volume in the gap.
+            best = min(full, key=lambda i: abs(i.delta))
+            reason = (f"no wall offset reaches the target: V(k) jumps from {va:.5g} to {vb:.5g} cm³ at "
+                      f"k = {ka:.4g} mm, where part of the cavity closes off from the mouth")
+            return SurrogateSolveResult(best.k_mm, False, reason, full, len(cache), code)
+        k = ka + (target_cm3 - va) * (kb - ka) / (vb - va)
+        if width is not None and kb - ka > 0.5 * width:
+            k = 0.5 * (ka + kb)
+        width = kb - ka
+        t0 = time.perf_counter()
+        v = volume_of(k)
+        it = Iteration(k, v, (v - target_cm3) / target_cm3, time.perf_counter() - t0)
+        full.append(it)
+        if on_iteration is not None:
+            on_iteration(it)
+        if abs(it.delta) <= epsilon:
+            return SurrogateSolveResult(k, True, "tolerance reached (bracketed full builds)", full, len(cache), code)
+        pairs.append((k, v))
     best = min(full, key=lambda i: abs(i.delta))
     return SurrogateSolveResult(best.k_mm, False, "maximum full builds reached", full, len(cache), code)
+
+
+#: A bracket narrower than this fraction of k_min (half a cell) with a volume gap left is a jump of V(k).
+JUMP_WIDTH = 1e-3
+
+
+def _full_build_bracket(pairs: list[tuple[float, float]], target: float):
+    """The tightest ((k_lo, V_lo), (k_hi, V_hi)) of full builds around the target, or None."""
+    below = [p for p in pairs if p[1] < target]
+    above = [p for p in pairs if p[1] > target]
+    if not below or not above:
+        return None
+    lo = max(below)
+    hi = min(above)
+    return (lo, hi) if lo[0] < hi[0] else None
