@@ -26,9 +26,12 @@ def main() -> None:
     parser.add_argument("--k", type=float, default=3.86, help="wall offset, mm")
     args = parser.parse_args()
 
-    import vesselcgal.engines.cgal as cgal
+    from vesselcgal.blocks import BLOCK
     from vesselcgal.data import build_vessel
-    from vesselcgal.pipeline import load_inputs, make_engine
+    from vesselcgal.engines import make_engine
+    from vesselcgal.pipeline import load_inputs
+    from vesselcgal.stages.isosurface import block_field
+    from vesselcgal.surface import native
 
     v = build_vessel(args.vessel)
     inputs, _ = load_inputs(v.shell, v.inner, v.exterior)
@@ -37,15 +40,15 @@ def main() -> None:
     lat, h = engine.lattice, engine.h
     corners = lat.corners(np.union1d(blocks, np.flatnonzero(constant > 0)))
     lo = engine.grid.node_points(corners.min(axis=0) - 1)
-    hi = engine.grid.node_points(corners.max(axis=0) + cgal.BLOCK + 1)
+    hi = engine.grid.node_points(corners.max(axis=0) + BLOCK + 1)
     centre, radius = 0.5 * (lo + hi), 0.5 * float(np.linalg.norm(hi - lo)) + h
     print("| size / distance (cells) | angle | s | faces | min angle | volume vs first row |")
     print("|---|---|---|---|---|---|")
     ref = None
     for size, dist, angle in CRITERIA:
         t = time.perf_counter()
-        vv, ff = cgal._native().isosurface_blocks(
-            *engine._tables(blocks, g, constant), np.asarray(engine.grid.origin), h, centre, radius,
+        vv, ff = native().isosurface_blocks(
+            *block_field(lat, blocks, g, constant), np.asarray(engine.grid.origin), h, centre, radius,
             size * h, dist * h, angle, 1e-6,
         )
         seconds = time.perf_counter() - t

@@ -5,7 +5,8 @@ import pytest
 import trimesh
 
 from vesselcgal._native_loader import load_native
-from vesselcgal.band import BLOCK, LOCAL, NODES, OWN, BandDistance, BlockCentreDistance, BlockLattice
+from vesselcgal.blocks import BLOCK, LOCAL, NODES, OWN, BlockCentreDistance, BlockLattice
+from vesselcgal.stages.distance import BandDistance
 from vesselcgal.grid import Grid
 
 
@@ -190,7 +191,7 @@ def test_heights_at_block_nodes_match_point_queries(sphere_setup):
 
 
 def test_closed_manifold_check_before_skipping_mesh3s_manifold_criterion():
-    from vesselcgal.engines.cgal import _closed_manifold
+    from vesselcgal.stages.isosurface import closed_manifold as _closed_manifold
 
     box = trimesh.creation.box()
     assert _closed_manifold(box)

@@ -4,11 +4,11 @@ import numpy as np
 import pytest
 import trimesh
 
-from vesselcgal.constraints import apply_constraints, extrude_patch, signed_distance_in_box
-from vesselcgal.distance_field import exact_distance, sample_surface, voxel_distance
+from vesselcgal.stages.constraints import apply_constraints, extrude_patch, signed_distance_in_box
+from vesselcgal.stages.distance import exact_distance, sample_surface, voxel_distance
 from vesselcgal.grid import Grid
-from vesselcgal.inside_mask import parity_inside
-from vesselcgal.offset import offset_field
+from vesselcgal.stages.inside import parity_inside
+from vesselcgal.stages.offset import offset_field
 from shapes import sphere
 
 
@@ -91,7 +91,7 @@ def test_parity_agrees_with_cgal_on_edge_on_walls(scans_dir):
     """Regression: rays along z grazing the near-vertical band of a scanned mug's I_in
     were counted inconsistently, carving holes through the wall (room_essentials mug)."""
     from vesselcgal._native_loader import load_native
-    from vesselcgal.constraints import inner_patch_normals
+    from vesselcgal.stages.constraints import inner_patch_normals
     from vesselcgal.prepare import cut_interior
 
     mesh = trimesh.load(scans_dir / "room_essentials_mug_closed_scan.ply", process=False)

@@ -53,7 +53,7 @@ def test_filling_curve_of_uniform_wall_vessels_within_2_percent(name, results):
 
 def test_inner_patches_are_kept(results):
     # The reconstructed inner surface passes through the known inner band.
-    from vesselcgal.distance_field import exact_distance
+    from vesselcgal.surface import exact_distance
 
     v, res = reconstruct("cylinder_cup", results)
     d = exact_distance(res.mesh.vertices, res.mesh.faces, v.inner.vertices)

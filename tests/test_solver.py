@@ -65,7 +65,7 @@ def test_bracket_root_names_an_unreachable_target():
 def test_steiner_offset_guesses_the_wall_of_a_spherical_shell():
     import trimesh
 
-    from vesselcgal.offset import steiner_offset
+    from vesselcgal.stages.offset import steiner_offset
 
     R, k = 30.0, 3.0
     sphere = trimesh.creation.icosphere(subdivisions=5, radius=R)

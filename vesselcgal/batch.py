@@ -213,6 +213,23 @@ def _positive(text: str, what: str) -> float:
     return v
 
 
+def _integer_text(text: str) -> int | str:
+    """``text`` as an int when it is a whole number ("300", "3e2"), else the text itself."""
+    try:
+        r = float(text)
+    except ValueError:
+        return text
+    return int(r) if r.is_integer() else text
+
+
+def _float_text(text: str) -> float | str:
+    """``text`` as a float, else the text itself."""
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
 def _parse_row(row: dict[str, str], base: Path) -> tuple[dict[str, Any], list[str]]:
     """Field values and the list of problems of one manifest row."""
     errs: list[str] = []
@@ -250,26 +267,19 @@ def _parse_row(row: dict[str, str], base: Path) -> tuple[dict[str, Any], list[st
         errs.append("no target: give target_volume (cm³) or weight (g) and density (g/cm³)")
     elif not have_v and have_w != have_d:
         errs.append("weight and density must be given together" + (" (density missing)" if have_w else " (weight missing)"))
-    text = row.get("resolution", "")
-    vals["resolution"] = None
-    if text:
-        try:
-            r = float(text)
-            if not (r.is_integer() and 16 <= r <= 1200):
-                raise ValueError
-            vals["resolution"] = int(r)
-        except ValueError:
-            errs.append(f"resolution must be an integer between 16 and 1200, got {text!r}")
-    text = row.get("epsilon", "")
-    vals["epsilon"] = None
-    if text:
-        try:
-            e = float(text)
-            if not (0 < e < 0.5):
-                raise ValueError
-            vals["epsilon"] = e
-        except ValueError:
-            errs.append(f"epsilon must be a number in (0, 0.5), got {text!r}")
+    # Resolution and epsilon by the same rules as every reconstruction (pipeline.option_problems).
+    from .pipeline import option_problems
+
+    for col, number in (("resolution", _integer_text), ("epsilon", _float_text)):
+        text = row.get(col, "")
+        vals[col] = None
+        if text:
+            value = number(text)
+            problems = option_problems(**{col: value})
+            if problems:
+                errs.append(f"{problems[0].split(', got ')[0]}, got {text!r}")
+            else:
+                vals[col] = value
     text = row.get("up", "")
     vals["up"] = None
     if text:

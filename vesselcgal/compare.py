@@ -7,7 +7,7 @@ meshes are closed material solids in the same frame.
 Surface distances are symmetric: points are sampled on each surface (area
 weighted, with a fixed seed, so the numbers are reproducible) and their exact
 distances to the other surface are computed with the CGAL AABB tree
-(:func:`vesselcgal.distance_field.exact_distance`, threaded).  The vertices of
+(:func:`vesselcgal.surface.exact_distance`, threaded).  The vertices of
 each mesh are added to its samples for the maximum (the Hausdorff distance is
 usually reached at a corner), not to the mean and percentile, which stay area
 weighted.
@@ -178,7 +178,7 @@ def surface_distances(
     (SurfaceDistances, SurfaceDistances, SurfaceDistances)
         A → B, B → A, and both pooled.
     """
-    from .distance_field import exact_distance
+    from .surface import exact_distance
 
     def dist(src: trimesh.Trimesh, dst: trimesh.Trimesh, s: int) -> tuple[np.ndarray, np.ndarray]:
         pts = surface_samples(src, count, s)

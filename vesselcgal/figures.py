@@ -100,7 +100,7 @@ def face_origin(
     """
     from scipy.spatial import cKDTree
 
-    from .distance_field import exact_distance
+    from .surface import exact_distance
 
     mesh = result_mesh if isinstance(result_mesh, trimesh.Trimesh) else load_mesh(result_mesh, what="result mesh")
     s = _mesh(shell, "shell S")

@@ -39,36 +39,84 @@ class VesselInputs:
     shell_loops: tuple
     exterior_loops: tuple
     exterior_opening: tuple
-    #: How holes are closed: "fan" (reference engine) or "cgal" (PMP hole filling).
-    cap_method: str = "fan"
     #: What was changed about the inputs, in words, for the report.
     cleaning: tuple = ()
-
-    @property
-    def shell_hull(self) -> trimesh.Trimesh:
-        """S with its openings closed: the solid the vessel occupies when full."""
-        return capped(self.shell, list(self.shell_loops), self.cap_method)[0]
-
-    @property
-    def exterior_hull(self) -> trimesh.Trimesh:
-        """E with every hole closed: bounds B_inner."""
-        return capped(self.exterior, list(self.exterior_loops), self.cap_method)[0]
-
-    @property
-    def opening_caps(self) -> trimesh.Trimesh:
-        """The caps of S's openings (the mouth disks)."""
-        return cap_faces_mesh(self.shell, list(self.shell_loops), self.cap_method)
-
-    @property
-    def distance_surface(self) -> trimesh.Trimesh:
-        """E plus the caps of its non-opening holes: the surface D_E measures to."""
-        holes = [l for l, is_open in zip(self.exterior_loops, self.exterior_opening) if not is_open]
-        return capped(self.exterior, holes, self.cap_method)[0]
 
     @property
     def opening_min_height(self) -> float:
         """Lowest z of S's openings: the brim-full fill plane."""
         return float(min(self.shell.vertices[l][:, 2].min() for l in self.shell_loops))
+
+
+@dataclass(frozen=True)
+class CappedSurfaces:
+    """The closed surfaces derived from S and E, built once per reconstruction.
+
+    The feasibility check, the first guess of k and the engine all read these.
+
+    Attributes
+    ----------
+    cap_method : {"fan", "cgal"}
+        How holes were closed (see :func:`vesselcgal.topology.capped`).
+    shell_hull : trimesh.Trimesh
+        S with its openings closed: the solid the vessel occupies when full.
+    shell_solid : manifold3d.Manifold
+        The same solid for the booleans.
+    shell_hull_mm3 : float
+        Its volume.
+    exterior_hull : trimesh.Trimesh
+        E with every hole closed: bounds B_inner.
+    exterior_hull_mm3 : float
+        Its volume.
+    opening_caps : trimesh.Trimesh
+        The caps of S's openings (the mouth disks).
+    distance_surface : trimesh.Trimesh
+        E plus the caps of its non-opening holes: the surface D_E measures to.
+    fan_hull_mm3 : (float, float)
+        The shell's and E's hull volumes with fan caps, whatever ``cap_method``:
+        the first guess of k reads these (see :func:`vesselcgal.solver.first_guess`).
+    """
+
+    cap_method: str
+    shell_hull: trimesh.Trimesh
+    shell_solid: object
+    shell_hull_mm3: float
+    exterior_hull: trimesh.Trimesh
+    exterior_hull_mm3: float
+    opening_caps: trimesh.Trimesh
+    distance_surface: trimesh.Trimesh
+    fan_hull_mm3: tuple
+
+
+def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurfaces:
+    """Cap S's openings and E's holes once (``cap_method`` "fan" or "cgal").
+
+    Raises
+    ------
+    BadInputError
+        When the capped shell is not a closed 2-manifold.
+    """
+    shell_hull = capped(inputs.shell, list(inputs.shell_loops), cap_method)[0]
+    solid = to_manifold(shell_hull, what="shell S with its openings capped")
+    exterior_hull = capped(inputs.exterior, list(inputs.exterior_loops), cap_method)[0]
+    holes = [l for l, is_open in zip(inputs.exterior_loops, inputs.exterior_opening) if not is_open]
+    shell_mm3, exterior_mm3 = float(signed_volume(shell_hull)), float(signed_volume(exterior_hull))
+    if cap_method == "fan":
+        fan = (shell_mm3, exterior_mm3)
+    else:
+        fan = tuple(float(signed_volume(capped(mesh, list(loops))[0]))
+                    for mesh, loops in ((inputs.shell, inputs.shell_loops), (inputs.exterior, inputs.exterior_loops)))
+    return CappedSurfaces(
+        cap_method=cap_method,
+        shell_hull=shell_hull,
+        shell_solid=solid,
+        shell_hull_mm3=shell_mm3,
+        exterior_hull=exterior_hull,
+        exterior_hull_mm3=exterior_mm3,
+        opening_caps=cap_faces_mesh(inputs.shell, list(inputs.shell_loops), cap_method),
+        distance_surface=capped(inputs.exterior, holes, cap_method)[0],
+        fan_hull_mm3=fan,
+    )
 
 
 def _named_loops(mesh: trimesh.Trimesh, what: str) -> list:
@@ -144,7 +192,7 @@ def orient_inner_patches(
         When I lies outside the shell (e.g. wrong units or a misplaced file).
     """
     from ._native_loader import load_native
-    from .distance_field import exact_distance
+    from .surface import exact_distance
 
     native = load_native()
     inside = native.points_inside(

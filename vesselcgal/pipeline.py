@@ -1,23 +1,29 @@
-"""Composition of the stages: inputs → engine → solver → checks → capacity → report."""
+"""Composition of the stages: inputs → engine → solver → checks → capacity → report.
+
+The one orchestration of a reconstruction: :func:`check_options` (every
+option, for reconstruct, sensitivity and batch), :func:`check_inputs` (the
+inputs, their capped surfaces built once, the feasibility of the target),
+then :func:`vesselcgal.solver.solve_for_target` on the engine.
+"""
 
 from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Any, Callable, Literal
+from typing import Any, Callable
 
 import numpy as np
 import trimesh
 
-from .volume import signed_volume
+from .engines import CAP_METHODS, ENGINES, EngineName, make_engine
 from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
 from .io import drop_stray_pieces, load_mesh, units_scale
-from .offset import steiner_offset
 from .sanity import input_warnings, units_hint
-from .solver import Iteration, solve_wall_offset, solve_with_surrogate
+from .solver import Iteration, first_guess, solve_for_target
+from .volume import signed_volume
 
-EngineName = Literal["voxel", "cgal"]
-ENGINES = ("voxel", "cgal")
+__all__ = ["Result", "reconstruct", "check_inputs", "check_options", "option_problems", "make_engine", "ENGINES",
+           "EngineName"]
 
 
 @dataclass(frozen=True)
@@ -64,9 +70,9 @@ def target_volume(target_volume_cm3: float | None, weight_g: float | None, densi
     return v
 
 
-#: Peak bytes per grid node of the dense engines (measured ~60-100; kept on the safe side).
-#: Peak bytes per grid node: the voxel engine holds dense r³ arrays; the CGAL
-#: engine only its band of blocks (measured: ~750 MB at r = 300, see benchmarks).
+#: Peak bytes per grid node, on the safe side of what was measured: the voxel engine
+#: holds dense r³ arrays (~60-100 B a node); the CGAL engine only its band of blocks
+#: (~750 MB at r = 300, see benchmarks).
 BYTES_PER_NODE = {"voxel": 120, "cgal": 24}
 
 
@@ -88,8 +94,8 @@ def check_memory_budget(bounds: np.ndarray, resolution: int, engine: str = "voxe
 
     ``memory_bytes``: the memory the reconstruction may use (default: what the machine has available).
     """
-    from .engines.voxel import PAD_CELLS
     from .grid import Grid
+    from .stages.mouth import PAD_CELLS
 
     grid = Grid.around(bounds[0], bounds[1], resolution, PAD_CELLS)
     need = grid.n_nodes * BYTES_PER_NODE[engine]
@@ -101,14 +107,30 @@ def check_memory_budget(bounds: np.ndarray, resolution: int, engine: str = "voxe
         )
 
 
-def check_options(engine: str, resolution: Any, epsilon: Any) -> None:
-    """Validate the options shared by every reconstruction; raises BadInputError naming the bad one."""
+def option_problems(*, engine: Any = "cgal", resolution: Any = 300, epsilon: Any = 1e-4,
+                    max_iterations: Any = 30) -> list[str]:
+    """What is wrong with the options shared by every reconstruction, one sentence each (empty: nothing)."""
+    problems = []
     if engine not in ENGINES:
-        raise BadInputError(f"engine must be one of {ENGINES}, got {engine!r}")
-    if not (isinstance(resolution, (int, np.integer)) and 16 <= resolution <= 1200):
-        raise BadInputError(f"resolution must be an integer between 16 and 1200, got {resolution!r}")
-    if not (0 < float(epsilon) < 0.5):
-        raise BadInputError(f"epsilon must be in (0, 0.5), got {epsilon!r}")
+        problems.append(f"engine must be one of {ENGINES}, got {engine!r}")
+    if not (isinstance(resolution, (int, np.integer)) and not isinstance(resolution, bool) and 16 <= resolution <= 1200):
+        problems.append(f"resolution must be an integer between 16 and 1200, got {resolution!r}")
+    try:
+        ok = 0 < float(epsilon) < 0.5
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:
+        problems.append(f"epsilon must be in (0, 0.5), got {epsilon!r}")
+    if not (isinstance(max_iterations, (int, np.integer)) and max_iterations >= 1):
+        problems.append(f"max_iterations must be at least 1, got {max_iterations!r}")
+    return problems
+
+
+def check_options(engine: Any, resolution: Any, epsilon: Any, max_iterations: Any = 30) -> None:
+    """Validate the options shared by every reconstruction; raises BadInputError naming the bad ones."""
+    problems = option_problems(engine=engine, resolution=resolution, epsilon=epsilon, max_iterations=max_iterations)
+    if problems:
+        raise BadInputError("; ".join(problems))
 
 
 def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) -> trimesh.Trimesh:
@@ -199,14 +221,20 @@ class CheckedInputs:
         Every change made to the inputs.
     target_cm3 : float
         V_t.
-    hull_cm3 : float
-        Volume enclosed by the capped shell (V_t is below it).
+    hull : CappedSurfaces
+        S and E capped the way the engine caps them, built once: the
+        feasibility check, the first guess of k and the engine use these.
     """
 
     inputs: Any
     cleaning: list
     target_cm3: float
-    hull_cm3: float
+    hull: Any
+
+    @property
+    def hull_cm3(self) -> float:
+        """Volume enclosed by the capped shell (V_t is below it)."""
+        return self.hull.shell_hull_mm3 / 1000.0
 
 
 def check_inputs(
@@ -224,6 +252,7 @@ def check_inputs(
     up: str = "+z",
     memory_bytes: int | None = None,
     repair: bool = True,
+    max_iterations: int = 30,
 ) -> CheckedInputs:
     """Every check :func:`reconstruct` makes before any work (no field, no mesh is built).
 
@@ -239,6 +268,8 @@ def check_inputs(
         Memory the reconstruction may use (default: what the machine has available).
     repair : bool
         Whether self-crossing faces of S and E are repaired (see :func:`reconstruct`).
+    max_iterations : int
+        As for :func:`reconstruct` (validated only).
 
     Returns
     -------
@@ -249,11 +280,14 @@ def check_inputs(
     BadInputError, InfeasibleTargetError
         Naming the input at fault.
     """
-    check_options(engine, resolution, epsilon)
+    check_options(engine, resolution, epsilon, max_iterations)
     vt = target_volume(target_volume_cm3, weight_g, density_g_cm3)
     units_scale(units)
     inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up, repair=repair)
-    hull_cm3 = signed_volume(inputs.shell_hull) / 1000.0
+    from .inputs import capped_surfaces
+
+    hull = capped_surfaces(inputs, CAP_METHODS[engine])
+    hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if vt >= hull_cm3:
         size_mm = float(np.ptp(np.asarray(inputs.shell.vertices), axis=0).max())
         raise InfeasibleTargetError(
@@ -261,21 +295,10 @@ def check_inputs(
             f"(by {vt - hull_cm3:.4g} cm³).{units_hint(size_mm, units, vt, hull_cm3)}"
         )
     check_memory_budget(inputs.shell.bounds, int(resolution), engine, memory_bytes=memory_bytes)
-    return CheckedInputs(inputs, cleaning, vt, hull_cm3)
+    return CheckedInputs(inputs, cleaning, vt, hull)
 
 
-def make_engine(engine: str, inputs, resolution: int):
-    """The engine named ``engine`` with its k-independent work done."""
-    if engine == "voxel":
-        from .engines.voxel import VoxelEngine
-
-        return VoxelEngine(inputs, resolution)
-    from .engines.cgal import CgalEngine
-
-    return CgalEngine(inputs, resolution)
-
-
-def result_geometry(mesh: trimesh.Trimesh, inputs) -> dict:
+def result_geometry(mesh: trimesh.Trimesh, inputs, hull) -> dict:
     """Surface areas and wall thickness statistics of a finished vessel (mm, mm²).
 
     The reconstructed inner surface is every output face with a vertex that is
@@ -283,13 +306,13 @@ def result_geometry(mesh: trimesh.Trimesh, inputs) -> dict:
     """
     from scipy.spatial import cKDTree
 
-    from .distance_field import exact_distance
+    from .stages.distance import exact_distance
 
     d_shell, _ = cKDTree(inputs.shell.vertices).query(mesh.vertices)
     new_vertex = d_shell > 1e-9
     inner_faces = new_vertex[mesh.faces].any(axis=1)
     area = mesh.area_faces
-    surface = inputs.distance_surface
+    surface = hull.distance_surface
     pts = mesh.vertices[new_vertex]
     wall = exact_distance(surface.vertices, surface.faces, pts) if len(pts) else np.zeros(0)
     return {
@@ -365,7 +388,8 @@ def reconstruct(
         Up axis of the inputs, e.g. "+z" or "-y".
     max_iterations : int
         Most full builds of the voxel engine's solver (regula falsi). The cgal
-        engine solves on its surrogate and needs 2–3 full builds (at most 5).
+        engine solves on its surrogate and needs 2–3 full builds, at most
+        ``min(max_iterations, 5)``.
     on_iteration : callable, optional
         Called with each full build's :class:`vesselcgal.solver.Iteration`
         (``k_mm``, ``volume_cm3``, ``delta``, ``seconds``) as it finishes.
@@ -397,8 +421,6 @@ def reconstruct(
     from .checks import mesh_checks, self_intersecting_faces
 
     t_start = time.perf_counter()
-    if max_iterations < 1:
-        raise BadInputError(f"max_iterations must be at least 1, got {max_iterations!r}")
     scale = units_scale(units)
     rotation = capacity_mod.up_axis_rotation(up)
 
@@ -407,32 +429,20 @@ def reconstruct(
     checked = check_inputs(
         shell, inner, exterior, target_volume_cm3=target_volume_cm3, weight_g=weight_g, density_g_cm3=density_g_cm3,
         resolution=resolution, epsilon=epsilon, engine=engine, units=units, up=up, repair=repair,
+        max_iterations=max_iterations,
     )
     inputs, cleaning, vt, hull_cm3 = checked.inputs, checked.cleaning, checked.target_cm3, checked.hull_cm3
     warnings = input_warnings(inputs, rotation, up, units)
     size_mm = float(np.ptp(np.asarray(inputs.shell.vertices), axis=0).max())
     timings["load"] = time.perf_counter() - t
 
-    eng = make_engine(engine, inputs, int(resolution))
+    eng = make_engine(engine, inputs, int(resolution), checked.hull)
     h = eng.grid.spacing
-    builds: dict[float, Any] = {}
-
-    def volume_of(k: float) -> float:
-        built = eng.build(k)
-        builds[k] = built
-        return built.volume_mm3 / 1000.0
-
     # Steiner's parallel-body formula for the first k and dV/dk (the solid parts outside E's enclosure are fixed).
-    fixed = hull_cm3 * 1000.0 - float(signed_volume(inputs.exterior_hull))
-    k_guess, slope = steiner_offset(inputs.exterior, vt * 1000.0, max(fixed, 0.0))
-    k_start = min(max(k_guess, 1.5 * h), 0.5 * eng.k_max)
-    bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=eng.k_max, k_start=k_start, on_iteration=on_iteration)
+    k_start, slope = first_guess(checked.hull, inputs.exterior, vt, h, eng.k_max)
     try:
-        if hasattr(eng, "surrogate"):
-            # dV/dk: the inner surface's area, from the same formula.
-            solve = solve_with_surrogate(volume_of, lambda k: eng.surrogate(k) / 1000.0, vt, slope=slope / 1000.0, **bounds)
-        else:
-            solve = solve_wall_offset(volume_of, vt, max_iterations=max_iterations, **bounds)
+        solve, builds, _ = solve_for_target(eng, vt, epsilon=epsilon, k_start=k_start, slope=slope,
+                                            max_iterations=max_iterations, on_iteration=on_iteration)
     except InfeasibleTargetError as exc:
         raise InfeasibleTargetError(f"{exc}.{units_hint(size_mm, units, vt, hull_cm3)}".replace("..", ".")) from None
     best = builds[solve.k_mm]
@@ -443,7 +453,7 @@ def reconstruct(
     checks = mesh_checks(mesh)
     # A self-intersecting input shell makes the output self-intersect too: say whose fault it is.
     # The CGAL corefinement keeps all of S's surface in the output, so a clean output has a clean S.
-    if checks.get("self_intersecting_faces") == 0 and getattr(eng, "connect_method", "") == "cgal-corefinement":
+    if checks.get("self_intersecting_faces") == 0 and eng.connect_method() == "cgal-corefinement":
         checks["input_shell_self_intersecting_faces"] = 0
     else:
         checks["input_shell_self_intersecting_faces"] = self_intersecting_faces(inputs.shell.vertices, inputs.shell.faces)[0]
@@ -460,7 +470,7 @@ def reconstruct(
         checks["capacity_error"] = str(exc)
     timings["capacity"] = time.perf_counter() - t
     t = time.perf_counter()
-    geometry = result_geometry(mesh, inputs)
+    geometry = result_geometry(mesh, inputs, checked.hull)
     timings["geometry"] = time.perf_counter() - t
     from .report import build_report
 
@@ -480,18 +490,14 @@ def reconstruct(
         up=up,
         cleaning=cleaning,
         dropped_components=best.dropped_components,
-        surrogate_evaluations=getattr(solve, "surrogate_evaluations", 0),
-        nlopt_result=getattr(solve, "nlopt_result", ""),
-        connect_method=getattr(eng, "connect_method", "manifold3d-boolean"),
+        surrogate_evaluations=solve.surrogate_evaluations,
+        nlopt_result=solve.nlopt_result,
+        connect_method=eng.connect_method(),
         geometry=geometry,
         grid={"spacing_mm": h, "shape": list(eng.grid.shape)},
     )
     report["warnings"] = warnings
-    if hasattr(eng, "isosurface_runs"):
-        # Full builds are complete meshes; Mesh_3 ran for some, the others moved its vertices.
-        report["isosurface_meshings"] = int(eng.isosurface_runs)
-        report["isosurface_projections"] = int(eng.projections)
-        report["isosurface_manifold_reruns"] = int(eng.manifold_reruns)
+    report.update({key: int(n) for key, n in eng.counters().items()})
     # Back to the caller's frame and units.
     out = mesh.copy()
     out.vertices = (np.asarray(out.vertices) @ rotation) / scale

@@ -49,7 +49,7 @@ def cut_interior(closed: trimesh.Trimesh, *, band_mm: float = 15.0) -> ScanSplit
         When the mesh is not closed or holds no liquid.
     """
     from . import capacity
-    from .distance_field import exact_distance
+    from .surface import exact_distance
 
     if band_mm < 0:
         raise BadInputError(f"band_mm must be >= 0, got {band_mm}")

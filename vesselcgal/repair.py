@@ -180,7 +180,7 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     BadInputError
         When no repair within ``max_rings`` rings leaves the mesh free of crossings.
     """
-    from .distance_field import exact_distance
+    from .surface import exact_distance
 
     vertices = np.asarray(mesh.vertices, dtype=np.float64)
     faces = np.asarray(mesh.faces, dtype=np.int64)

@@ -30,10 +30,9 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from .volume import signed_volume
 from .errors import BadInputError, InfeasibleTargetError
 from .io import atomic_write_bytes
-from .solver import Iteration, solve_wall_offset, solve_with_surrogate
+from .solver import Iteration, first_guess, solve_for_target
 
 __all__ = [
     "SensitivityRow",
@@ -259,17 +258,6 @@ def parse_density_range(text: str) -> np.ndarray:
     return np.linspace(lo, hi, n)
 
 
-def _make_engine(name: str, inputs: Any, resolution: int) -> Any:
-    """The k-independent engine (looked up on its module so tests can count builds)."""
-    if name == "voxel":
-        from .engines import voxel
-
-        return voxel.VoxelEngine(inputs, resolution)
-    from .engines import cgal
-
-    return cgal.CgalEngine(inputs, resolution)
-
-
 def _k_guess(history: list[tuple[float, float]], vt: float, fallback: float) -> float:
     """First k for target ``vt`` (cm³) from the (k, V) samples of earlier solves.
 
@@ -350,7 +338,7 @@ def density_sensitivity(
     porosity : float, optional
         Pore fraction φ; adds ``capacity_porosity_corrected_ml`` to each row.
     max_iterations : int
-        Solver limit per density (engines without a surrogate).
+        Most full builds per density (see :func:`vesselcgal.reconstruct`).
     on_iteration : callable, optional
         Called with each solver iteration.
     on_row : callable, optional
@@ -369,10 +357,12 @@ def density_sensitivity(
     """
     from . import capacity as cap
     from .density import porosity_corrected_capacity
+    from .engines import CAP_METHODS, make_engine
+    from .inputs import capped_surfaces
     from .pipeline import check_memory_budget, check_options, load_inputs, target_volume
 
     t_start = time.perf_counter()
-    check_options(engine, resolution, epsilon)
+    check_options(engine, resolution, epsilon, max_iterations)
     rhos = sorted(float(d) for d in densities)
     if not rhos:
         raise BadInputError("give at least one density")
@@ -380,16 +370,16 @@ def density_sensitivity(
     if porosity is not None and not (0.0 <= float(porosity) < 1.0):
         raise BadInputError(f"porosity must be a volume fraction in [0, 1) (e.g. 0.05 for 5 %), got {porosity!r}")
     inputs, _ = load_inputs(shell, inner, exterior, units=units, up=up)
-    hull_cm3 = signed_volume(inputs.shell_hull) / 1000.0
+    hull = capped_surfaces(inputs, CAP_METHODS[engine])
+    hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if all(vt >= hull_cm3 for vt in targets):
         raise InfeasibleTargetError(
             f"every target volume ({min(targets):.4g} to {max(targets):.4g} cm³) exceeds the volume enclosed "
             f"by the shell, {hull_cm3:.4g} cm³: are the units {units}, the weight and the densities right?"
         )
     check_memory_budget(inputs.shell.bounds, int(resolution), engine)
-    eng = _make_engine(engine, inputs, int(resolution))
+    eng = make_engine(engine, inputs, int(resolution), hull)
     h = eng.grid.spacing
-    area = float(inputs.exterior.area)
     setup_s = time.perf_counter() - t_start
 
     history: list[tuple[float, float]] = []
@@ -414,41 +404,25 @@ def density_sensitivity(
             if on_row is not None:
                 on_row(rows[-1])
             continue
-        builds: dict[float, Any] = {}
-
-        def volume_of(k: float) -> float:
-            if k not in builds:
-                builds[k] = eng.build(k)
-                history.append((k, builds[k].volume_mm3 / 1000.0))
-            return builds[k].volume_mm3 / 1000.0
-
-        cold = min(max(vt * 1000.0 / area, 1.5 * h), 0.5 * eng.k_max)
+        cold, slope = first_guess(hull, inputs.exterior, vt, h, eng.k_max)
         k_start = min(max(_k_guess(history, vt, cold), 0.5 * h), eng.k_max)
-        bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=eng.k_max, k_start=k_start, on_iteration=on_iteration)
         try:
-            if hasattr(eng, "surrogate"):
-                raw: dict[float, float] = {}
-
-                def surrogate_of(k: float) -> float:
-                    # The surrogate shifted by the bias V(k) − S(k) measured at the
-                    # previous density: the first full build then lands near V_t.
-                    if k not in raw:
-                        raw[k] = eng.surrogate(k) / 1000.0
-                    return raw[k] + bias_at(k)
-
-                solve = solve_with_surrogate(volume_of, surrogate_of, vt, **bounds)
-                for k in builds:
-                    if k in raw:
-                        biases[k] = builds[k].volume_mm3 / 1000.0 - raw[k]
-            else:
-                solve = solve_wall_offset(volume_of, vt, max_iterations=max_iterations, **bounds)
+            # The surrogate shifted by the bias V(k) − S(k) measured at the previous
+            # densities: the first full build then lands near V_t.
+            solve, builds, raw = solve_for_target(eng, vt, epsilon=epsilon, k_start=k_start, slope=slope,
+                                                  max_iterations=max_iterations, on_iteration=on_iteration,
+                                                  bias=bias_at)
         except InfeasibleTargetError as exc:
             timings["solve"] += time.perf_counter() - t_row
-            rows.append(SensitivityRow(rho, vt, nan, nan, False, nan, nan, nan, len(builds),
+            rows.append(SensitivityRow(rho, vt, nan, nan, False, nan, nan, nan, 0,
                                        time.perf_counter() - t_row, f"infeasible: {exc}"))
             if on_row is not None:
                 on_row(rows[-1])
             continue
+        for k, built in builds.items():
+            history.append((k, built.volume_mm3 / 1000.0))
+            if k in raw:
+                biases[k] = built.volume_mm3 / 1000.0 - raw[k]
         best = builds[solve.k_mm]
         builds.clear()
         vol = best.volume_mm3 / 1000.0
@@ -489,7 +463,7 @@ def density_sensitivity(
         if on_row is not None:
             on_row(rows[-1])
     timings["spill_searches"] = float(spill_searches)
-    for k, v in getattr(eng, "timings", {}).items():
+    for k, v in eng.timings.items():
         timings[f"engine.{k}"] = v
     return SensitivityResult(
         weight_g=float(weight_g),

@@ -3,7 +3,12 @@
 V(k) grows with k. The solver brackets the target, then refines by the
 Illinois variant of regula falsi, stopping at |δ| ≤ ε. It reports failure to
 converge on the paper's two rules: too many iterations, or no progress
-between the last two iterations.
+between the last two iterations. An engine with a surrogate V(k) is solved on
+it instead, with a few full builds to correct its bias.
+
+:func:`solve_for_target` is the one place that runs either on an engine, for
+``reconstruct``, ``density_sensitivity`` and (through ``reconstruct``) batch;
+:func:`first_guess` its one first k (Steiner's formula).
 """
 
 from __future__ import annotations
@@ -11,9 +16,16 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import TYPE_CHECKING, Callable, NamedTuple
 
 from .errors import InfeasibleTargetError
+
+if TYPE_CHECKING:
+    from .engines.base import Build, Engine
+    from .inputs import CappedSurfaces
+
+#: Most full builds of a surrogate solve (it needs 2–3).
+MAX_SURROGATE_BUILDS = 5
 
 
 @dataclass
@@ -33,6 +45,10 @@ class SolveResult:
     converged: bool
     reason: str
     iterations: list[Iteration] = field(default_factory=list)
+    #: Surrogate evaluations (0 when solved on full builds only).
+    surrogate_evaluations: int = 0
+    #: nlopt's result code of the last surrogate solve (e.g. "STOPVAL_REACHED"), or "".
+    nlopt_result: str = ""
 
 
 def solve_wall_offset(
@@ -155,9 +171,7 @@ def relative_error(volume: float, target: float) -> float:
 
 @dataclass
 class SurrogateSolveResult(SolveResult):
-    surrogate_evaluations: int = 0
-    #: nlopt's result code of the last surrogate solve (e.g. "STOPVAL_REACHED").
-    nlopt_result: str = ""
+    """A :func:`solve_with_surrogate` result (its ``iterations`` are the full builds only)."""
 
 
 def bracket_root(
@@ -317,3 +331,93 @@ def solve_with_surrogate(
             bias = v - surrogate(k)
     best = min(full, key=lambda i: abs(i.delta))
     return SurrogateSolveResult(best.k_mm, False, "maximum full builds reached", full, len(cache), code)
+
+
+def first_guess(hull: "CappedSurfaces", exterior, target_cm3: float, h: float, k_max: float) -> tuple[float, float]:
+    """The first wall offset k (mm) and dV/dk there (cm³/mm), from Steiner's parallel-body formula.
+
+    The solid parts outside E's enclosure (hull minus B_inner) are fixed; k is
+    kept within [1.5 h, k_max / 2]. Their volume is taken with fan caps for
+    every engine: with the CGAL engine's own caps it differs by ~1e-3 (E's
+    holes where solid parts were removed are capped differently), which moves
+    the guess by ~1e-4 mm and changes the solver's path, so the outputs of
+    vessels with such holes would no longer be byte-identical to the earlier
+    releases'.
+    """
+    from .stages.offset import steiner_offset
+
+    fixed = hull.fan_hull_mm3[0] - hull.fan_hull_mm3[1]
+    k_guess, slope = steiner_offset(exterior, target_cm3 * 1000.0, max(fixed, 0.0))
+    return min(max(k_guess, 1.5 * h), 0.5 * k_max), slope / 1000.0
+
+
+class TargetSolve(NamedTuple):
+    """A :func:`solve_for_target` outcome: the solver's result, every full build and surrogate value (cm³)."""
+
+    result: SolveResult
+    builds: dict
+    surrogate_cm3: dict
+
+
+def solve_for_target(
+    engine: "Engine",
+    target_cm3: float,
+    *,
+    epsilon: float,
+    k_start: float,
+    slope: float | None = None,
+    max_iterations: int = 30,
+    on_iteration: Callable[[Iteration], None] | None = None,
+    bias: Callable[[float], float] | None = None,
+) -> TargetSolve:
+    """The wall offset whose build has volume ``target_cm3``, on any engine.
+
+    With ``engine.surrogate``: :func:`solve_with_surrogate`, at most
+    ``min(max_iterations, MAX_SURROGATE_BUILDS)`` full builds; without:
+    :func:`solve_wall_offset`, at most ``max_iterations``.
+
+    Parameters
+    ----------
+    engine : Engine
+    target_cm3 : float
+    epsilon : float
+        Relative tolerance ε.
+    k_start : float
+        First k (mm), e.g. from :func:`first_guess`.
+    slope : float, optional
+        A guess of dV/dk (cm³/mm) for the surrogate's bracketing.
+    max_iterations : int
+        Most full builds.
+    on_iteration : callable, optional
+        Called with each full build's :class:`Iteration`.
+    bias : callable, optional
+        k -> a shift (cm³) added to the surrogate (e.g. V − S measured earlier).
+
+    Raises
+    ------
+    InfeasibleTargetError
+        When no k in (0, k_max] brackets the target.
+    """
+    builds: dict[float, "Build"] = {}
+    raw: dict[float, float] = {}
+
+    def volume_of(k: float) -> float:
+        if k not in builds:
+            builds[k] = engine.build(k)
+        return builds[k].volume_mm3 / 1000.0
+
+    h = engine.grid.spacing
+    bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=engine.k_max, k_start=k_start, on_iteration=on_iteration)
+    surrogate = engine.surrogate
+    if surrogate is None:
+        result = solve_wall_offset(volume_of, target_cm3, max_iterations=max_iterations, **bounds)
+    else:
+
+        def surrogate_of(k: float) -> float:
+            if k not in raw:
+                raw[k] = surrogate(k) / 1000.0
+            return raw[k] + (bias(k) if bias is not None else 0.0)
+
+        result = solve_with_surrogate(volume_of, surrogate_of, target_cm3, slope=slope,
+                                      max_full_builds=min(int(max_iterations), MAX_SURROGATE_BUILDS), **bounds)
+    return TargetSolve(result, builds, raw)

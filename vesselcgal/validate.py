@@ -32,7 +32,7 @@ def _kept_distances(result: trimesh.Trimesh, shell: trimesh.Trimesh, inner: trim
     """Largest distance of S's vertices to the output's vertices, and of I's vertices to its surface."""
     from scipy.spatial import cKDTree
 
-    from .distance_field import exact_distance
+    from .surface import exact_distance
 
     s_dist = float(cKDTree(result.vertices).query(shell.vertices)[0].max())
     i_dist = None
@@ -48,7 +48,7 @@ def inner_surface_distance(result: trimesh.Trimesh, shell: trimesh.Trimesh, inne
     """
     from scipy.spatial import cKDTree
 
-    from .distance_field import exact_distance
+    from .surface import exact_distance
 
     d_s, _ = cKDTree(shell.vertices).query(result.vertices)
     pts = result.vertices[d_s > 1e-6]

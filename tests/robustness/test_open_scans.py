@@ -32,7 +32,8 @@ def prepared(scans_dir):
     """
     import trimesh
 
-    from vesselcgal.pipeline import load_inputs, make_engine
+    from vesselcgal.engines import make_engine
+    from vesselcgal.pipeline import load_inputs
     from vesselcgal.prepare import prepare_open_scan
 
     out = {}

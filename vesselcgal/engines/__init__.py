@@ -1,1 +1,45 @@
-"""Reconstruction engines: ``voxel`` (paper-faithful reference) and ``cgal``."""
+"""Reconstruction engines: ``voxel`` (paper-faithful reference) and ``cgal`` (default).
+
+Each engine is a short composition of the stages in :mod:`vesselcgal.stages`
+behind the :class:`~vesselcgal.engines.base.Engine` interface.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from .base import Build, Engine
+
+EngineName = Literal["voxel", "cgal"]
+ENGINES = ("voxel", "cgal")
+#: How each engine closes holes (see vesselcgal.topology.capped).
+CAP_METHODS = {"voxel": "fan", "cgal": "cgal"}
+
+__all__ = ["Build", "Engine", "EngineName", "ENGINES", "CAP_METHODS", "make_engine"]
+
+
+def make_engine(name: str, inputs, resolution: int, hull=None) -> Engine:
+    """The engine ``name`` with its k-independent work done.
+
+    Parameters
+    ----------
+    name : {"voxel", "cgal"}
+    inputs : VesselInputs
+    resolution : int
+        The paper's r.
+    hull : CappedSurfaces, optional
+        Built with ``CAP_METHODS[name]``; built here when not given.
+    """
+    if hull is None:
+        from ..inputs import capped_surfaces
+
+        hull = capped_surfaces(inputs, CAP_METHODS[name])
+    elif hull.cap_method != CAP_METHODS[name]:
+        raise ValueError(f"the {name} engine needs surfaces capped by {CAP_METHODS[name]!r}, got {hull.cap_method!r}")
+    if name == "voxel":
+        from . import voxel
+
+        return voxel.VoxelEngine(inputs, resolution, hull)
+    from . import cgal
+
+    return cgal.CgalEngine(inputs, resolution, hull)

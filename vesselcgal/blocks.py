@@ -1,4 +1,4 @@
-"""Narrow-band storage of node fields: blocks of 8³ cells, only where needed.
+"""The block lattice: the grid tiled by blocks of 8³ cells, the CGAL engine's storage unit.
 
 The CGAL engine never holds a dense r³ array. The grid is tiled by blocks of
 ``BLOCK`` cells per side; a block is *active* when the zero set of the cavity
@@ -8,13 +8,9 @@ Lipschitz bound: a distance field changes by at most the distance moved, so
 the exact distance d at a block's centre bounds every node of the block to
 [d - ρ, d + ρ], ρ being the block's half-diagonal.
 
-Inside an active block the exact distances are computed where they decide
-the field: first on a lattice of spacing 4h, then on the spacing-2h lattice
-and last on every node, each only when its parent on the coarser lattice
-(with the parent's own uncertainty) does not already prove it to lie outside
-the band of interest. A node left out keeps its parent's value and the
-radius of its uncertainty. Memory and work
-are therefore O(band), not O(r³).
+The band algorithm that fills the blocks with exact distances is
+:class:`vesselcgal.stages.distance.BandDistance`; this module holds the lattice,
+its per-node constants and the per-block distance bounds only.
 """
 
 from __future__ import annotations
@@ -42,6 +38,25 @@ LOCAL = _local_offsets()
 #: Nodes a block owns for volume sums (its far faces belong to the next block).
 OWN = np.all(LOCAL < BLOCK, axis=1)
 _LOCAL_F = LOCAL.astype(np.float64)
+
+
+def _nearest_coarse() -> tuple[np.ndarray, np.ndarray]:
+    near = np.clip(np.round(LOCAL / 4.0).astype(int) * 4, 0, BLOCK)
+    flat = np.ravel_multi_index(tuple(near.T), (NODES,) * 3)
+    return flat, np.linalg.norm(LOCAL - near, axis=1)
+
+
+#: For every node of a block, its nearest node of the spacing-4 lattice and the distance in cells.
+NEAREST_COARSE, NEAREST_COARSE_CELLS = _nearest_coarse()
+#: Nodes of the spacing-4 lattice.
+COARSE_MASK = NEAREST_COARSE_CELLS == 0
+COARSE_NODES = np.flatnonzero(COARSE_MASK)
+#: The same for the spacing-2 lattice (each odd coordinate rounded down).
+EVEN_MASK = np.all(LOCAL % 2 == 0, axis=1)
+NEAREST_EVEN = np.ravel_multi_index(tuple((LOCAL - LOCAL % 2).T), (NODES,) * 3)
+NEAREST_EVEN_CELLS = np.linalg.norm(LOCAL % 2, axis=1)
+#: Distance of each local node from its block's centre, in cells.
+LOCAL_CENTRE_CELLS = np.linalg.norm(LOCAL - 0.5 * BLOCK, axis=1)
 
 
 class BlockLattice:
@@ -174,85 +189,3 @@ def grown(array: np.ndarray, rows: int) -> np.ndarray:
     out = np.zeros((rows, *array.shape[1:]), array.dtype)
     out[: len(array)] = array
     return out
-
-
-class BandDistance:
-    """Exact distances to a surface at the nodes of active blocks, computed lazily.
-
-    Parameters
-    ----------
-    lattice : BlockLattice
-    tree : vesselcgal._native.DistanceTree
-        The surface's CGAL AABB tree; its ``refine_blocks`` does the
-        coarse-to-fine decisions and the exact queries, threaded.
-    headroom : float
-        Extra width (mm) on each side when a band is widened: the solver's
-        next few k then need no new pass over the blocks.
-    threads : int
-        Worker threads (0: all cores).
-    """
-
-    def __init__(self, lattice: BlockLattice, tree, headroom: float = 0.0, threads: int = 0):
-        self.lattice = lattice
-        self.tree = tree
-        self.headroom = float(headroom)
-        self.threads = int(threads)
-        self.slot = np.full(lattice.n_blocks, -1, dtype=np.int64)
-        self.values = np.zeros((0, NODES**3), dtype=np.float32)
-        #: Uncertainty of each value: 0 where exact, else D lies in [value - radius, value + radius].
-        self.radius = np.zeros((0, NODES**3), dtype=np.float32)
-        #: Per slot, the distance interval in which every node is exact.
-        self.covered = np.zeros((0, 2), dtype=np.float64)
-        self.block_of_slot = np.zeros(0, dtype=np.int64)
-        self.n_slots = 0
-        self.queries = 0
-
-    def _grow(self, n_new: int) -> None:
-        n = len(self.values)
-        if self.n_slots + n_new <= n:
-            return
-        # Room for the band to widen as k moves (a copy of every array per growth).
-        cap = max(int(1.25 * (self.n_slots + n_new)), 2 * n, 64)
-        self.values, self.radius = grown(self.values, cap), grown(self.radius, cap)
-        self.covered, self.block_of_slot = grown(self.covered, cap), grown(self.block_of_slot, cap)
-
-    @property
-    def exact(self) -> np.ndarray:
-        return self.radius == 0
-
-    def ensure(self, blocks: np.ndarray, lo: float, hi: float) -> np.ndarray:
-        """Make every node of ``blocks`` exact where its distance may lie in [lo, hi]; return their slots."""
-        blocks = np.asarray(blocks, dtype=np.int64)
-        new = blocks[self.slot[blocks] < 0]
-        if len(new):
-            n0 = self.n_slots
-            self._grow(len(new))
-            slots = np.arange(n0, n0 + len(new))
-            self.slot[new] = slots
-            self.block_of_slot[slots] = new
-            self.n_slots = n0 + len(new)
-            self.radius[slots] = np.inf
-            self.covered[slots] = (np.inf, -np.inf)
-            # With the headroom too: the solver's next k is usually a fraction of a cell away.
-            pad = self.headroom
-            self._refine(slots, np.full(len(slots), lo - pad), np.full(len(slots), hi + pad))
-        slots = self.slot[blocks]
-        cov = self.covered[slots]
-        stale = (cov[:, 0] > lo) | (cov[:, 1] < hi)
-        if stale.any():
-            s = slots[stale]
-            pad = self.headroom
-            self._refine(s, np.minimum(cov[stale, 0], lo - pad), np.maximum(cov[stale, 1], hi + pad))
-        return slots
-
-    def _refine(self, slots: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
-        # In place on the whole slot arrays: the native side reads neighbouring blocks' face nodes.
-        slots = np.ascontiguousarray(slots, dtype=np.int64)
-        self.queries += self.tree.refine_blocks(
-            self.values, self.radius, slots, np.ascontiguousarray(self.block_of_slot[slots]), self.slot,
-            np.asarray(self.lattice.shape, dtype=np.int64), np.asarray(self.lattice.grid.origin, dtype=np.float64),
-            self.lattice.h, BLOCK, np.ascontiguousarray(lo, dtype=np.float64),
-            np.ascontiguousarray(hi, dtype=np.float64), self.threads,
-        )
-        self.covered[slots, 0] = lo
-        self.covered[slots, 1] = hi

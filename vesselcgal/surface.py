@@ -1,0 +1,74 @@
+"""A triangle surface with its CGAL queries (AABB distance tree, inside test), built once.
+
+The primitive below every stage that measures against a mesh: the stages and the
+CGAL engine hold :class:`Surface` objects and never touch ``vesselcgal._native``'s
+trees directly. Thread counts come from :func:`default_threads` (results do not
+depend on them).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+
+from ._native_loader import default_threads, load_native
+
+__all__ = ["Surface", "default_threads", "exact_distance", "mesh_arrays", "native"]
+
+
+def native():
+    """The compiled CGAL core (``vesselcgal._native``)."""
+    return load_native()
+
+
+def mesh_arrays(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
+    """``(vertices (V, 3) float64, faces (F, 3) int64)``, C-contiguous, as the native core takes them."""
+    return np.ascontiguousarray(mesh.vertices, dtype=np.float64), np.ascontiguousarray(mesh.faces, dtype=np.int64)
+
+
+class Surface:
+    """A mesh with its CGAL distance tree, and its inside test when it is closed.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+    closed : bool
+        Whether the mesh bounds a solid: then :meth:`inside` and
+        :meth:`signed_distances` are available.
+    """
+
+    def __init__(self, mesh: trimesh.Trimesh, closed: bool):
+        n = native()
+        self.mesh = mesh
+        v, f = mesh_arrays(mesh)
+        self.tree = n.DistanceTree(v, f)
+        self.side = n.InsideTest(v, f) if closed else None
+
+    def distances(self, points: np.ndarray) -> np.ndarray:
+        """Exact unsigned distance (n,) of each point (n, 3) to the surface."""
+        return self.tree.distances(np.ascontiguousarray(points, dtype=np.float64), default_threads())
+
+    def inside(self, points: np.ndarray) -> np.ndarray:
+        """Boolean (n,): each point inside or on the closed surface (``Side_of_triangle_mesh``)."""
+        return self.side.inside(np.ascontiguousarray(points, dtype=np.float64), default_threads())
+
+    def signed_distances(self, points: np.ndarray) -> np.ndarray:
+        """Signed distance (n,) to the closed solid, negative inside."""
+        d = self.distances(points)
+        return np.where(self.inside(points), -d, d)
+
+
+def exact_distance(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, *, threads: int | None = None) -> np.ndarray:
+    """Exact distance (n,) from points (n, 3) to a triangle surface (CGAL AABB tree).
+
+    ``threads`` defaults to :func:`vesselcgal.surface.default_threads`.
+    """
+    threads = default_threads() if threads is None else threads
+    d, _ = native().unsigned_distance(
+        np.ascontiguousarray(vertices, dtype=np.float64),
+        np.ascontiguousarray(faces, dtype=np.int64),
+        np.ascontiguousarray(points, dtype=np.float64),
+        threads,
+        False,
+    )
+    return d
