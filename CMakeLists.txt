@@ -19,8 +19,9 @@ include(CGAL_Eigen3_support)
 # (each pulls in heavy headers: ~35-66 s and up to ~3.5 GB per file).
 pybind11_add_module(_native MODULE
   native/bindings.cpp
-  native/mesh_io.cpp
+  native/mesh.cpp
   native/distance.cpp
+  native/band.cpp
   native/self_intersection.cpp
   native/hole_filling.cpp
   native/inside.cpp

@@ -27,6 +27,10 @@ using IndexArray = py::array_t<std::int64_t, py::array::c_style | py::array::for
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using SlotArray = py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>;
 using BoolArray = py::array_t<bool, py::array::c_style | py::array::forcecast>;
+// Arrays the core writes into: exactly this dtype and C-contiguous, never a converted copy
+// (bound with .noconvert(), so a wrong array raises TypeError instead of losing the writes).
+using FloatOut = py::array_t<float, py::array::c_style>;
+using BoolOut = py::array_t<bool, py::array::c_style>;
 
 namespace {
 
@@ -315,7 +319,8 @@ PYBIND11_MODULE(_native, m) {
       },
       py::arg("distances"), py::arg("inside"), py::arg("slots"), py::arg("k"), py::arg("outside"),
       py::arg("threads") = 0,
-      "float32 (len(slots), nodes): D(k) = |d - k/2| - k/2 where inside, else `outside`, from rows `slots`.");
+      "float32 (len(slots), nodes): (d - k/2) - k/2 where inside, else `outside`, from rows `slots`\n"
+      "(the paper's D(k) = |d - k/2| - k/2 where d >= k/2, of the same sign nearer E; see field.h).");
   m.def(
       "cavity_fractions",
       [check_slots](const FloatArray& g, const BoolArray& inside, const IndexArray& slots, const BoolArray& own,
@@ -388,9 +393,8 @@ PYBIND11_MODULE(_native, m) {
           "heights_nodes",
           [](const DistanceTree& t, const IndexArray& blocks, const IndexArray& slots, const BoolArray& want,
              const IndexArray& shape, const DoubleArray& origin, double h, int block, const DoubleArray& normals,
-             const DoubleArray& values, py::array_t<float, py::array::c_style> distance,
-             py::array_t<float, py::array::c_style> height, py::array_t<float, py::array::c_style> lateral,
-             py::array_t<float, py::array::c_style> value, py::array_t<bool, py::array::c_style> done, int threads) {
+             const DoubleArray& values, FloatOut distance, FloatOut height, FloatOut lateral, FloatOut value,
+             BoolOut done, int threads) {
             const std::int64_t n = slots.size();
             const std::int64_t nodes = static_cast<std::int64_t>(block + 1) * (block + 1) * (block + 1);
             if (blocks.size() != n || want.ndim() != 2 || want.shape(0) != n || want.shape(1) != nodes)
@@ -417,13 +421,13 @@ PYBIND11_MODULE(_native, m) {
             }
           },
           py::arg("blocks"), py::arg("slots"), py::arg("want"), py::arg("shape"), py::arg("origin"),
-          py::arg("spacing"), py::arg("block"), py::arg("normals"), py::arg("values"), py::arg("distance"),
-          py::arg("height"), py::arg("lateral"), py::arg("value"), py::arg("done"), py::arg("threads") = 0,
+          py::arg("spacing"), py::arg("block"), py::arg("normals"), py::arg("values"), py::arg("distance").noconvert(),
+          py::arg("height").noconvert(), py::arg("lateral").noconvert(), py::arg("value").noconvert(),
+          py::arg("done").noconvert(), py::arg("threads") = 0,
           "heights() at the wanted nodes of blocks not done yet, in place in rows `slots` (see distance.h).")
       .def(
           "refine_blocks",
-          [](const DistanceTree& t, py::array_t<float, py::array::c_style> values,
-             py::array_t<float, py::array::c_style> radius, const IndexArray& slots, const IndexArray& blocks,
+          [](const DistanceTree& t, FloatOut values, FloatOut radius, const IndexArray& slots, const IndexArray& blocks,
              const IndexArray& slot_table, const IndexArray& shape, const DoubleArray& origin, double h, int block,
              const DoubleArray& lo, const DoubleArray& hi, int threads) {
             const std::int64_t n = slots.size();
@@ -455,7 +459,8 @@ PYBIND11_MODULE(_native, m) {
             }
             return queries;
           },
-          py::arg("values"), py::arg("radius"), py::arg("slots"), py::arg("blocks"), py::arg("slot_table"),
+          py::arg("values").noconvert(), py::arg("radius").noconvert(), py::arg("slots"), py::arg("blocks"),
+          py::arg("slot_table"),
           py::arg("shape"), py::arg("origin"), py::arg("spacing"), py::arg("block"), py::arg("lo"), py::arg("hi"),
           py::arg("threads") = 0,
           "Narrow-band refinement of node blocks in place (see vesselcgal.band); returns the number of queries.");
@@ -486,7 +491,7 @@ PYBIND11_MODULE(_native, m) {
           "test_nodes",
           [](const InsideTest& t, const IndexArray& blocks, const IndexArray& slots, const BoolArray& need,
              const IndexArray& shape, const DoubleArray& origin, double h, int block,
-             py::array_t<bool, py::array::c_style> inside, py::array_t<bool, py::array::c_style> done, int threads) {
+             BoolOut inside, BoolOut done, int threads) {
             const std::int64_t n = slots.size();
             const std::int64_t nodes = static_cast<std::int64_t>(block + 1) * (block + 1) * (block + 1);
             if (blocks.size() != n || need.ndim() != 2 || need.shape(0) != n || need.shape(1) != nodes)
@@ -508,7 +513,8 @@ PYBIND11_MODULE(_native, m) {
             }
           },
           py::arg("blocks"), py::arg("slots"), py::arg("need"), py::arg("shape"), py::arg("origin"),
-          py::arg("spacing"), py::arg("block"), py::arg("inside"), py::arg("done"), py::arg("threads") = 0,
+          py::arg("spacing"), py::arg("block"), py::arg("inside").noconvert(), py::arg("done").noconvert(),
+          py::arg("threads") = 0,
           "Test the needed nodes of blocks, writing inside/done rows `slots` in place (see inside.h).");
 
   m.def("difference", &py_difference, py::arg("a_vertices"), py::arg("a_faces"), py::arg("b_vertices"),

@@ -1,7 +1,7 @@
 // Joining the cavity to the shell with CGAL corefinement, then repair checks.
 #pragma once
 
-#include "extrude.h"
+#include "mesh.h"
 
 namespace vessel {
 

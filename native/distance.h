@@ -1,7 +1,7 @@
 // Exact unsigned point-to-triangle-mesh distances with CGAL's AABB tree.
 #pragma once
 
-#include "mesh_io.h"
+#include "mesh.h"
 
 #include <memory>
 

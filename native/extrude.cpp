@@ -10,26 +10,6 @@ namespace vessel {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-PlainMesh to_plain(const Mesh& mesh) {
-  PlainMesh out;
-  std::vector<std::int64_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), -1);
-  for (auto v : mesh.vertices()) {
-    index[v.idx()] = static_cast<std::int64_t>(out.points.size());
-    const Point& p = mesh.point(v);
-    out.points.push_back({p.x(), p.y(), p.z()});
-  }
-  for (auto f : mesh.faces()) {
-    std::array<std::int64_t, 3> t{};
-    int c = 0;
-    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-      if (c == 3) throw std::runtime_error("mesh has a non-triangular face");
-      t[c++] = index[v.idx()];
-    }
-    out.triangles.push_back(t);
-  }
-  return out;
-}
-
 PlainMesh extrude_patch(PointsView pts, TrianglesView tris, PointsView offsets) {
   if (offsets.n != pts.n) throw std::invalid_argument("offsets must have one row per vertex");
   Mesh patch = build_mesh(pts, tris);

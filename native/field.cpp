@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mesh_io.h"  // parallel_for
+#include "mesh.h"  // parallel_for
 
 namespace vessel {
 

@@ -1,7 +1,7 @@
 // Triangulation of boundary loops (PMP::triangulate_hole_polyline, Liepa / Zou et al.).
 #pragma once
 
-#include "mesh_io.h"
+#include "mesh.h"
 
 #include <array>
 #include <vector>

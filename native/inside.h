@@ -1,7 +1,7 @@
 // Inside / outside of a closed triangle mesh (CGAL Side_of_triangle_mesh).
 #pragma once
 
-#include "mesh_io.h"
+#include "mesh.h"
 
 #include <memory>
 

@@ -1,7 +1,7 @@
 // Zero isosurface of a sampled field, triangulated by CGAL Mesh_3 (no marching cubes).
 #pragma once
 
-#include "extrude.h"
+#include "mesh.h"
 
 namespace vessel {
 

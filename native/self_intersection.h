@@ -1,7 +1,7 @@
 // Self-intersection test of a triangle mesh (CGAL PMP).
 #pragma once
 
-#include "mesh_io.h"
+#include "mesh.h"
 
 #include <utility>
 #include <vector>

@@ -55,3 +55,47 @@ def test_non_manifold_mesh_is_refused_with_a_message():
     f = np.array([[0, 1, 2], [0, 1, 3]])  # edge 0->1 used twice in one direction
     with pytest.raises(ValueError, match="non-manifold"):
         native.self_intersections(v, f)
+
+
+def test_write_in_place_arguments_refuse_a_converted_copy():
+    """heights_nodes / refine_blocks / test_nodes write into their arrays: a wrong one must raise, not be copied."""
+    from vesselcgal.blocks import BLOCK, NODES, BlockLattice
+    from vesselcgal.grid import Grid
+    from vesselcgal.stages.distance import BandDistance
+
+    native = load_native()
+    s = sphere(10.0, subdivisions=2)
+    v, f = np.asarray(s.vertices, dtype=np.float64), np.asarray(s.faces, dtype=np.int64)
+    tree, side = native.DistanceTree(v, f), native.InsideTest(v, f)
+    lat = BlockLattice(Grid.around(v.min(axis=0), v.max(axis=0), 32, 2))
+    n = NODES**3
+    blocks, slots = np.array([0], dtype=np.int64), np.array([0], dtype=np.int64)
+    shape, origin = np.asarray(lat.shape, dtype=np.int64), np.asarray(lat.grid.origin)
+    good_f, good_b = np.zeros((1, n), np.float32), np.zeros((1, n), bool)
+    strided_f = np.zeros((1, 2 * n), np.float32)[:, ::2]  # right dtype, not contiguous
+    want = np.ones((1, n), bool)
+
+    def heights(out):
+        tree.heights_nodes(blocks, slots, want, shape, origin, lat.h, BLOCK, np.ones_like(v) / np.sqrt(3.0),
+                           np.ones(len(v)), out, good_f.copy(), good_f.copy(), good_f.copy(), good_b.copy(), 1)
+
+    def inside(out):
+        side.test_nodes(blocks, slots, want, shape, origin, lat.h, BLOCK, out, good_b.copy(), 1)
+
+    def refine(out):
+        slot_table = np.full(lat.n_blocks, -1, dtype=np.int64)
+        slot_table[0] = 0
+        tree.refine_blocks(out, good_f.copy(), slots, blocks, slot_table, shape, origin, lat.h, BLOCK,
+                           np.array([0.0]), np.array([1.0]), 1)
+
+    for call, good, bad in ((heights, good_f, (strided_f, np.zeros((1, n), np.float64))),
+                            (inside, good_b, (good_b[:, ::-1], np.zeros((1, n), np.uint8))),
+                            (refine, good_f, (strided_f, np.zeros((1, n), np.float64)))):
+        call(good.copy())  # the right array is taken as it is
+        for wrong in bad:
+            with pytest.raises(TypeError):
+                call(wrong)
+    # And a well-formed call writes in place.
+    band = BandDistance(lat, tree, threads=1)
+    band.ensure(np.array([0], dtype=np.int64), -np.inf, np.inf)
+    assert np.all(band.radius[0] == 0) and np.all(np.isfinite(band.values[0]))

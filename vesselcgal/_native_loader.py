@@ -32,13 +32,15 @@ def default_threads() -> int:
     """
     import os
 
+    from .errors import BadInputError
+
     value = os.environ.get("VESSELCGAL_THREADS", "").strip()
     if not value:
         return 0
     try:
         n = int(value)
     except ValueError:
-        raise ValueError(f"VESSELCGAL_THREADS must be a whole number, got {value!r}") from None
+        raise BadInputError(f"VESSELCGAL_THREADS must be a whole number, got {value!r}") from None
     if n < 0:
-        raise ValueError(f"VESSELCGAL_THREADS must be >= 0, got {n}")
+        raise BadInputError(f"VESSELCGAL_THREADS must be >= 0, got {n}")
     return n

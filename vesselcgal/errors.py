@@ -5,6 +5,18 @@ Each message names the input at fault and, where there is one, the fix.
 
 from __future__ import annotations
 
+__all__ = [
+    "VesselError",
+    "BadInputError",
+    "OutputExistsError",
+    "InfeasibleTargetError",
+    "ResultError",
+    "NotConvergedError",
+    "InvalidOutputError",
+    "NativeError",
+    "NativeInputError",
+]
+
 
 class VesselError(Exception):
     """Base class of all vesselcgal errors."""
@@ -44,8 +56,14 @@ class InvalidOutputError(ResultError):
 
 
 class NativeError(VesselError, RuntimeError):
-    """The compiled CGAL core reported a failure (a CGAL exception or precondition, or no result)."""
+    """The compiled CGAL core reported a failure (a CGAL exception or precondition, or no result).
+
+    Raised by the exception translator in native/bindings.cpp, never from Python.
+    """
 
 
 class NativeInputError(NativeError, ValueError):
-    """The compiled core refused an argument (e.g. a mesh that is not a 2-manifold)."""
+    """The compiled core refused an argument (e.g. a mesh that is not a 2-manifold).
+
+    Raised by the exception translator in native/bindings.cpp for ``std::invalid_argument``.
+    """

@@ -35,7 +35,10 @@ def make_engine(name: str, inputs, resolution: int, hull=None) -> Engine:
 
         hull = capped_surfaces(inputs, CAP_METHODS[name])
     elif hull.cap_method != CAP_METHODS[name]:
-        raise ValueError(f"the {name} engine needs surfaces capped by {CAP_METHODS[name]!r}, got {hull.cap_method!r}")
+        from ..errors import BadInputError
+
+        raise BadInputError(f"the {name} engine needs surfaces capped by {CAP_METHODS[name]!r}, got "
+                            f"{hull.cap_method!r}: build them with capped_surfaces(inputs, {CAP_METHODS[name]!r})")
     if name == "voxel":
         from . import voxel
 

@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 
+from ..errors import BadInputError
+
 
 def offset_field(distance_e: np.ndarray, k: float) -> np.ndarray:
     """D(k) = |D_E - k/2| - k/2: negative inside a wall of thickness k around E.
@@ -18,7 +20,7 @@ def offset_field(distance_e: np.ndarray, k: float) -> np.ndarray:
         Wall offset (mm), > 0.
     """
     if not k > 0:
-        raise ValueError(f"wall offset k must be > 0, got {k}")
+        raise BadInputError(f"wall offset k must be > 0, got {k}")
     half = 0.5 * k
     return np.abs(distance_e - half) - half
 

@@ -1,10 +1,12 @@
-// Plain arrays <-> CGAL Surface_mesh, shared by every capability.
+// The mesh types every capability shares: array views in, CGAL Surface_mesh inside,
+// PlainMesh (plain arrays) out; and the deterministic parallel_for.
 #pragma once
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <exception>
 #include <thread>
@@ -30,6 +32,15 @@ struct TrianglesView {
 // std::invalid_argument naming the first bad triangle (index out of range,
 // repeated vertex, or a face that would make the mesh non-manifold).
 Mesh build_mesh(PointsView pts, TrianglesView tris);
+
+// A mesh as plain arrays, for the binding layer to hand back as numpy arrays.
+struct PlainMesh {
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<std::int64_t, 3>> triangles;
+};
+
+// The Surface_mesh's vertices and triangles, in its index order.
+PlainMesh to_plain(const Mesh& mesh);
 
 // Number of worker threads to use: requested if > 0, else hardware concurrency.
 int resolve_threads(int requested);

@@ -1,4 +1,4 @@
-#include "mesh_io.h"
+#include "mesh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,6 +39,26 @@ int resolve_threads(int requested) {
   if (requested > 0) return requested;
   unsigned hw = std::thread::hardware_concurrency();
   return static_cast<int>(std::max(1u, hw));
+}
+
+PlainMesh to_plain(const Mesh& mesh) {
+  PlainMesh out;
+  std::vector<std::int64_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), -1);
+  for (auto v : mesh.vertices()) {
+    index[v.idx()] = static_cast<std::int64_t>(out.points.size());
+    const Point& p = mesh.point(v);
+    out.points.push_back({p.x(), p.y(), p.z()});
+  }
+  for (auto f : mesh.faces()) {
+    std::array<std::int64_t, 3> t{};
+    int c = 0;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      if (c == 3) throw std::runtime_error("mesh has a non-triangular face");
+      t[c++] = index[v.idx()];
+    }
+    out.triangles.push_back(t);
+  }
+  return out;
 }
 
 }  // namespace vessel
