@@ -43,8 +43,9 @@ class CgalEngine:
     Parameters
     ----------
     inputs : VesselInputs
+        S, I and E, analysed.
     resolution : int
-        Cells along the longest side of S's bounding box (the paper's r).
+        The paper's r (cells along the longest side of S's bounding box); blocks are 8³ cells.
     hull : CappedSurfaces
         S and E capped by CGAL hole filling.
     """
