@@ -45,8 +45,8 @@ def prepared(scans_dir):
     return out
 
 
-# (scan, engine, resolution, walls): every engine at r = 150 and 300, every scan at both resolutions, the
-# 2-10 mm range at r = 150. The voxel reference at r = 300 takes ~2 min per vase, so it runs on one.
+# (scan, engine, resolution, walls): every engine at r = 150 and 300, every scan with both engines at
+# r = 150 over its 2-10 mm range. The voxel reference at r = 300 takes ~2 min per vase, so it runs on one.
 # plasticVase's cavity closes off from its mouth past k = 7.3 mm (its visible inner wall meets the offset
 # wall), where V(k) jumps by ~400 cm³: its range ends at 6 mm (tests/test_solver.py covers the jump).
 WALL_RANGE = {"seaVase_open_scan.ply": (2.0, 10.0), "blackVase_open_scan.ply": (2.0, 10.0),
@@ -54,7 +54,8 @@ WALL_RANGE = {"seaVase_open_scan.ply": (2.0, 10.0), "blackVase_open_scan.ply": (
 OPEN_CASES = (
     [(name, "cgal", 150, WALL_RANGE[name]) for name in OPEN_SCANS]
     + [(name, "voxel", 150, (6.0,)) for name in OPEN_SCANS]
-    + [(name, "cgal", 300, (6.0,)) for name in OPEN_SCANS]
+    # blackVase at r = 300 (~3 min) is left to the benchmark; the other two cover r = 300 here.
+    + [(name, "cgal", 300, (6.0,)) for name in OPEN_SCANS if name != "blackVase_open_scan.ply"]
     + [("seaVase_open_scan.ply", "voxel", 300, (6.0,))]
 )
 
