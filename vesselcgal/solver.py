@@ -296,11 +296,23 @@ def solve_with_surrogate(
             cache[k] = surrogate_of(k)
         return cache[k]
 
+    pairs: list[tuple[float, float]] = []
+
+    def full_build(k: float) -> Iteration:
+        """One full build at k, recorded (iterations, (k, V) pairs) and reported."""
+        t0 = time.perf_counter()
+        v = volume_of(k)
+        it = Iteration(k, v, (v - target_cm3) / target_cm3, time.perf_counter() - t0)
+        full.append(it)
+        pairs.append((k, v))
+        if on_iteration is not None:
+            on_iteration(it)
+        return it
+
     if slope is None or not slope > 0:
         slope = target_cm3 / max(k_start, 1e-9)
     bias = 0.0
     k = k_start
-    pairs: list[tuple[float, float]] = []
     code = ""
     tol = epsilon * target_cm3
     while len(full) < max_full_builds:
@@ -323,17 +335,11 @@ def solve_with_surrogate(
                 # The first round only needs to be as close as the surrogate's bias
                 # (about a percent); the corrected rounds go to ε/10.
                 k, _, code = nlopt_root(g, lo, hi, k0, tol / 10 if full else max(tol / 10, 1e-3 * target_cm3))
-        t0 = time.perf_counter()
-        v = volume_of(k)
-        it = Iteration(k, v, (v - target_cm3) / target_cm3, time.perf_counter() - t0)
-        full.append(it)
-        if on_iteration is not None:
-            on_iteration(it)
+        it = full_build(k)
         if abs(it.delta) <= epsilon:
             return SurrogateSolveResult(k, True, "tolerance reached", full, len(cache), code)
-        pairs.append((k, v))
         if len(pairs) == 1:
-            bias = v - surrogate(k)
+            bias = it.volume_cm3 - surrogate(k)
     # The surrogate's bias can vary with k faster than its rounds can follow (a cavity that pinches
     # off into enclosed voids, which the full build fills and the cell fractions do not). When full
     # builds bracket the target, finish on them alone: regula falsi, bisecting whenever a step
@@ -355,15 +361,8 @@ def solve_with_surrogate(
         if width is not None and kb - ka > 0.5 * width:
             k = 0.5 * (ka + kb)
         width = kb - ka
-        t0 = time.perf_counter()
-        v = volume_of(k)
-        it = Iteration(k, v, (v - target_cm3) / target_cm3, time.perf_counter() - t0)
-        full.append(it)
-        if on_iteration is not None:
-            on_iteration(it)
-        if abs(it.delta) <= epsilon:
+        if abs(full_build(k).delta) <= epsilon:
             return SurrogateSolveResult(k, True, "tolerance reached (bracketed full builds)", full, len(cache), code)
-        pairs.append((k, v))
     best = min(full, key=lambda i: abs(i.delta))
     return SurrogateSolveResult(best.k_mm, False, "maximum full builds reached", full, len(cache), code)
 
