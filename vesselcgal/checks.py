@@ -24,6 +24,22 @@ def has_coincident_vertices(vertices: np.ndarray) -> bool:
     return bool(np.any(np.all(s[1:] == s[:-1], axis=1)))
 
 
+def crossing_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 0) -> np.ndarray:
+    """Indices of the faces in CGAL's self-intersecting pairs (of at most ``limit`` pairs; 0: all).
+
+    Raises
+    ------
+    NativeInputError
+        When CGAL cannot build a surface from the faces (an edge in three faces,
+        or used twice in one direction).
+    """
+    from ._native_loader import load_native
+
+    pairs = load_native().self_intersections(np.asarray(vertices, dtype=np.float64),
+                                             np.asarray(faces, dtype=np.int64), limit)
+    return np.unique(pairs) if len(pairs) else np.zeros(0, dtype=np.int64)
+
+
 def self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 1000) -> tuple[int, str | None]:
     """Number of faces in CGAL's self-intersecting pairs, for closed and open meshes alike.
 
@@ -47,13 +63,10 @@ def self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: i
     reason : str or None
         Why it could not be tested (None when it was).
     """
-    from ._native_loader import load_native
-
-    native = load_native()
     v = np.asarray(vertices, dtype=np.float64)
     f = np.asarray(faces, dtype=np.int64)
     try:
-        pairs = native.self_intersections(v, f, limit)
+        crossing = crossing_faces(v, f, limit=limit)
     except ValueError:
         over_used = int(np.sum(edge_use_counts(f) > 2))
         if over_used:
@@ -61,10 +74,10 @@ def self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: i
         rewound = trimesh.Trimesh(v, f, process=False)
         trimesh.repair.fix_winding(rewound)
         try:
-            pairs = native.self_intersections(v, np.asarray(rewound.faces, dtype=np.int64), limit)
+            crossing = crossing_faces(v, rewound.faces, limit=limit)
         except ValueError as exc:
             return -1, f"not tested: CGAL cannot build a surface from this mesh ({exc})"
-    return (int(len(np.unique(pairs))) if len(pairs) else 0), None
+    return int(len(crossing)), None
 
 
 def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000) -> dict:

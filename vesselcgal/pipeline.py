@@ -18,7 +18,7 @@ import trimesh
 from .engines import CAP_METHODS, ENGINES, EngineName, make_engine
 from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
 from .io import drop_stray_pieces, load_mesh, units_scale
-from .sanity import input_warnings, units_hint
+from .sanity import input_warnings, longest_side_mm, units_hint
 from .solver import Iteration, first_guess, solve_for_target
 from .volume import signed_volume
 
@@ -156,12 +156,7 @@ def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[
     """The mesh with its crossing faces repaired locally (S's crossings would pass into the output)."""
     from .repair import repair_self_intersections
 
-    try:
-        fix = repair_self_intersections(mesh, what=what)
-    except BadInputError as exc:
-        raise BadInputError(str(exc) if str(exc).startswith(what) else f"{what}: {exc}") from None
-    except ValueError as exc:  # the native test refuses a mesh that is not edge-manifold
-        raise BadInputError(f"{what}: {exc}; repair the mesh (it must be a 2-manifold with boundary)") from None
+    fix = repair_self_intersections(mesh, what=what)
     if fix is None:
         return mesh
     cleaning.append(
@@ -289,10 +284,9 @@ def check_inputs(
     hull = capped_surfaces(inputs, CAP_METHODS[engine])
     hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if vt >= hull_cm3:
-        size_mm = float(np.ptp(np.asarray(inputs.shell.vertices), axis=0).max())
         raise InfeasibleTargetError(
             f"target {vt:.4g} cm³ exceeds the volume enclosed by the shell, {hull_cm3:.4g} cm³ "
-            f"(by {vt - hull_cm3:.4g} cm³).{units_hint(size_mm, units, vt, hull_cm3)}"
+            f"(by {vt - hull_cm3:.4g} cm³).{units_hint(longest_side_mm(inputs.shell), units, vt, hull_cm3)}"
         )
     check_memory_budget(inputs.shell.bounds, int(resolution), engine, memory_bytes=memory_bytes)
     return CheckedInputs(inputs, cleaning, vt, hull)
@@ -334,11 +328,9 @@ def intersecting_faces_from_shell(mesh: trimesh.Trimesh, shell: trimesh.Trimesh,
     """
     from scipy.spatial import cKDTree
 
-    from ._native_loader import load_native
+    from .checks import crossing_faces
 
-    pairs = load_native().self_intersections(np.asarray(mesh.vertices, dtype=np.float64),
-                                             np.asarray(mesh.faces, dtype=np.int64), limit)
-    faces = np.unique(pairs)
+    faces = crossing_faces(mesh.vertices, mesh.faces, limit=limit)
     if len(faces) == 0:
         return 0
     corners = np.asarray(mesh.vertices)[np.asarray(mesh.faces)[faces]].reshape(-1, 3)
@@ -433,7 +425,6 @@ def reconstruct(
     )
     inputs, cleaning, vt, hull_cm3 = checked.inputs, checked.cleaning, checked.target_cm3, checked.hull_cm3
     warnings = input_warnings(inputs, rotation, up, units)
-    size_mm = float(np.ptp(np.asarray(inputs.shell.vertices), axis=0).max())
     timings["load"] = time.perf_counter() - t
 
     eng = make_engine(engine, inputs, int(resolution), checked.hull)
@@ -444,7 +435,8 @@ def reconstruct(
         solve, builds, _ = solve_for_target(eng, vt, epsilon=epsilon, k_start=k_start, slope=slope,
                                             max_iterations=max_iterations, on_iteration=on_iteration)
     except InfeasibleTargetError as exc:
-        raise InfeasibleTargetError(f"{exc}.{units_hint(size_mm, units, vt, hull_cm3)}".replace("..", ".")) from None
+        hint = units_hint(longest_side_mm(inputs.shell), units, vt, hull_cm3)
+        raise InfeasibleTargetError(f"{exc}.{hint}".replace("..", ".")) from None
     best = builds[solve.k_mm]
     mesh = best.mesh()  # the CGAL engine's corefinement runs here, for this build only
     timings.update(eng.timings)

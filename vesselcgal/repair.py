@@ -16,6 +16,7 @@ import trimesh
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
+from .checks import crossing_faces, edge_use_counts
 from .errors import BadInputError
 from .topology import boundary_loops, cgal_cap_loop, face_edges
 
@@ -125,21 +126,11 @@ class SelfIntersectionRepair:
     max_displacement_mm: float
 
 
-def _self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    from ._native_loader import load_native
-
-    pairs = load_native().self_intersections(
-        np.ascontiguousarray(vertices, dtype=np.float64), np.ascontiguousarray(faces, dtype=np.int64), 0
-    )
-    return np.unique(pairs) if len(pairs) else np.zeros(0, dtype=np.int64)
-
-
 def _edge_manifold(faces: np.ndarray) -> bool:
-    """Every directed edge once and every undirected edge in at most two faces."""
-    edges, ids = face_edges(faces)
-    n = int(faces.max()) + 1
-    directed = edges[:, 0] * n + edges[:, 1]
-    return len(np.unique(directed)) == len(directed) and np.bincount(np.unique(ids, return_counts=True)[1]).size <= 3
+    """Every edge in at most two faces, and no directed edge twice (so two faces run it both ways)."""
+    edges, _ = face_edges(faces)
+    directed = edges[:, 0] * (int(faces.max()) + 1) + edges[:, 1]
+    return len(np.unique(directed)) == len(directed) and bool(np.all(edge_use_counts(faces) <= 2))
 
 
 def _grow(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
@@ -178,16 +169,23 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     Raises
     ------
     BadInputError
-        When no repair within ``max_rings`` rings leaves the mesh free of crossings.
+        Naming ``what``: when CGAL cannot test the mesh, its boundary is pinched,
+        or no repair within ``max_rings`` rings leaves it free of crossings.
     """
     from .surface import exact_distance
 
     vertices = np.asarray(mesh.vertices, dtype=np.float64)
     faces = np.asarray(mesh.faces, dtype=np.int64)
-    crossing = _self_intersecting_faces(vertices, faces)
+    try:
+        crossing = crossing_faces(vertices, faces)
+    except ValueError as exc:  # CGAL's test refuses a mesh that is not edge-manifold
+        raise BadInputError(f"{what}: {exc}; repair the mesh (it must be a 2-manifold with boundary)") from None
     if len(crossing) == 0:
         return None
-    original_loops = boundary_loops(mesh)
+    try:
+        original_loops = boundary_loops(mesh)
+    except BadInputError as exc:
+        raise BadInputError(f"{what}: {exc}") from None
     on_boundary = np.zeros(len(vertices), dtype=bool)
     for loop in original_loops:
         on_boundary[loop] = True
@@ -216,7 +214,7 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
         if not _edge_manifold(repaired.faces):
             last_problem = "a filled hole reuses an edge of the surface"
             continue
-        if len(_self_intersecting_faces(repaired.vertices, repaired.faces)):
+        if len(crossing_faces(repaired.vertices, repaired.faces)):
             last_problem = "the filled holes still cross the surface"
             continue
         if len(boundary_loops(repaired)) != len(original_loops) or not repaired.is_winding_consistent:

@@ -97,11 +97,10 @@ def units_hint(size_mm: float, units: str, target_cm3: float, hull_cm3: float) -
     10³ (cm vs mm), 10⁹ (m vs mm) or 25.4³ (in vs mm) from that is a units mistake.
     """
     lo, hi = PLAUSIBLE_MATERIAL_FRACTION
-    fits = []
-    for u in _fitting_units(size_mm, units) if not (PLAUSIBLE_SIZE_MM[0] <= size_mm <= PLAUSIBLE_SIZE_MM[1]) else []:
-        scale = UNITS_TO_MM[u] / UNITS_TO_MM[units]
-        if lo <= target_cm3 / (hull_cm3 * scale**3) <= hi:
-            fits.append(u)
+    # Other units are suspected only for a mesh whose size fits no vessel in these.
+    plausible_size = PLAUSIBLE_SIZE_MM[0] <= size_mm <= PLAUSIBLE_SIZE_MM[1]
+    candidates = [] if plausible_size else _fitting_units(size_mm, units)
+    fits = [u for u in candidates if lo <= target_cm3 / (hull_cm3 * (UNITS_TO_MM[u] / UNITS_TO_MM[units]) ** 3) <= hi]
     if fits:
         return f" The mesh would fit the target with --units {' or --units '.join(fits)}."
     fraction = target_cm3 / hull_cm3 if hull_cm3 > 0 else float("inf")
@@ -110,6 +109,11 @@ def units_hint(size_mm: float, units: str, target_cm3: float, hull_cm3: float) -
                 f"vessel's material ({lo:.0%}–{hi:.0%}): check the target (weight in g, density in g/cm³, volume "
                 f"in cm³) and --units {units}.")
     return ""
+
+
+def longest_side_mm(mesh) -> float:
+    """The longest side of a mesh's axis-aligned bounding box."""
+    return float(np.ptp(np.asarray(mesh.vertices, dtype=np.float64), axis=0).max())
 
 
 def input_warnings(inputs, rotation: np.ndarray, up: str, units: str) -> list[str]:
@@ -123,7 +127,7 @@ def input_warnings(inputs, rotation: np.ndarray, up: str, units: str) -> list[st
         warning = up_axis_warning(main, rotation, up)
         if warning:
             out.append(warning)
-    warning = size_warning(float(np.ptp(v, axis=0).max()), units)
+    warning = size_warning(longest_side_mm(inputs.shell), units)
     if warning:
         out.append(warning)
     return out

@@ -12,16 +12,18 @@ import trimesh
 from .errors import BadInputError
 
 
-def face_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def face_edges(faces: np.ndarray, n_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The faces' directed edges (3F, 2) and one integer per undirected edge (3F,).
 
     The integers sort like the sorted vertex pairs; unique on them is several
-    times faster than row-wise unique on the pairs.
+    times faster than row-wise unique on the pairs. They are comparable between
+    two face sets only when both pass the same ``n_vertices`` (default: one more
+    than the largest index used).
     """
     faces = np.asarray(faces, dtype=np.int64)
     edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
     key = np.sort(edges, axis=1)
-    n = int(faces.max()) + 1 if len(faces) else 1
+    n = n_vertices if n_vertices is not None else (int(faces.max()) + 1 if len(faces) else 1)
     return edges, key[:, 0] * n + key[:, 1]
 
 
@@ -129,18 +131,11 @@ def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
     raise BadInputError("CGAL hole filling returned a cap that does not follow its loop")
 
 
-def _edge_keys(faces: np.ndarray, n_vertices: int) -> np.ndarray:
-    """One integer per undirected edge of each face (3F,), comparable across face sets."""
-    faces = np.asarray(faces, dtype=np.int64)
-    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
-    return edges[:, 0] * n_vertices + edges[:, 1]
-
-
 def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh_edges: np.ndarray, n_vertices: int) -> bool:
     """Whether a cap uses, besides the loop's own edges, an edge the mesh already has."""
     loop_edges = np.sort(np.stack([loop, np.roll(loop, -1)], axis=1), axis=1)
     loop_keys = loop_edges[:, 0] * n_vertices + loop_edges[:, 1]
-    chords = np.setdiff1d(_edge_keys(tris, n_vertices), loop_keys)
+    chords = np.setdiff1d(face_edges(tris, n_vertices)[1], loop_keys)
     return bool(np.isin(chords, mesh_edges).any())
 
 
@@ -163,7 +158,7 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan") 
         tris = None
         if method == "cgal":
             if mesh_edges is None:
-                mesh_edges = np.unique(_edge_keys(faces[0], len(verts[0])))
+                mesh_edges = np.unique(face_edges(faces[0], len(verts[0]))[1])
             tris = cgal_cap_loop(verts[0], loop)
             # A cap triangle across the loop can reuse an edge the mesh already has
             # between two loop vertices (a chord of a ragged scan boundary): the capped
