@@ -12,10 +12,9 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from .volume import signed_volume
 from .errors import BadInputError
 from .topology import boundary_loops, cap_faces_mesh, capped, match_loops
-from .volume import to_manifold
+from .volume import signed_volume, to_manifold
 
 
 @dataclass(frozen=True)
@@ -96,9 +95,10 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
     BadInputError
         When the capped shell is not a closed 2-manifold.
     """
-    shell_hull = capped(inputs.shell, list(inputs.shell_loops), cap_method)[0]
+    caps: dict = {}  # each loop triangulated once for the four capped surfaces
+    shell_hull = capped(inputs.shell, list(inputs.shell_loops), cap_method, caps)[0]
     solid = to_manifold(shell_hull, what="shell S with its openings capped")
-    exterior_hull = capped(inputs.exterior, list(inputs.exterior_loops), cap_method)[0]
+    exterior_hull = capped(inputs.exterior, list(inputs.exterior_loops), cap_method, caps)[0]
     holes = [l for l, is_open in zip(inputs.exterior_loops, inputs.exterior_opening) if not is_open]
     shell_mm3, exterior_mm3 = float(signed_volume(shell_hull)), float(signed_volume(exterior_hull))
     if cap_method == "fan":
@@ -113,8 +113,8 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         shell_hull_mm3=shell_mm3,
         exterior_hull=exterior_hull,
         exterior_hull_mm3=exterior_mm3,
-        opening_caps=cap_faces_mesh(inputs.shell, list(inputs.shell_loops), cap_method),
-        distance_surface=capped(inputs.exterior, holes, cap_method)[0],
+        opening_caps=cap_faces_mesh(inputs.shell, list(inputs.shell_loops), cap_method, caps),
+        distance_surface=capped(inputs.exterior, holes, cap_method, caps)[0],
         fan_hull_mm3=fan,
     )
 

@@ -139,8 +139,13 @@ def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh_edges: np.ndarray
     return bool(np.isin(chords, mesh_edges).any())
 
 
-def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan") -> tuple[trimesh.Trimesh, np.ndarray]:
+def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
+           cgal_caps: dict | None = None) -> tuple[trimesh.Trimesh, np.ndarray]:
     """The mesh with the given loops closed, by fans (``"fan"``) or CGAL (``"cgal"``).
+
+    ``cgal_caps``: a dict kept by the caller to triangulate each loop of this
+    mesh once across several calls (CGAL's hole triangulation is cubic in the
+    loop's length); a loop's cap depends on the mesh and the loop only.
 
     Returns
     -------
@@ -157,14 +162,20 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan") 
     for li, loop in enumerate(loops):
         tris = None
         if method == "cgal":
-            if mesh_edges is None:
-                mesh_edges = np.unique(face_edges(faces[0], len(verts[0]))[1])
-            tris = cgal_cap_loop(verts[0], loop)
-            # A cap triangle across the loop can reuse an edge the mesh already has
-            # between two loop vertices (a chord of a ragged scan boundary): the capped
-            # mesh would not be a 2-manifold. A fan from a new vertex cannot.
-            if _reuses_mesh_edge(tris, loop, mesh_edges, len(verts[0])):
-                tris = None
+            key = (id(mesh), np.asarray(loop, dtype=np.int64).tobytes())
+            if cgal_caps is not None and key in cgal_caps:
+                tris = cgal_caps[key]
+            else:
+                if mesh_edges is None:
+                    mesh_edges = np.unique(face_edges(faces[0], len(verts[0]))[1])
+                tris = cgal_cap_loop(verts[0], loop)
+                # A cap triangle across the loop can reuse an edge the mesh already has
+                # between two loop vertices (a chord of a ragged scan boundary): the capped
+                # mesh would not be a 2-manifold. A fan from a new vertex cannot.
+                if _reuses_mesh_edge(tris, loop, mesh_edges, len(verts[0])):
+                    tris = None
+                if cgal_caps is not None:
+                    cgal_caps[key] = tris
         if tris is None:
             c, tris = cap_loop(verts[0], loop)
             tris = np.where(tris < 0, n, tris)
@@ -176,9 +187,10 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan") 
     return out, (np.concatenate(owner) if owner else np.zeros(0, dtype=np.int64))
 
 
-def cap_faces_mesh(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan") -> trimesh.Trimesh:
+def cap_faces_mesh(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
+                   cgal_caps: dict | None = None) -> trimesh.Trimesh:
     """Only the cap triangles of ``capped`` (an open mesh, one disk per loop)."""
-    full, owner = capped(mesh, loops, method)
+    full, owner = capped(mesh, loops, method, cgal_caps)
     n_orig = len(mesh.faces)
     caps = trimesh.Trimesh(full.vertices, full.faces[n_orig:], process=False)
     caps.remove_unreferenced_vertices()
