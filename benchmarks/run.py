@@ -8,6 +8,7 @@ reconstructed by the CGAL engine at increasing r for the scaling table.
     python -m benchmarks.run                       # everything (long: the voxel engine at r = 300)
     python -m benchmarks.run --quick               # 3 vessels, r = 150, scaling up to 300
     python -m benchmarks.run --out benchmarks/results
+    python -m benchmarks.run --dense               # scanner density: every triangle split ×4, ×16, ×64, r = 300
 
 Prints the tables and writes ``bench.md`` and ``bench.json`` into ``--out``.
 Seconds are wall-clock, load to written report; ratio = voxel s / cgal s.
@@ -29,25 +30,39 @@ from pathlib import Path
 
 SCANS = ("coffeemug_closed_scan.ply", "room_essentials_mug_closed_scan.ply")
 SCALING = (100, 200, 300, 450, 600)
+#: Scanner-density cases: ``name@L`` is the vessel with every triangle of S, I and E split
+#: in four L times (flat midpoint subdivision: the same surfaces, 4^L times the faces).
+DENSE = ("mug_handle", "mug_handle@1", "mug_handle@2", "mug_handle@3",
+         "coffeemug_closed_scan.ply", "coffeemug_closed_scan.ply@2", "coffeemug_closed_scan.ply@3")
 
 
 def _scans_dir() -> Path:
     return Path(__file__).resolve().parents[1] / "data" / "scans"
 
 
+def densify(mesh, levels: int):
+    """``mesh`` with every triangle split in four ``levels`` times (edge midpoints shared)."""
+    for _ in range(levels):
+        mesh = mesh.subdivide()
+    return mesh
+
+
 def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
-    """Input files and target volume (cm³) of a catalogue vessel or a real scan."""
+    """Input files and target volume (cm³) of a catalogue vessel or a real scan (``name@L``: densified)."""
     import trimesh
 
+    name, _, level = name.partition("@")
+    levels = int(level or 0)
+    tag = f"{name}@{levels}"
     if name.endswith(".ply"):
         from vesselcgal.prepare import cut_interior
 
         mesh = trimesh.load(_scans_dir() / name, process=False)
         mesh.merge_vertices()
         split = cut_interior(mesh, band_mm=15.0)
-        s, i = workdir / f"{name}.S.ply", workdir / f"{name}.I.ply"
-        split.shell.export(s)
-        split.inner.export(i)
+        s, i = workdir / f"{tag}.S.ply", workdir / f"{tag}.I.ply"
+        densify(split.shell, levels).export(s)
+        densify(split.inner, levels).export(i)
         return [str(s), str(i)], float(mesh.volume / 1000.0)
     from vesselcgal.data import build_vessel
 
@@ -55,9 +70,9 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
     paths = []
     for part in ("shell", "inner", "exterior"):
         m = getattr(v, part)
-        p = workdir / f"{name}.{part}.ply"
+        p = workdir / f"{tag}.{part}.ply"
         if m is not None:
-            m.export(p)
+            densify(m, levels).export(p)
         paths.append(str(p) if m is not None else "")
     return paths, float(v.info["material_volume_cm3"])
 
@@ -102,6 +117,8 @@ def _child(argv: list[str]) -> None:
         "relative_error": rep["relative_error"],
         "k_mm": rep["k_mm"],
         "triangles": len(res.mesh.faces),
+        "shell_faces": len(shell.faces),
+        "capacity_ml": (rep.get("capacity") or {}).get("capacity_ml"),
         "stages": rep["timings_s"],
     }))
 
@@ -143,6 +160,26 @@ def comparison_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def dense_table(rows: list[dict]) -> str:
+    """Seconds, memory and stages against the faces of S; voxel / CGAL on the same inputs."""
+    lines = ["| vessel | S faces | cgal s | peak MB | voxel s | ratio | k mm | capacity ml | cgal stages (s) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    by = {(r["vessel"], r["engine"]): r for r in rows}
+    for (name, eng), c in by.items():
+        if eng != "cgal":
+            continue
+        if "error" in c:
+            lines.append(f"| {name} | | error: {c['error'][:80]} | | | | | | |")
+            continue
+        v = by.get((name, "voxel"), {})
+        ratio = v["seconds"] / c["seconds"] if "seconds" in v else math.nan
+        st = c.get("stages", {})
+        stages = " ".join(f"{k} {x:.1f}" for k, x in sorted(st.items(), key=lambda kv: -kv[1]) if x >= 0.3)
+        lines.append(f"| {name} | {c['shell_faces']} | {c['seconds']:.1f} | {c['peak_mb']:.0f} | "
+                     f"{v.get('seconds', math.nan):.1f} | {ratio:.1f} | {c['k_mm']:.6f} | {c['capacity_ml']:.4f} | {stages} |")
+    return "\n".join(lines)
+
+
 def scaling_table(rows: list[dict]) -> str:
     lines = ["| r | seconds | peak MB | triangles | full builds |", "|---|---|---|---|---|"]
     ok = [r for r in rows if "seconds" in r]
@@ -171,8 +208,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--vessels", default=None, help="comma-separated catalogue names / scan files")
     p.add_argument("--scaling-vessel", default="mug_handle")
     p.add_argument("--no-voxel", action="store_true", help="skip the voxel reference (no ratios)")
+    p.add_argument("--dense", action="store_true", help="scanner-density cases (r = 300 unless --resolutions)")
     p.add_argument("--out", type=Path, default=Path("benchmarks/results"))
     a = p.parse_args(argv)
+    if a.dense:
+        return _dense(a)
     resolutions = [int(x) for x in (a.resolutions or ("150" if a.quick else "150,300")).split(",")]
     vessels = a.vessels.split(",") if a.vessels else (
         ["cylinder_cup", "mug_handle", "beaker_thick_floor"] if a.quick else [*catalogue_names(), *SCANS])
@@ -197,6 +237,27 @@ def main(argv: list[str] | None = None) -> int:
     a.out.mkdir(parents=True, exist_ok=True)
     (a.out / "bench.md").write_text(text)
     (a.out / "bench.json").write_text(json.dumps({"comparison": rows, "scaling": scale_rows}, indent=1))
+    return 0
+
+
+def _dense(a: argparse.Namespace) -> int:
+    resolution = int((a.resolutions or "300").split(",")[0])
+    vessels = a.vessels.split(",") if a.vessels else list(DENSE)
+    engines = ["cgal"] if a.no_voxel else ["cgal", "voxel"]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in vessels:
+            for eng in engines:
+                row = run_one(name, eng, resolution, Path(tmp))
+                rows.append(row)
+                print(f"{name} r={resolution} {eng}: " + (f"{row['seconds']:.1f} s, {row['peak_mb']:.0f} MB"
+                                                        if "seconds" in row else row["error"][:200]), flush=True)
+    text = (f"# Dense benchmark ({time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, r = {resolution})\n\n"
+            f"{dense_table(rows)}\n")
+    print(text)
+    a.out.mkdir(parents=True, exist_ok=True)
+    (a.out / "dense.md").write_text(text)
+    (a.out / "dense.json").write_text(json.dumps(rows, indent=1))
     return 0
 
 
