@@ -7,6 +7,7 @@
 #include <CGAL/exceptions.h>
 #include <CGAL/version.h>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -64,14 +65,25 @@ py::tuple py_unsigned_distance(const DoubleArray& V, const IndexArray& F, const 
   return py::make_tuple(dist, py::none());
 }
 
-py::array_t<std::int64_t> py_self_intersections(const DoubleArray& V, const IndexArray& F,
-                                                std::int64_t limit) {
+std::vector<bool> face_mask(const std::optional<py::array_t<bool>>& mask, std::int64_t n_faces, const char* name) {
+  std::vector<bool> out;
+  if (!mask) return out;
+  auto t = mask->unchecked<1>();
+  if (t.shape(0) != n_faces) throw std::invalid_argument(std::string(name) + " must have one entry per face");
+  out.resize(static_cast<std::size_t>(n_faces));
+  for (std::int64_t i = 0; i < n_faces; ++i) out[static_cast<std::size_t>(i)] = t(i);
+  return out;
+}
+
+py::array_t<std::int64_t> py_self_intersections(const DoubleArray& V, const IndexArray& F, std::int64_t limit,
+                                                int threads, const std::optional<py::array_t<bool>>& tested) {
   auto pv = points_view(V, "vertices");
   auto tv = triangles_view(F, "faces");
+  const std::vector<bool> mask = face_mask(tested, tv.n, "tested");
   std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
   {
     py::gil_scoped_release release;
-    pairs = self_intersecting_pairs(pv, tv, limit);
+    pairs = self_intersecting_pairs(pv, tv, mask, limit, threads);
   }
   py::array_t<std::int64_t> out({static_cast<std::int64_t>(pairs.size()), static_cast<std::int64_t>(2)});
   auto o = out.mutable_unchecked<2>();
@@ -79,6 +91,23 @@ py::array_t<std::int64_t> py_self_intersections(const DoubleArray& V, const Inde
     o(i, 0) = pairs[i].first;
     o(i, 1) = pairs[i].second;
   }
+  return out;
+}
+
+py::array_t<bool> py_triangles_also_in(const DoubleArray& Vm, const IndexArray& Fm, const DoubleArray& Vs,
+                                       const IndexArray& Fs) {
+  auto mv = points_view(Vm, "vertices");
+  auto mf = triangles_view(Fm, "faces");
+  auto sv = points_view(Vs, "other_vertices");
+  auto sf = triangles_view(Fs, "other_faces");
+  std::vector<bool> in;
+  {
+    py::gil_scoped_release release;
+    in = triangles_also_in(mv, mf, sv, sf);
+  }
+  py::array_t<bool> out(static_cast<py::ssize_t>(in.size()));
+  auto o = out.mutable_unchecked<1>();
+  for (std::size_t i = 0; i < in.size(); ++i) o(static_cast<py::ssize_t>(i)) = in[i];
   return out;
 }
 
@@ -207,15 +236,17 @@ py::tuple py_sample_blocks(const SlotArray& slot, const FloatArray& constant, co
   return py::make_tuple(vals, grads);
 }
 
-py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const DoubleArray& VB, const IndexArray& FB) {
+py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const DoubleArray& VB, const IndexArray& FB,
+                        const std::optional<py::array_t<bool>>& a_tested) {
   auto a = points_view(VA, "a vertices");
   auto af = triangles_view(FA, "a faces");
   auto b = points_view(VB, "b vertices");
   auto bf = triangles_view(FB, "b faces");
+  const std::vector<bool> mask = face_mask(a_tested, af.n, "a_tested");
   PlainMesh m;
   {
     py::gil_scoped_release release;
-    m = mesh_difference(a, af, b, bf);
+    m = mesh_difference(a, af, b, bf, mask);
   }
   return plain_to_arrays(m);
 }
@@ -271,9 +302,13 @@ PYBIND11_MODULE(_native, m) {
         "(distance (n,), closest points (n, 3) or None). Runs without the GIL on `threads`\n"
         "threads (0: all cores).");
   m.def("self_intersections", &py_self_intersections, py::arg("vertices"), py::arg("faces"),
-        py::arg("limit") = 0,
-        "Pairs (m, 2) of intersecting face indices (CGAL PMP::self_intersections).\n"
-        "The mesh must be a valid polygon mesh; at most `limit` pairs (0: all).");
+        py::arg("limit") = 0, py::arg("threads") = 0, py::arg("tested") = py::none(),
+        "Pairs (m, 2), sorted, of intersecting face indices (PMP::self_intersections' tests).\n"
+        "The mesh must be a valid polygon mesh; at most `limit` pairs (0: all). `tested` (bool per\n"
+        "face): only pairs with a marked face are tested (the unmarked ones are known not to cross).");
+  m.def("triangles_also_in", &py_triangles_also_in, py::arg("vertices"), py::arg("faces"),
+        py::arg("other_vertices"), py::arg("other_faces"),
+        "Bool per face: the triangle is also one of the other mesh's, by exact vertex coordinates.");
   m.def("triangulate_loop", &py_triangulate_loop, py::arg("loop"),
         "Triangles (m, 3) indexing the (n, 3) closed polyline, by PMP::triangulate_hole_polyline.");
   m.def("points_inside", &py_points_inside, py::arg("vertices"), py::arg("faces"), py::arg("queries"),
@@ -518,5 +553,7 @@ PYBIND11_MODULE(_native, m) {
           "Test the needed nodes of blocks, writing inside/done rows `slots` in place (see inside.h).");
 
   m.def("difference", &py_difference, py::arg("a_vertices"), py::arg("a_faces"), py::arg("b_vertices"),
-        py::arg("b_faces"), "A minus B for closed meshes (PMP::corefine_and_compute_difference).");
+        py::arg("b_faces"), py::arg("a_tested") = py::none(),
+        "A minus B for closed meshes (PMP::corefine_and_compute_difference). Its precondition, that\n"
+        "neither operand crosses itself, is tested; in A only pairs with an `a_tested` face when given.");
 }

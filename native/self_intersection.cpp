@@ -1,31 +1,260 @@
 #include "self_intersection.h"
 
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/box_intersection_d.h>
 
-#include <boost/function_output_iterator.hpp>
+#include <algorithm>
+#include <cmath>
+#include <array>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace vessel {
 
-namespace PMP = CGAL::Polygon_mesh_processing;
-
 namespace {
+
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::int64_t,
+                                                      CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+using Pairs = std::vector<std::pair<std::int64_t, std::int64_t>>;
+
 struct StopCollecting {};
+
+// The checks building a Surface_mesh makes: indices in range, three distinct
+// corners, no directed edge twice (vertex-bucketed, linear time).
+void check_polygon_mesh(std::int64_t n_pts, TrianglesView tris) {
+  std::vector<std::int64_t> start(static_cast<std::size_t>(n_pts) + 1, 0);
+  for (std::int64_t f = 0; f < tris.n; ++f) {
+    const std::int64_t* t = tris.data + 3 * f;
+    for (int c = 0; c < 3; ++c)
+      if (t[c] < 0 || t[c] >= n_pts)
+        throw std::invalid_argument("triangle " + std::to_string(f) + " references vertex " + std::to_string(t[c]) +
+                                    " out of range");
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      throw std::invalid_argument("triangle " + std::to_string(f) + " repeats a vertex");
+    for (int c = 0; c < 3; ++c) ++start[static_cast<std::size_t>(t[c]) + 1];
+  }
+  for (std::size_t v = 0; v < static_cast<std::size_t>(n_pts); ++v) start[v + 1] += start[v];
+  std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
+  std::vector<std::int64_t> target(static_cast<std::size_t>(3 * tris.n)), face_of(target.size());
+  for (std::int64_t f = 0; f < tris.n; ++f) {
+    const std::int64_t* t = tris.data + 3 * f;
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t slot = static_cast<std::size_t>(fill[static_cast<std::size_t>(t[c])]++);
+      target[slot] = t[(c + 1) % 3];
+      face_of[slot] = f;
+    }
+  }
+  for (std::size_t v = 0; v < static_cast<std::size_t>(n_pts); ++v)
+    for (std::int64_t a = start[v]; a < start[v + 1]; ++a)
+      for (std::int64_t b = a + 1; b < start[v + 1]; ++b)
+        if (target[static_cast<std::size_t>(a)] == target[static_cast<std::size_t>(b)])
+          throw std::invalid_argument(
+              "triangle " + std::to_string(std::max(face_of[static_cast<std::size_t>(a)], face_of[static_cast<std::size_t>(b)])) +
+              " makes the mesh non-manifold (edge used twice in one direction)");
+}
+
+// Whether the points lie strictly on one side of the plane through p, q, r
+// (exact, statically filtered orientations: most neighbouring pairs end here).
+bool strictly_one_side(const Point& p, const Point& q, const Point& r, const Point* pts[], int n) {
+  const CGAL::Orientation first = CGAL::orientation(p, q, r, *pts[0]);
+  if (first == CGAL::COPLANAR) return false;
+  for (int i = 1; i < n; ++i)
+    if (CGAL::orientation(p, q, r, *pts[i]) != first) return false;
+  return true;
+}
+
+// PMP's do_faces_intersect on index triples: faces sharing an edge cross when
+// coplanar and overlapping, faces sharing a vertex when an opposite side meets
+// the other face, others when the triangles meet. Before CGAL's (slower,
+// dynamically filtered) do_intersect, pairs whose points lie strictly on one
+// side of a plane are settled by orientations alone: the same answer, exactly.
+bool faces_cross(const Point* P, const std::int64_t* a, const std::int64_t* b) {
+  int sa[3], sb[3], shared = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (a[i] == b[j]) {
+        sa[shared] = i;
+        sb[shared] = j;
+        ++shared;
+      }
+  if (shared >= 2) {
+    const Point& p = P[a[sa[0]]];
+    const Point& q = P[a[sa[1]]];
+    const Point& r = P[a[3 - sa[0] - sa[1]]];
+    const Point& s = shared == 3 ? r : P[b[3 - sb[0] - sb[1]]];
+    // coplanar_orientation first: it is cheap, and when it is not POSITIVE the
+    // answer is no whether or not the four points are coplanar (deciding exact
+    // coplanarity of flat neighbours needs exact arithmetic).
+    return CGAL::coplanar_orientation(p, q, r, s) == CGAL::POSITIVE && CGAL::coplanar(p, q, r, s);
+  }
+  const Point &a0 = P[a[0]], &a1 = P[a[1]], &a2 = P[a[2]];
+  const Point &b0 = P[b[0]], &b1 = P[b[1]], &b2 = P[b[2]];
+  if (shared == 1) {
+    const int i = sa[0], j = sb[0];
+    const Point* s1[2] = {&P[a[(i + 1) % 3]], &P[a[(i + 2) % 3]]};
+    const Point* s2[2] = {&P[b[(j + 1) % 3]], &P[b[(j + 2) % 3]]};
+    const bool s2_misses = strictly_one_side(a0, a1, a2, s2, 2);
+    const bool s1_misses = strictly_one_side(b0, b1, b2, s1, 2);
+    if (s2_misses && s1_misses) return false;
+    const K::Triangle_3 ta(a0, a1, a2), tb(b0, b1, b2);
+    return (!s2_misses && CGAL::do_intersect(ta, K::Segment_3(*s2[0], *s2[1]))) ||
+           (!s1_misses && CGAL::do_intersect(tb, K::Segment_3(*s1[0], *s1[1])));
+  }
+  const Point* bs[3] = {&b0, &b1, &b2};
+  const Point* as[3] = {&a0, &a1, &a2};
+  if (strictly_one_side(a0, a1, a2, bs, 3) || strictly_one_side(b0, b1, b2, as, 3)) return false;
+  return CGAL::do_intersect(K::Triangle_3(a0, a1, a2), K::Triangle_3(b0, b1, b2));
+}
+
+// Box pairs are buffered and tested in parallel, in buffer order, so the
+// output does not depend on the thread count.
+class PairTester {
+ public:
+  PairTester(const std::vector<Point>& pts, TrianglesView tris, std::int64_t limit, int threads)
+      : P_(pts.data()), tris_(tris), limit_(limit), threads_(threads) {
+    buffer_.reserve(kBuffer);
+  }
+  void add(std::int64_t f, std::int64_t g) {
+    buffer_.emplace_back(std::min(f, g), std::max(f, g));
+    if (buffer_.size() >= kBuffer) flush();
+  }
+  void add_hit(std::int64_t f, std::int64_t g) { hits_.emplace_back(f, g); }
+  void flush() {
+    const std::int64_t n = static_cast<std::int64_t>(buffer_.size());
+    const int n_threads = std::max(1, std::min<int>(resolve_threads(threads_), static_cast<int>(n / 4096 + 1)));
+    std::vector<Pairs> found(static_cast<std::size_t>(n_threads));
+    parallel_for(n_threads, n_threads, 1, [&](std::int64_t t0, std::int64_t t1) {
+      for (std::int64_t t = t0; t < t1; ++t) {
+        Pairs& out = found[static_cast<std::size_t>(t)];
+        for (std::int64_t i = n * t / n_threads; i < n * (t + 1) / n_threads; ++i) {
+          const auto& pr = buffer_[static_cast<std::size_t>(i)];
+          if (faces_cross(P_, tris_.data + 3 * pr.first, tris_.data + 3 * pr.second)) out.push_back(pr);
+        }
+      }
+    });
+    for (auto& f : found) hits_.insert(hits_.end(), f.begin(), f.end());
+    buffer_.clear();
+    if (limit_ > 0 && static_cast<std::int64_t>(hits_.size()) >= limit_) throw StopCollecting{};
+  }
+  Pairs result() {
+    std::sort(hits_.begin(), hits_.end());
+    hits_.erase(std::unique(hits_.begin(), hits_.end()), hits_.end());
+    if (limit_ > 0 && static_cast<std::int64_t>(hits_.size()) > limit_) hits_.resize(static_cast<std::size_t>(limit_));
+    return std::move(hits_);
+  }
+
+ private:
+  static constexpr std::size_t kBuffer = std::size_t(1) << 20;
+  const Point* P_;
+  TrianglesView tris_;
+  std::int64_t limit_;
+  int threads_;
+  Pairs buffer_, hits_;
+};
+
 }  // namespace
 
-std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(PointsView pts,
-                                                                           TrianglesView tris,
-                                                                           std::int64_t limit) {
-  Mesh mesh = build_mesh(pts, tris);
-  std::vector<std::pair<std::int64_t, std::int64_t>> out;
-  auto collect = [&](const std::pair<Mesh::Face_index, Mesh::Face_index>& fp) {
-    out.emplace_back(static_cast<std::int64_t>(fp.first.idx()),
-                     static_cast<std::int64_t>(fp.second.idx()));
-    if (limit > 0 && static_cast<std::int64_t>(out.size()) >= limit) throw StopCollecting{};
-  };
+std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(PointsView pts, TrianglesView tris,
+                                                                           const std::vector<bool>& tested,
+                                                                           std::int64_t limit, int threads) {
+  if (!tested.empty() && static_cast<std::int64_t>(tested.size()) != tris.n)
+    throw std::invalid_argument("the tested mask must have one entry per face");
+  check_polygon_mesh(pts.n, tris);
+  std::vector<Point> P;
+  P.reserve(static_cast<std::size_t>(pts.n));
+  for (std::int64_t i = 0; i < pts.n; ++i) {
+    const double* p = pts.data + 3 * i;
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw std::invalid_argument("vertex " + std::to_string(i) + " is not finite");
+    P.emplace_back(p[0], p[1], p[2]);
+  }
+  PairTester tester(P, tris, limit, threads);
+  std::vector<Box> marked, others;
+  for (std::int64_t f = 0; f < tris.n; ++f) {
+    const std::int64_t* t = tris.data + 3 * f;
+    const Point &p = P[t[0]], &q = P[t[1]], &r = P[t[2]];
+    const bool is_tested = tested.empty() || tested[static_cast<std::size_t>(f)];
+    if (CGAL::collinear(p, q, r)) {
+      if (is_tested) tester.add_hit(f, f);  // as PMP: a degenerate face gets no box
+      continue;
+    }
+    (is_tested ? marked : others).emplace_back(p.bbox() + q.bbox() + r.bbox(), f);
+  }
+  std::vector<const Box*> a, b;
+  a.reserve(marked.size());
+  b.reserve(others.size());
+  for (const Box& x : marked) a.push_back(&x);
+  for (const Box& x : others) b.push_back(&x);
+  auto report = [&](const Box* x, const Box* y) { tester.add(x->info(), y->info()); };
+  const std::ptrdiff_t cutoff = 2000;  // PMP's
   try {
-    // Sequential on purpose: the parallel tag needs TBB and gives the same pairs.
-    PMP::self_intersections(mesh, boost::make_function_output_iterator(collect));
+    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(a.begin(), a.end(), report, cutoff);
+    if (!b.empty()) CGAL::box_intersection_d<CGAL::Sequential_tag>(a.begin(), a.end(), b.begin(), b.end(), report, cutoff);
+    tester.flush();
   } catch (const StopCollecting&) {
+  }
+  return tester.result();
+}
+
+namespace {
+struct CoordHash {
+  std::size_t operator()(const std::array<double, 3>& p) const {
+    std::uint64_t h = 1469598103934665603ull, w;
+    for (double c : p) {
+      c = c == 0.0 ? 0.0 : c;  // -0.0 and 0.0 are the same point
+      std::memcpy(&w, &c, sizeof w);
+      h = (h ^ w) * 1099511628211ull;
+      h ^= h >> 29;
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+struct TripleHash {
+  std::size_t operator()(const std::array<std::int64_t, 3>& t) const {
+    std::uint64_t h = static_cast<std::uint64_t>(t[0]) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::uint64_t>(t[1]) + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(t[2]) + 0x85EBCA77C2B2AE63ull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+std::array<std::int64_t, 3> sorted3(std::int64_t a, std::int64_t b, std::int64_t c) {
+  std::array<std::int64_t, 3> t{a, b, c};
+  std::sort(t.begin(), t.end());
+  return t;
+}
+}  // namespace
+
+std::vector<bool> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris) {
+  std::unordered_map<std::array<double, 3>, std::int64_t, CoordHash> id;
+  id.reserve(static_cast<std::size_t>(s_pts.n));
+  auto point = [](PointsView v, std::int64_t i) {
+    const double* p = v.data + 3 * i;
+    return std::array<double, 3>{p[0] == 0.0 ? 0.0 : p[0], p[1] == 0.0 ? 0.0 : p[1], p[2] == 0.0 ? 0.0 : p[2]};
+  };
+  for (std::int64_t i = 0; i < s_pts.n; ++i) id.emplace(point(s_pts, i), i);
+  std::unordered_set<std::array<std::int64_t, 3>, TripleHash> s_faces;
+  s_faces.reserve(static_cast<std::size_t>(s_tris.n));
+  for (std::int64_t f = 0; f < s_tris.n; ++f) {
+    const std::int64_t* t = s_tris.data + 3 * f;
+    for (int c = 0; c < 3; ++c)
+      if (t[c] < 0 || t[c] >= s_pts.n) throw std::invalid_argument("triangle references a vertex out of range");
+    // Duplicate coordinates in S map to the first vertex of that position.
+    s_faces.insert(sorted3(id.at(point(s_pts, t[0])), id.at(point(s_pts, t[1])), id.at(point(s_pts, t[2]))));
+  }
+  std::vector<std::int64_t> m_id(static_cast<std::size_t>(m_pts.n), -1);
+  for (std::int64_t i = 0; i < m_pts.n; ++i) {
+    auto it = id.find(point(m_pts, i));
+    if (it != id.end()) m_id[static_cast<std::size_t>(i)] = it->second;
+  }
+  std::vector<bool> out(static_cast<std::size_t>(m_tris.n), false);
+  for (std::int64_t f = 0; f < m_tris.n; ++f) {
+    const std::int64_t* t = m_tris.data + 3 * f;
+    for (int c = 0; c < 3; ++c)
+      if (t[c] < 0 || t[c] >= m_pts.n) throw std::invalid_argument("triangle references a vertex out of range");
+    const std::int64_t a = m_id[t[0]], b = m_id[t[1]], c = m_id[t[2]];
+    if (a >= 0 && b >= 0 && c >= 0 && a != b && b != c && a != c) out[static_cast<std::size_t>(f)] = s_faces.count(sorted3(a, b, c)) > 0;
   }
   return out;
 }

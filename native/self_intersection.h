@@ -1,4 +1,4 @@
-// Self-intersection test of a triangle mesh (CGAL PMP).
+// Self-intersection test of a triangle mesh: CGAL box intersection + CGAL's exact predicates.
 #pragma once
 
 #include "mesh.h"
@@ -8,10 +8,23 @@
 
 namespace vessel {
 
-// Pairs of face indices that intersect (sharing a vertex/edge does not count).
-// At most `limit` pairs are returned (limit <= 0: all).
-std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(PointsView pts,
-                                                                           TrianglesView tris,
-                                                                           std::int64_t limit);
+// Pairs of face indices that intersect (sharing a vertex or an edge does not
+// count; a degenerate face is reported as the pair (f, f)), with the same
+// tests as PMP::self_intersections, on the index arrays directly.
+//
+// `tested` (size tris.n, or empty: every face) marks the faces to test: pairs of
+// two unmarked faces are skipped, so a region known not to cross itself (S's
+// triangles, already tested) costs only its boxes. At most `limit` pairs
+// (<= 0: all), sorted. The pair tests run on `threads` threads; the result
+// does not depend on their number.
+// Throws std::invalid_argument on an index out of range, a repeated vertex or a
+// directed edge used twice (as building a Surface_mesh would).
+std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(PointsView pts, TrianglesView tris,
+                                                                           const std::vector<bool>& tested,
+                                                                           std::int64_t limit, int threads);
+
+// For each triangle of mesh M: whether it is also a triangle of mesh S, by
+// exact vertex coordinates (any rotation of its corners, either orientation).
+std::vector<bool> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris);
 
 }  // namespace vessel

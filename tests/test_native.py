@@ -99,3 +99,58 @@ def test_write_in_place_arguments_refuse_a_converted_copy():
     band = BandDistance(lat, tree, threads=1)
     band.ensure(np.array([0], dtype=np.int64), -np.inf, np.inf)
     assert np.all(band.radius[0] == 0) and np.all(np.isfinite(band.values[0]))
+
+
+def _two_spheres_crossing():
+    """Two overlapping spheres in one mesh: faces of each cross faces of the other."""
+    a, b = sphere(10.0, 2), sphere(10.0, 2)
+    v = np.vstack([a.vertices, b.vertices + [12.0, 0.0, 0.0]])
+    f = np.vstack([a.faces, b.faces + len(a.vertices)])
+    return v, f, len(a.faces)
+
+
+def test_self_intersections_tested_mask_skips_only_unmarked_pairs():
+    v, f, n_a = _two_spheres_crossing()
+    full = native.self_intersections(v, f)
+    assert len(full) > 0 and np.all(full[:, 0] < n_a) and np.all(full[:, 1] >= n_a)
+    # Marking the second sphere keeps every crossing pair (each has a face there) ...
+    second = np.arange(len(f)) >= n_a
+    assert native.self_intersections(v, f, 0, 0, second).tolist() == full.tolist()
+    # ... marking only the faces of a few pairs finds exactly the pairs that contain them.
+    few = np.zeros(len(f), bool)
+    few[full[:3, 1]] = True
+    sub = native.self_intersections(v, f, 0, 0, few)
+    assert sub.tolist() == [p for p in full.tolist() if few[p[0]] or few[p[1]]]
+    # Unmarked pairs are not tested at all.
+    assert len(native.self_intersections(v, f, 0, 0, np.zeros(len(f), bool))) == 0
+
+
+def test_self_intersections_do_not_depend_on_threads_and_limit_is_a_prefix():
+    v, f, _ = _two_spheres_crossing()
+    one, two = native.self_intersections(v, f, 0, 1), native.self_intersections(v, f, 0, 2)
+    assert one.tolist() == two.tolist()
+    assert native.self_intersections(v, f, 5, 2).tolist() == one[:5].tolist()
+
+
+def test_self_intersections_of_flat_neighbours_and_folds():
+    """Coplanar neighbours (a split square) do not cross; a face folded onto its neighbour does."""
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]], float)
+    fan = np.array([[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]])
+    assert len(native.self_intersections(v, fan)) == 0
+    # (1, 0, 5) shares edge 0-1 with (0, 1, 4), in the same plane with its apex on the same side: folded over.
+    folded = np.vstack([v, [[0.5, 0.25, 0.0]]])
+    f = np.array([[0, 1, 4], [1, 0, 5]])
+    assert native.self_intersections(folded, f).tolist() == [[0, 1]]
+
+
+def test_triangles_also_in_matches_by_coordinates():
+    m = sphere(10.0, 2)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    # The same triangles with vertices renumbered and two faces re-wound, plus one new face.
+    perm = np.random.default_rng(1).permutation(len(v))
+    inv = np.argsort(perm)
+    v2, f2 = v[perm], inv[f]
+    f2[:2] = f2[:2, ::-1]
+    f2 = np.vstack([f2, [[f2[5, 0], f2[9, 1], f2[20, 2]]]])
+    shared = native.triangles_also_in(v2, f2, v, f)
+    assert shared[:-1].all() and not shared[-1]

@@ -24,26 +24,49 @@ def has_coincident_vertices(vertices: np.ndarray) -> bool:
     return bool(np.any(np.all(s[1:] == s[:-1], axis=1)))
 
 
-def crossing_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 0) -> np.ndarray:
+def crossing_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 0,
+                   tested: np.ndarray | None = None) -> np.ndarray:
     """Indices of the faces in CGAL's self-intersecting pairs (of at most ``limit`` pairs; 0: all).
+
+    ``tested``: a bool per face; pairs of two unmarked faces are not tested (they
+    are known not to cross, e.g. triangles of an already tested S), which makes
+    a check of a dense mesh cost its marked faces only.
 
     Raises
     ------
     NativeInputError
-        When CGAL cannot build a surface from the faces (an edge in three faces,
-        or used twice in one direction).
+        When the faces are not a polygon mesh (an index out of range, a repeated
+        vertex, an edge used twice in one direction).
     """
     from ._native_loader import load_native
+    from .surface import default_threads
 
+    mask = None if tested is None else np.ascontiguousarray(tested, dtype=bool)
     pairs = load_native().self_intersections(np.asarray(vertices, dtype=np.float64),
-                                             np.asarray(faces, dtype=np.int64), limit)
+                                             np.asarray(faces, dtype=np.int64), limit, default_threads(), mask)
     return np.unique(pairs) if len(pairs) else np.zeros(0, dtype=np.int64)
 
 
-def self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 1000) -> tuple[int, str | None]:
+def untested_faces(mesh: trimesh.Trimesh, known_clean: trimesh.Trimesh | None) -> np.ndarray | None:
+    """The ``tested`` mask for :func:`crossing_faces`: every face that is not a triangle of ``known_clean``.
+
+    ``known_clean`` is a mesh already found free of crossings (None: test every face).
+    """
+    if known_clean is None:
+        return None
+    from ._native_loader import load_native
+
+    shared = load_native().triangles_also_in(
+        np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64),
+        np.asarray(known_clean.vertices, dtype=np.float64), np.asarray(known_clean.faces, dtype=np.int64))
+    return ~shared
+
+
+def self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 1000,
+                            tested: np.ndarray | None = None) -> tuple[int, str | None]:
     """Number of faces in CGAL's self-intersecting pairs, for closed and open meshes alike.
 
-    CGAL's test needs a halfedge mesh: every edge used by at most two faces, in
+    CGAL's test needs a polygon mesh: every edge used by at most two faces, in
     opposite directions.  Open boundaries are fine; inconsistently wound faces
     are re-wound on a copy first (an intersection does not depend on the
     orientation).
@@ -54,6 +77,8 @@ def self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: i
     faces : (F, 3) int
     limit : int
         Stop after this many intersecting pairs (0: all).
+    tested : (F,) bool, optional
+        Only pairs with a marked face are tested (see :func:`crossing_faces`).
 
     Returns
     -------
@@ -66,7 +91,7 @@ def self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: i
     v = np.asarray(vertices, dtype=np.float64)
     f = np.asarray(faces, dtype=np.int64)
     try:
-        crossing = crossing_faces(v, f, limit=limit)
+        crossing = crossing_faces(v, f, limit=limit, tested=tested)
     except ValueError:
         over_used = int(np.sum(edge_use_counts(f) > 2))
         if over_used:
@@ -74,14 +99,18 @@ def self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: i
         rewound = trimesh.Trimesh(v, f, process=False)
         trimesh.repair.fix_winding(rewound)
         try:
-            crossing = crossing_faces(v, rewound.faces, limit=limit)
+            crossing = crossing_faces(v, rewound.faces, limit=limit, tested=tested)
         except ValueError as exc:
             return -1, f"not tested: CGAL cannot build a surface from this mesh ({exc})"
     return int(len(crossing)), None
 
 
-def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000) -> dict:
+def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
+                known_clean: trimesh.Trimesh | None = None) -> dict:
     """The checks reported for every output mesh.
+
+    ``known_clean``: a mesh already found free of crossings (the tested S);
+    pairs of two of its triangles in ``mesh`` are not tested again.
 
     Returns
     -------
@@ -118,7 +147,8 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000) -
         out["volume_mm3"] = float(mesh.volume) if out["closed"] else 0.0
         out["manifold_status"] = str(exc)
     out["components"] = int(len(trimesh.graph.connected_components(mesh.face_adjacency, nodes=np.arange(len(faces)))))
-    out["self_intersecting_faces"], reason = self_intersecting_faces(verts, faces, limit=self_intersection_limit)
+    out["self_intersecting_faces"], reason = self_intersecting_faces(
+        verts, faces, limit=self_intersection_limit, tested=untested_faces(mesh, known_clean))
     if reason:
         out["self_intersections_not_tested"] = reason
     out["valid"] = bool(

@@ -40,6 +40,8 @@ class VesselInputs:
     exterior_opening: tuple
     #: What was changed about the inputs, in words, for the report.
     cleaning: tuple = ()
+    #: S was tested by CGAL's exact test (and repaired): no two of its faces cross.
+    shell_crossing_free: bool = False
 
     @property
     def opening_min_height(self) -> float:

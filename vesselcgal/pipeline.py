@@ -9,7 +9,7 @@ then :func:`vesselcgal.solver.solve_for_target` on the engine.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Callable
 
 import numpy as np
@@ -152,11 +152,15 @@ def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) ->
     return mesh
 
 
-def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) -> trimesh.Trimesh:
-    """The mesh with its crossing faces repaired locally (S's crossings would pass into the output)."""
+def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[str],
+                               known_clean: trimesh.Trimesh | None = None) -> trimesh.Trimesh:
+    """The mesh with its crossing faces repaired locally (S's crossings would pass into the output).
+
+    ``known_clean``: a mesh already free of crossings whose triangles need no new test.
+    """
     from .repair import repair_self_intersections
 
-    fix = repair_self_intersections(mesh, what=what)
+    fix = repair_self_intersections(mesh, what=what, known_clean=known_clean)
     if fix is None:
         return mesh
     cleaning.append(
@@ -198,8 +202,9 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     if e_mesh is not None:
         e_mesh = consistent_winding(drop_stray_pieces(e_mesh, what="exterior E", cleaning=cleaning), "exterior E", cleaning)
         if repair:
-            e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning)
-    inputs = prepare_inputs(s_mesh, i_mesh, e_mesh)
+            # E is mostly S's triangles, tested with S just above.
+            e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh)
+    inputs = replace(prepare_inputs(s_mesh, i_mesh, e_mesh), shell_crossing_free=repair)
     cleaning.extend(inputs.cleaning)
     return inputs, cleaning
 
@@ -442,7 +447,8 @@ def reconstruct(
     timings.update(eng.timings)
 
     t = time.perf_counter()
-    checks = mesh_checks(mesh)
+    # The output keeps S's triangles: when S was tested, only the others are.
+    checks = mesh_checks(mesh, known_clean=inputs.shell if inputs.shell_crossing_free else None)
     # A self-intersecting input shell makes the output self-intersect too: say whose fault it is.
     # The CGAL corefinement keeps all of S's surface in the output, so a clean output has a clean S.
     if checks.get("self_intersecting_faces") == 0 and eng.connect_method() == "cgal-corefinement":

@@ -16,7 +16,7 @@ import trimesh
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from .checks import crossing_faces, edge_use_counts
+from .checks import crossing_faces, edge_use_counts, untested_faces
 from .errors import BadInputError
 from .topology import boundary_loops, cgal_cap_loop, face_edges
 
@@ -143,7 +143,8 @@ def _grow(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
     return grown
 
 
-def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: int = 6) -> SelfIntersectionRepair | None:
+def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: int = 6,
+                              known_clean: trimesh.Trimesh | None = None) -> SelfIntersectionRepair | None:
     """Remove the faces of a mesh that cross each other and fill the holes left, locally.
 
     The crossing faces and ``ring`` rings of faces around them are removed; each
@@ -160,6 +161,11 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
         A mesh with consistently wound faces; may be open.
     what : str
         Name of the mesh, for the error message.
+    max_rings : int
+        Most rings of faces removed around the crossings.
+    known_clean : trimesh.Trimesh, optional
+        A mesh already free of crossings (S, for E): pairs of two of its
+        triangles are not tested again.
 
     Returns
     -------
@@ -177,7 +183,7 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     vertices = np.asarray(mesh.vertices, dtype=np.float64)
     faces = np.asarray(mesh.faces, dtype=np.int64)
     try:
-        crossing = crossing_faces(vertices, faces)
+        crossing = crossing_faces(vertices, faces, tested=untested_faces(mesh, known_clean))
     except ValueError as exc:  # CGAL's test refuses a mesh that is not edge-manifold
         raise BadInputError(f"{what}: {exc}; repair the mesh (it must be a 2-manifold with boundary)") from None
     if len(crossing) == 0:
@@ -214,7 +220,9 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
         if not _edge_manifold(repaired.faces):
             last_problem = "a filled hole reuses an edge of the surface"
             continue
-        if len(crossing_faces(repaired.vertices, repaired.faces)):
+        # Kept faces do not cross each other (every crossing face was removed): test the fills.
+        fills_only = np.arange(len(repaired.faces)) >= len(kept)
+        if len(crossing_faces(repaired.vertices, repaired.faces, tested=fills_only)):
             last_problem = "the filled holes still cross the surface"
             continue
         if len(boundary_loops(repaired)) != len(original_loops) or not repaired.is_winding_consistent:

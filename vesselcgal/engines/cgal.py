@@ -208,7 +208,11 @@ class CgalEngine:
 
     def _corefine(self, cavity: trimesh.Trimesh) -> Connected:
         t = time.perf_counter()
-        result, self._connect_method = corefine(*self._hull_arrays, self.hull.shell_solid, cavity)
+        # S's triangles were tested (load_inputs): only the caps' pairs need testing.
+        caps_only = None
+        if self.inputs.shell_crossing_free:
+            caps_only = np.arange(len(self._hull_arrays[1])) >= len(self.inputs.shell.faces)
+        result, self._connect_method = corefine(*self._hull_arrays, self.hull.shell_solid, cavity, caps_only)
         self._tick("connect_repair", t)
         return result
 

@@ -68,15 +68,18 @@ def subtract_cavity(shell_hull, cavity: trimesh.Trimesh) -> Connected:
     return largest_part(shell_hull - to_manifold(cavity, what="cavity isosurface"))
 
 
-def corefine(hull_vertices: np.ndarray, hull_faces: np.ndarray, shell_solid, cavity: trimesh.Trimesh) -> tuple[Connected, str]:
+def corefine(hull_vertices: np.ndarray, hull_faces: np.ndarray, shell_solid, cavity: trimesh.Trimesh,
+             hull_tested: np.ndarray | None = None) -> tuple[Connected, str]:
     """Capped shell minus cavity by CGAL corefinement; the result and the method used.
 
     Corefinement's precondition is that neither operand self-intersects. Scans
     can violate it: then (a :class:`NativeInputError`, a ``ValueError``)
     manifold3d's boolean, robust to that, is used, and the method says so.
+    ``hull_tested`` (bool per hull face): only pairs with a marked face are
+    tested in the hull (S's own triangles, when S was tested, need no new test).
     """
     try:
-        v, f = native().difference(hull_vertices, hull_faces, cavity.vertices, cavity.faces)
+        v, f = native().difference(hull_vertices, hull_faces, cavity.vertices, cavity.faces, hull_tested)
         return largest_mesh_part(trimesh.Trimesh(v, f, process=False), what="CGAL corefinement result"), "cgal-corefinement"
     except ValueError:
         return subtract_cavity(shell_solid, cavity), "manifold3d-boolean"
