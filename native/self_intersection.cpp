@@ -55,8 +55,61 @@ void check_polygon_mesh(std::int64_t n_pts, TrianglesView tris) {
               " makes the mesh non-manifold (edge used twice in one direction)");
 }
 
-// Whether the points lie strictly on one side of the plane through p, q, r
-// (exact, statically filtered orientations: most neighbouring pairs end here).
+// Projections of the two triangles onto the coordinate plane that t1 faces most.
+// A point common to both triangles projects to a point common to both
+// projections, so separated projections prove that the triangles do not meet
+// (beyond the shared vertex, see below). The 2D orientations are exact and
+// their static filters decide them even when the triangles are exactly
+// coplanar, where the 3D tests need exact arithmetic (flat neighbours, as in a
+// subdivided or CAD surface, are most pairs there).
+struct Projected {
+  K::Point_2 a[3], b[3];
+  Projected(const Point* pa[3], const Point* pb[3]) {
+    const K::Vector_3 n = CGAL::cross_product(*pa[1] - *pa[0], *pa[2] - *pa[0]);
+    const double ax = std::abs(n.x()), ay = std::abs(n.y()), az = std::abs(n.z());
+    const int drop = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
+    auto project = [drop](const Point& p) {
+      return drop == 0 ? K::Point_2(p.y(), p.z()) : drop == 1 ? K::Point_2(p.z(), p.x()) : K::Point_2(p.x(), p.y());
+    };
+    for (int i = 0; i < 3; ++i) {
+      a[i] = project(*pa[i]);
+      b[i] = project(*pb[i]);
+    }
+  }
+};
+
+// Whether the line p-q has r strictly on one side and all of `others` strictly on the other.
+bool line_separates(const K::Point_2& p, const K::Point_2& q, const K::Point_2& r, const K::Point_2* others, int n) {
+  const CGAL::Orientation side = CGAL::orientation(p, q, r);
+  if (side == CGAL::COLLINEAR) return false;
+  for (int i = 0; i < n; ++i)
+    if (CGAL::orientation(p, q, others[i]) != -side) return false;
+  return true;
+}
+
+// Triangles sharing only vertex a[i] = b[j] meet nowhere else when a line
+// through it along one of the four edges there separates the projections: the
+// triangle whose edge it is projects non-degenerately (its third vertex is off
+// the line), so it is one-to-one under the projection, and a second common
+// point would project onto the shared vertex.
+bool projections_touch_only_at_shared_vertex(const Projected& pr, int i, int j) {
+  const K::Point_2 &v = pr.a[i], &a1 = pr.a[(i + 1) % 3], &a2 = pr.a[(i + 2) % 3];
+  const K::Point_2 &b1 = pr.b[(j + 1) % 3], &b2 = pr.b[(j + 2) % 3];
+  const K::Point_2 bs[2] = {b1, b2}, as[2] = {a1, a2};
+  return line_separates(v, a1, a2, bs, 2) || line_separates(v, a2, a1, bs, 2) ||
+         line_separates(v, b1, b2, as, 2) || line_separates(v, b2, b1, as, 2);
+}
+
+// Separating-axis test on the edges of both projections (sufficient, exact).
+bool projections_disjoint(const Projected& pr) {
+  for (int e = 0; e < 3; ++e) {
+    if (line_separates(pr.a[e], pr.a[(e + 1) % 3], pr.a[(e + 2) % 3], pr.b, 3)) return true;
+    if (line_separates(pr.b[e], pr.b[(e + 1) % 3], pr.b[(e + 2) % 3], pr.a, 3)) return true;
+  }
+  return false;
+}
+
+// Whether the points lie strictly on one side of the plane through p, q, r.
 bool strictly_one_side(const Point& p, const Point& q, const Point& r, const Point* pts[], int n) {
   const CGAL::Orientation first = CGAL::orientation(p, q, r, *pts[0]);
   if (first == CGAL::COPLANAR) return false;
@@ -68,8 +121,8 @@ bool strictly_one_side(const Point& p, const Point& q, const Point& r, const Poi
 // PMP's do_faces_intersect on index triples: faces sharing an edge cross when
 // coplanar and overlapping, faces sharing a vertex when an opposite side meets
 // the other face, others when the triangles meet. Before CGAL's (slower,
-// dynamically filtered) do_intersect, pairs whose points lie strictly on one
-// side of a plane are settled by orientations alone: the same answer, exactly.
+// dynamically filtered) do_intersect, exact sufficient tests settle most pairs:
+// separated projections, then points strictly on one side of a plane.
 bool faces_cross(const Point* P, const std::int64_t* a, const std::int64_t* b) {
   int sa[3], sb[3], shared = 0;
   for (int i = 0; i < 3; ++i)
@@ -89,23 +142,23 @@ bool faces_cross(const Point* P, const std::int64_t* a, const std::int64_t* b) {
     // coplanarity of flat neighbours needs exact arithmetic).
     return CGAL::coplanar_orientation(p, q, r, s) == CGAL::POSITIVE && CGAL::coplanar(p, q, r, s);
   }
-  const Point &a0 = P[a[0]], &a1 = P[a[1]], &a2 = P[a[2]];
-  const Point &b0 = P[b[0]], &b1 = P[b[1]], &b2 = P[b[2]];
+  const Point* pa[3] = {&P[a[0]], &P[a[1]], &P[a[2]]};
+  const Point* pb[3] = {&P[b[0]], &P[b[1]], &P[b[2]]};
+  const Projected pr(pa, pb);
+  const K::Triangle_3 ta(*pa[0], *pa[1], *pa[2]), tb(*pb[0], *pb[1], *pb[2]);
   if (shared == 1) {
     const int i = sa[0], j = sb[0];
-    const Point* s1[2] = {&P[a[(i + 1) % 3]], &P[a[(i + 2) % 3]]};
-    const Point* s2[2] = {&P[b[(j + 1) % 3]], &P[b[(j + 2) % 3]]};
-    const bool s2_misses = strictly_one_side(a0, a1, a2, s2, 2);
-    const bool s1_misses = strictly_one_side(b0, b1, b2, s1, 2);
-    if (s2_misses && s1_misses) return false;
-    const K::Triangle_3 ta(a0, a1, a2), tb(b0, b1, b2);
+    if (projections_touch_only_at_shared_vertex(pr, i, j)) return false;
+    const Point* s1[2] = {pa[(i + 1) % 3], pa[(i + 2) % 3]};
+    const Point* s2[2] = {pb[(j + 1) % 3], pb[(j + 2) % 3]};
+    const bool s2_misses = strictly_one_side(*pa[0], *pa[1], *pa[2], s2, 2);
+    const bool s1_misses = strictly_one_side(*pb[0], *pb[1], *pb[2], s1, 2);
     return (!s2_misses && CGAL::do_intersect(ta, K::Segment_3(*s2[0], *s2[1]))) ||
            (!s1_misses && CGAL::do_intersect(tb, K::Segment_3(*s1[0], *s1[1])));
   }
-  const Point* bs[3] = {&b0, &b1, &b2};
-  const Point* as[3] = {&a0, &a1, &a2};
-  if (strictly_one_side(a0, a1, a2, bs, 3) || strictly_one_side(b0, b1, b2, as, 3)) return false;
-  return CGAL::do_intersect(K::Triangle_3(a0, a1, a2), K::Triangle_3(b0, b1, b2));
+  if (projections_disjoint(pr)) return false;
+  if (strictly_one_side(*pa[0], *pa[1], *pa[2], pb, 3) || strictly_one_side(*pb[0], *pb[1], *pb[2], pa, 3)) return false;
+  return CGAL::do_intersect(ta, tb);
 }
 
 // Box pairs are buffered and tested in parallel, in buffer order, so the
