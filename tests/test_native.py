@@ -154,3 +154,26 @@ def test_triangles_also_in_matches_by_coordinates():
     f2 = np.vstack([f2, [[f2[5, 0], f2[9, 1], f2[20, 2]]]])
     shared = native.triangles_also_in(v2, f2, v, f)
     assert shared[:-1].all() and not shared[-1]
+
+
+@pytest.mark.parametrize("offset, pmp_pairs", [((3.3, 1.7, 0.0), 89), ((2.5, 0.0, 0.0), 264), ((2.5, 2.5, 0.0), 240),
+                                               ((0.0, 0.0, 0.0), 298)])
+def test_self_intersections_of_coplanar_overlaps_match_pmp(offset, pmp_pairs):
+    """Two split sheets overlapping in one plane: the pairs CGAL's PMP::self_intersections finds (5.5.1)."""
+    import trimesh
+
+    g = trimesh.creation.box((10, 10, 1)).subdivide().subdivide()
+    top = g.vertices[:, 2] > 0.4
+    sheet = trimesh.Trimesh(g.vertices, g.faces[top[g.faces].all(axis=1)], process=False)
+    sheet.remove_unreferenced_vertices()
+    v = np.vstack([sheet.vertices, sheet.vertices + offset])
+    f = np.vstack([sheet.faces, sheet.faces[:, ::-1] + len(sheet.vertices)]).astype(np.int64)
+    assert len(native.self_intersections(v, f)) == pmp_pairs
+
+
+def test_self_intersections_of_a_crumpled_sphere_match_pmp():
+    import trimesh
+
+    s = trimesh.creation.icosphere(4, 10.0)
+    v = s.vertices + np.random.default_rng(3).normal(scale=0.6, size=s.vertices.shape)
+    assert len(native.self_intersections(np.asarray(v), np.asarray(s.faces, np.int64), 0, 2)) == 6003
