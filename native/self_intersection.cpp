@@ -8,8 +8,6 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
-#include <unordered_set>
 
 namespace vessel {
 
@@ -252,62 +250,106 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
 }
 
 namespace {
-struct CoordHash {
-  std::size_t operator()(const std::array<double, 3>& p) const {
-    std::uint64_t h = 1469598103934665603ull, w;
-    for (double c : p) {
-      c = c == 0.0 ? 0.0 : c;  // -0.0 and 0.0 are the same point
-      std::memcpy(&w, &c, sizeof w);
-      h = (h ^ w) * 1099511628211ull;
-      h ^= h >> 29;
+
+// Open-addressing hash set of indices (linear probing; no allocation per entry:
+// std::unordered_map's nodes made this 20x slower on a million vertices).
+class IndexTable {
+ public:
+  explicit IndexTable(std::size_t n) {
+    std::size_t cap = 16;
+    while (cap < 2 * n + 1) cap <<= 1;
+    slots_.assign(cap, -1);
+    mask_ = cap - 1;
+  }
+  // The stored index equal to `key` under `same`, else stores `candidate` (when >= 0) and returns it / -1.
+  template <class Same>
+  std::int64_t find_or_insert(std::uint64_t hash, std::int64_t candidate, Same same) {
+    for (std::size_t i = static_cast<std::size_t>(hash) & mask_;; i = (i + 1) & mask_) {
+      const std::int64_t at = slots_[i];
+      if (at < 0) {
+        if (candidate >= 0) slots_[i] = candidate;
+        return candidate;
+      }
+      if (same(at)) return at;
     }
-    return static_cast<std::size_t>(h);
   }
+
+ private:
+  std::vector<std::int64_t> slots_;
+  std::size_t mask_ = 0;
 };
-struct TripleHash {
-  std::size_t operator()(const std::array<std::int64_t, 3>& t) const {
-    std::uint64_t h = static_cast<std::uint64_t>(t[0]) * 0x9E3779B97F4A7C15ull;
-    h ^= static_cast<std::uint64_t>(t[1]) + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2);
-    h ^= static_cast<std::uint64_t>(t[2]) + 0x85EBCA77C2B2AE63ull + (h << 6) + (h >> 2);
-    return static_cast<std::size_t>(h);
+
+std::uint64_t mix(std::uint64_t h) {
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  return h ^ (h >> 33);
+}
+
+// Coordinates as bit patterns, -0.0 read as 0.0 (the same point).
+std::array<std::uint64_t, 3> coordinate_bits(const double* p) {
+  std::array<std::uint64_t, 3> out{};
+  for (int c = 0; c < 3; ++c) {
+    const double x = p[c] == 0.0 ? 0.0 : p[c];
+    std::memcpy(&out[static_cast<std::size_t>(c)], &x, sizeof x);
   }
-};
-std::array<std::int64_t, 3> sorted3(std::int64_t a, std::int64_t b, std::int64_t c) {
-  std::array<std::int64_t, 3> t{a, b, c};
+  return out;
+}
+
+std::uint64_t hash3(const std::array<std::uint64_t, 3>& t) {
+  return mix(t[0] ^ mix(t[1] ^ mix(t[2] + 0x9E3779B97F4A7C15ull)));
+}
+
+std::array<std::uint64_t, 3> sorted3(std::int64_t a, std::int64_t b, std::int64_t c) {
+  std::array<std::uint64_t, 3> t{static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b),
+                                 static_cast<std::uint64_t>(c)};
   std::sort(t.begin(), t.end());
   return t;
 }
+
+void check_indices(TrianglesView tris, std::int64_t n_pts) {
+  for (std::int64_t i = 0; i < 3 * tris.n; ++i)
+    if (tris.data[i] < 0 || tris.data[i] >= n_pts) throw std::invalid_argument("triangle references a vertex out of range");
+}
+
 }  // namespace
 
 std::vector<bool> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris) {
-  std::unordered_map<std::array<double, 3>, std::int64_t, CoordHash> id;
-  id.reserve(static_cast<std::size_t>(s_pts.n));
-  auto point = [](PointsView v, std::int64_t i) {
-    const double* p = v.data + 3 * i;
-    return std::array<double, 3>{p[0] == 0.0 ? 0.0 : p[0], p[1] == 0.0 ? 0.0 : p[1], p[2] == 0.0 ? 0.0 : p[2]};
-  };
-  for (std::int64_t i = 0; i < s_pts.n; ++i) id.emplace(point(s_pts, i), i);
-  std::unordered_set<std::array<std::int64_t, 3>, TripleHash> s_faces;
-  s_faces.reserve(static_cast<std::size_t>(s_tris.n));
+  check_indices(m_tris, m_pts.n);
+  check_indices(s_tris, s_pts.n);
+  // S's vertices by position: duplicates of a position map to its first vertex.
+  std::vector<std::array<std::uint64_t, 3>> s_bits(static_cast<std::size_t>(s_pts.n));
+  std::vector<std::int64_t> s_id(static_cast<std::size_t>(s_pts.n));
+  IndexTable points(static_cast<std::size_t>(s_pts.n));
+  for (std::int64_t i = 0; i < s_pts.n; ++i) {
+    s_bits[static_cast<std::size_t>(i)] = coordinate_bits(s_pts.data + 3 * i);
+    const auto& key = s_bits[static_cast<std::size_t>(i)];
+    s_id[static_cast<std::size_t>(i)] =
+        points.find_or_insert(hash3(key), i, [&](std::int64_t at) { return s_bits[static_cast<std::size_t>(at)] == key; });
+  }
+  std::vector<std::array<std::uint64_t, 3>> s_faces(static_cast<std::size_t>(s_tris.n));
+  IndexTable faces(static_cast<std::size_t>(s_tris.n));
   for (std::int64_t f = 0; f < s_tris.n; ++f) {
     const std::int64_t* t = s_tris.data + 3 * f;
-    for (int c = 0; c < 3; ++c)
-      if (t[c] < 0 || t[c] >= s_pts.n) throw std::invalid_argument("triangle references a vertex out of range");
-    // Duplicate coordinates in S map to the first vertex of that position.
-    s_faces.insert(sorted3(id.at(point(s_pts, t[0])), id.at(point(s_pts, t[1])), id.at(point(s_pts, t[2]))));
+    s_faces[static_cast<std::size_t>(f)] = sorted3(s_id[t[0]], s_id[t[1]], s_id[t[2]]);
+    const auto& key = s_faces[static_cast<std::size_t>(f)];
+    faces.find_or_insert(hash3(key), f, [&](std::int64_t at) { return s_faces[static_cast<std::size_t>(at)] == key; });
   }
-  std::vector<std::int64_t> m_id(static_cast<std::size_t>(m_pts.n), -1);
+  std::vector<std::int64_t> m_id(static_cast<std::size_t>(m_pts.n));
   for (std::int64_t i = 0; i < m_pts.n; ++i) {
-    auto it = id.find(point(m_pts, i));
-    if (it != id.end()) m_id[static_cast<std::size_t>(i)] = it->second;
+    const auto key = coordinate_bits(m_pts.data + 3 * i);
+    m_id[static_cast<std::size_t>(i)] =
+        points.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return s_bits[static_cast<std::size_t>(at)] == key; });
   }
   std::vector<bool> out(static_cast<std::size_t>(m_tris.n), false);
   for (std::int64_t f = 0; f < m_tris.n; ++f) {
     const std::int64_t* t = m_tris.data + 3 * f;
-    for (int c = 0; c < 3; ++c)
-      if (t[c] < 0 || t[c] >= m_pts.n) throw std::invalid_argument("triangle references a vertex out of range");
     const std::int64_t a = m_id[t[0]], b = m_id[t[1]], c = m_id[t[2]];
-    if (a >= 0 && b >= 0 && c >= 0 && a != b && b != c && a != c) out[static_cast<std::size_t>(f)] = s_faces.count(sorted3(a, b, c)) > 0;
+    if (a < 0 || b < 0 || c < 0 || a == b || b == c || a == c) continue;
+    const auto key = sorted3(a, b, c);
+    out[static_cast<std::size_t>(f)] =
+        faces.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return s_faces[static_cast<std::size_t>(at)] == key; }) >= 0;
   }
   return out;
 }
