@@ -1,0 +1,63 @@
+"""Scanner-density input: the same vessel with every triangle split gives the same result.
+
+Midpoint subdivision keeps every surface exactly as it is and multiplies the
+faces by four, as a denser scan of the same object would; k, the capacity and
+the filling curve must not move (issue #16: within 0.05 %).
+"""
+
+import numpy as np
+import pytest
+
+import vesselcgal
+from vesselcgal.checks import mesh_checks
+from vesselcgal.data import build_vessel
+
+
+def _split(mesh, levels):
+    for _ in range(levels):
+        mesh = mesh.subdivide()
+    return mesh
+
+
+@pytest.fixture(scope="module")
+def light_and_dense():
+    v = build_vessel("mug_handle")
+    target = v.info["material_volume_cm3"]
+    out = {}
+    for levels in (0, 1):
+        s, i, e = (_split(m, levels) for m in (v.shell, v.inner, v.exterior))
+        out[levels] = vesselcgal.reconstruct(s, i, e, target_volume_cm3=target, resolution=120)
+        out[f"shell{levels}"] = s
+    return out
+
+
+def test_split_inputs_give_the_light_vessel(light_and_dense):
+    light, dense = light_and_dense[0].report, light_and_dense[1].report
+    assert light["valid"] and dense["valid"] and light["converged"] and dense["converged"]
+    assert dense["k_mm"] == pytest.approx(light["k_mm"], rel=5e-4)
+    assert dense["capacity_ml"] == pytest.approx(light["capacity_ml"], rel=5e-4)
+    for a, b in zip(light["capacity"]["levels"], dense["capacity"]["levels"]):
+        assert b["ml"] == pytest.approx(a["ml"], rel=5e-4, abs=1e-3)
+    # The dense output keeps the dense S's triangles as they are (all but those cut at the mouth).
+    from vesselcgal._native_loader import load_native
+
+    shell, mesh = light_and_dense["shell1"], light_and_dense[1].mesh
+    kept = load_native().triangles_also_in(np.asarray(shell.vertices, float), np.asarray(shell.faces, np.int64),
+                                           np.asarray(mesh.vertices, float), np.asarray(mesh.faces, np.int64))
+    assert kept.mean() > 0.99
+
+
+def test_output_check_skipping_known_clean_triangles_finds_what_a_full_check_finds():
+    """Pairs of two triangles of a crossing-free S are skipped; every other pair is still tested."""
+    import trimesh
+
+    a = trimesh.creation.icosphere(3, 10.0)
+    b = trimesh.creation.icosphere(3, 10.0)
+    b.apply_translation([12.0, 0.0, 0.0])
+    both = trimesh.util.concatenate([a, b])
+    full = mesh_checks(both)["self_intersecting_faces"]
+    masked = mesh_checks(both, known_clean=a)["self_intersecting_faces"]
+    assert full > 0 and masked == full
+    # When the known-clean mesh is the whole mesh nothing is left to test.
+    assert mesh_checks(a, known_clean=a)["self_intersecting_faces"] == 0
+    assert np.isfinite(full)
