@@ -237,7 +237,7 @@ py::tuple py_sample_blocks(const SlotArray& slot, const FloatArray& constant, co
 }
 
 py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const DoubleArray& VB, const IndexArray& FB,
-                        const std::optional<py::array_t<bool>>& a_tested) {
+                        const std::optional<py::array_t<bool>>& a_tested, bool local) {
   auto a = points_view(VA, "a vertices");
   auto af = triangles_view(FA, "a faces");
   auto b = points_view(VB, "b vertices");
@@ -246,7 +246,7 @@ py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const Doubl
   PlainMesh m;
   {
     py::gil_scoped_release release;
-    m = mesh_difference(a, af, b, bf, mask);
+    m = mesh_difference(a, af, b, bf, mask, local);
   }
   return plain_to_arrays(m);
 }
@@ -553,7 +553,9 @@ PYBIND11_MODULE(_native, m) {
           "Test the needed nodes of blocks, writing inside/done rows `slots` in place (see inside.h).");
 
   m.def("difference", &py_difference, py::arg("a_vertices"), py::arg("a_faces"), py::arg("b_vertices"),
-        py::arg("b_faces"), py::arg("a_tested") = py::none(),
+        py::arg("b_faces"), py::arg("a_tested") = py::none(), py::arg("local") = true,
         "A minus B for closed meshes (PMP::corefine_and_compute_difference). Its precondition, that\n"
-        "neither operand crosses itself, is tested; in A only pairs with an `a_tested` face when given.");
+        "neither operand crosses itself, is tested; in A only pairs with an `a_tested` face when given.\n"
+        "`local`: for A of 100k faces or more, corefine only where B comes near A (the same\n"
+        "triangles, in another order).");
 }

@@ -61,3 +61,33 @@ def test_output_check_skipping_known_clean_triangles_finds_what_a_full_check_fin
     # When the known-clean mesh is the whole mesh nothing is left to test.
     assert mesh_checks(a, known_clean=a)["self_intersecting_faces"] == 0
     assert np.isfinite(full)
+
+
+def _oriented_triangles(vertices, faces):
+    """Each triangle as its corners from the smallest one on (orientation kept), sorted: order-free identity."""
+    t = np.asarray(vertices)[np.asarray(faces)]
+    out = []
+    for tri in t.tolist():
+        i = min(range(3), key=lambda j: tri[j])
+        out.append(tuple(map(tuple, tri[i:] + tri[:i])))
+    return sorted(out)
+
+
+def test_local_corefinement_gives_the_triangles_of_whole_corefinement():
+    """On a dense hull the difference is corefined near the cavity only; the result is the same triangle set."""
+    from vesselcgal.engines import make_engine
+    from vesselcgal.pipeline import check_inputs
+    from vesselcgal.surface import native
+
+    v = build_vessel("mug_handle")
+    s, i, e = (_split(m, 2) for m in (v.shell, v.inner, v.exterior))
+    c = check_inputs(s, i, e, target_volume_cm3=v.info["material_volume_cm3"], resolution=80)
+    eng = make_engine("cgal", c.inputs, 80, c.hull)
+    cavity = eng.build(4.5)._cavity
+    hv, hf = eng._hull_arrays
+    assert len(hf) >= 100_000  # the local path's size
+    cv, cf = np.asarray(cavity.vertices, float), np.asarray(cavity.faces, np.int64)
+    local = native().difference(hv, hf, cv, cf, None, True)
+    whole = native().difference(hv, hf, cv, cf, None, False)
+    assert len(local[1]) == len(whole[1]) and len(local[0]) == len(whole[0])
+    assert _oriented_triangles(*local) == _oriented_triangles(*whole)
