@@ -5,13 +5,12 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from .topology import face_edges
+from .topology import edge_topology, mesh_topology
 
 
 def edge_use_counts(faces: np.ndarray) -> np.ndarray:
-    """How many faces use each undirected edge."""
-    _, counts = np.unique(face_edges(faces)[1], return_counts=True)
-    return counts
+    """How many faces use each undirected edge (in the order of their sorted vertex pairs)."""
+    return edge_topology(faces).counts
 
 
 def has_coincident_vertices(vertices: np.ndarray) -> bool:

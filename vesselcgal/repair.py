@@ -18,7 +18,7 @@ from scipy.sparse.csgraph import connected_components
 
 from .checks import crossing_faces, edge_use_counts
 from .errors import BadInputError
-from .topology import boundary_loops, cgal_cap_loop, face_edges
+from .topology import boundary_loops, cgal_cap_loop, edge_topology, face_edges
 
 
 def split_nonmanifold(mesh: trimesh.Trimesh) -> tuple[trimesh.Trimesh, int, int]:
@@ -48,11 +48,8 @@ def split_nonmanifold(mesh: trimesh.Trimesh) -> tuple[trimesh.Trimesh, int, int]
     n_faces = len(faces)
     if n_faces == 0:
         return mesh, 0, 0
-    edges, ids = face_edges(faces)  # half-edge h = e * F + f: edge e (0..2) of face f
-    order = np.argsort(ids, kind="stable")
-    sorted_ids = ids[order]
-    starts = np.flatnonzero(np.r_[True, sorted_ids[1:] != sorted_ids[:-1]])
-    counts = np.diff(np.r_[starts, len(ids)])
+    topo = edge_topology(faces)  # half-edge h = e * F + f: edge e (0..2) of face f
+    edges, order, starts, counts = topo.edges, topo.order, topo.starts, topo.counts
     # Joinable edges: exactly two half-edges, in opposite directions.
     pair = starts[counts == 2]
     h1, h2 = order[pair], order[pair + 1]

@@ -6,6 +6,9 @@ parts were cut away. Both need their loops found, matched and capped.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from functools import cached_property
+
 import numpy as np
 import trimesh
 
@@ -15,23 +18,180 @@ from .errors import BadInputError
 def face_edges(faces: np.ndarray, n_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The faces' directed edges (3F, 2) and one integer per undirected edge (3F,).
 
-    The integers sort like the sorted vertex pairs; unique on them is several
-    times faster than row-wise unique on the pairs. They are comparable between
-    two face sets only when both pass the same ``n_vertices`` (default: one more
-    than the largest index used).
+    Row ``e * F + f`` is edge ``e`` (0..2) of face ``f``. The integers sort like
+    the sorted vertex pairs; unique on them is several times faster than
+    row-wise unique on the pairs. They are comparable between two face sets
+    only when both pass the same ``n_vertices`` (default: one more than the
+    largest index used).
     """
     faces = np.asarray(faces, dtype=np.int64)
-    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    key = np.sort(edges, axis=1)
+    n_faces = len(faces)
+    n = n_vertices if n_vertices is not None else (int(faces.max()) + 1 if n_faces else 1)
+    # Filled column by column, and the key in place: each (3F,) temporary costs page faults.
+    edges = np.empty((3 * n_faces, 2), dtype=np.int64)
+    for e in range(3):
+        edges[e * n_faces:(e + 1) * n_faces, 0] = faces[:, e]
+        edges[e * n_faces:(e + 1) * n_faces, 1] = faces[:, (e + 1) % 3]
+    key = np.minimum(edges[:, 0], edges[:, 1])
+    key *= n
+    key += np.maximum(edges[:, 0], edges[:, 1])
+    return edges, key
+
+
+def sorted_unique(values: np.ndarray) -> np.ndarray:
+    """``np.unique`` of a 1-d integer array by one sort (numpy's hash-based unique is far slower here)."""
+    s = np.sort(np.asarray(values).ravel())
+    return s[np.r_[True, s[1:] != s[:-1]]] if len(s) else s
+
+
+def contains_sorted(haystack: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """``np.isin(values, haystack)`` for a sorted, unique ``haystack``, without sorting it again."""
+    values = np.asarray(values)
+    if len(haystack) == 0:
+        return np.zeros(values.shape, dtype=bool)
+    i = np.minimum(np.searchsorted(haystack, values), len(haystack) - 1)
+    return haystack[i] == values
+
+
+def _stable_order(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``np.argsort(keys, kind="stable")`` and the sorted keys, for non-negative int64 keys.
+
+    Sorting the keys with the index packed into their low digits is one plain
+    sort (several times faster than numpy's stable argsort) and gives the same
+    order; when that would overflow int64, the argsort is used.
+    """
+    m = len(keys)
+    if m == 0:
+        return np.zeros(0, dtype=np.int64), keys
+    top = int(keys.max()) + 1
+    if top * m <= 2**63 - 1:  # Python ints: exact
+        packed = np.sort(keys * m + np.arange(m, dtype=np.int64))
+        return packed % m, packed // m
+    order = np.argsort(keys, kind="stable")
+    return order, keys[order]
+
+
+@dataclass(frozen=True, eq=False)
+class EdgeTopology:
+    """The undirected edges of a face set and which faces use them, from one sort.
+
+    Attributes
+    ----------
+    edges : (3F, 2) int
+        Directed half-edges; row ``e * F + f`` is edge ``e`` (0..2) of face ``f``.
+    keys : (3F,) int
+        One integer per undirected edge of each half-edge (see :func:`face_edges`).
+    order : (3F,) int
+        Half-edges sorted by key; ties in half-edge order.
+    starts : (E,) int
+        Position in ``order`` of each undirected edge's first half-edge.
+    counts : (E,) int
+        Faces using each undirected edge, in key order (``np.unique``'s counts).
+    n_vertices : int
+        The keys' base (see :func:`face_edges`).
+    """
+
+    edges: np.ndarray
+    keys: np.ndarray
+    order: np.ndarray
+    starts: np.ndarray
+    counts: np.ndarray
+    n_vertices: int
+
+    @property
+    def n_faces(self) -> int:
+        return len(self.keys) // 3
+
+    @cached_property
+    def unique_keys(self) -> np.ndarray:
+        """(E,) sorted keys of the undirected edges (``np.unique(keys)``)."""
+        return self.keys[self.order[self.starts]]
+
+    @cached_property
+    def halfedge_counts(self) -> np.ndarray:
+        """(3F,) faces using each half-edge's undirected edge."""
+        out = np.empty(len(self.keys), dtype=np.int64)
+        out[self.order] = np.repeat(self.counts, self.counts)
+        return out
+
+    @cached_property
+    def boundary_edges(self) -> np.ndarray:
+        """(m, 2) directed edges used by exactly one face, in half-edge order."""
+        return self.edges[self.halfedge_counts == 1]
+
+    @cached_property
+    def pairs(self) -> tuple[np.ndarray, np.ndarray]:
+        """The two half-edges (h1, h2) of every undirected edge used by exactly two faces."""
+        first = self.starts[self.counts == 2]
+        return self.order[first], self.order[first + 1]
+
+    @property
+    def closed(self) -> bool:
+        """Every edge in exactly two faces (``trimesh.Trimesh.is_watertight``)."""
+        return bool(len(self.counts)) and bool(np.all(self.counts == 2))
+
+    @property
+    def winding_consistent(self) -> bool:
+        """Every edge of two faces run both ways (``trimesh.Trimesh.is_winding_consistent``)."""
+        if len(self.keys) == 0:
+            return False
+        h1, h2 = self.pairs
+        return bool(np.all(self.edges[h1, 1] == self.edges[h2, 0]))
+
+    @cached_property
+    def face_adjacency(self) -> np.ndarray:
+        """(m, 2) pairs of distinct faces sharing an edge of two faces, each pair sorted.
+
+        The pairs of ``trimesh.Trimesh.face_adjacency``, not in its order.
+        """
+        n = self.n_faces
+        h1, h2 = self.pairs
+        f1, f2 = h1 % n, h2 % n
+        keep = f1 != f2
+        f1, f2 = f1[keep], f2[keep]
+        return np.stack([np.minimum(f1, f2), np.maximum(f1, f2)], axis=1)
+
+    @cached_property
+    def face_components(self) -> tuple[int, np.ndarray]:
+        """The number of face-connected components and each face's label (numbered by lowest face)."""
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import connected_components
+
+        n = self.n_faces
+        adj = self.face_adjacency
+        graph = coo_matrix((np.ones(len(adj), dtype=bool), (adj[:, 0], adj[:, 1])), shape=(n, n))
+        count, labels = connected_components(graph, directed=False)
+        return int(count), labels
+
+
+def edge_topology(faces: np.ndarray, n_vertices: int | None = None) -> EdgeTopology:
+    """The :class:`EdgeTopology` of a face set (``n_vertices``: see :func:`face_edges`)."""
+    faces = np.asarray(faces, dtype=np.int64)
     n = n_vertices if n_vertices is not None else (int(faces.max()) + 1 if len(faces) else 1)
-    return edges, key[:, 0] * n + key[:, 1]
+    edges, keys = face_edges(faces, n)
+    order, skeys = _stable_order(keys)
+    starts = np.flatnonzero(np.r_[True, skeys[1:] != skeys[:-1]]) if len(skeys) else np.zeros(0, dtype=np.int64)
+    counts = np.diff(np.r_[starts, len(skeys)])
+    return EdgeTopology(edges, keys, order, starts, counts, int(n))
+
+
+def mesh_topology(mesh: trimesh.Trimesh) -> EdgeTopology:
+    """The :class:`EdgeTopology` of a mesh's faces, computed once per state of the mesh.
+
+    Kept in the mesh's own cache, which trimesh empties whenever its vertices
+    or faces change, so every step reading the same mesh shares one sort.
+    """
+    topo = mesh._cache["vesselcgal_edge_topology"]
+    if topo is None:
+        faces = np.asarray(mesh.faces, dtype=np.int64)
+        topo = edge_topology(faces, max(len(mesh.vertices), int(faces.max()) + 1 if len(faces) else 1))
+        mesh._cache["vesselcgal_edge_topology"] = topo
+    return topo
 
 
 def boundary_edges(faces: np.ndarray) -> np.ndarray:
     """Directed edges (m, 2) used by exactly one face, in the faces' orientation."""
-    edges, ids = face_edges(faces)
-    _, inverse, counts = np.unique(ids, return_inverse=True, return_counts=True)
-    return edges[counts[inverse.ravel()] == 1]
+    return edge_topology(faces).boundary_edges
 
 
 def boundary_loops(mesh: trimesh.Trimesh) -> list[np.ndarray]:
@@ -48,7 +208,7 @@ def boundary_loops(mesh: trimesh.Trimesh) -> list[np.ndarray]:
         When a boundary vertex has more than one outgoing boundary edge
         (a pinched, non-manifold boundary).
     """
-    edges = boundary_edges(mesh.faces)
+    edges = mesh_topology(mesh).boundary_edges
     if len(edges) == 0:
         return []
     nxt: dict[int, int] = {}
@@ -131,12 +291,13 @@ def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
     raise BadInputError("CGAL hole filling returned a cap that does not follow its loop")
 
 
-def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh_edges: np.ndarray, n_vertices: int) -> bool:
+def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh: EdgeTopology) -> bool:
     """Whether a cap uses, besides the loop's own edges, an edge the mesh already has."""
+    n_vertices = mesh.n_vertices
     loop_edges = np.sort(np.stack([loop, np.roll(loop, -1)], axis=1), axis=1)
     loop_keys = loop_edges[:, 0] * n_vertices + loop_edges[:, 1]
     chords = np.setdiff1d(face_edges(tris, n_vertices)[1], loop_keys)
-    return bool(np.isin(chords, mesh_edges).any())
+    return bool(contains_sorted(mesh.unique_keys, chords).any())
 
 
 def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
@@ -158,7 +319,6 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
     faces = [np.asarray(mesh.faces, dtype=np.int64)]
     owner = []
     n = len(mesh.vertices)
-    mesh_edges = None
     for li, loop in enumerate(loops):
         tris = None
         if method == "cgal":
@@ -166,13 +326,11 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
             if cgal_caps is not None and key in cgal_caps:
                 tris = cgal_caps[key]
             else:
-                if mesh_edges is None:
-                    mesh_edges = np.unique(face_edges(faces[0], len(verts[0]))[1])
                 tris = cgal_cap_loop(verts[0], loop)
                 # A cap triangle across the loop can reuse an edge the mesh already has
                 # between two loop vertices (a chord of a ragged scan boundary): the capped
                 # mesh would not be a 2-manifold. A fan from a new vertex cannot.
-                if _reuses_mesh_edge(tris, loop, mesh_edges, len(verts[0])):
+                if _reuses_mesh_edge(tris, loop, mesh_topology(mesh)):
                     tris = None
                 if cgal_caps is not None:
                     cgal_caps[key] = tris
