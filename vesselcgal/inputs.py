@@ -13,8 +13,8 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError
-from .topology import boundary_loops, cap_faces_mesh, capped, match_loops
-from .volume import signed_volume, to_manifold
+from .topology import boundary_loops, cap_faces_mesh, capped, fan_hull, hull_signed_volume, match_loops
+from .volume import to_manifold
 
 
 @dataclass(frozen=True)
@@ -96,15 +96,22 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         When the capped shell is not a closed 2-manifold.
     """
     caps: dict = {}  # each loop triangulated once for the four capped surfaces
-    shell_hull = capped(inputs.shell, list(inputs.shell_loops), cap_method, caps)[0]
+
+    def hull_of(mesh: trimesh.Trimesh, loops: tuple) -> trimesh.Trimesh:
+        # Fan hulls of every loop were built by prepare_inputs and are kept on the mesh.
+        if cap_method == "fan" and _all_loops(mesh, loops):
+            return fan_hull(mesh)
+        return capped(mesh, list(loops), cap_method, caps)[0]
+
+    shell_hull = hull_of(inputs.shell, inputs.shell_loops)
     solid = to_manifold(shell_hull, what="shell S with its openings capped")
-    exterior_hull = capped(inputs.exterior, list(inputs.exterior_loops), cap_method, caps)[0]
+    exterior_hull = hull_of(inputs.exterior, inputs.exterior_loops)
     holes = [l for l, is_open in zip(inputs.exterior_loops, inputs.exterior_opening) if not is_open]
-    shell_mm3, exterior_mm3 = float(signed_volume(shell_hull)), float(signed_volume(exterior_hull))
+    shell_mm3, exterior_mm3 = hull_signed_volume(shell_hull), hull_signed_volume(exterior_hull)
     if cap_method == "fan":
         fan = (shell_mm3, exterior_mm3)
     else:
-        fan = tuple(float(signed_volume(capped(mesh, list(loops))[0]))
+        fan = tuple(hull_signed_volume(fan_hull(mesh) if _all_loops(mesh, loops) else capped(mesh, list(loops))[0])
                     for mesh, loops in ((inputs.shell, inputs.shell_loops), (inputs.exterior, inputs.exterior_loops)))
     return CappedSurfaces(
         cap_method=cap_method,
@@ -117,6 +124,15 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         distance_surface=capped(inputs.exterior, holes, cap_method, caps)[0],
         fan_hull_mm3=fan,
     )
+
+
+def _all_loops(mesh: trimesh.Trimesh, loops) -> bool:
+    """Whether ``loops`` are ``boundary_loops(mesh)`` (then the mesh's :func:`fan_hull` caps them)."""
+    try:
+        own = boundary_loops(mesh)
+    except BadInputError:
+        return False
+    return len(own) == len(loops) and all(np.array_equal(a, b) for a, b in zip(own, loops))
 
 
 def _named_loops(mesh: trimesh.Trimesh, what: str) -> list:
@@ -141,9 +157,9 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
             "shell S has no opening (it is closed): give the outer shell open at the mouth, "
             "or measure a closed scan with `vesselcgal capacity`"
         )
-    hull = capped(shell, shell_loops)[0]
+    hull = fan_hull(shell)  # = capped(shell, shell_loops)[0], kept on S for capped_surfaces
     to_manifold(hull, what="shell S with its openings capped")
-    if signed_volume(hull) <= 0:
+    if hull_signed_volume(hull) <= 0:
         raise BadInputError("shell S is inside out (its normals point inwards); flip its faces")
     if exterior is None:
         exterior = shell
@@ -161,7 +177,7 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
     opening = match_loops(ext_loops, exterior.vertices, shell_loops, shell.vertices, max(tol, 1e-6))
     if not any(opening):
         raise BadInputError("exterior E keeps none of S's openings: E must stay open at the mouth")
-    to_manifold(capped(exterior, ext_loops)[0], what="exterior E with its holes capped")
+    to_manifold(fan_hull(exterior), what="exterior E with its holes capped")
     cleaning: list[str] = []
     if inner is not None and len(inner.faces) == 0:
         inner = None

@@ -91,8 +91,9 @@ def drop_stray_pieces(mesh: trimesh.Trimesh, *, what: str, cleaning: list[str], 
     BadInputError
         When two or more large pieces remain (the mesh is not one shell).
     """
-    labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
-    n = int(labels.max()) + 1 if len(labels) else 0
+    from .topology import mesh_topology
+
+    n, labels = mesh_topology(mesh).face_components
     if n <= 1:
         return mesh
     areas = np.bincount(labels, weights=mesh.area_faces, minlength=n)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any, Callable
 
 import numpy as np
 import trimesh
@@ -175,18 +176,28 @@ def edge_topology(faces: np.ndarray, n_vertices: int | None = None) -> EdgeTopol
     return EdgeTopology(edges, keys, order, starts, counts, int(n))
 
 
-def mesh_topology(mesh: trimesh.Trimesh) -> EdgeTopology:
-    """The :class:`EdgeTopology` of a mesh's faces, computed once per state of the mesh.
+def cached_on(mesh: trimesh.Trimesh, name: str, compute: Callable[[], Any]) -> Any:
+    """``compute()``, once per state of ``mesh``.
 
     Kept in the mesh's own cache, which trimesh empties whenever its vertices
-    or faces change, so every step reading the same mesh shares one sort.
+    or faces change, so the steps that read the same mesh (cleaning, checks,
+    capping) share one computation. ``compute`` must depend on the mesh only.
     """
-    topo = mesh._cache["vesselcgal_edge_topology"]
-    if topo is None:
+    key = "vesselcgal_" + name
+    value = mesh._cache[key]
+    if value is None:
+        value = compute()
+        mesh._cache[key] = value
+    return value
+
+
+def mesh_topology(mesh: trimesh.Trimesh) -> EdgeTopology:
+    """The :class:`EdgeTopology` of a mesh's faces, computed once per state of the mesh."""
+    def compute() -> EdgeTopology:
         faces = np.asarray(mesh.faces, dtype=np.int64)
-        topo = edge_topology(faces, max(len(mesh.vertices), int(faces.max()) + 1 if len(faces) else 1))
-        mesh._cache["vesselcgal_edge_topology"] = topo
-    return topo
+        return edge_topology(faces, max(len(mesh.vertices), int(faces.max()) + 1 if len(faces) else 1))
+
+    return cached_on(mesh, "edge_topology", compute)
 
 
 def boundary_edges(faces: np.ndarray) -> np.ndarray:
@@ -353,6 +364,24 @@ def cap_faces_mesh(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str =
     caps = trimesh.Trimesh(full.vertices, full.faces[n_orig:], process=False)
     caps.remove_unreferenced_vertices()
     return caps
+
+
+def fan_hull(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
+    """``capped(mesh, boundary_loops(mesh))[0]``, built once per state of the mesh (see :func:`cached_on`).
+
+    Raises
+    ------
+    BadInputError
+        As :func:`boundary_loops`.
+    """
+    return cached_on(mesh, "fan_hull", lambda: capped(mesh, boundary_loops(mesh))[0])
+
+
+def hull_signed_volume(hull: trimesh.Trimesh) -> float:
+    """:func:`vesselcgal.volume.signed_volume` of a mesh, computed once per state of the mesh."""
+    from .volume import signed_volume
+
+    return cached_on(hull, "signed_volume", lambda: float(signed_volume(hull)))
 
 
 def match_loops(
