@@ -37,9 +37,9 @@ import numpy as np
 import trimesh
 
 from .volume import signed_volume
-from .checks import edge_use_counts
 from .errors import BadInputError, InvalidOutputError
-from .volume import to_manifold
+from .topology import mesh_topology
+from .volume import mesh_manifold
 
 __all__ = [
     "CapacityResult",
@@ -146,13 +146,14 @@ def _check_trimesh(mesh: trimesh.Trimesh, what: str) -> trimesh.Trimesh:
         raise BadInputError(f"{what} is empty (no faces)")
     if not np.all(np.isfinite(mesh.vertices)):
         raise BadInputError(f"{what} has non-finite vertex coordinates")
-    if not mesh.is_watertight:
+    # The edge topology (one sort, kept on the mesh) rather than trimesh's properties.
+    if not mesh_topology(mesh).closed:
         merged = mesh.copy()
         merged.merge_vertices()
-        if merged.is_watertight:
+        if mesh_topology(merged).closed:
             mesh = merged
         else:
-            counts = edge_use_counts(merged.faces)
+            counts = mesh_topology(merged).counts
             n_open = int(np.count_nonzero(counts == 1))
             n_nonman = int(np.count_nonzero(counts > 2))
             raise BadInputError(
@@ -160,7 +161,7 @@ def _check_trimesh(mesh: trimesh.Trimesh, what: str) -> trimesh.Trimesh:
                 "non-manifold edges): capacity needs the closed material solid; "
                 "close the holes first"
             )
-    if not mesh.is_winding_consistent:
+    if not mesh_topology(mesh).winding_consistent:
         raise BadInputError(f"{what} has inconsistent face winding (some faces are flipped)")
     if signed_volume(mesh) < 0:  # closed but inside-out: unambiguous, fix it
         mesh = mesh.copy()
@@ -194,7 +195,7 @@ def prepare_vessel(mesh: MeshLike, *, what: str = "vessel mesh") -> PreparedVess
     if isinstance(mesh, trimesh.Trimesh):
         mesh = _check_trimesh(mesh, what)
         try:
-            solid = to_manifold(mesh, what=what)
+            solid = mesh_manifold(mesh, what=what)  # the checks may have converted this mesh already
         except InvalidOutputError as exc:
             raise BadInputError(str(exc)) from exc
     elif isinstance(mesh, manifold3d.Manifold):

@@ -95,7 +95,7 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000) -
     """
     import manifold3d
 
-    from .volume import to_manifold
+    from .volume import mesh_manifold
 
     faces = np.asarray(mesh.faces, dtype=np.int64)
     verts = np.asarray(mesh.vertices, dtype=np.float64)
@@ -104,11 +104,12 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000) -
         out.update(closed=False, open_edges=0, manifold=False, self_intersecting_faces=0, components=0, volume_mm3=0.0,
                    valid=False)
         return out
-    counts = edge_use_counts(faces)
+    topo = mesh_topology(mesh)
+    counts = topo.counts
     out["closed"] = bool(np.all(counts == 2))
     out["open_edges"] = int(np.sum(counts == 1))
     try:
-        m = to_manifold(mesh)
+        m = mesh_manifold(mesh)
         out["manifold"] = True
         out["volume_mm3"] = float(m.volume())
         out["manifold_status"] = manifold3d.Error.NoError.name
@@ -116,7 +117,7 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000) -
         out["manifold"] = False
         out["volume_mm3"] = float(mesh.volume) if out["closed"] else 0.0
         out["manifold_status"] = str(exc)
-    out["components"] = int(len(trimesh.graph.connected_components(mesh.face_adjacency, nodes=np.arange(len(faces)))))
+    out["components"] = topo.face_components[0]
     out["self_intersecting_faces"], reason = self_intersecting_faces(verts, faces, limit=self_intersection_limit)
     if reason:
         out["self_intersections_not_tested"] = reason

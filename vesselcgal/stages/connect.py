@@ -15,7 +15,8 @@ import numpy as np
 import trimesh
 
 from ..surface import native
-from ..volume import from_manifold, to_manifold
+from ..topology import mesh_topology
+from ..volume import from_manifold, mesh_manifold, to_manifold
 
 
 @dataclass(frozen=True)
@@ -30,7 +31,8 @@ class Connected:
     exact_mesh: trimesh.Trimesh | None = None
 
     def mesh(self) -> trimesh.Trimesh:
-        return self.exact_mesh.copy() if self.exact_mesh is not None else from_manifold(self.manifold)
+        # With its cache: the exact mesh's Manifold and edge topology serve the output's checks.
+        return self.exact_mesh.copy(include_cache=True) if self.exact_mesh is not None else from_manifold(self.manifold)
 
 
 def largest_part(vessel) -> Connected:
@@ -50,8 +52,7 @@ def largest_part(vessel) -> Connected:
 
 def largest_mesh_part(mesh: trimesh.Trimesh, *, what: str) -> Connected:
     """The largest face-connected part of a closed mesh, kept exactly as it is."""
-    labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
-    n = int(labels.max()) + 1
+    n, labels = mesh_topology(mesh).face_components
     dropped, dropped_volume = 0, 0.0
     if n > 1:
         parts = [mesh.submesh([np.nonzero(labels == i)[0]], append=True) for i in range(n)]
@@ -59,7 +60,7 @@ def largest_mesh_part(mesh: trimesh.Trimesh, *, what: str) -> Connected:
         best = int(np.argmax(volumes))
         dropped, dropped_volume = n - 1, float(sum(volumes) - volumes[best])
         mesh = parts[best]
-    m = to_manifold(mesh, what=what)
+    m = mesh_manifold(mesh, what=what)
     return Connected(m, float(m.volume()), dropped, dropped_volume, mesh)
 
 
