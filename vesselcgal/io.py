@@ -40,7 +40,7 @@ def load_mesh(source: Any, *, what: str, cleaning: list[str] | None = None) -> t
         names ``what`` (e.g. "shell S") and the file.
     """
     if isinstance(source, trimesh.Trimesh):
-        mesh = source.copy()
+        mesh = source  # its arrays are copied below: only vertices and faces are kept
         name = what
     else:
         path = Path(source)
@@ -54,8 +54,9 @@ def load_mesh(source: Any, *, what: str, cleaning: list[str] | None = None) -> t
         if not isinstance(loaded, trimesh.Trimesh):
             raise BadInputError(f"{name}: file holds no triangle mesh")
         mesh = loaded
-    verts = np.asarray(mesh.vertices, dtype=np.float64)
-    faces = np.asarray(mesh.faces, dtype=np.int64)
+    copy = mesh is source
+    verts = (np.array if copy else np.asarray)(mesh.vertices, dtype=np.float64)
+    faces = (np.array if copy else np.asarray)(mesh.faces, dtype=np.int64)
     if len(faces) == 0 or len(verts) == 0:
         raise BadInputError(f"{name}: mesh is empty (no triangles)")
     if not np.all(np.isfinite(verts)):
@@ -65,11 +66,11 @@ def load_mesh(source: Any, *, what: str, cleaning: list[str] | None = None) -> t
         raise BadInputError(f"{name}: faces reference vertices that do not exist")
     mesh = trimesh.Trimesh(verts, faces, process=False)
     n_vertices = len(mesh.vertices)
-    mesh.merge_vertices(digits_vertex=9)
+    merge_vertices(mesh, digits=9)
     merged = n_vertices - len(mesh.vertices)
     n_faces = len(mesh.faces)
-    mesh.update_faces(mesh.nondegenerate_faces(height=1e-12))
-    mesh.update_faces(mesh.unique_faces())
+    mesh.update_faces(nondegenerate_faces(mesh.vertices, mesh.faces, height=1e-12))
+    mesh.update_faces(unique_faces(mesh.faces))
     mesh.remove_unreferenced_vertices()
     if len(mesh.faces) == 0:
         raise BadInputError(f"{name}: every triangle is degenerate")
@@ -81,6 +82,85 @@ def load_mesh(source: Any, *, what: str, cleaning: list[str] | None = None) -> t
     if cleaning is not None:
         cleaning.extend(notes)
     return mesh
+
+
+def merge_vertices(mesh: trimesh.Trimesh, *, digits: int) -> None:
+    """``mesh.merge_vertices(digits_vertex=digits)`` for a mesh without normals or texture, by one lexsort.
+
+    The same grouping (vertices equal once rounded to ``digits`` decimals), the
+    same kept vertex (the first of each group) and order (of first occurrence)
+    as trimesh's, which sorts the rows as opaque byte strings, much slower.
+    Meshes with vertex normals or texture coordinates (which trimesh's merge
+    also compares) are left to trimesh.
+    """
+    if (mesh.visual.kind is not None or mesh._cache["vertex_normals"] is not None
+            or len(mesh.vertices) == 0 or len(mesh.faces) == 0):
+        mesh.merge_vertices(digits_vertex=digits)
+        return
+    vertices = np.asarray(mesh.vertices)
+    referenced = np.zeros(len(vertices), dtype=bool)
+    referenced[np.asarray(mesh.faces)] = True
+    rows = (vertices * (10**digits)).round().astype(np.int64)[referenced]
+    order = np.lexsort(rows.T[::-1])  # stable: each group's first row is its first occurrence
+    s = rows[order]
+    new = np.r_[True, np.any(s[1:] != s[:-1], axis=1)]
+    first = order[new]  # per group, in sorted order
+    rank = np.empty(len(first), dtype=np.int64)
+    rank[np.argsort(first)] = np.arange(len(first))  # groups numbered by first occurrence
+    inverse_ref = np.empty(len(rows), dtype=np.int64)
+    inverse_ref[order] = rank[np.cumsum(new) - 1]
+    inverse = np.zeros(len(vertices), dtype=np.int64)
+    inverse[referenced] = inverse_ref
+    mesh.update_vertices(mask=np.flatnonzero(referenced)[np.sort(first)], inverse=inverse)
+
+
+def nondegenerate_faces(vertices: np.ndarray, faces: np.ndarray, *, height: float) -> np.ndarray:
+    """``trimesh.Trimesh.nondegenerate_faces(height)``: (F,) bool, both heights of each triangle above ``height``.
+
+    A column-wise estimate settles the faces far from either threshold; the
+    others (degenerate or nearly so) get trimesh's own per-face computation,
+    so the mask is trimesh's exactly.
+    """
+    from trimesh.constants import tol
+    from trimesh.triangles import nondegenerate
+
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    t0 = v[f[:, 0]]
+    a = v[f[:, 1]] - t0
+    b = v[f[:, 2]] - t0
+    cx = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    cy = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    cz = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    twice_area = np.sqrt(cx * cx + cy * cy + cz * cz)
+    la = np.sqrt(np.einsum("ij,ij->i", a, a))
+    lb = np.sqrt(np.einsum("ij,ij->i", b, b))
+    # Heights are 2A / |a| and 2A / |b|; a factor 2 and the cross product's rounding
+    # (relative to |a||b|) cover every difference from trimesh's arithmetic.
+    sure = ((np.minimum(la, lb) > 2.0 * tol.merge)
+            & (twice_area > 2.0 * height * np.maximum(la, lb) + 1e-12 * la * lb))
+    out = sure.copy()
+    doubt = np.flatnonzero(~sure)
+    if len(doubt):
+        out[doubt] = nondegenerate(v[f[doubt]], height=height)
+    return out
+
+
+def unique_faces(faces: np.ndarray) -> np.ndarray:
+    """``trimesh.Trimesh.unique_faces()``: (F,) bool, the first face of each set of faces on the same vertices."""
+    from .topology import _stable_order
+
+    f = np.sort(np.asarray(faces, dtype=np.int64), axis=1)
+    mask = np.zeros(len(f), dtype=bool)
+    if len(f) == 0:
+        return mask
+    n = int(f.max()) + 1
+    if n**3 > 2**63 - 1:  # no int64 key: trimesh's row unique
+        mask[trimesh.grouping.unique_rows(f)[0]] = True
+        return mask
+    order, keys = _stable_order((f[:, 0] * n + f[:, 1]) * n + f[:, 2])
+    mask[order[np.r_[True, keys[1:] != keys[:-1]]]] = True
+    return mask
 
 
 def drop_stray_pieces(mesh: trimesh.Trimesh, *, what: str, cleaning: list[str], min_area_fraction: float = 0.01) -> trimesh.Trimesh:
