@@ -148,7 +148,7 @@ def nondegenerate_faces(vertices: np.ndarray, faces: np.ndarray, *, height: floa
 
 def unique_faces(faces: np.ndarray) -> np.ndarray:
     """``trimesh.Trimesh.unique_faces()``: (F,) bool, the first face of each set of faces on the same vertices."""
-    from .topology import _stable_order
+    from .topology import stable_argsort
 
     f = np.sort(np.asarray(faces, dtype=np.int64), axis=1)
     mask = np.zeros(len(f), dtype=bool)
@@ -158,7 +158,7 @@ def unique_faces(faces: np.ndarray) -> np.ndarray:
     if n**3 > 2**63 - 1:  # no int64 key: trimesh's row unique
         mask[trimesh.grouping.unique_rows(f)[0]] = True
         return mask
-    order, keys = _stable_order((f[:, 0] * n + f[:, 1]) * n + f[:, 2])
+    order, keys = stable_argsort((f[:, 0] * n + f[:, 1]) * n + f[:, 2])
     mask[order[np.r_[True, keys[1:] != keys[:-1]]]] = True
     return mask
 

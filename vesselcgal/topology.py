@@ -39,12 +39,6 @@ def face_edges(faces: np.ndarray, n_vertices: int | None = None) -> tuple[np.nda
     return edges, key
 
 
-def sorted_unique(values: np.ndarray) -> np.ndarray:
-    """``np.unique`` of a 1-d integer array by one sort (numpy's hash-based unique is far slower here)."""
-    s = np.sort(np.asarray(values).ravel())
-    return s[np.r_[True, s[1:] != s[:-1]]] if len(s) else s
-
-
 def contains_sorted(haystack: np.ndarray, values: np.ndarray) -> np.ndarray:
     """``np.isin(values, haystack)`` for a sorted, unique ``haystack``, without sorting it again."""
     values = np.asarray(values)
@@ -54,7 +48,7 @@ def contains_sorted(haystack: np.ndarray, values: np.ndarray) -> np.ndarray:
     return haystack[i] == values
 
 
-def _stable_order(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def stable_argsort(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``np.argsort(keys, kind="stable")`` and the sorted keys, for non-negative int64 keys.
 
     Sorting the keys with the index packed into their low digits is one plain
@@ -170,7 +164,7 @@ def edge_topology(faces: np.ndarray, n_vertices: int | None = None) -> EdgeTopol
     faces = np.asarray(faces, dtype=np.int64)
     n = n_vertices if n_vertices is not None else (int(faces.max()) + 1 if len(faces) else 1)
     edges, keys = face_edges(faces, n)
-    order, skeys = _stable_order(keys)
+    order, skeys = stable_argsort(keys)
     starts = np.flatnonzero(np.r_[True, skeys[1:] != skeys[:-1]]) if len(skeys) else np.zeros(0, dtype=np.int64)
     counts = np.diff(np.r_[starts, len(skeys)])
     return EdgeTopology(edges, keys, order, starts, counts, int(n))
@@ -198,6 +192,29 @@ def mesh_topology(mesh: trimesh.Trimesh) -> EdgeTopology:
         return edge_topology(faces, max(len(mesh.vertices), int(faces.max()) + 1 if len(faces) else 1))
 
     return cached_on(mesh, "edge_topology", compute)
+
+
+def prime_face_adjacency(mesh: trimesh.Trimesh) -> None:
+    """Fill trimesh's ``face_adjacency`` and ``face_adjacency_edges`` of a mesh from its cached topology.
+
+    The same arrays trimesh computes (the same pairs, rows and dtype; its
+    order: shared edges by their larger, then smaller vertex), without its
+    row hashing and second sort; its properties built on them
+    (``face_adjacency_angles``, ``..._convex``) then read these.
+    """
+    mesh._cache.verify()  # drops what trimesh kept for an earlier state of the mesh
+    if "face_adjacency" in mesh._cache.cache and "face_adjacency_edges" in mesh._cache.cache:
+        return
+    topo = mesh_topology(mesh)
+    n = topo.n_faces
+    h1, h2 = topo.pairs
+    lo, hi = np.divmod(topo.keys[h1], topo.n_vertices)
+    order = np.argsort(hi * topo.n_vertices + lo)  # one key per edge: any sort gives this order
+    f1, f2, lo, hi = h1[order] % n, h2[order] % n, lo[order], hi[order]
+    keep = f1 != f2
+    f1, f2 = f1[keep], f2[keep]
+    mesh._cache["face_adjacency"] = np.stack([np.minimum(f1, f2), np.maximum(f1, f2)], axis=1)
+    mesh._cache["face_adjacency_edges"] = np.stack([lo[keep], hi[keep]], axis=1)
 
 
 def boundary_edges(faces: np.ndarray) -> np.ndarray:
@@ -302,13 +319,13 @@ def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
     raise BadInputError("CGAL hole filling returned a cap that does not follow its loop")
 
 
-def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh: EdgeTopology) -> bool:
+def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh_edges: EdgeTopology) -> bool:
     """Whether a cap uses, besides the loop's own edges, an edge the mesh already has."""
-    n_vertices = mesh.n_vertices
+    n_vertices = mesh_edges.n_vertices
     loop_edges = np.sort(np.stack([loop, np.roll(loop, -1)], axis=1), axis=1)
     loop_keys = loop_edges[:, 0] * n_vertices + loop_edges[:, 1]
     chords = np.setdiff1d(face_edges(tris, n_vertices)[1], loop_keys)
-    return bool(contains_sorted(mesh.unique_keys, chords).any())
+    return bool(contains_sorted(mesh_edges.unique_keys, chords).any())
 
 
 def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",

@@ -49,8 +49,11 @@ def steiner_offset(exterior, target_mm3: float, fixed_mm3: float = 0.0) -> tuple
     k_mm, slope_mm2 : float
         The guess and dV/dk at it (> 0).
     """
+    from ..topology import prime_face_adjacency
+
     area = float(exterior.area)
     wall = max(float(target_mm3) - float(fixed_mm3), 1e-9 * float(target_mm3))
+    prime_face_adjacency(exterior)  # trimesh's adjacency from E's cached edge topology
     adj = np.asarray(exterior.face_adjacency_edges)
     v = np.asarray(exterior.vertices)
     length = np.linalg.norm(v[adj[:, 0]] - v[adj[:, 1]], axis=1)
