@@ -13,8 +13,8 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError
-from .topology import boundary_loops, cap_faces_mesh, capped, fan_hull, hull_signed_volume, match_loops
-from .volume import to_manifold
+from .topology import boundary_loops, cap_faces_mesh, capped, fan_hull_volume, match_loops
+from .volume import signed_volume, to_manifold
 
 
 @dataclass(frozen=True)
@@ -97,22 +97,21 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
     """
     caps: dict = {}  # each loop triangulated once for the four capped surfaces
 
-    def hull_of(mesh: trimesh.Trimesh, loops: tuple) -> trimesh.Trimesh:
-        # Fan hulls of every loop were built by prepare_inputs and are kept on the mesh.
-        if cap_method == "fan" and _all_loops(mesh, loops):
-            return fan_hull(mesh)
-        return capped(mesh, list(loops), cap_method, caps)[0]
+    def fan_volume(mesh: trimesh.Trimesh, loops: tuple) -> float:
+        # Fan-capped volumes over every loop are kept on the mesh since the cleaning.
+        if _all_loops(mesh, loops):
+            return fan_hull_volume(mesh)
+        return float(signed_volume(capped(mesh, list(loops))[0]))
 
-    shell_hull = hull_of(inputs.shell, inputs.shell_loops)
+    shell_hull = capped(inputs.shell, list(inputs.shell_loops), cap_method, caps)[0]
     solid = to_manifold(shell_hull, what="shell S with its openings capped")
-    exterior_hull = hull_of(inputs.exterior, inputs.exterior_loops)
+    exterior_hull = capped(inputs.exterior, list(inputs.exterior_loops), cap_method, caps)[0]
     holes = [l for l, is_open in zip(inputs.exterior_loops, inputs.exterior_opening) if not is_open]
-    shell_mm3, exterior_mm3 = hull_signed_volume(shell_hull), hull_signed_volume(exterior_hull)
+    fan = fan_volume(inputs.shell, inputs.shell_loops), fan_volume(inputs.exterior, inputs.exterior_loops)
     if cap_method == "fan":
-        fan = (shell_mm3, exterior_mm3)
+        shell_mm3, exterior_mm3 = fan
     else:
-        fan = tuple(hull_signed_volume(fan_hull(mesh) if _all_loops(mesh, loops) else capped(mesh, list(loops))[0])
-                    for mesh, loops in ((inputs.shell, inputs.shell_loops), (inputs.exterior, inputs.exterior_loops)))
+        shell_mm3, exterior_mm3 = float(signed_volume(shell_hull)), float(signed_volume(exterior_hull))
     return CappedSurfaces(
         cap_method=cap_method,
         shell_hull=shell_hull,
@@ -127,7 +126,7 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
 
 
 def _all_loops(mesh: trimesh.Trimesh, loops) -> bool:
-    """Whether ``loops`` are ``boundary_loops(mesh)`` (then the mesh's :func:`fan_hull` caps them)."""
+    """Whether ``loops`` are ``boundary_loops(mesh)`` (whose fan-capped volume the mesh keeps)."""
     try:
         own = boundary_loops(mesh)
     except BadInputError:
@@ -157,9 +156,9 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
             "shell S has no opening (it is closed): give the outer shell open at the mouth, "
             "or measure a closed scan with `vesselcgal capacity`"
         )
-    hull = fan_hull(shell)  # = capped(shell, shell_loops)[0], kept on S for capped_surfaces
+    hull = capped(shell, shell_loops)[0]
     to_manifold(hull, what="shell S with its openings capped")
-    if hull_signed_volume(hull) <= 0:
+    if fan_hull_volume(shell) <= 0:  # signed_volume(hull), kept on S
         raise BadInputError("shell S is inside out (its normals point inwards); flip its faces")
     if exterior is None:
         exterior = shell
@@ -177,7 +176,7 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
     opening = match_loops(ext_loops, exterior.vertices, shell_loops, shell.vertices, max(tol, 1e-6))
     if not any(opening):
         raise BadInputError("exterior E keeps none of S's openings: E must stay open at the mouth")
-    to_manifold(fan_hull(exterior), what="exterior E with its holes capped")
+    to_manifold(capped(exterior, ext_loops)[0], what="exterior E with its holes capped")
     cleaning: list[str] = []
     if inner is not None and len(inner.faces) == 0:
         inner = None

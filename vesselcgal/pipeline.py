@@ -135,17 +135,16 @@ def check_options(engine: Any, resolution: Any, epsilon: Any, max_iterations: An
 
 def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) -> trimesh.Trimesh:
     """The mesh with consistently wound faces, outward when it can be capped into a solid."""
-    from .topology import fan_hull, hull_signed_volume, mesh_topology
+    from .topology import fan_hull_closed, fan_hull_volume, mesh_topology
 
-    # The edge topology, the capped hull and its volume are kept on the meshes for the later steps.
+    # The edge topology and the capped hull's volume are kept on the mesh for the later steps.
     if not mesh_topology(mesh).winding_consistent:
         before = np.asarray(mesh.faces).copy()
         trimesh.repair.fix_winding(mesh)
         changed = int(np.any(np.asarray(mesh.faces) != before, axis=1).sum())
         cleaning.append(f"{what}: re-wound {changed} faces to a consistent orientation")
     try:
-        hull = fan_hull(mesh)
-        if mesh_topology(hull).closed and hull_signed_volume(hull) < 0:
+        if fan_hull_closed(mesh) and fan_hull_volume(mesh) < 0:
             mesh.invert()
             cleaning.append(f"{what}: was inside out (normals pointing inwards); flipped")
     except BadInputError:

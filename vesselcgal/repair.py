@@ -48,8 +48,9 @@ def split_nonmanifold(mesh: trimesh.Trimesh) -> tuple[trimesh.Trimesh, int, int]
     n_faces = len(faces)
     if n_faces == 0:
         return mesh, 0, 0
-    topo = edge_topology(faces)  # half-edge h = e * F + f: edge e (0..2) of face f
-    edges, order, starts, counts = topo.edges, topo.order, topo.starts, topo.counts
+    edges = face_edges(faces)[0]  # half-edge h = e * F + f: edge e (0..2) of face f
+    topo = edge_topology(faces)
+    order, starts, counts = topo.order.astype(np.int64), topo.starts.astype(np.int64), topo.counts
     # Joinable edges: exactly two half-edges, in opposite directions.
     pair = starts[counts == 2]
     h1, h2 = order[pair], order[pair + 1]

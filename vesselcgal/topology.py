@@ -70,55 +70,53 @@ def stable_argsort(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 class EdgeTopology:
     """The undirected edges of a face set and which faces use them, from one sort.
 
+    Half-edge ``h = e * F + f`` is edge ``e`` (0..2) of face ``f``, from vertex
+    ``faces[f, e]`` to ``faces[f, (e + 1) % 3]`` (the rows of :func:`face_edges`).
+    Only the sort's result is kept (it lives as long as the mesh it is cached
+    on, see :func:`mesh_topology`); the rest is derived on demand.
+
     Attributes
     ----------
-    edges : (3F, 2) int
-        Directed half-edges; row ``e * F + f`` is edge ``e`` (0..2) of face ``f``.
-    keys : (3F,) int
-        One integer per undirected edge of each half-edge (see :func:`face_edges`).
+    faces : (F, 3) int
+        The faces (not a copy).
     order : (3F,) int
-        Half-edges sorted by key; ties in half-edge order.
+        Half-edges sorted by their undirected edge's key; ties in half-edge order.
     starts : (E,) int
         Position in ``order`` of each undirected edge's first half-edge.
     counts : (E,) int
         Faces using each undirected edge, in key order (``np.unique``'s counts).
+    unique_keys : (E,) int64
+        The undirected edges' keys, sorted (``np.unique`` of :func:`face_edges`' keys).
     n_vertices : int
         The keys' base (see :func:`face_edges`).
     """
 
-    edges: np.ndarray
-    keys: np.ndarray
+    faces: np.ndarray
     order: np.ndarray
     starts: np.ndarray
     counts: np.ndarray
+    unique_keys: np.ndarray
     n_vertices: int
 
     @property
     def n_faces(self) -> int:
-        return len(self.keys) // 3
+        return len(self.faces)
 
-    @cached_property
-    def unique_keys(self) -> np.ndarray:
-        """(E,) sorted keys of the undirected edges (``np.unique(keys)``)."""
-        return self.keys[self.order[self.starts]]
+    def halfedge_vertices(self, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Start and end vertex of each half-edge ``h``."""
+        f, e = np.divmod(np.asarray(h, dtype=np.int64), self.n_faces)[::-1]
+        return self.faces[f, e], self.faces[f, (e + 1) % 3]
 
-    @cached_property
-    def halfedge_counts(self) -> np.ndarray:
-        """(3F,) faces using each half-edge's undirected edge."""
-        out = np.empty(len(self.keys), dtype=np.int64)
-        out[self.order] = np.repeat(self.counts, self.counts)
-        return out
-
-    @cached_property
+    @property
     def boundary_edges(self) -> np.ndarray:
         """(m, 2) directed edges used by exactly one face, in half-edge order."""
-        return self.edges[self.halfedge_counts == 1]
+        h = np.sort(self.order[self.starts[self.counts == 1]])
+        return np.stack(self.halfedge_vertices(h), axis=1)
 
-    @cached_property
     def pairs(self) -> tuple[np.ndarray, np.ndarray]:
-        """The two half-edges (h1, h2) of every undirected edge used by exactly two faces."""
+        """The two half-edges (h1, h2) of every undirected edge used by exactly two faces, in key order."""
         first = self.starts[self.counts == 2]
-        return self.order[first], self.order[first + 1]
+        return self.order[first].astype(np.int64), self.order[first + 1].astype(np.int64)
 
     @property
     def closed(self) -> bool:
@@ -128,20 +126,18 @@ class EdgeTopology:
     @property
     def winding_consistent(self) -> bool:
         """Every edge of two faces run both ways (``trimesh.Trimesh.is_winding_consistent``)."""
-        if len(self.keys) == 0:
+        if self.n_faces == 0:
             return False
-        h1, h2 = self.pairs
-        return bool(np.all(self.edges[h1, 1] == self.edges[h2, 0]))
+        h1, h2 = self.pairs()
+        return bool(np.all(self.halfedge_vertices(h1)[1] == self.halfedge_vertices(h2)[0]))
 
-    @cached_property
     def face_adjacency(self) -> np.ndarray:
-        """(m, 2) pairs of distinct faces sharing an edge of two faces, each pair sorted.
+        """(m, 2) pairs of distinct faces sharing an edge of two faces, each pair sorted, in key order.
 
-        The pairs of ``trimesh.Trimesh.face_adjacency``, not in its order.
+        The pairs of ``trimesh.Trimesh.face_adjacency`` (see :func:`prime_face_adjacency` for its order).
         """
-        n = self.n_faces
-        h1, h2 = self.pairs
-        f1, f2 = h1 % n, h2 % n
+        h1, h2 = self.pairs()
+        f1, f2 = h1 % self.n_faces, h2 % self.n_faces
         keep = f1 != f2
         f1, f2 = f1[keep], f2[keep]
         return np.stack([np.minimum(f1, f2), np.maximum(f1, f2)], axis=1)
@@ -153,7 +149,7 @@ class EdgeTopology:
         from scipy.sparse.csgraph import connected_components
 
         n = self.n_faces
-        adj = self.face_adjacency
+        adj = self.face_adjacency()
         graph = coo_matrix((np.ones(len(adj), dtype=bool), (adj[:, 0], adj[:, 1])), shape=(n, n))
         count, labels = connected_components(graph, directed=False)
         return int(count), labels
@@ -163,11 +159,16 @@ def edge_topology(faces: np.ndarray, n_vertices: int | None = None) -> EdgeTopol
     """The :class:`EdgeTopology` of a face set (``n_vertices``: see :func:`face_edges`)."""
     faces = np.asarray(faces, dtype=np.int64)
     n = n_vertices if n_vertices is not None else (int(faces.max()) + 1 if len(faces) else 1)
-    edges, keys = face_edges(faces, n)
+    keys = face_edges(faces, n)[1]
     order, skeys = stable_argsort(keys)
-    starts = np.flatnonzero(np.r_[True, skeys[1:] != skeys[:-1]]) if len(skeys) else np.zeros(0, dtype=np.int64)
+    del keys
+    first = np.r_[True, skeys[1:] != skeys[:-1]] if len(skeys) else np.zeros(0, dtype=bool)
+    starts = np.flatnonzero(first)
     counts = np.diff(np.r_[starts, len(skeys)])
-    return EdgeTopology(edges, keys, order, starts, counts, int(n))
+    # Kept with the mesh: the narrowest integers that hold them.
+    index = np.int32 if len(skeys) < 2**31 else np.int64
+    return EdgeTopology(faces, order.astype(index), starts.astype(index), counts.astype(index), skeys[first],
+                        int(n))
 
 
 def cached_on(mesh: trimesh.Trimesh, name: str, compute: Callable[[], Any]) -> Any:
@@ -207,8 +208,8 @@ def prime_face_adjacency(mesh: trimesh.Trimesh) -> None:
         return
     topo = mesh_topology(mesh)
     n = topo.n_faces
-    h1, h2 = topo.pairs
-    lo, hi = np.divmod(topo.keys[h1], topo.n_vertices)
+    h1, h2 = topo.pairs()
+    lo, hi = np.divmod(topo.unique_keys[topo.counts == 2], topo.n_vertices)
     order = np.argsort(hi * topo.n_vertices + lo)  # one key per edge: any sort gives this order
     f1, f2, lo, hi = h1[order] % n, h2[order] % n, lo[order], hi[order]
     keep = f1 != f2
@@ -383,22 +384,35 @@ def cap_faces_mesh(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str =
     return caps
 
 
-def fan_hull(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
-    """``capped(mesh, boundary_loops(mesh))[0]``, built once per state of the mesh (see :func:`cached_on`).
+def fan_hull_volume(mesh: trimesh.Trimesh) -> float:
+    """Signed volume of ``capped(mesh, boundary_loops(mesh))[0]``, once per state of the mesh (see :func:`cached_on`).
 
     Raises
     ------
     BadInputError
         As :func:`boundary_loops`.
     """
-    return cached_on(mesh, "fan_hull", lambda: capped(mesh, boundary_loops(mesh))[0])
-
-
-def hull_signed_volume(hull: trimesh.Trimesh) -> float:
-    """:func:`vesselcgal.volume.signed_volume` of a mesh, computed once per state of the mesh."""
     from .volume import signed_volume
 
-    return cached_on(hull, "signed_volume", lambda: float(signed_volume(hull)))
+    return cached_on(mesh, "fan_hull_volume", lambda: float(signed_volume(capped(mesh, boundary_loops(mesh))[0])))
+
+
+def fan_hull_closed(mesh: trimesh.Trimesh) -> bool:
+    """Whether ``capped(mesh, boundary_loops(mesh))[0]`` is closed (every edge in two faces), from the mesh's edges.
+
+    Once :func:`boundary_loops` has found loops, every edge of one face lies on
+    exactly one loop and gets its second face from the loop's fan, whose
+    spokes meet a new vertex and lie in two fan triangles each: the capped
+    mesh is closed exactly when no edge of the mesh has more than two faces.
+
+    Raises
+    ------
+    BadInputError
+        As :func:`boundary_loops`.
+    """
+    boundary_loops(mesh)
+    counts = mesh_topology(mesh).counts
+    return bool(len(counts)) and bool(np.all(counts <= 2))
 
 
 def match_loops(
