@@ -36,10 +36,9 @@ import manifold3d
 import numpy as np
 import trimesh
 
-from .volume import signed_volume
 from .errors import BadInputError, InvalidOutputError
 from .topology import mesh_topology
-from .volume import mesh_manifold
+from .volume import mesh_manifold, signed_volume
 
 __all__ = [
     "CapacityResult",

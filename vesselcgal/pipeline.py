@@ -20,7 +20,6 @@ from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, No
 from .io import drop_stray_pieces, load_mesh, units_scale
 from .sanity import input_warnings, longest_side_mm, units_hint
 from .solver import Iteration, first_guess, solve_for_target
-from .volume import signed_volume
 
 __all__ = ["Result", "reconstruct", "check_inputs", "check_options", "option_problems", "make_engine", "ENGINES",
            "EngineName"]
