@@ -5,13 +5,12 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from .topology import face_edges
+from .topology import edge_topology, mesh_topology
 
 
 def edge_use_counts(faces: np.ndarray) -> np.ndarray:
-    """How many faces use each undirected edge."""
-    _, counts = np.unique(face_edges(faces)[1], return_counts=True)
-    return counts
+    """How many faces use each undirected edge (in the order of their sorted vertex pairs)."""
+    return edge_topology(faces).counts
 
 
 def has_coincident_vertices(vertices: np.ndarray) -> bool:
@@ -125,7 +124,7 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
     """
     import manifold3d
 
-    from .volume import to_manifold
+    from .volume import mesh_manifold
 
     faces = np.asarray(mesh.faces, dtype=np.int64)
     verts = np.asarray(mesh.vertices, dtype=np.float64)
@@ -134,11 +133,12 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
         out.update(closed=False, open_edges=0, manifold=False, self_intersecting_faces=0, components=0, volume_mm3=0.0,
                    valid=False)
         return out
-    counts = edge_use_counts(faces)
+    topo = mesh_topology(mesh)
+    counts = topo.counts
     out["closed"] = bool(np.all(counts == 2))
     out["open_edges"] = int(np.sum(counts == 1))
     try:
-        m = to_manifold(mesh)
+        m = mesh_manifold(mesh)
         out["manifold"] = True
         out["volume_mm3"] = float(m.volume())
         out["manifold_status"] = manifold3d.Error.NoError.name
@@ -146,7 +146,7 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
         out["manifold"] = False
         out["volume_mm3"] = float(mesh.volume) if out["closed"] else 0.0
         out["manifold_status"] = str(exc)
-    out["components"] = int(len(trimesh.graph.connected_components(mesh.face_adjacency, nodes=np.arange(len(faces)))))
+    out["components"] = topo.face_components[0]
     out["self_intersecting_faces"], reason = self_intersecting_faces(
         verts, faces, limit=self_intersection_limit, tested=untested_faces(mesh, known_clean))
     if reason:

@@ -13,7 +13,7 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError
-from .topology import boundary_loops, cap_faces_mesh, capped, match_loops
+from .topology import boundary_loops, cap_faces_mesh, capped, fan_hull_volume, match_loops
 from .volume import signed_volume, to_manifold
 
 
@@ -98,16 +98,22 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         When the capped shell is not a closed 2-manifold.
     """
     caps: dict = {}  # each loop triangulated once for the four capped surfaces
+
+    def fan_volume(mesh: trimesh.Trimesh, loops: tuple) -> float:
+        # Fan-capped volumes over every loop are kept on the mesh since the cleaning.
+        if _all_loops(mesh, loops):
+            return fan_hull_volume(mesh)
+        return float(signed_volume(capped(mesh, list(loops))[0]))
+
     shell_hull = capped(inputs.shell, list(inputs.shell_loops), cap_method, caps)[0]
     solid = to_manifold(shell_hull, what="shell S with its openings capped")
     exterior_hull = capped(inputs.exterior, list(inputs.exterior_loops), cap_method, caps)[0]
     holes = [l for l, is_open in zip(inputs.exterior_loops, inputs.exterior_opening) if not is_open]
-    shell_mm3, exterior_mm3 = float(signed_volume(shell_hull)), float(signed_volume(exterior_hull))
+    fan = fan_volume(inputs.shell, inputs.shell_loops), fan_volume(inputs.exterior, inputs.exterior_loops)
     if cap_method == "fan":
-        fan = (shell_mm3, exterior_mm3)
+        shell_mm3, exterior_mm3 = fan
     else:
-        fan = tuple(float(signed_volume(capped(mesh, list(loops))[0]))
-                    for mesh, loops in ((inputs.shell, inputs.shell_loops), (inputs.exterior, inputs.exterior_loops)))
+        shell_mm3, exterior_mm3 = float(signed_volume(shell_hull)), float(signed_volume(exterior_hull))
     return CappedSurfaces(
         cap_method=cap_method,
         shell_hull=shell_hull,
@@ -119,6 +125,15 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         distance_surface=capped(inputs.exterior, holes, cap_method, caps)[0],
         fan_hull_mm3=fan,
     )
+
+
+def _all_loops(mesh: trimesh.Trimesh, loops) -> bool:
+    """Whether ``loops`` are ``boundary_loops(mesh)`` (whose fan-capped volume the mesh keeps)."""
+    try:
+        own = boundary_loops(mesh)
+    except BadInputError:
+        return False
+    return len(own) == len(loops) and all(np.array_equal(a, b) for a, b in zip(own, loops))
 
 
 def _named_loops(mesh: trimesh.Trimesh, what: str) -> list:
@@ -145,7 +160,7 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
         )
     hull = capped(shell, shell_loops)[0]
     to_manifold(hull, what="shell S with its openings capped")
-    if signed_volume(hull) <= 0:
+    if fan_hull_volume(shell) <= 0:  # signed_volume(hull), kept on S
         raise BadInputError("shell S is inside out (its normals point inwards); flip its faces")
     if exterior is None:
         exterior = shell

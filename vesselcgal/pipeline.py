@@ -20,7 +20,6 @@ from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, No
 from .io import drop_stray_pieces, load_mesh, units_scale
 from .sanity import input_warnings, longest_side_mm, units_hint
 from .solver import Iteration, first_guess, solve_for_target
-from .volume import signed_volume
 
 __all__ = ["Result", "reconstruct", "check_inputs", "check_options", "option_problems", "make_engine", "ENGINES",
            "EngineName"]
@@ -135,16 +134,16 @@ def check_options(engine: Any, resolution: Any, epsilon: Any, max_iterations: An
 
 def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) -> trimesh.Trimesh:
     """The mesh with consistently wound faces, outward when it can be capped into a solid."""
-    if not mesh.is_winding_consistent:
+    from .topology import fan_hull_closed, fan_hull_volume, mesh_topology
+
+    # The edge topology and the capped hull's volume are kept on the mesh for the later steps.
+    if not mesh_topology(mesh).winding_consistent:
         before = np.asarray(mesh.faces).copy()
         trimesh.repair.fix_winding(mesh)
         changed = int(np.any(np.asarray(mesh.faces) != before, axis=1).sum())
         cleaning.append(f"{what}: re-wound {changed} faces to a consistent orientation")
     try:
-        from .topology import boundary_loops, capped
-
-        hull = capped(mesh, boundary_loops(mesh))[0]
-        if hull.is_watertight and signed_volume(hull) < 0:
+        if fan_hull_closed(mesh) and fan_hull_volume(mesh) < 0:
             mesh.invert()
             cleaning.append(f"{what}: was inside out (normals pointing inwards); flipped")
     except BadInputError:

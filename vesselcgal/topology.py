@@ -6,6 +6,10 @@ parts were cut away. Both need their loops found, matched and capped.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any, Callable
+
 import numpy as np
 import trimesh
 
@@ -15,23 +19,208 @@ from .errors import BadInputError
 def face_edges(faces: np.ndarray, n_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The faces' directed edges (3F, 2) and one integer per undirected edge (3F,).
 
-    The integers sort like the sorted vertex pairs; unique on them is several
-    times faster than row-wise unique on the pairs. They are comparable between
-    two face sets only when both pass the same ``n_vertices`` (default: one more
-    than the largest index used).
+    Row ``e * F + f`` is edge ``e`` (0..2) of face ``f``. The integers sort like
+    the sorted vertex pairs; unique on them is several times faster than
+    row-wise unique on the pairs. They are comparable between two face sets
+    only when both pass the same ``n_vertices`` (default: one more than the
+    largest index used).
     """
     faces = np.asarray(faces, dtype=np.int64)
-    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    key = np.sort(edges, axis=1)
+    n_faces = len(faces)
+    n = n_vertices if n_vertices is not None else (int(faces.max()) + 1 if n_faces else 1)
+    # Filled column by column, and the key in place: each (3F,) temporary costs page faults.
+    edges = np.empty((3 * n_faces, 2), dtype=np.int64)
+    for e in range(3):
+        edges[e * n_faces:(e + 1) * n_faces, 0] = faces[:, e]
+        edges[e * n_faces:(e + 1) * n_faces, 1] = faces[:, (e + 1) % 3]
+    key = np.minimum(edges[:, 0], edges[:, 1])
+    key *= n
+    key += np.maximum(edges[:, 0], edges[:, 1])
+    return edges, key
+
+
+def contains_sorted(haystack: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """``np.isin(values, haystack)`` for a sorted, unique ``haystack``, without sorting it again."""
+    values = np.asarray(values)
+    if len(haystack) == 0:
+        return np.zeros(values.shape, dtype=bool)
+    i = np.minimum(np.searchsorted(haystack, values), len(haystack) - 1)
+    return haystack[i] == values
+
+
+def stable_argsort(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``np.argsort(keys, kind="stable")`` and the sorted keys, for non-negative int64 keys.
+
+    Sorting the keys with the index packed into their low digits is one plain
+    sort (several times faster than numpy's stable argsort) and gives the same
+    order; when that would overflow int64, the argsort is used.
+    """
+    m = len(keys)
+    if m == 0:
+        return np.zeros(0, dtype=np.int64), keys
+    top = int(keys.max()) + 1
+    if top * m <= 2**63 - 1:  # Python ints: exact
+        packed = np.sort(keys * m + np.arange(m, dtype=np.int64))
+        return packed % m, packed // m
+    order = np.argsort(keys, kind="stable")
+    return order, keys[order]
+
+
+@dataclass(frozen=True, eq=False)
+class EdgeTopology:
+    """The undirected edges of a face set and which faces use them, from one sort.
+
+    Half-edge ``h = e * F + f`` is edge ``e`` (0..2) of face ``f``, from vertex
+    ``faces[f, e]`` to ``faces[f, (e + 1) % 3]`` (the rows of :func:`face_edges`).
+    Only the sort's result is kept (it lives as long as the mesh it is cached
+    on, see :func:`mesh_topology`); the rest is derived on demand.
+
+    Attributes
+    ----------
+    faces : (F, 3) int
+        The faces (not a copy).
+    order : (3F,) int
+        Half-edges sorted by their undirected edge's key; ties in half-edge order.
+    starts : (E,) int
+        Position in ``order`` of each undirected edge's first half-edge.
+    counts : (E,) int
+        Faces using each undirected edge, in key order (``np.unique``'s counts).
+    unique_keys : (E,) int64
+        The undirected edges' keys, sorted (``np.unique`` of :func:`face_edges`' keys).
+    n_vertices : int
+        The keys' base (see :func:`face_edges`).
+    """
+
+    faces: np.ndarray
+    order: np.ndarray
+    starts: np.ndarray
+    counts: np.ndarray
+    unique_keys: np.ndarray
+    n_vertices: int
+
+    @property
+    def n_faces(self) -> int:
+        return len(self.faces)
+
+    def halfedge_vertices(self, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Start and end vertex of each half-edge ``h``."""
+        f, e = np.divmod(np.asarray(h, dtype=np.int64), self.n_faces)[::-1]
+        return self.faces[f, e], self.faces[f, (e + 1) % 3]
+
+    @property
+    def boundary_edges(self) -> np.ndarray:
+        """(m, 2) directed edges used by exactly one face, in half-edge order."""
+        h = np.sort(self.order[self.starts[self.counts == 1]])
+        return np.stack(self.halfedge_vertices(h), axis=1)
+
+    def pairs(self) -> tuple[np.ndarray, np.ndarray]:
+        """The two half-edges (h1, h2) of every undirected edge used by exactly two faces, in key order."""
+        first = self.starts[self.counts == 2]
+        return self.order[first].astype(np.int64), self.order[first + 1].astype(np.int64)
+
+    @property
+    def closed(self) -> bool:
+        """Every edge in exactly two faces (``trimesh.Trimesh.is_watertight``)."""
+        return bool(len(self.counts)) and bool(np.all(self.counts == 2))
+
+    @property
+    def winding_consistent(self) -> bool:
+        """Every edge of two faces run both ways (``trimesh.Trimesh.is_winding_consistent``)."""
+        if self.n_faces == 0:
+            return False
+        h1, h2 = self.pairs()
+        return bool(np.all(self.halfedge_vertices(h1)[1] == self.halfedge_vertices(h2)[0]))
+
+    def face_adjacency(self) -> np.ndarray:
+        """(m, 2) pairs of distinct faces sharing an edge of two faces, each pair sorted, in key order.
+
+        The pairs of ``trimesh.Trimesh.face_adjacency`` (see :func:`prime_face_adjacency` for its order).
+        """
+        h1, h2 = self.pairs()
+        f1, f2 = h1 % self.n_faces, h2 % self.n_faces
+        keep = f1 != f2
+        f1, f2 = f1[keep], f2[keep]
+        return np.stack([np.minimum(f1, f2), np.maximum(f1, f2)], axis=1)
+
+    @cached_property
+    def face_components(self) -> tuple[int, np.ndarray]:
+        """The number of face-connected components and each face's label (numbered by lowest face)."""
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import connected_components
+
+        n = self.n_faces
+        adj = self.face_adjacency()
+        graph = coo_matrix((np.ones(len(adj), dtype=bool), (adj[:, 0], adj[:, 1])), shape=(n, n))
+        count, labels = connected_components(graph, directed=False)
+        return int(count), labels
+
+
+def edge_topology(faces: np.ndarray, n_vertices: int | None = None) -> EdgeTopology:
+    """The :class:`EdgeTopology` of a face set (``n_vertices``: see :func:`face_edges`)."""
+    faces = np.asarray(faces, dtype=np.int64)
     n = n_vertices if n_vertices is not None else (int(faces.max()) + 1 if len(faces) else 1)
-    return edges, key[:, 0] * n + key[:, 1]
+    keys = face_edges(faces, n)[1]
+    order, skeys = stable_argsort(keys)
+    del keys
+    first = np.r_[True, skeys[1:] != skeys[:-1]] if len(skeys) else np.zeros(0, dtype=bool)
+    starts = np.flatnonzero(first)
+    counts = np.diff(np.r_[starts, len(skeys)])
+    # Kept with the mesh: the narrowest integers that hold them.
+    index = np.int32 if len(skeys) < 2**31 else np.int64
+    return EdgeTopology(faces, order.astype(index), starts.astype(index), counts.astype(index), skeys[first],
+                        int(n))
+
+
+def cached_on(mesh: trimesh.Trimesh, name: str, compute: Callable[[], Any]) -> Any:
+    """``compute()``, once per state of ``mesh``.
+
+    Kept in the mesh's own cache, which trimesh empties whenever its vertices
+    or faces change, so the steps that read the same mesh (cleaning, checks,
+    capping) share one computation. ``compute`` must depend on the mesh only.
+    """
+    key = "vesselcgal_" + name
+    value = mesh._cache[key]
+    if value is None:
+        value = compute()
+        mesh._cache[key] = value
+    return value
+
+
+def mesh_topology(mesh: trimesh.Trimesh) -> EdgeTopology:
+    """The :class:`EdgeTopology` of a mesh's faces, computed once per state of the mesh."""
+    def compute() -> EdgeTopology:
+        faces = np.asarray(mesh.faces, dtype=np.int64)
+        return edge_topology(faces, max(len(mesh.vertices), int(faces.max()) + 1 if len(faces) else 1))
+
+    return cached_on(mesh, "edge_topology", compute)
+
+
+def prime_face_adjacency(mesh: trimesh.Trimesh) -> None:
+    """Fill trimesh's ``face_adjacency`` and ``face_adjacency_edges`` of a mesh from its cached topology.
+
+    The same arrays trimesh computes (the same pairs, rows and dtype; its
+    order: shared edges by their larger, then smaller vertex), without its
+    row hashing and second sort; its properties built on them
+    (``face_adjacency_angles``, ``..._convex``) then read these.
+    """
+    mesh._cache.verify()  # drops what trimesh kept for an earlier state of the mesh
+    if "face_adjacency" in mesh._cache.cache and "face_adjacency_edges" in mesh._cache.cache:
+        return
+    topo = mesh_topology(mesh)
+    n = topo.n_faces
+    h1, h2 = topo.pairs()
+    lo, hi = np.divmod(topo.unique_keys[topo.counts == 2], topo.n_vertices)
+    order = np.argsort(hi * topo.n_vertices + lo)  # one key per edge: any sort gives this order
+    f1, f2, lo, hi = h1[order] % n, h2[order] % n, lo[order], hi[order]
+    keep = f1 != f2
+    f1, f2 = f1[keep], f2[keep]
+    mesh._cache["face_adjacency"] = np.stack([np.minimum(f1, f2), np.maximum(f1, f2)], axis=1)
+    mesh._cache["face_adjacency_edges"] = np.stack([lo[keep], hi[keep]], axis=1)
 
 
 def boundary_edges(faces: np.ndarray) -> np.ndarray:
     """Directed edges (m, 2) used by exactly one face, in the faces' orientation."""
-    edges, ids = face_edges(faces)
-    _, inverse, counts = np.unique(ids, return_inverse=True, return_counts=True)
-    return edges[counts[inverse.ravel()] == 1]
+    return edge_topology(faces).boundary_edges
 
 
 def boundary_loops(mesh: trimesh.Trimesh) -> list[np.ndarray]:
@@ -48,7 +237,7 @@ def boundary_loops(mesh: trimesh.Trimesh) -> list[np.ndarray]:
         When a boundary vertex has more than one outgoing boundary edge
         (a pinched, non-manifold boundary).
     """
-    edges = boundary_edges(mesh.faces)
+    edges = mesh_topology(mesh).boundary_edges
     if len(edges) == 0:
         return []
     nxt: dict[int, int] = {}
@@ -131,12 +320,13 @@ def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
     raise BadInputError("CGAL hole filling returned a cap that does not follow its loop")
 
 
-def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh_edges: np.ndarray, n_vertices: int) -> bool:
+def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh_edges: EdgeTopology) -> bool:
     """Whether a cap uses, besides the loop's own edges, an edge the mesh already has."""
+    n_vertices = mesh_edges.n_vertices
     loop_edges = np.sort(np.stack([loop, np.roll(loop, -1)], axis=1), axis=1)
     loop_keys = loop_edges[:, 0] * n_vertices + loop_edges[:, 1]
     chords = np.setdiff1d(face_edges(tris, n_vertices)[1], loop_keys)
-    return bool(np.isin(chords, mesh_edges).any())
+    return bool(contains_sorted(mesh_edges.unique_keys, chords).any())
 
 
 def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
@@ -158,7 +348,6 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
     faces = [np.asarray(mesh.faces, dtype=np.int64)]
     owner = []
     n = len(mesh.vertices)
-    mesh_edges = None
     for li, loop in enumerate(loops):
         tris = None
         if method == "cgal":
@@ -166,13 +355,11 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
             if cgal_caps is not None and key in cgal_caps:
                 tris = cgal_caps[key]
             else:
-                if mesh_edges is None:
-                    mesh_edges = np.unique(face_edges(faces[0], len(verts[0]))[1])
                 tris = cgal_cap_loop(verts[0], loop)
                 # A cap triangle across the loop can reuse an edge the mesh already has
                 # between two loop vertices (a chord of a ragged scan boundary): the capped
                 # mesh would not be a 2-manifold. A fan from a new vertex cannot.
-                if _reuses_mesh_edge(tris, loop, mesh_edges, len(verts[0])):
+                if _reuses_mesh_edge(tris, loop, mesh_topology(mesh)):
                     tris = None
                 if cgal_caps is not None:
                     cgal_caps[key] = tris
@@ -195,6 +382,37 @@ def cap_faces_mesh(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str =
     caps = trimesh.Trimesh(full.vertices, full.faces[n_orig:], process=False)
     caps.remove_unreferenced_vertices()
     return caps
+
+
+def fan_hull_volume(mesh: trimesh.Trimesh) -> float:
+    """Signed volume of ``capped(mesh, boundary_loops(mesh))[0]``, once per state of the mesh (see :func:`cached_on`).
+
+    Raises
+    ------
+    BadInputError
+        As :func:`boundary_loops`.
+    """
+    from .volume import signed_volume
+
+    return cached_on(mesh, "fan_hull_volume", lambda: float(signed_volume(capped(mesh, boundary_loops(mesh))[0])))
+
+
+def fan_hull_closed(mesh: trimesh.Trimesh) -> bool:
+    """Whether ``capped(mesh, boundary_loops(mesh))[0]`` is closed (every edge in two faces), from the mesh's edges.
+
+    Once :func:`boundary_loops` has found loops, every edge of one face lies on
+    exactly one loop and gets its second face from the loop's fan, whose
+    spokes meet a new vertex and lie in two fan triangles each: the capped
+    mesh is closed exactly when no edge of the mesh has more than two faces.
+
+    Raises
+    ------
+    BadInputError
+        As :func:`boundary_loops`.
+    """
+    boundary_loops(mesh)
+    counts = mesh_topology(mesh).counts
+    return bool(len(counts)) and bool(np.all(counts <= 2))
 
 
 def match_loops(
