@@ -8,6 +8,7 @@ then :func:`vesselcgal.solver.solve_for_target` on the engine.
 
 from __future__ import annotations
 
+import gc
 import time
 from dataclasses import dataclass, replace
 from typing import Any, Callable
@@ -444,13 +445,19 @@ def reconstruct(
     best = builds[solve.k_mm]
     mesh = best.mesh()  # the CGAL engine's corefinement runs here, for this build only
     timings.update(eng.timings)
+    built = {"volume_mm3": best.volume_mm3, "dropped_components": best.dropped_components,
+             "connect_method": eng.connect_method(), "counters": eng.counters(), "grid_shape": list(eng.grid.shape)}
+    # The engine's fields, trees and builds are done with: free them before the checks
+    # (on a dense scan they are most of the peak memory).
+    del eng, builds, best
+    gc.collect()
 
     t = time.perf_counter()
     # The output keeps S's triangles: when S was tested, only the others are.
     checks = mesh_checks(mesh, known_clean=inputs.shell if inputs.shell_crossing_free else None)
     # A self-intersecting input shell makes the output self-intersect too: say whose fault it is.
     # The CGAL corefinement keeps all of S's surface in the output, so a clean output has a clean S.
-    if checks.get("self_intersecting_faces") == 0 and eng.connect_method() == "cgal-corefinement":
+    if checks.get("self_intersecting_faces") == 0 and built["connect_method"] == "cgal-corefinement":
         checks["input_shell_self_intersecting_faces"] = 0
     else:
         checks["input_shell_self_intersecting_faces"] = self_intersecting_faces(inputs.shell.vertices, inputs.shell.faces)[0]
@@ -477,7 +484,7 @@ def reconstruct(
         epsilon=float(epsilon),
         target_cm3=vt,
         # The output mesh's own volume (the solver's came from the same solid).
-        material_cm3=(checks["volume_mm3"] if checks.get("manifold") else best.volume_mm3) / 1000.0,
+        material_cm3=(checks["volume_mm3"] if checks.get("manifold") else built["volume_mm3"]) / 1000.0,
         solve=solve,
         checks=checks,
         capacity=capacity,
@@ -486,15 +493,15 @@ def reconstruct(
         units=units,
         up=up,
         cleaning=cleaning,
-        dropped_components=best.dropped_components,
+        dropped_components=built["dropped_components"],
         surrogate_evaluations=solve.surrogate_evaluations,
         nlopt_result=solve.nlopt_result,
-        connect_method=eng.connect_method(),
+        connect_method=built["connect_method"],
         geometry=geometry,
-        grid={"spacing_mm": h, "shape": list(eng.grid.shape)},
+        grid={"spacing_mm": h, "shape": built["grid_shape"]},
     )
     report["warnings"] = warnings
-    report.update({key: int(n) for key, n in eng.counters().items()})
+    report.update({key: int(n) for key, n in built["counters"].items()})
     # Back to the caller's frame and units.
     out = mesh.copy()
     out.vertices = (np.asarray(out.vertices) @ rotation) / scale

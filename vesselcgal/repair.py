@@ -127,8 +127,8 @@ class SelfIntersectionRepair:
 def _edge_manifold(faces: np.ndarray) -> bool:
     """Every edge in at most two faces, and no directed edge twice (so two faces run it both ways)."""
     edges, _ = face_edges(faces)
-    directed = edges[:, 0] * (int(faces.max()) + 1) + edges[:, 1]
-    return len(np.unique(directed)) == len(directed) and bool(np.all(edge_use_counts(faces) <= 2))
+    directed = np.sort(edges[:, 0] * (int(faces.max()) + 1) + edges[:, 1])
+    return not bool(np.any(directed[1:] == directed[:-1])) and bool(np.all(edge_use_counts(faces) <= 2))
 
 
 def _grow(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
