@@ -7,7 +7,7 @@ solid parts), defaulting to S.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import trimesh
@@ -85,6 +85,27 @@ class CappedSurfaces:
     opening_caps: trimesh.Trimesh
     distance_surface: trimesh.Trimesh
     fan_hull_mm3: tuple
+    #: One :class:`vesselcgal.surface.Surface` per mesh above, built on first use (see :meth:`surface`).
+    _surfaces: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def surface(self, name: str):
+        """The :class:`~vesselcgal.surface.Surface` of one of these meshes, shared by every stage and check.
+
+        ``name``: ``"shell_hull"``, ``"exterior_hull"`` (closed), ``"opening_caps"`` or
+        ``"distance_surface"`` (open). Its AABB tree and inside test are built once, on
+        first use, however many stages query it.
+        """
+        if name not in self._surfaces:
+            from .surface import Surface
+
+            if name not in _SURFACE_CLOSED:
+                raise ValueError(f"no capped surface named {name!r}; one of {sorted(_SURFACE_CLOSED)}")
+            self._surfaces[name] = Surface(getattr(self, name), closed=_SURFACE_CLOSED[name])
+        return self._surfaces[name]
+
+
+#: The capped surfaces and whether each bounds a solid.
+_SURFACE_CLOSED = {"shell_hull": True, "exterior_hull": True, "opening_caps": False, "distance_surface": False}
 
 
 def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurfaces:
@@ -192,7 +213,7 @@ def orient_inner_patches(
         When I lies outside the shell (e.g. wrong units or a misplaced file).
     """
     from ._native_loader import load_native
-    from .surface import exact_distance
+    from .surface import Surface
 
     native = load_native()
     inside = native.points_inside(
@@ -208,8 +229,7 @@ def orient_inner_patches(
     labels = trimesh.graph.connected_component_labels(inner.face_adjacency, node_count=len(inner.faces))
     faces = np.asarray(inner.faces).copy()
     step = 1e-3 * float(np.linalg.norm(shell_hull.extents))
-    ev = np.ascontiguousarray(wall_surface.vertices, dtype=np.float64)
-    ef = np.ascontiguousarray(wall_surface.faces, dtype=np.int64)
+    wall = Surface(wall_surface, closed=False)  # one tree for every patch's two votes
     flipped_patches = 0
     for label in np.unique(labels):
         sel = np.nonzero(labels == label)[0]
@@ -218,8 +238,8 @@ def orient_inner_patches(
         faces[sel] = patch.faces
         c = patch.triangles_center
         n = patch.face_normals
-        d0 = exact_distance(ev, ef, c)
-        d1 = exact_distance(ev, ef, c + step * n)
+        d0 = wall.distances(c)
+        d1 = wall.distances(c + step * n)
         vote = float(np.sum(np.sign(d1 - d0) * patch.area_faces))
         if vote < 0:
             faces[sel] = faces[sel][:, ::-1]

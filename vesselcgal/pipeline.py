@@ -300,15 +300,18 @@ def result_geometry(mesh: trimesh.Trimesh, inputs, hull) -> dict:
     """
     from scipy.spatial import cKDTree
 
-    from .stages.distance import exact_distance
+    from .surface import default_threads
 
-    d_shell, _ = cKDTree(inputs.shell.vertices).query(mesh.vertices)
+    # Only whether a vertex lies within 1e-9 of S's matters: a bounded search (exact
+    # below its bound, inf beyond) prunes nearly everything; threads do not change it.
+    tree = cKDTree(inputs.shell.vertices, balanced_tree=False, compact_nodes=False)
+    d_shell, _ = tree.query(mesh.vertices, distance_upper_bound=1e-6, workers=default_threads() or -1)
     new_vertex = d_shell > 1e-9
     inner_faces = new_vertex[mesh.faces].any(axis=1)
     area = mesh.area_faces
-    surface = hull.distance_surface
     pts = mesh.vertices[new_vertex]
-    wall = exact_distance(surface.vertices, surface.faces, pts) if len(pts) else np.zeros(0)
+    # The engine's tree of D_E's surface (built once, see CappedSurfaces.surface).
+    wall = hull.surface("distance_surface").distances(pts) if len(pts) else np.zeros(0)
     return {
         "surface_area_mm2": float(area.sum()),
         "shell_area_mm2": float(inputs.shell.area),

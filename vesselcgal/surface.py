@@ -29,6 +29,9 @@ def mesh_arrays(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
 class Surface:
     """A mesh with its CGAL distance tree, and its inside test when it is closed.
 
+    Each is built on first use, once: a hull asked only whether points are inside
+    never pays for a distance tree (a second AABB tree plus its search tree).
+
     Parameters
     ----------
     mesh : trimesh.Trimesh
@@ -38,11 +41,24 @@ class Surface:
     """
 
     def __init__(self, mesh: trimesh.Trimesh, closed: bool):
-        n = native()
         self.mesh = mesh
-        v, f = mesh_arrays(mesh)
-        self.tree = n.DistanceTree(v, f)
-        self.side = n.InsideTest(v, f) if closed else None
+        self.closed = bool(closed)
+        self._tree = None
+        self._side = None
+
+    @property
+    def tree(self):
+        """The native ``DistanceTree`` (AABB tree of the faces), built on first use."""
+        if self._tree is None:
+            self._tree = native().DistanceTree(*mesh_arrays(self.mesh))
+        return self._tree
+
+    @property
+    def side(self):
+        """The native ``InsideTest`` (``Side_of_triangle_mesh``), built on first use; None if not closed."""
+        if self._side is None and self.closed:
+            self._side = native().InsideTest(*mesh_arrays(self.mesh))
+        return self._side
 
     def distances(self, points: np.ndarray) -> np.ndarray:
         """Exact unsigned distance (n,) of each point (n, 3) to the surface."""

@@ -27,7 +27,7 @@ import trimesh
 from ..blocks import BlockCentreDistance, BlockLattice
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
-from ..surface import Surface, default_threads, mesh_arrays, native
+from ..surface import default_threads, mesh_arrays, native
 from ..stages.connect import Connected, CorefinedVessel, corefine, subtract_cavity
 from ..stages.constraints import BandConstraints
 from ..stages.distance import EXACT_BAND_CELLS, BandDistance
@@ -63,17 +63,17 @@ class CgalEngine:
         self.lattice = lat = BlockLattice(grid)
         h = self.h = grid.spacing
         self.margin = EXACT_BAND_CELLS * h
-        self.distance_surface = Surface(hull.distance_surface, closed=False)
+        self.distance_surface = hull.surface("distance_surface")
         self.band = BandDistance(lat, self.distance_surface.tree, headroom=0.5 * h, threads=default_threads())
         #: D_E at block centres, exact near the offset of the k asked (see _exact_bounds).
         self.block_d = BlockCentreDistance(lat, self.distance_surface.distances)
         self._tick("distance_field", t)
 
         t = time.perf_counter()
-        self.exterior_hull = Surface(hull.exterior_hull, closed=True)
+        self.exterior_hull = hull.surface("exterior_hull")
         self._hull_arrays = mesh_arrays(hull.shell_hull)
         self.hull_volume = float(hull.shell_solid.volume())
-        self.inside = BandInside(lat, self.exterior_hull, Surface(hull.opening_caps, closed=False), self.band)
+        self.inside = BandInside(lat, self.exterior_hull, hull.surface("opening_caps"), self.band)
         inner_blocks = self.inside.block_inside | self.inside.block_mixed
         if inner_blocks.any():
             # The deepest centre: only blocks whose bound reaches the best lower bound can hold it.

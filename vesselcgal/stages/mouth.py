@@ -157,7 +157,7 @@ class BandMouth:
         normals, centroids = opening_cap_frames(inputs)
         reach = CHIMNEY_CELLS * h
         shell = Surface(inputs.shell, closed=False)
-        shell_hull = Surface(hull.shell_hull, closed=True)
+        shell_hull = hull.surface("shell_hull")
         if len(centroids) == 1:
             # One cap lies in a slab about its plane: the distance to the slab bounds
             # the distance to the cap from below, so far layers need no query; nor do
