@@ -34,8 +34,7 @@ struct NeighbourBounds {
 };
 
 // One block of refine_blocks: v, r its node values and radii; c0 its first node's index.
-template <class Tree>
-std::int64_t refine_block(const Tree& tree, float* v, float* r, const std::int64_t c0[3], const double origin[3],
+std::int64_t refine_block(const Tree& tree, TriangleIt first, float* v, float* r, const std::int64_t c0[3], const double origin[3],
                           double h, int B, double lo, double hi, std::vector<Point>& closest,
                           std::vector<char>& has_closest) {
   const int N = B + 1;
@@ -49,7 +48,8 @@ std::int64_t refine_block(const Tree& tree, float* v, float* r, const std::int64
   auto exact = [&](int i, int j, int k, int from) {
     const Point q = node_point(i, j, k);
     ++count;
-    const Point c = from >= 0 && has_closest[from] ? tree.closest_point(q, closest[from]) : tree.closest_point(q);
+    // As tree.closest_point(q, hint), the hint from the search tree when no neighbour has one.
+    const Point c = closest_point(tree, q, from >= 0 && has_closest[from] ? closest[from] : tree.best_hint(q).first, first);
     const int idx = (i * N + j) * N + k;
     closest[idx] = c;
     has_closest[idx] = 1;
@@ -234,7 +234,7 @@ void DistanceTree::refine_blocks(float* values, float* radius, const std::int64_
           const std::int64_t c0[3] = {bc[0] * B, bc[1] * B, bc[2] * B};
           copy_exact_face_nodes(values, radius, v, r, bc, slot_table, shape, B, NNN);
           counts[static_cast<std::size_t>(tid)] +=
-              refine_block(tree, v, r, c0, origin, h, B, lo[b], hi[b], closest, has_closest);
+              refine_block(tree, impl_->soup.begin(), v, r, c0, origin, h, B, lo[b], hi[b], closest, has_closest);
         }
     });
   }

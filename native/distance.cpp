@@ -60,11 +60,13 @@ std::int64_t DistanceTree::n_triangles() const { return static_cast<std::int64_t
 
 void DistanceTree::distances(PointsView queries, int threads, double* distance_out, double* closest_out) const {
   const Tree& tree = impl_->tree;
+  const TriangleIt first = impl_->soup.begin();
   parallel_for(queries.n, threads, 1024, [&](std::int64_t begin, std::int64_t end) {
     for (std::int64_t i = begin; i < end; ++i) {
       const double* q = queries.data + 3 * i;
       Point qp(q[0], q[1], q[2]);
-      Point c = tree.closest_point(qp);
+      // tree.closest_point(qp): from the search tree's hint.
+      Point c = closest_point(tree, qp, tree.best_hint(qp).first, first);
       distance_out[i] = std::sqrt(CGAL::squared_distance(qp, c));
       if (closest_out) {
         closest_out[3 * i] = c.x();
@@ -80,7 +82,9 @@ DistanceTree::Height DistanceTree::height(double x, double y, double z, const do
   const auto& soup = impl_->soup;
   const auto& corners = impl_->corners;
   const Point p(x, y, z);
-  const auto hit = impl_->tree.closest_point_and_primitive(p);
+  // tree.closest_point_and_primitive(p): from the search tree's hint.
+  const auto hint = impl_->tree.best_hint(p);
+  const auto hit = closest_point_and_primitive(impl_->tree, p, hint.first, hint.second);
   const Point& c = hit.first;
   const std::size_t f = static_cast<std::size_t>(hit.second - soup.begin());
   std::int64_t v = corners[f][0];
