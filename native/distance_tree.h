@@ -51,8 +51,23 @@ class ClosestTraits {
       update_threshold(q);
     }
   }
+  // CGAL's test: the closed ball about q through closest_ (its squared radius as CGAL
+  // computes it, in double) meets the box, by an exact predicate. Decided here in double
+  // where the box's squared distance is clearly on one side (its rounding is a few ulps);
+  // the predicate itself only for the rest.
   bool do_intersect(const Point& q, const Node& node) const {
-    return traits_.compare_distance_object()(q, node.bbox(), closest_) == CGAL::SMALLER;
+    const CGAL::Bbox_3& bb = node.bbox();
+    double d = 0.0;
+    auto axis = [&d](double c, double lo, double hi) {
+      if (c < lo) d += (lo - c) * (lo - c);
+      else if (c > hi) d += (c - hi) * (c - hi);
+    };
+    axis(q.x(), bb.xmin(), bb.xmax());
+    axis(q.y(), bb.ymin(), bb.ymax());
+    axis(q.z(), bb.zmin(), bb.zmax());
+    if (d < radius2_ * (1.0 - 1e-12)) return true;
+    if (d > radius2_ * (1.0 + 1e-12)) return false;
+    return traits_.compare_distance_object()(q, bb, closest_) == CGAL::SMALLER;
   }
   const Point& closest() const { return closest_; }
   TriangleIt closest_id() const { return id_; }
@@ -62,7 +77,8 @@ class ClosestTraits {
   // distance exceeds closest_'s by more than the rounding of the bound below and of
   // CGAL's projected point (a few ulps of the coordinates).
   void update_threshold(const Point& q) {
-    const double b = std::sqrt(CGAL::to_double(CGAL::squared_distance(q, closest_)));
+    radius2_ = K().compute_squared_distance_3_object()(q, closest_);
+    const double b = std::sqrt(radius2_);
     const double r = b + 1e-11 * (scale_ + b);
     threshold_ = r * r * (1.0 + 1e-9);
   }
@@ -99,7 +115,7 @@ class ClosestTraits {
   Point closest_;
   TriangleIt id_;
   const Tree::AABB_traits& traits_;
-  double scale_ = 1.0, threshold_ = 0.0;
+  double scale_ = 1.0, threshold_ = 0.0, radius2_ = 0.0;
 };
 
 // tree.closest_point_and_primitive(q, {hint, hint_id}) with ClosestTraits.
