@@ -13,7 +13,7 @@ import trimesh
 
 from ._native_loader import default_threads, load_native
 
-__all__ = ["Surface", "default_threads", "exact_distance", "mesh_arrays", "native"]
+__all__ = ["Surface", "build_concurrently", "default_threads", "exact_distance", "mesh_arrays", "native"]
 
 
 def native():
@@ -72,6 +72,29 @@ class Surface:
         """Signed distance (n,) to the closed solid, negative inside."""
         d = self.distances(points)
         return np.where(self.inside(points), -d, d)
+
+
+def build_concurrently(parts) -> None:
+    """Build the trees of several surfaces at once, on the native core's threads.
+
+    ``parts``: ``(surface, "tree" | "side")`` pairs, each distinct (a closed surface's
+    ``"side"`` is its inside test). CGAL builds each one sequentially, with the GIL
+    released, so independent builds share the cores; the trees are the same.
+    """
+    import os
+    from concurrent.futures import ThreadPoolExecutor
+
+    parts = [(s, what) for s, what in parts if getattr(s, "_" + what) is None and (what == "tree" or s.closed)]
+    workers = min(len(parts), default_threads() or os.cpu_count() or 1)
+    if workers <= 1:
+        for s, what in parts:
+            getattr(s, what)
+        return
+    # Largest first, so that the last one to start is a small one.
+    parts.sort(key=lambda p: -len(p[0].mesh.faces))
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        for future in [pool.submit(getattr, s, what) for s, what in parts]:
+            future.result()
 
 
 def exact_distance(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, *, threads: int | None = None) -> np.ndarray:

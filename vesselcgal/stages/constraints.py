@@ -22,7 +22,7 @@ import trimesh
 
 from ..blocks import BLOCK, EVEN_MASK, NEAREST_EVEN, NEAREST_EVEN_CELLS, NODES, BlockCentreDistance, BlockLattice, grown
 from ..grid import Grid
-from ..surface import Surface, default_threads, mesh_arrays, native
+from ..surface import Surface, build_concurrently, default_threads, mesh_arrays, native
 from ..topology import boundary_edges
 from ..volume import signed_volume
 from .distance import BandDistance, voxel_distance
@@ -241,16 +241,19 @@ class BandConstraints:
         Half-width of the exact band (mm).
     proxy : (n, 3) float
         The mouth's chimney proxies, which the constraints also reach.
+    surface : Surface, optional
+        I's own (open) surface, when the caller already holds its tree.
     """
 
     def __init__(self, inner: trimesh.Trimesh, lattice: BlockLattice, distance_surface: Surface, margin: float,
-                 proxy: np.ndarray):
+                 proxy: np.ndarray, surface: Surface | None = None):
         self.inner, self.lattice, self.margin, self.h = inner, lattice, margin, lattice.h
         self.normals = inner_patch_normals(inner)
         self._arrays = mesh_arrays(inner)
         # Exact local wall thickness at I.
         self.wall = distance_surface.distances(inner.vertices)
-        self.field = InnerPatchField(lattice, Surface(inner, closed=False), self.normals, self.wall, margin)
+        surface = Surface(inner, closed=False) if surface is None else surface
+        self.field = InnerPatchField(lattice, surface, self.normals, self.wall, margin)
         #: Distance to I at block centres, exact within reach of the k asked (see exact_bounds).
         self.block_d = BlockCentreDistance(lattice, self.field.surface.distances)
         # A lower bound of each chimney proxy's distance to I, from its block's centre.
@@ -307,6 +310,8 @@ class BandConstraints:
         for offsets in (self.normals * k, self.normals * -self.out_depth(k)[:, None]):
             sv, sf = native().extrude(v, f, np.ascontiguousarray(offsets, dtype=np.float64))
             solids.append(Surface(trimesh.Trimesh(sv, sf, process=False), closed=True))
+        # Both solids' signed distances are asked (apply): their four trees side by side.
+        build_concurrently([(s, what) for s in solids for what in ("tree", "side")])
         return solids[0], solids[1]
 
     def apply(self, k: float, blocks: np.ndarray, row_of_block: np.ndarray, slots: np.ndarray, g: np.ndarray,

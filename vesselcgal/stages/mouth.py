@@ -156,7 +156,7 @@ class BandMouth:
         start = np.array([b.start for b in box])
         normals, centroids = opening_cap_frames(inputs)
         reach = CHIMNEY_CELLS * h
-        shell = Surface(inputs.shell, closed=False)
+        shell = inputs.surface("shell")
         shell_hull = hull.surface("shell_hull")
         if len(centroids) == 1:
             # One cap lies in a slab about its plane: the distance to the slab bounds
