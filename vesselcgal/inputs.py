@@ -49,7 +49,7 @@ class VesselInputs:
             from .surface import Surface
 
             if name not in ("shell", "inner", "exterior") or getattr(self, name) is None:
-                raise ValueError(f"no input surface {name!r}")
+                raise KeyError(f"no input surface {name!r}")
             self._surfaces[name] = Surface(getattr(self, name), closed=False)
         return self._surfaces[name]
 
@@ -111,7 +111,7 @@ class CappedSurfaces:
             from .surface import Surface
 
             if name not in _SURFACE_CLOSED:
-                raise ValueError(f"no capped surface named {name!r}; one of {sorted(_SURFACE_CLOSED)}")
+                raise KeyError(f"no capped surface named {name!r}; one of {sorted(_SURFACE_CLOSED)}")
             self._surfaces[name] = Surface(getattr(self, name), closed=_SURFACE_CLOSED[name])
         return self._surfaces[name]
 
