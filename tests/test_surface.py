@@ -77,8 +77,5 @@ def test_capped_surfaces_share_one_surface_per_mesh():
     hull = capped_surfaces(inputs, "cgal")
     assert hull.surface("distance_surface") is hull.surface("distance_surface")
     assert hull.surface("exterior_hull").closed and not hull.surface("opening_caps").closed
-    assert inputs.surface("shell") is inputs.surface("shell")
     with pytest.raises(KeyError, match="no capped surface"):
         hull.surface("shell")
-    with pytest.raises(KeyError, match="no input surface"):
-        inputs.surface("distance_surface")

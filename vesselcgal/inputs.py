@@ -40,18 +40,6 @@ class VesselInputs:
     exterior_opening: tuple
     #: What was changed about the inputs, in words, for the report.
     cleaning: tuple = ()
-    #: One open :class:`vesselcgal.surface.Surface` per mesh, built on first use (see :meth:`surface`).
-    _surfaces: dict = field(default_factory=dict, init=False, repr=False, compare=False)
-
-    def surface(self, name: str):
-        """The open :class:`~vesselcgal.surface.Surface` of ``"shell"``, ``"inner"`` or ``"exterior"``, shared by every stage."""
-        if name not in self._surfaces:
-            from .surface import Surface
-
-            if name not in ("shell", "inner", "exterior") or getattr(self, name) is None:
-                raise KeyError(f"no input surface {name!r}")
-            self._surfaces[name] = Surface(getattr(self, name), closed=False)
-        return self._surfaces[name]
 
     @property
     def opening_min_height(self) -> float:
@@ -224,12 +212,9 @@ def orient_inner_patches(
     BadInputError
         When I lies outside the shell (e.g. wrong units or a misplaced file).
     """
-    from .surface import Surface, build_concurrently
+    from .surface import Surface
 
-    hull = Surface(shell_hull, closed=True)
-    wall = Surface(wall_surface, closed=False)  # one tree for every patch's two votes
-    build_concurrently([(hull, "side"), (wall, "tree")])
-    inside = hull.inside(inner.vertices)
+    inside = Surface(shell_hull, closed=True).inside(inner.vertices)
     if inside.mean() < 0.9:
         raise BadInputError(
             f"inner I is not inside the shell S: {100 * (1 - inside.mean()):.0f}% of its vertices lie outside "
@@ -238,6 +223,7 @@ def orient_inner_patches(
     labels = trimesh.graph.connected_component_labels(inner.face_adjacency, node_count=len(inner.faces))
     faces = np.asarray(inner.faces).copy()
     step = 1e-3 * float(np.linalg.norm(shell_hull.extents))
+    wall = Surface(wall_surface, closed=False)  # one tree for every patch's two votes
     flipped_patches = 0
     for label in np.unique(labels):
         sel = np.nonzero(labels == label)[0]

@@ -79,7 +79,10 @@ def build_concurrently(parts) -> None:
 
     ``parts``: ``(surface, "tree" | "side")`` pairs, each distinct (a closed surface's
     ``"side"`` is its inside test). CGAL builds each one sequentially, with the GIL
-    released, so independent builds share the cores; the trees are the same.
+    released, so independent builds share the cores; the trees are the same. Meant for
+    trees kept for the whole run: what a worker thread allocates stays in its malloc
+    arena once freed, out of the main thread's reach (a short-lived tree built here
+    raised the peak memory of a 475k-face run by ~180 MB).
     """
     import os
     from concurrent.futures import ThreadPoolExecutor

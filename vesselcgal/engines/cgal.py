@@ -27,7 +27,7 @@ import trimesh
 from ..blocks import BlockCentreDistance, BlockLattice
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
-from ..surface import build_concurrently, default_threads, mesh_arrays, native
+from ..surface import Surface, build_concurrently, default_threads, mesh_arrays, native
 from ..stages.connect import Connected, CorefinedVessel, corefine, subtract_cavity
 from ..stages.constraints import BandConstraints
 from ..stages.distance import EXACT_BAND_CELLS, BandDistance
@@ -63,13 +63,13 @@ class CgalEngine:
         self.lattice = lat = BlockLattice(grid)
         h = self.h = grid.spacing
         self.margin = EXACT_BAND_CELLS * h
-        # Every tree the stages below query, built once and side by side (each CGAL build is sequential).
-        trees = [(hull.surface("distance_surface"), "tree"), (hull.surface("exterior_hull"), "tree"),
-                 (hull.surface("exterior_hull"), "side"), (hull.surface("opening_caps"), "tree"),
-                 (hull.surface("shell_hull"), "side"), (inputs.surface("shell"), "tree")]
-        if inputs.inner is not None:
-            trees.append((inputs.surface("inner"), "tree"))
-        build_concurrently(trees)
+        # The trees the stages below query for the whole run, built once and side by side (each CGAL
+        # build is sequential). Not S's tree and its hull's inside test, which serve the mouth's set-up
+        # only: memory freed by a worker thread stays with its malloc arena, out of the main thread's reach.
+        inner = Surface(inputs.inner, closed=False) if inputs.inner is not None else None
+        build_concurrently([(hull.surface("distance_surface"), "tree"), (hull.surface("exterior_hull"), "tree"),
+                            (hull.surface("exterior_hull"), "side"), (hull.surface("opening_caps"), "tree")]
+                           + ([(inner, "tree")] if inner is not None else []))
         self.distance_surface = hull.surface("distance_surface")
         self.band = BandDistance(lat, self.distance_surface.tree, headroom=0.5 * h, threads=default_threads())
         #: D_E at block centres, exact near the offset of the k asked (see _exact_bounds).
@@ -99,7 +99,7 @@ class CgalEngine:
         self.constraints = None
         if inputs.inner is not None:
             self.constraints = BandConstraints(inputs.inner, lat, self.distance_surface, self.margin, self.mouth.proxy,
-                                               surface=inputs.surface("inner"))
+                                               surface=inner)
         self._tick("constraints_setup", t)
         self._connect_method = "cgal-corefinement"
         #: (k, exact) -> (blocks, node values, constant per block, their band slots).

@@ -22,7 +22,7 @@ import trimesh
 
 from ..blocks import BLOCK, EVEN_MASK, NEAREST_EVEN, NEAREST_EVEN_CELLS, NODES, BlockCentreDistance, BlockLattice, grown
 from ..grid import Grid
-from ..surface import Surface, build_concurrently, default_threads, mesh_arrays, native
+from ..surface import Surface, default_threads, mesh_arrays, native
 from ..topology import boundary_edges
 from ..volume import signed_volume
 from .distance import BandDistance, voxel_distance
@@ -310,8 +310,6 @@ class BandConstraints:
         for offsets in (self.normals * k, self.normals * -self.out_depth(k)[:, None]):
             sv, sf = native().extrude(v, f, np.ascontiguousarray(offsets, dtype=np.float64))
             solids.append(Surface(trimesh.Trimesh(sv, sf, process=False), closed=True))
-        # Both solids' signed distances are asked (apply): their four trees side by side.
-        build_concurrently([(s, what) for s in solids for what in ("tree", "side")])
         return solids[0], solids[1]
 
     def apply(self, k: float, blocks: np.ndarray, row_of_block: np.ndarray, slots: np.ndarray, g: np.ndarray,

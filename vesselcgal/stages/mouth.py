@@ -156,8 +156,8 @@ class BandMouth:
         start = np.array([b.start for b in box])
         normals, centroids = opening_cap_frames(inputs)
         reach = CHIMNEY_CELLS * h
-        shell = inputs.surface("shell")
-        shell_hull = hull.surface("shell_hull")
+        shell = Surface(inputs.shell, closed=False)
+        shell_hull = Surface(hull.shell_hull, closed=True)
         if len(centroids) == 1:
             # One cap lies in a slab about its plane: the distance to the slab bounds
             # the distance to the cap from below, so far layers need no query; nor do
