@@ -13,7 +13,7 @@ import trimesh
 
 from ._native_loader import default_threads, load_native
 
-__all__ = ["Surface", "default_threads", "exact_distance", "mesh_arrays", "native"]
+__all__ = ["Surface", "build_concurrently", "default_threads", "exact_distance", "mesh_arrays", "native"]
 
 
 def native():
@@ -29,6 +29,9 @@ def mesh_arrays(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
 class Surface:
     """A mesh with its CGAL distance tree, and its inside test when it is closed.
 
+    Each is built on first use, once: a hull asked only whether points are inside
+    never pays for a distance tree (a second AABB tree plus its search tree).
+
     Parameters
     ----------
     mesh : trimesh.Trimesh
@@ -38,11 +41,24 @@ class Surface:
     """
 
     def __init__(self, mesh: trimesh.Trimesh, closed: bool):
-        n = native()
         self.mesh = mesh
-        v, f = mesh_arrays(mesh)
-        self.tree = n.DistanceTree(v, f)
-        self.side = n.InsideTest(v, f) if closed else None
+        self.closed = bool(closed)
+        self._tree = None
+        self._side = None
+
+    @property
+    def tree(self):
+        """The native ``DistanceTree`` (AABB tree of the faces), built on first use."""
+        if self._tree is None:
+            self._tree = native().DistanceTree(*mesh_arrays(self.mesh))
+        return self._tree
+
+    @property
+    def side(self):
+        """The native ``InsideTest`` (``Side_of_triangle_mesh``), built on first use; None if not closed."""
+        if self._side is None and self.closed:
+            self._side = native().InsideTest(*mesh_arrays(self.mesh))
+        return self._side
 
     def distances(self, points: np.ndarray) -> np.ndarray:
         """Exact unsigned distance (n,) of each point (n, 3) to the surface."""
@@ -56,6 +72,32 @@ class Surface:
         """Signed distance (n,) to the closed solid, negative inside."""
         d = self.distances(points)
         return np.where(self.inside(points), -d, d)
+
+
+def build_concurrently(parts) -> None:
+    """Build the trees of several surfaces at once, on the native core's threads.
+
+    ``parts``: ``(surface, "tree" | "side")`` pairs, each distinct (a closed surface's
+    ``"side"`` is its inside test). CGAL builds each one sequentially, with the GIL
+    released, so independent builds share the cores; the trees are the same. Meant for
+    trees kept for the whole run: what a worker thread allocates stays in its malloc
+    arena once freed, out of the main thread's reach (a short-lived tree built here
+    raised the peak memory of a 475k-face run by ~180 MB).
+    """
+    import os
+    from concurrent.futures import ThreadPoolExecutor
+
+    parts = [(s, what) for s, what in parts if getattr(s, "_" + what) is None and (what == "tree" or s.closed)]
+    workers = min(len(parts), default_threads() or os.cpu_count() or 1)
+    if workers <= 1:
+        for s, what in parts:
+            getattr(s, what)
+        return
+    # Largest first, so that the last one to start is a small one.
+    parts.sort(key=lambda p: -len(p[0].mesh.faces))
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        for future in [pool.submit(getattr, s, what) for s, what in parts]:
+            future.result()
 
 
 def exact_distance(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, *, threads: int | None = None) -> np.ndarray:

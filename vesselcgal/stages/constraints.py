@@ -241,16 +241,19 @@ class BandConstraints:
         Half-width of the exact band (mm).
     proxy : (n, 3) float
         The mouth's chimney proxies, which the constraints also reach.
+    surface : Surface, optional
+        I's own (open) surface, when the caller already holds its tree.
     """
 
     def __init__(self, inner: trimesh.Trimesh, lattice: BlockLattice, distance_surface: Surface, margin: float,
-                 proxy: np.ndarray):
+                 proxy: np.ndarray, surface: Surface | None = None):
         self.inner, self.lattice, self.margin, self.h = inner, lattice, margin, lattice.h
         self.normals = inner_patch_normals(inner)
         self._arrays = mesh_arrays(inner)
         # Exact local wall thickness at I.
         self.wall = distance_surface.distances(inner.vertices)
-        self.field = InnerPatchField(lattice, Surface(inner, closed=False), self.normals, self.wall, margin)
+        surface = Surface(inner, closed=False) if surface is None else surface
+        self.field = InnerPatchField(lattice, surface, self.normals, self.wall, margin)
         #: Distance to I at block centres, exact within reach of the k asked (see exact_bounds).
         self.block_d = BlockCentreDistance(lattice, self.field.surface.distances)
         # A lower bound of each chimney proxy's distance to I, from its block's centre.
