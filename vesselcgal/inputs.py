@@ -214,6 +214,15 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
     return VesselInputs(shell, inner, exterior, tuple(shell_loops), tuple(ext_loops), tuple(opening), cleaning=tuple(cleaning))
 
 
+#: Most vertices / faces of I (per patch) that the inside test and the orientation vote query.
+VOTE_SAMPLES = 20000
+
+
+def _spread(n: int, most: int = VOTE_SAMPLES) -> np.ndarray:
+    """Indices of at most ``most`` of ``n`` items, evenly spread (all of them when n <= most)."""
+    return np.arange(n) if n <= most else np.linspace(0, n - 1, most).astype(np.int64)
+
+
 def orient_inner_patches(
     inner: trimesh.Trimesh, wall_surface: trimesh.Trimesh, shell_hull: trimesh.Trimesh, cleaning: list[str]
 ) -> trimesh.Trimesh:
@@ -231,7 +240,9 @@ def orient_inner_patches(
     """
     from .surface import Surface
 
-    inside = Surface(shell_hull, closed=True).inside(inner.vertices)
+    # Evenly spread samples decide both tests as well as every vertex and face would,
+    # at a fixed cost on a dense scan's I (light inputs are sampled whole).
+    inside = Surface(shell_hull, closed=True).inside(inner.vertices[_spread(len(inner.vertices))])
     if inside.mean() < 0.9:
         raise BadInputError(
             f"inner I is not inside the shell S: {100 * (1 - inside.mean()):.0f}% of its vertices lie outside "
@@ -247,11 +258,12 @@ def orient_inner_patches(
         patch = trimesh.Trimesh(inner.vertices, faces[sel], process=False)
         trimesh.repair.fix_winding(patch)
         faces[sel] = patch.faces
-        c = patch.triangles_center
-        n = patch.face_normals
+        votes = _spread(len(sel))
+        c = patch.triangles_center[votes]
+        n = patch.face_normals[votes]
         d0 = wall.distances(c)
         d1 = wall.distances(c + step * n)
-        vote = float(np.sum(np.sign(d1 - d0) * patch.area_faces))
+        vote = float(np.sum(np.sign(d1 - d0) * patch.area_faces[votes]))
         if vote < 0:
             faces[sel] = faces[sel][:, ::-1]
             flipped_patches += 1
