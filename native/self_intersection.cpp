@@ -6,6 +6,9 @@
 #include <cmath>
 #include <array>
 #include <cstring>
+#include <exception>
+#include <limits>
+#include <thread>
 #include <stdexcept>
 #include <string>
 
@@ -171,7 +174,6 @@ class PairTester {
     buffer_.emplace_back(std::min(f, g), std::max(f, g));
     if (buffer_.size() >= kBuffer) flush();
   }
-  void add_hit(std::int64_t f, std::int64_t g) { hits_.emplace_back(f, g); }
   void flush() {
     const std::int64_t n = static_cast<std::int64_t>(buffer_.size());
     const int n_threads = std::max(1, std::min<int>(resolve_threads(threads_), static_cast<int>(n / 4096 + 1)));
@@ -189,12 +191,7 @@ class PairTester {
     buffer_.clear();
     if (limit_ > 0 && static_cast<std::int64_t>(hits_.size()) >= limit_) throw StopCollecting{};
   }
-  Pairs result() {
-    std::sort(hits_.begin(), hits_.end());
-    hits_.erase(std::unique(hits_.begin(), hits_.end()), hits_.end());
-    if (limit_ > 0 && static_cast<std::int64_t>(hits_.size()) > limit_) hits_.resize(static_cast<std::size_t>(limit_));
-    return std::move(hits_);
-  }
+  Pairs take() { return std::move(hits_); }
 
  private:
   static constexpr std::size_t kBuffer = std::size_t(1) << 20;
@@ -221,14 +218,14 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
       throw std::invalid_argument("vertex " + std::to_string(i) + " is not finite");
     P.emplace_back(p[0], p[1], p[2]);
   }
-  PairTester tester(P, tris, limit, threads);
+  Pairs degenerate;
   std::vector<Box> marked, others;
   for (std::int64_t f = 0; f < tris.n; ++f) {
     const std::int64_t* t = tris.data + 3 * f;
     const Point &p = P[t[0]], &q = P[t[1]], &r = P[t[2]];
     const bool is_tested = tested.empty() || tested[static_cast<std::size_t>(f)];
     if (CGAL::collinear(p, q, r)) {
-      if (is_tested) tester.add_hit(f, f);  // as PMP: a degenerate face gets no box
+      if (is_tested) degenerate.emplace_back(f, f);  // as PMP: a degenerate face gets no box
       continue;
     }
     (is_tested ? marked : others).emplace_back(p.bbox() + q.bbox() + r.bbox(), f);
@@ -238,15 +235,93 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
   b.reserve(others.size());
   for (const Box& x : marked) a.push_back(&x);
   for (const Box& x : others) b.push_back(&x);
-  auto report = [&](const Box* x, const Box* y) { tester.add(x->info(), y->info()); };
+
   const std::ptrdiff_t cutoff = 2000;  // PMP's
-  try {
-    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(a.begin(), a.end(), report, cutoff);
-    if (!b.empty()) CGAL::box_intersection_d<CGAL::Sequential_tag>(a.begin(), a.end(), b.begin(), b.end(), report, cutoff);
-    tester.flush();
-  } catch (const StopCollecting&) {
+  // Box pairs of one sequence, or of two, tested by a PairTester of their own.
+  auto pairs_within = [&](std::vector<const Box*>& boxes, int test_threads) {
+    PairTester tester(P, tris, limit, test_threads);
+    auto report = [&](const Box* x, const Box* y) { tester.add(x->info(), y->info()); };
+    try {
+      CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), report, cutoff);
+      tester.flush();
+    } catch (const StopCollecting&) {
+    }
+    return tester.take();
+  };
+  auto pairs_between = [&](std::vector<const Box*>& x, std::vector<const Box*>& y, int test_threads) {
+    PairTester tester(P, tris, limit, test_threads);
+    auto report = [&](const Box* u, const Box* v) { tester.add(u->info(), v->info()); };
+    try {
+      if (!x.empty() && !y.empty())
+        CGAL::box_intersection_d<CGAL::Sequential_tag>(x.begin(), x.end(), y.begin(), y.end(), report, cutoff);
+      tester.flush();
+    } catch (const StopCollecting&) {
+    }
+    return tester.take();
+  };
+
+  std::vector<Pairs> found{degenerate};
+  // A large sequence is split at the median of its boxes' centres in x: the two halves
+  // are intersected on two threads (the box intersection itself is sequential), then the
+  // boxes reaching across the median against each other. The rule does not depend on the
+  // thread count, so neither do the pairs found.
+  constexpr std::size_t kSplitFrom = 50000;
+  std::vector<const Box*> lo, hi;
+  if (a.size() >= kSplitFrom) {
+    std::vector<double> centre(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) centre[i] = a[i]->min_coord(0) + a[i]->max_coord(0);
+    std::vector<double> order = centre;
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(order.size() / 2), order.end());
+    const double median = order[order.size() / 2];
+    for (std::size_t i = 0; i < a.size(); ++i) (centre[i] < median ? lo : hi).push_back(a[i]);
   }
-  return tester.result();
+  if (!lo.empty() && !hi.empty()) {
+    double hi_min = std::numeric_limits<double>::infinity(), lo_max = -hi_min;
+    for (const Box* x : hi) hi_min = std::min(hi_min, x->min_coord(0));
+    for (const Box* x : lo) lo_max = std::max(lo_max, x->max_coord(0));
+    std::vector<const Box*> lo_edge, hi_edge;
+    for (const Box* x : lo)
+      if (x->max_coord(0) >= hi_min) lo_edge.push_back(x);
+    for (const Box* x : hi)
+      if (x->min_coord(0) <= lo_max) hi_edge.push_back(x);
+    Pairs lo_pairs;
+    std::exception_ptr lo_error;
+    auto lo_work = [&]() {
+      try {
+        lo_pairs = pairs_within(lo, 1);
+      } catch (...) {
+        lo_error = std::current_exception();
+      }
+    };
+    if (resolve_threads(threads) >= 2) {
+      std::thread worker(lo_work);
+      Pairs hi_pairs;
+      try {
+        hi_pairs = pairs_within(hi, 1);
+      } catch (...) {
+        worker.join();
+        throw;
+      }
+      worker.join();
+      found.push_back(std::move(hi_pairs));
+    } else {
+      lo_work();
+      found.push_back(pairs_within(hi, 1));
+    }
+    if (lo_error) std::rethrow_exception(lo_error);
+    found.push_back(std::move(lo_pairs));
+    found.push_back(pairs_between(lo_edge, hi_edge, threads));
+  } else {
+    found.push_back(pairs_within(a, threads));
+  }
+  if (!b.empty()) found.push_back(pairs_between(a, b, threads));
+
+  Pairs hits;
+  for (auto& part : found) hits.insert(hits.end(), part.begin(), part.end());
+  std::sort(hits.begin(), hits.end());
+  hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+  if (limit > 0 && static_cast<std::int64_t>(hits.size()) > limit) hits.resize(static_cast<std::size_t>(limit));
+  return hits;
 }
 
 namespace {

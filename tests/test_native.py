@@ -177,3 +177,16 @@ def test_self_intersections_of_a_crumpled_sphere_match_pmp():
     s = trimesh.creation.icosphere(4, 10.0)
     v = s.vertices + np.random.default_rng(3).normal(scale=0.6, size=s.vertices.shape)
     assert len(native.self_intersections(np.asarray(v), np.asarray(s.faces, np.int64), 0, 2)) == 6003
+
+
+def test_self_intersections_of_a_large_crumpled_sphere_match_pmp_on_any_thread_count():
+    """82k faces: the spatially split box intersection finds PMP's 12752 pairs, the same on one and two threads."""
+    import trimesh
+
+    s = trimesh.creation.icosphere(6, 10.0)
+    v = np.asarray(s.vertices + np.random.default_rng(5).normal(scale=0.08, size=s.vertices.shape))
+    f = np.asarray(s.faces, np.int64)
+    two = native.self_intersections(v, f, 0, 2)
+    assert len(two) == 12752
+    assert two.tolist() == native.self_intersections(v, f, 0, 1).tolist()
+    assert native.self_intersections(v, f, 1000, 2).tolist() == native.self_intersections(v, f, 1000, 1).tolist()
