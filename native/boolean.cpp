@@ -98,28 +98,16 @@ Point centroid(const Mesh& m, Mesh::Face_index f) {
   return Point(s[0] / 3, s[1] / 3, s[2] / 3);
 }
 
-std::array<std::uint64_t, 3> bits_of(const Point& p) {
-  std::array<std::uint64_t, 3> out{};
-  const double c[3] = {p.x() == 0.0 ? 0.0 : p.x(), p.y() == 0.0 ? 0.0 : p.y(), p.z() == 0.0 ? 0.0 : p.z()};
-  std::memcpy(out.data(), c, sizeof c);
-  return out;
-}
-
-struct BitsHash {
-  std::size_t operator()(const std::array<std::uint64_t, 3>& t) const {
-    std::uint64_t h = t[0] * 0x9E3779B97F4A7C15ull;
-    h ^= t[1] + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2);
-    h ^= t[2] + 0x85EBCA77C2B2AE63ull + (h << 6) + (h >> 2);
-    return static_cast<std::size_t>(h);
-  }
+struct CoordinateHash {
+  std::size_t operator()(const std::array<std::uint64_t, 3>& t) const { return static_cast<std::size_t>(hash3(t)); }
 };
 
 // A minus B corefined only where B's faces come near A (two rings of faces
 // around them): the rest of A is copied as it is, each of its vertex-connected
 // parts kept or dropped whole by an inside test of B. False when a test is
 // degenerate; the caller then corefines whole meshes.
-bool local_difference(PointsView a_pts, TrianglesView a_tris, Mesh& b, PlainMesh& out) {
-  std::vector<char> in_patch = faces_near(a_pts, a_tris, b);
+bool local_difference(PointsView a_pts, TrianglesView a_tris, const Mesh& b_original, PlainMesh& out) {
+  std::vector<char> in_patch = faces_near(a_pts, a_tris, b_original);
   if (std::find(in_patch.begin(), in_patch.end(), 1) == in_patch.end()) return false;
   for (int ring = 0; ring < 2; ++ring) {
     std::vector<char> marked(static_cast<std::size_t>(a_pts.n), 0);
@@ -149,7 +137,7 @@ bool local_difference(PointsView a_pts, TrianglesView a_tris, Mesh& b, PlainMesh
     if (patch.add_face(vs[0], vs[1], vs[2]) == Mesh::null_face()) return false;
   }
   const std::size_t n_patch_original = patch.number_of_vertices();
-  const Mesh b_original = b;
+  Mesh b = b_original;  // corefined in place; the original answers the inside tests
   auto patch_ecm = patch.add_property_map<Mesh::Edge_index, bool>("e:constrained", false).first;
   auto b_ecm = b.add_property_map<Mesh::Edge_index, bool>("e:constrained", false).first;
   PMP::corefine(patch, b, CGAL::parameters::edge_is_constrained_map(patch_ecm),
@@ -223,9 +211,10 @@ bool local_difference(PointsView a_pts, TrianglesView a_tris, Mesh& b, PlainMesh
   out.points.assign(static_cast<std::size_t>(a_pts.n), {});
   for (std::int64_t i = 0; i < a_pts.n; ++i)
     out.points[static_cast<std::size_t>(i)] = {a_pts.data[3 * i], a_pts.data[3 * i + 1], a_pts.data[3 * i + 2]};
-  std::unordered_map<std::array<std::uint64_t, 3>, std::int64_t, BitsHash> new_point;
+  std::unordered_map<std::array<std::uint64_t, 3>, std::int64_t, CoordinateHash> new_point;
   auto index_of_new = [&](const Point& p) {
-    auto it = new_point.emplace(bits_of(p), static_cast<std::int64_t>(out.points.size()));
+    const double xyz[3] = {p.x(), p.y(), p.z()};
+    auto it = new_point.emplace(coordinate_bits(xyz), static_cast<std::int64_t>(out.points.size()));
     if (it.second) out.points.push_back({p.x(), p.y(), p.z()});
     return it.first->second;
   };
@@ -277,10 +266,9 @@ PlainMesh mesh_difference(PointsView a_pts, TrianglesView a_tris, PointsView b_p
   if (!self_intersecting_pairs(b_pts, b_tris, {}, 1, 0).empty())
     throw std::invalid_argument("second operand of the difference self-intersects");
   PlainMesh out;
-  Mesh b_copy = b;
   // Whole meshes are cheap below a scan's density (and keep the light outputs' face order).
   constexpr std::int64_t kLocalFromFaces = 100000;
-  if (local && a_tris.n >= kLocalFromFaces && local_difference(a_pts, a_tris, b_copy, out)) return out;
+  if (local && a_tris.n >= kLocalFromFaces && local_difference(a_pts, a_tris, b, out)) return out;
   return full_difference(a_pts, a_tris, b);
 }
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <exception>
 #include <thread>
 #include <vector>
@@ -66,6 +67,29 @@ void parallel_for(std::int64_t n, int threads, std::int64_t grain, Body body) {
   for (auto& th : pool) th.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+// Exact-coordinate keys, for welding and matching points by position.
+inline std::uint64_t mix(std::uint64_t h) {
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  return h ^ (h >> 33);
+}
+
+// Coordinates as bit patterns, -0.0 read as 0.0 (the same point).
+inline std::array<std::uint64_t, 3> coordinate_bits(const double* p) {
+  std::array<std::uint64_t, 3> out{};
+  for (int c = 0; c < 3; ++c) {
+    const double x = p[c] == 0.0 ? 0.0 : p[c];
+    std::memcpy(&out[static_cast<std::size_t>(c)], &x, sizeof x);
+  }
+  return out;
+}
+
+inline std::uint64_t hash3(const std::array<std::uint64_t, 3>& t) {
+  return mix(t[0] ^ mix(t[1] ^ mix(t[2] + 0x9E3779B97F4A7C15ull)));
 }
 
 // Coordinates of block `id` (a flat C-order index) in a lattice of shape[0] x shape[1] x shape[2] blocks.

@@ -6,9 +6,7 @@
 #include <cmath>
 #include <array>
 #include <cstring>
-#include <exception>
 #include <limits>
-#include <thread>
 #include <stdexcept>
 #include <string>
 
@@ -237,27 +235,26 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
   for (const Box& x : others) b.push_back(&x);
 
   const std::ptrdiff_t cutoff = 2000;  // PMP's
-  // Box pairs of one sequence, or of two, tested by a PairTester of their own.
-  auto pairs_within = [&](std::vector<const Box*>& boxes, int test_threads) {
+  // The box pairs one intersection reports, tested by a PairTester of their own.
+  auto tested_pairs = [&](int test_threads, auto intersect) {
     PairTester tester(P, tris, limit, test_threads);
-    auto report = [&](const Box* x, const Box* y) { tester.add(x->info(), y->info()); };
     try {
-      CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), report, cutoff);
+      intersect([&](const Box* x, const Box* y) { tester.add(x->info(), y->info()); });
       tester.flush();
     } catch (const StopCollecting&) {
     }
     return tester.take();
   };
+  auto pairs_within = [&](std::vector<const Box*>& boxes, int test_threads) {
+    return tested_pairs(test_threads, [&](auto report) {
+      CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), report, cutoff);
+    });
+  };
   auto pairs_between = [&](std::vector<const Box*>& x, std::vector<const Box*>& y, int test_threads) {
-    PairTester tester(P, tris, limit, test_threads);
-    auto report = [&](const Box* u, const Box* v) { tester.add(u->info(), v->info()); };
-    try {
+    return tested_pairs(test_threads, [&](auto report) {
       if (!x.empty() && !y.empty())
         CGAL::box_intersection_d<CGAL::Sequential_tag>(x.begin(), x.end(), y.begin(), y.end(), report, cutoff);
-      tester.flush();
-    } catch (const StopCollecting&) {
-    }
-    return tester.take();
+    });
   };
 
   std::vector<Pairs> found{degenerate};
@@ -284,32 +281,14 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
       if (x->max_coord(0) >= hi_min) lo_edge.push_back(x);
     for (const Box* x : hi)
       if (x->min_coord(0) <= lo_max) hi_edge.push_back(x);
-    Pairs lo_pairs;
-    std::exception_ptr lo_error;
-    auto lo_work = [&]() {
-      try {
-        lo_pairs = pairs_within(lo, 1);
-      } catch (...) {
-        lo_error = std::current_exception();
-      }
-    };
-    if (resolve_threads(threads) >= 2) {
-      std::thread worker(lo_work);
-      Pairs hi_pairs;
-      try {
-        hi_pairs = pairs_within(hi, 1);
-      } catch (...) {
-        worker.join();
-        throw;
-      }
-      worker.join();
-      found.push_back(std::move(hi_pairs));
-    } else {
-      lo_work();
-      found.push_back(pairs_within(hi, 1));
-    }
-    if (lo_error) std::rethrow_exception(lo_error);
-    found.push_back(std::move(lo_pairs));
+    // One half per thread (both on one when only one is asked for).
+    Pairs halves[2];
+    std::vector<const Box*>* half_boxes[2] = {&lo, &hi};
+    parallel_for(2, threads, 1, [&](std::int64_t h0, std::int64_t h1) {
+      for (std::int64_t h = h0; h < h1; ++h) halves[h] = pairs_within(*half_boxes[h], 1);
+    });
+    found.push_back(std::move(halves[0]));
+    found.push_back(std::move(halves[1]));
     found.push_back(pairs_between(lo_edge, hi_edge, threads));
   } else {
     found.push_back(pairs_within(a, threads));
@@ -353,28 +332,6 @@ class IndexTable {
   std::vector<std::int64_t> slots_;
   std::size_t mask_ = 0;
 };
-
-std::uint64_t mix(std::uint64_t h) {
-  h ^= h >> 33;
-  h *= 0xff51afd7ed558ccdull;
-  h ^= h >> 33;
-  h *= 0xc4ceb9fe1a85ec53ull;
-  return h ^ (h >> 33);
-}
-
-// Coordinates as bit patterns, -0.0 read as 0.0 (the same point).
-std::array<std::uint64_t, 3> coordinate_bits(const double* p) {
-  std::array<std::uint64_t, 3> out{};
-  for (int c = 0; c < 3; ++c) {
-    const double x = p[c] == 0.0 ? 0.0 : p[c];
-    std::memcpy(&out[static_cast<std::size_t>(c)], &x, sizeof x);
-  }
-  return out;
-}
-
-std::uint64_t hash3(const std::array<std::uint64_t, 3>& t) {
-  return mix(t[0] ^ mix(t[1] ^ mix(t[2] + 0x9E3779B97F4A7C15ull)));
-}
 
 std::array<std::uint64_t, 3> sorted3(std::int64_t a, std::int64_t b, std::int64_t c) {
   std::array<std::uint64_t, 3> t{static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b),
