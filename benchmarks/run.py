@@ -100,6 +100,9 @@ def _child(argv: list[str]) -> None:
 
     import vesselcgal
     from vesselcgal.io import write_json, write_mesh
+    from vesselcgal.memory import keep_freed_memory
+
+    keep_freed_memory()  # as the command line does
 
     shell, inner, exterior = (trimesh.load(p, process=False) if p else None for p in (paths + ["", "", ""])[:3])
     res = vesselcgal.reconstruct(shell, inner, exterior, target_volume_cm3=float(target), resolution=int(resolution), engine=engine)

@@ -7,6 +7,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).parent))
 SCANS = ROOT / "data" / "scans"
 
+from vesselcgal.memory import keep_freed_memory  # noqa: E402
+
+keep_freed_memory()  # the command line's memory policy, for the in-process tests too
+
 
 @pytest.fixture(scope="session")
 def scans_dir() -> Path:

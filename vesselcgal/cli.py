@@ -57,8 +57,14 @@ def _join_signed_axis(argv: list[str]) -> list[str]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``vesselcgal`` command; returns the exit status."""
+    from .memory import keep_freed_memory
+
     argv = _join_signed_axis(list(sys.argv[1:] if argv is None else argv))
     args = build_parser().parse_args(argv)
+    # One process, one job: freed memory is better kept for the next stage than handed back (see memory.py).
+    # Not in the batch's Dask workers, whose memory limit reads the resident size.
+    if args.command != "batch":
+        keep_freed_memory()
     try:
         return int(args.run(args))
     except BadInputError as exc:
