@@ -34,6 +34,11 @@ def light_and_dense():
 def test_split_inputs_give_the_light_vessel(light_and_dense):
     light, dense = light_and_dense[0].report, light_and_dense[1].report
     assert light["valid"] and dense["valid"] and light["converged"] and dense["converged"]
+    # The dense fields measured proxies of E's and S's hulls; the light ones the surfaces themselves.
+    assert "field_proxies" not in light
+    faces = dense["field_proxies"]["faces"]
+    assert {"distance_surface", "exterior_hull"} <= set(faces)
+    assert all(proxy < 0.5 * exact for exact, proxy in faces.values())
     assert dense["k_mm"] == pytest.approx(light["k_mm"], rel=5e-4)
     assert dense["capacity_ml"] == pytest.approx(light["capacity_ml"], rel=5e-4)
     for a, b in zip(light["capacity"]["levels"], dense["capacity"]["levels"]):

@@ -87,8 +87,14 @@ class CappedSurfaces:
     opening_caps: trimesh.Trimesh
     distance_surface: trimesh.Trimesh
     fan_hull_mm3: tuple
+    #: Per face of ``shell_hull`` / ``exterior_hull``: 0 for S's / E's own faces, 1 for the cap of a
+    #: hole left by a removed solid part, 2 for an opening's cap (what the field proxies keep apart).
+    shell_hull_groups: np.ndarray = None
+    exterior_hull_groups: np.ndarray = None
     #: One :class:`vesselcgal.surface.Surface` per mesh above, built on first use (see :meth:`surface`).
     _surfaces: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    #: Field proxies by (surface, tolerance), and the spacing they were last asked for (see :meth:`field_surface`).
+    _proxies: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def surface(self, name: str):
         """The :class:`~vesselcgal.surface.Surface` of one of these meshes, shared by every stage and check.
@@ -105,9 +111,79 @@ class CappedSurfaces:
             self._surfaces[name] = Surface(getattr(self, name), closed=_SURFACE_CLOSED[name])
         return self._surfaces[name]
 
+    def field_surface(self, name: str, spacing: float | None = None):
+        """The :class:`~vesselcgal.surface.Surface` the fields measure on a grid of ``spacing``.
+
+        :meth:`field_proxy` where the surface is dense, else the exact :meth:`surface`.
+        ``name``: ``"exterior_hull"``, ``"distance_surface"`` or ``"shell_hull"``.
+        """
+        proxy = self.field_proxy(name, spacing)
+        return proxy if proxy is not None else self.surface(name)
+
+    def field_proxy(self, name: str, spacing: float | None = None):
+        """The proxy :class:`~vesselcgal.surface.Surface` of a dense surface, or None (measure it exactly).
+
+        ``name``: ``"exterior_hull"``, ``"distance_surface"``, ``"shell_hull"`` or
+        ``"shell"`` (S itself, open). The proxy is the capped surface simplified
+        within ``PROXY_TOLERANCE_CELLS * spacing`` (see :mod:`vesselcgal.proxy`),
+        made once and shared by every stage; None for a surface too light to
+        pay for one or that hardly simplifies. ``spacing=None``: the spacing the
+        fields asked for last (None if they did not).
+        """
+        from .proxy import PROXY_MAX_FRACTION, PROXY_TOLERANCE_CELLS, simplified_groups, sub_mesh, worth_a_proxy
+        from .surface import Surface
+
+        if name not in _PROXY_SOURCE:
+            raise KeyError(f"no field surface named {name!r}; one of {sorted(_PROXY_SOURCE)}")
+        spacing = self._proxies.get("spacing") if spacing is None else float(spacing)
+        source, kept_groups = _PROXY_SOURCE[name]
+        if source == "shell_hull" and self._same_hulls():
+            source = "exterior_hull"  # E is S: one proxy serves both
+        mesh, groups = getattr(self, source), getattr(self, source + "_groups")
+        if spacing is None or groups is None or not worth_a_proxy(mesh):
+            return None
+        self._proxies["spacing"] = spacing
+        tolerance = PROXY_TOLERANCE_CELLS * spacing
+        if ("made", source, tolerance) not in self._proxies:
+            made = simplified_groups(mesh, groups, tolerance)
+            if made is not None and len(made[0].faces) > PROXY_MAX_FRACTION * len(mesh.faces):
+                made = None  # hardly simpler (a rough scan): the exact surface costs no more
+            self._proxies[("made", source, tolerance)] = made
+        made = self._proxies[("made", source, tolerance)]
+        if made is None:
+            return None
+        if ("surface", name, tolerance) not in self._proxies:
+            proxy, proxy_groups = made
+            part = proxy if kept_groups is None else sub_mesh(proxy, np.isin(proxy_groups, kept_groups))
+            self._proxies[("surface", name, tolerance)] = Surface(part, closed=kept_groups is None)
+        return self._proxies[("surface", name, tolerance)]
+
+    def proxy_report(self) -> dict:
+        """The field proxies made, for the report: their tolerance (mm) and faces against the exact surface's."""
+        made = {key[1]: (key[2], value) for key, value in self._proxies.items()
+                if isinstance(key, tuple) and key[0] == "surface"}
+        if not made:
+            return {}
+        return {"tolerance_mm": max(tol for tol, _ in made.values()),
+                "faces": {name: [int(len(self.shell_hull.faces) if name.startswith("shell") else len(self.exterior_hull.faces)),
+                                 int(len(surface.mesh.faces))] for name, (_, surface) in sorted(made.items())}}
+
+    def _same_hulls(self) -> bool:
+        """Whether the capped shell and the capped exterior are one mesh (E defaults to S)."""
+        if "same" not in self._proxies:
+            a, b = self.shell_hull, self.exterior_hull
+            self._proxies["same"] = (
+                a.faces.shape == b.faces.shape and a.vertices.shape == b.vertices.shape
+                and np.array_equal(self.shell_hull_groups, self.exterior_hull_groups)
+                and np.array_equal(a.faces, b.faces) and np.array_equal(a.vertices, b.vertices))
+        return self._proxies["same"]
+
 
 #: The capped surfaces and whether each bounds a solid.
 _SURFACE_CLOSED = {"shell_hull": True, "exterior_hull": True, "opening_caps": False, "distance_surface": False}
+#: Field surfaces: the capped surface each is simplified from and the face groups it keeps (None: all, closed).
+_PROXY_SOURCE = {"exterior_hull": ("exterior_hull", None), "distance_surface": ("exterior_hull", (0, 1)),
+                 "shell_hull": ("shell_hull", None), "shell": ("shell_hull", (0,))}
 
 
 def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurfaces:
@@ -126,10 +202,14 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
             return fan_hull_volume(mesh)
         return float(signed_volume(capped(mesh, list(loops))[0]))
 
-    shell_hull = capped(inputs.shell, list(inputs.shell_loops), cap_method, caps)[0]
+    shell_hull, shell_owner = capped(inputs.shell, list(inputs.shell_loops), cap_method, caps)
     solid = to_manifold(shell_hull, what="shell S with its openings capped")
-    exterior_hull = capped(inputs.exterior, list(inputs.exterior_loops), cap_method, caps)[0]
+    exterior_hull, exterior_owner = capped(inputs.exterior, list(inputs.exterior_loops), cap_method, caps)
     holes = [l for l, is_open in zip(inputs.exterior_loops, inputs.exterior_opening) if not is_open]
+    opening = np.asarray(inputs.exterior_opening, dtype=bool)
+    shell_groups = np.r_[np.zeros(len(inputs.shell.faces), dtype=np.int8), np.full(len(shell_owner), 2, dtype=np.int8)]
+    exterior_groups = np.r_[np.zeros(len(inputs.exterior.faces), dtype=np.int8),
+                            np.where(opening[exterior_owner], 2, 1).astype(np.int8) if len(exterior_owner) else []]
     fan = fan_volume(inputs.shell, inputs.shell_loops), fan_volume(inputs.exterior, inputs.exterior_loops)
     if cap_method == "fan":
         shell_mm3, exterior_mm3 = fan
@@ -145,6 +225,8 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         opening_caps=cap_faces_mesh(inputs.shell, list(inputs.shell_loops), cap_method, caps),
         distance_surface=capped(inputs.exterior, holes, cap_method, caps)[0],
         fan_hull_mm3=fan,
+        shell_hull_groups=shell_groups,
+        exterior_hull_groups=exterior_groups.astype(np.int8),
     )
 
 

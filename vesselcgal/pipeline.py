@@ -315,8 +315,8 @@ def result_geometry(mesh: trimesh.Trimesh, inputs, hull) -> dict:
     inner_faces = new_vertex[mesh.faces].any(axis=1)
     area = mesh.area_faces
     pts = mesh.vertices[new_vertex]
-    # The engine's tree of D_E's surface (built once, see CappedSurfaces.surface).
-    wall = hull.surface("distance_surface").distances(pts) if len(pts) else np.zeros(0)
+    # The engine's tree of D_E's surface (built once; its proxy where E is dense, see CappedSurfaces.field_surface).
+    wall = hull.field_surface("distance_surface").distances(pts) if len(pts) else np.zeros(0)
     return {
         "surface_area_mm2": float(area.sum()),
         "shell_area_mm2": float(inputs.shell.area),
@@ -505,6 +505,9 @@ def reconstruct(
     )
     report["warnings"] = warnings
     report.update({key: int(n) for key, n in built["counters"].items()})
+    proxies = checked.hull.proxy_report()
+    if proxies:  # dense inputs only: the fields measured simplified surfaces (see vesselcgal.proxy)
+        report["field_proxies"] = proxies
     # Back to the caller's frame and units.
     out = mesh.copy()
     out.vertices = (np.asarray(out.vertices) @ rotation) / scale

@@ -67,17 +67,18 @@ class CgalEngine:
         # build is sequential). Not S's tree and its hull's inside test, which serve the mouth's set-up
         # only: memory freed by a worker thread stays with its malloc arena, out of the main thread's reach.
         inner = Surface(inputs.inner, closed=False) if inputs.inner is not None else None
-        build_concurrently([(hull.surface("distance_surface"), "tree"), (hull.surface("exterior_hull"), "tree"),
-                            (hull.surface("exterior_hull"), "side"), (hull.surface("opening_caps"), "tree")]
+        # Dense surfaces are measured on their proxies, far below a cell off (see vesselcgal.proxy).
+        self.distance_surface = hull.field_surface("distance_surface", h)
+        self.exterior_hull = hull.field_surface("exterior_hull", h)
+        build_concurrently([(self.distance_surface, "tree"), (self.exterior_hull, "tree"),
+                            (self.exterior_hull, "side"), (hull.surface("opening_caps"), "tree")]
                            + ([(inner, "tree")] if inner is not None else []))
-        self.distance_surface = hull.surface("distance_surface")
         self.band = BandDistance(lat, self.distance_surface.tree, headroom=0.5 * h, threads=default_threads())
         #: D_E at block centres, exact near the offset of the k asked (see _exact_bounds).
         self.block_d = BlockCentreDistance(lat, self.distance_surface.distances)
         self._tick("distance_field", t)
 
         t = time.perf_counter()
-        self.exterior_hull = hull.surface("exterior_hull")
         self._hull_arrays = mesh_arrays(hull.shell_hull)
         self.hull_volume = float(hull.shell_solid.volume())
         self.inside = BandInside(lat, self.exterior_hull, hull.surface("opening_caps"), self.band)

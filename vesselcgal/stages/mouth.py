@@ -156,8 +156,9 @@ class BandMouth:
         start = np.array([b.start for b in box])
         normals, centroids = opening_cap_frames(inputs)
         reach = CHIMNEY_CELLS * h
-        shell = Surface(inputs.shell, closed=False)
-        shell_hull = Surface(hull.shell_hull, closed=True)
+        # S's own distance and inside tests, on their proxies where S is dense (see vesselcgal.proxy).
+        shell = hull.field_proxy("shell", h) or Surface(inputs.shell, closed=False)
+        shell_hull = hull.field_proxy("shell_hull", h) or Surface(hull.shell_hull, closed=True)
         if len(centroids) == 1:
             # One cap lies in a slab about its plane: the distance to the slab bounds
             # the distance to the cap from below, so far layers need no query; nor do

@@ -1,0 +1,84 @@
+"""Field proxies of dense surfaces (vesselcgal.proxy): within a hundredth of a cell, S's groups kept apart."""
+
+import numpy as np
+import pytest
+import trimesh
+
+from vesselcgal.data import build_vessel
+from vesselcgal.pipeline import check_inputs
+from vesselcgal.proxy import PROXY_TOLERANCE_CELLS, simplified_groups
+from vesselcgal.surface import exact_distance
+from vesselcgal.topology import boundary_loops
+
+
+def _split(mesh, levels):
+    for _ in range(levels):
+        mesh = mesh.subdivide()
+    return mesh
+
+
+@pytest.fixture(scope="module")
+def dense_hull():
+    v = build_vessel("mug_handle")
+    s, i, e = (_split(m, 1) for m in (v.shell, v.inner, v.exterior))
+    checked = check_inputs(s, i, e, target_volume_cm3=v.info["material_volume_cm3"], resolution=300)
+    return checked.hull, checked.inputs
+
+
+def test_dense_surfaces_get_proxies_far_below_a_cell(dense_hull):
+    hull, inputs = dense_hull
+    h = 0.4
+    tol = PROXY_TOLERANCE_CELLS * h
+    for name, exact in (("exterior_hull", hull.exterior_hull), ("shell_hull", hull.shell_hull)):
+        proxy = hull.field_proxy(name, h)
+        assert proxy is not None, name
+        p = proxy.mesh
+        assert len(p.faces) < 0.5 * len(exact.faces)
+        assert p.is_watertight and p.is_winding_consistent
+        # Its vertices are original ones; every original vertex is within about two tolerances of it.
+        assert exact_distance(exact.vertices, exact.faces, p.vertices).max() == 0.0
+        off = exact_distance(p.vertices, p.faces, exact.vertices)
+        assert off.max() < 2.5 * tol and np.quantile(off, 0.99) < tol, name
+        assert p.volume == pytest.approx(exact.volume, rel=1e-4)
+    # The same proxy object for every stage that asks.
+    assert hull.field_proxy("exterior_hull", h) is hull.field_proxy("exterior_hull", h)
+    assert hull.field_surface("exterior_hull") is hull.field_proxy("exterior_hull", h)
+
+
+def test_distance_surface_proxy_keeps_the_mouth_open(dense_hull):
+    """D_E's surface is E plus the caps of removed parts: its proxy stays open where S's openings are."""
+    hull, inputs = dense_hull
+    h = 0.4
+    ds = hull.field_proxy("distance_surface", h).mesh
+    ds.remove_unreferenced_vertices()
+    loops = boundary_loops(ds)
+    assert len(loops) == len(inputs.shell_loops) == 1
+    rim = np.asarray(inputs.exterior.vertices)[inputs.exterior_loops[0]]
+    # The proxy's rim is a subset of E's rim vertices, and E's rim lies on it.
+    d = exact_distance(hull.exterior_hull.vertices, hull.exterior_hull.faces, ds.vertices[loops[0]])
+    assert d.max() == 0.0
+    from scipy.spatial import cKDTree
+
+    assert cKDTree(rim).query(ds.vertices[loops[0]])[0].max() < 1e-9
+    shell = hull.field_proxy("shell", h).mesh
+    shell.remove_unreferenced_vertices()
+    assert len(boundary_loops(shell)) == 1
+
+
+def test_light_surfaces_are_measured_exactly():
+    v = build_vessel("mug_handle")
+    checked = check_inputs(v.shell, v.inner, v.exterior, target_volume_cm3=v.info["material_volume_cm3"], resolution=300)
+    hull = checked.hull
+    for name in ("exterior_hull", "distance_surface", "shell_hull", "shell"):
+        assert hull.field_proxy(name, 0.4) is None
+    assert hull.field_surface("exterior_hull", 0.4) is hull.surface("exterior_hull")
+
+
+def test_a_rough_surface_that_hardly_simplifies_keeps_its_exact_form():
+    """Noise far above the tolerance: no proxy is worth having (simplify returns nearly every face)."""
+    rng = np.random.default_rng(7)
+    sphere = trimesh.creation.icosphere(6, 40.0)  # 82k faces
+    sphere.vertices += rng.normal(scale=0.05, size=sphere.vertices.shape)
+    proxy, groups = simplified_groups(sphere, np.zeros(len(sphere.faces), np.int64), 0.002)
+    assert len(proxy.faces) > 0.5 * len(sphere.faces)
+    assert set(np.unique(groups)) == {0}

@@ -1,0 +1,73 @@
+"""Field proxies: dense surfaces simplified within a tolerance far below a grid cell.
+
+A scanner-density surface (a million triangles or more, each a fraction of a
+cell) costs the fields its full density in every AABB tree and every query,
+and the grid cannot see the difference. The fields (D_E, B_inner, the mouth)
+therefore measure to a proxy of each capped surface: the same surface
+simplified by manifold3d so that no point of it moves by ``tolerance`` or more
+(its vertices are a subset of the original ones). The output keeps S exact:
+the cavity is subtracted from the exact capped shell.
+
+A surface is proxied only when it has more than :data:`PROXY_MIN_FACES`
+faces and the proxy has at most half as many; lighter inputs are measured
+exactly, as before.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+
+#: Surfaces with fewer faces are measured exactly: a proxy would not pay for its simplification.
+PROXY_MIN_FACES = 60_000
+#: The proxy's tolerance in grid cells, far below what the grid resolves. manifold3d's bound is
+#: approximate: on a 1.6 M-face hull the farthest original vertex lay 2.1 tolerances off the
+#: proxy (99 % within one), so the proxy stays within about 0.01 cell.
+PROXY_TOLERANCE_CELLS = 0.005
+#: A proxy is used only if it has at most this fraction of the faces.
+PROXY_MAX_FRACTION = 0.5
+
+
+def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: float):
+    """A closed mesh simplified within ``tolerance``, each face with its group.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Closed, oriented 2-manifold.
+    groups : (F,) int
+        A small label per face (e.g. surface / hole cap / opening cap). Faces of
+        different groups are never merged: each proxy face lies on faces of its
+        own group.
+    tolerance : float
+        No point of the surface moves by this much or more (mesh units).
+
+    Returns
+    -------
+    (trimesh.Trimesh, (P,) int) or None
+        The proxy and its faces' groups; None when manifold3d rejects the mesh.
+    """
+    import manifold3d
+
+    verts = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
+    tris = np.ascontiguousarray(mesh.faces, dtype=np.uint64)
+    # manifold3d keeps faces of different face ids apart (it treats each id as one
+    # polygon of the solid) and reports the id of every output triangle.
+    solid = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=verts, tri_verts=tris,
+                                                  face_id=np.ascontiguousarray(groups, dtype=np.uint64)))
+    if solid.status() != manifold3d.Error.NoError:
+        return None
+    out = solid.simplify(float(tolerance)).to_mesh64()
+    proxy = trimesh.Trimesh(np.array(out.vert_properties[:, :3], dtype=np.float64),
+                            np.array(out.tri_verts, dtype=np.int64), process=False)
+    return proxy, np.asarray(out.face_id, dtype=np.int64)
+
+
+def worth_a_proxy(mesh: trimesh.Trimesh) -> bool:
+    """Whether ``mesh`` is dense enough for its proxy to pay (see :data:`PROXY_MIN_FACES`)."""
+    return len(mesh.faces) > PROXY_MIN_FACES
+
+
+def sub_mesh(mesh: trimesh.Trimesh, keep: np.ndarray) -> trimesh.Trimesh:
+    """The faces ``keep`` (bool mask) of ``mesh``, its vertex array shared (unreferenced ones stay)."""
+    return trimesh.Trimesh(mesh.vertices, np.asarray(mesh.faces)[keep], process=False)
