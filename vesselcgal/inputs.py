@@ -155,18 +155,37 @@ class CappedSurfaces:
         if ("surface", name, tolerance) not in self._proxies:
             proxy, proxy_groups = made
             part = proxy if kept_groups is None else sub_mesh(proxy, np.isin(proxy_groups, kept_groups))
-            self._proxies[("surface", name, tolerance)] = Surface(part, closed=kept_groups is None)
-        return self._proxies[("surface", name, tolerance)]
+            exact_faces = int(np.isin(groups, kept_groups).sum()) if kept_groups is not None else len(mesh.faces)
+            self._proxies[("surface", name, tolerance)] = (Surface(part, closed=kept_groups is None), exact_faces)
+        return self._proxies[("surface", name, tolerance)][0]
+
+    def inner_proxy(self, inner: trimesh.Trimesh, spacing: float) -> trimesh.Trimesh | None:
+        """The proxy of I for the constraint fields (see :func:`vesselcgal.proxy.open_surface_proxy`), or None.
+
+        Made once per spacing; None where I is light or hardly simplifies.
+        """
+        from .proxy import PROXY_MAX_FRACTION, PROXY_TOLERANCE_CELLS, open_surface_proxy, worth_a_proxy
+        from .surface import Surface
+
+        tolerance = PROXY_TOLERANCE_CELLS * float(spacing)
+        key = ("surface", "inner", tolerance)
+        if key not in self._proxies:
+            proxy = open_surface_proxy(inner, tolerance) if worth_a_proxy(inner) else None
+            if proxy is not None and len(proxy.faces) > PROXY_MAX_FRACTION * len(inner.faces):
+                proxy = None
+            self._proxies[key] = (Surface(proxy, closed=False), len(inner.faces)) if proxy is not None else None
+        made = self._proxies[key]
+        return made[0].mesh if made is not None else None
 
     def proxy_report(self) -> dict:
-        """The field proxies made, for the report: their tolerance (mm) and faces against the exact surface's."""
+        """The field proxies made, for the report: their tolerance (mm) and faces (exact, proxy) per surface."""
         made = {key[1]: (key[2], value) for key, value in self._proxies.items()
-                if isinstance(key, tuple) and key[0] == "surface"}
+                if isinstance(key, tuple) and key[0] == "surface" and value is not None}
         if not made:
             return {}
         return {"tolerance_mm": max(tol for tol, _ in made.values()),
-                "faces": {name: [int(len(self.shell_hull.faces) if name.startswith("shell") else len(self.exterior_hull.faces)),
-                                 int(len(surface.mesh.faces))] for name, (_, surface) in sorted(made.items())}}
+                "faces": {name: [int(exact), int(len(surface.mesh.faces))]
+                          for name, (_, (surface, exact)) in sorted(made.items())}}
 
     def _same_hulls(self) -> bool:
         """Whether the capped shell and the capped exterior are one mesh (E defaults to S)."""

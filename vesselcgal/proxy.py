@@ -63,6 +63,32 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     return proxy, np.asarray(out.face_id, dtype=np.int64)
 
 
+def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trimesh | None:
+    """The proxy of an open surface (I): its boundary loops capped by fans, simplified, the caps dropped.
+
+    The caps only make the surface closed for manifold3d; they are a group of
+    their own, so the proxy's faces lie on the surface and its boundary on the
+    surface's boundary. Its orientation is the surface's. None when the capped
+    surface is not a closed 2-manifold (then it is measured exactly).
+    """
+    from .errors import BadInputError
+    from .topology import boundary_loops, capped
+
+    try:
+        loops = boundary_loops(mesh)
+    except BadInputError:
+        return None
+    closed, owner = capped(mesh, loops, "fan")
+    groups = np.r_[np.zeros(len(mesh.faces), dtype=np.int64), np.full(len(owner), 2, dtype=np.int64)]
+    made = simplified_groups(closed, groups, tolerance)
+    if made is None:
+        return None
+    proxy, proxy_groups = made
+    part = sub_mesh(proxy, proxy_groups == 0)
+    part.remove_unreferenced_vertices()  # the extrusion takes its vertices as they are
+    return part
+
+
 def worth_a_proxy(mesh: trimesh.Trimesh) -> bool:
     """Whether ``mesh`` is dense enough for its proxy to pay (see :data:`PROXY_MIN_FACES`)."""
     return len(mesh.faces) > PROXY_MIN_FACES

@@ -66,8 +66,11 @@ class CgalEngine:
         # The trees the stages below query for the whole run, built once and side by side (each CGAL
         # build is sequential). Not S's tree and its hull's inside test, which serve the mouth's set-up
         # only: memory freed by a worker thread stays with its malloc arena, out of the main thread's reach.
-        inner = Surface(inputs.inner, closed=False) if inputs.inner is not None else None
         # Dense surfaces are measured on their proxies, far below a cell off (see vesselcgal.proxy).
+        inner_mesh = inputs.inner
+        if inner_mesh is not None and (proxy := hull.inner_proxy(inner_mesh, h)) is not None:
+            inner_mesh = proxy
+        inner = Surface(inner_mesh, closed=False) if inner_mesh is not None else None
         self.distance_surface = hull.field_surface("distance_surface", h)
         self.exterior_hull = hull.field_surface("exterior_hull", h)
         build_concurrently([(self.distance_surface, "tree"), (self.exterior_hull, "tree"),
@@ -99,7 +102,7 @@ class CgalEngine:
         t = time.perf_counter()
         self.constraints = None
         if inputs.inner is not None:
-            self.constraints = BandConstraints(inputs.inner, lat, self.distance_surface, self.margin, self.mouth.proxy,
+            self.constraints = BandConstraints(inner_mesh, lat, self.distance_surface, self.margin, self.mouth.proxy,
                                                surface=inner)
         self._tick("constraints_setup", t)
         self._connect_method = "cgal-corefinement"
