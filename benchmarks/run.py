@@ -180,6 +180,17 @@ def dense_table(rows: list[dict]) -> str:
         stages = " ".join(f"{k} {x:.1f}" for k, x in sorted(st.items(), key=lambda kv: -kv[1]) if x >= 0.3)
         lines.append(f"| {name} | {c['shell_faces']} | {c['seconds']:.1f} | {c['peak_mb']:.0f} | "
                      f"{v.get('seconds', math.nan):.1f} | {ratio:.1f} | {c['k_mm']:.6f} | {c['capacity_ml']:.4f} | {stages} |")
+    # Growth against the faces of S, per vessel: each density against the lightest and the next lighter.
+    series: dict[str, list[dict]] = {}
+    for (name, eng), c in by.items():
+        if eng == "cgal" and "seconds" in c:
+            series.setdefault(name.partition("@")[0], []).append(c)
+    for base, runs in series.items():
+        runs.sort(key=lambda c: c["shell_faces"])
+        if len(runs) > 1:
+            lines.append(f"\n{base}: " + ", ".join(
+                f"{b['shell_faces'] / 1000:.0f}k / {a['shell_faces'] / 1000:.0f}k faces: {b['seconds'] / a['seconds']:.2f}× time, "
+                f"{b['peak_mb'] / a['peak_mb']:.2f}× memory" for a, b in zip(runs, runs[1:])))
     return "\n".join(lines)
 
 
