@@ -62,3 +62,74 @@ def test_inner_outside_the_shell_is_refused(cup):
     far.apply_translation([500.0, 0, 0])
     with pytest.raises(BadInputError, match="not inside the shell"):
         prepare_inputs(cup["shell"], far, None)
+
+
+def _manifold3d_accepts(mesh) -> bool:
+    from vesselcgal.errors import InvalidOutputError
+    from vesselcgal.volume import to_manifold
+
+    try:
+        to_manifold(mesh)
+    except InvalidOutputError:
+        return False
+    return True
+
+
+def test_fan_hull_manifold_is_manifold3d_on_good_and_broken_shells(cup):
+    """True only where manifold3d accepts the fan-capped hull; False cases fall back to manifold3d."""
+    import trimesh
+
+    from vesselcgal.topology import fan_hull_manifold
+
+    shell = cup["shell"]
+    f = np.asarray(shell.faces)
+    cases = {"shell": shell, "inside out": trimesh.Trimesh(shell.vertices, f[:, ::-1], process=False)}
+    flipped = f.copy()
+    low = int(np.argmin(shell.triangles_center[:, 2]))  # far from the rim
+    flipped[low] = flipped[low, ::-1]  # one face against its neighbours
+    cases["one face flipped"] = trimesh.Trimesh(shell.vertices, flipped, process=False)
+    # A fin: an extra face on an edge that already has two (three faces on one edge).
+    a, b = f[low, 0], f[low, 1]
+    fin = np.vstack([shell.vertices, shell.vertices[a] + [0.0, 0.0, 3.0]])
+    cases["fin"] = trimesh.Trimesh(fin, np.vstack([f, [b, a, len(fin) - 1]]), process=False)
+    verdicts = {}
+    for name, mesh in cases.items():
+        try:
+            loops = boundary_loops(mesh)
+        except BadInputError:
+            verdicts[name] = None
+            continue
+        hull = capped(mesh, loops)[0]
+        verdicts[name] = fan_hull_manifold(mesh, hull)
+        if verdicts[name]:
+            assert _manifold3d_accepts(hull), name
+    assert verdicts["shell"] and verdicts["inside out"]
+    assert not verdicts["one face flipped"] and not _manifold3d_accepts(
+        capped(cases["one face flipped"], boundary_loops(cases["one face flipped"]))[0])
+    assert not verdicts["fin"]
+
+
+def test_halfedge_vertices_are_the_face_corners(cup):
+    from vesselcgal.topology import mesh_topology
+
+    topo = mesh_topology(cup["shell"])
+    f = np.asarray(cup["shell"].faces)
+    h = np.arange(3 * len(f))
+    start, end = topo.halfedge_vertices(h)
+    face, corner = h % len(f), h // len(f)
+    assert np.array_equal(start, f[face, corner]) and np.array_equal(end, f[face, (corner + 1) % 3])
+    assert topo.winding_consistent == cup["shell"].is_winding_consistent
+
+
+def test_rows_among_is_exact(cup):
+    from vesselcgal.inputs import _rows_among
+
+    v = np.asarray(cup["shell"].vertices)
+    part = v[::7][::-1].copy()
+    assert _rows_among(part, v)
+    assert _rows_among(np.zeros((0, 3)), v)
+    moved = part.copy()
+    moved[3, 1] = np.nextafter(moved[3, 1], np.inf)
+    assert not _rows_among(moved, v)
+    signed_zero = np.array([[0.0, -0.0, 1.0]])
+    assert _rows_among(signed_zero, np.array([[0.0, 0.0, 1.0], [2.0, 2.0, 2.0]]))

@@ -13,7 +13,7 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError
-from .topology import boundary_loops, cap_faces_mesh, capped, fan_hull_volume, match_loops
+from .topology import boundary_loops, cap_faces_mesh, capped, fan_hull_manifold, fan_hull_volume, match_loops
 from .volume import signed_volume, to_manifold
 
 
@@ -164,6 +164,42 @@ def _named_loops(mesh: trimesh.Trimesh, what: str) -> list:
         raise BadInputError(f"{what}: {exc}") from None
 
 
+def _rows_among(points: np.ndarray, pool: np.ndarray) -> bool:
+    """Whether every row of ``points`` (n, 3) is exactly a row of ``pool`` (m, 3), by hashing the coordinates.
+
+    True is certain (each match is checked coordinate by coordinate); False
+    may also mean two rows of ``pool`` share a hash, which only costs the
+    caller its exact fallback.
+    """
+    def hashes(rows: np.ndarray) -> np.ndarray:
+        bits = (np.asarray(rows, dtype=np.float64) + 0.0).view(np.uint64)  # + 0.0: -0.0 and 0.0 alike
+        h = np.zeros(len(bits), dtype=np.uint64)
+        for c in range(3):  # a multiply and an xor-shift per coordinate: mirrored points do not collide
+            h ^= bits[:, c]
+            h *= np.uint64(0x9E3779B97F4A7C15)
+            h ^= h >> np.uint64(31)
+        return h
+
+    pool = np.asarray(pool, dtype=np.float64)
+    if len(pool) == 0:
+        return len(points) == 0
+    pool_hash = hashes(pool)
+    order = np.argsort(pool_hash)
+    at = np.minimum(np.searchsorted(pool_hash[order], hashes(points)), len(pool) - 1)
+    return bool(np.array_equal(pool[order[at]], np.asarray(points, dtype=np.float64)))
+
+
+def _check_fan_hull(mesh: trimesh.Trimesh, hull: trimesh.Trimesh, what: str) -> None:
+    """Raise as ``to_manifold(hull)`` would, for ``hull`` the mesh with every loop fan-capped.
+
+    The edge test of :func:`vesselcgal.topology.fan_hull_manifold` proves most
+    hulls valid without the conversion (over a second for a 2 M-face scan);
+    the others go through manifold3d, whose status names the problem.
+    """
+    if not fan_hull_manifold(mesh, hull):
+        to_manifold(hull, what=what)
+
+
 def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exterior: trimesh.Trimesh | None) -> VesselInputs:
     """Check S, I, E and find their openings.
 
@@ -180,14 +216,15 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
             "or measure a closed scan with `vesselcgal capacity`"
         )
     hull = capped(shell, shell_loops)[0]
-    to_manifold(hull, what="shell S with its openings capped")
+    _check_fan_hull(shell, hull, "shell S with its openings capped")
     if fan_hull_volume(shell) <= 0:  # signed_volume(hull), kept on S
         raise BadInputError("shell S is inside out (its normals point inwards); flip its faces")
     if exterior is None:
         exterior = shell
     ext_loops = _named_loops(exterior, "exterior E")
     tol = 1e-6 * float(np.linalg.norm(shell.extents))
-    if exterior is not shell:
+    if exterior is not shell and not _rows_among(exterior.vertices, shell.vertices):
+        # Some vertex of E is not one of S's (else every distance below is 0).
         from scipy.spatial import cKDTree
 
         d, _ = cKDTree(shell.vertices).query(exterior.vertices)
@@ -199,7 +236,7 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
     opening = match_loops(ext_loops, exterior.vertices, shell_loops, shell.vertices, max(tol, 1e-6))
     if not any(opening):
         raise BadInputError("exterior E keeps none of S's openings: E must stay open at the mouth")
-    to_manifold(capped(exterior, ext_loops)[0], what="exterior E with its holes capped")
+    _check_fan_hull(exterior, capped(exterior, ext_loops)[0], "exterior E with its holes capped")
     cleaning: list[str] = []
     if inner is not None and len(inner.faces) == 0:
         inner = None
@@ -238,26 +275,31 @@ def orient_inner_patches(
     BadInputError
         When I lies outside the shell (e.g. wrong units or a misplaced file).
     """
-    from .surface import Surface
+    from .surface import Surface, build_concurrently
+    from .topology import edge_topology, mesh_topology
 
+    hull = Surface(shell_hull, closed=True)
+    wall = Surface(wall_surface, closed=False)  # one tree for every patch's two votes
+    # Both trees are needed (unless the inside test fails) and each is built on one thread.
+    build_concurrently([(hull, "side"), (wall, "tree")])
     # Evenly spread samples decide both tests as well as every vertex and face would,
     # at a fixed cost on a dense scan's I (light inputs are sampled whole).
-    inside = Surface(shell_hull, closed=True).inside(inner.vertices[_spread(len(inner.vertices))])
+    inside = hull.inside(inner.vertices[_spread(len(inner.vertices))])
     if inside.mean() < 0.9:
         raise BadInputError(
             f"inner I is not inside the shell S: {100 * (1 - inside.mean()):.0f}% of its vertices lie outside "
             "(are I and S in the same units and frame?)"
         )
-    labels = trimesh.graph.connected_component_labels(inner.face_adjacency, node_count=len(inner.faces))
+    # The patches of trimesh's face_adjacency (faces sharing an edge of exactly two faces).
+    n_patches, labels = mesh_topology(inner).face_components
     faces = np.asarray(inner.faces).copy()
     step = 1e-3 * float(np.linalg.norm(shell_hull.extents))
-    wall = Surface(wall_surface, closed=False)  # one tree for every patch's two votes
     flipped_patches = 0
-    for label in np.unique(labels):
-        sel = np.nonzero(labels == label)[0]
+    for sel in _label_members(labels, n_patches):
         patch = trimesh.Trimesh(inner.vertices, faces[sel], process=False)
-        trimesh.repair.fix_winding(patch)
-        faces[sel] = patch.faces
+        if not edge_topology(patch.faces).winding_consistent:  # else trimesh's fix_winding does nothing
+            trimesh.repair.fix_winding(patch)
+            faces[sel] = patch.faces
         votes = _spread(len(sel))
         c = patch.triangles_center[votes]
         n = patch.face_normals[votes]
@@ -268,5 +310,11 @@ def orient_inner_patches(
             faces[sel] = faces[sel][:, ::-1]
             flipped_patches += 1
     if flipped_patches:
-        cleaning.append(f"flipped {flipped_patches} of {len(np.unique(labels))} inner patches whose normals pointed out of the cavity")
+        cleaning.append(f"flipped {flipped_patches} of {n_patches} inner patches whose normals pointed out of the cavity")
     return trimesh.Trimesh(inner.vertices, faces, process=False)
+
+
+def _label_members(labels: np.ndarray, n: int) -> list:
+    """For each label 0..n-1, the indices carrying it, ascending (``np.nonzero(labels == l)[0]``, from one sort)."""
+    order = np.argsort(labels, kind="stable")
+    return np.split(order, np.cumsum(np.bincount(labels, minlength=n))[:-1])

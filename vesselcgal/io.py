@@ -40,7 +40,7 @@ def load_mesh(source: Any, *, what: str, cleaning: list[str] | None = None) -> t
         names ``what`` (e.g. "shell S") and the file.
     """
     if isinstance(source, trimesh.Trimesh):
-        mesh = source  # its arrays are copied below: only vertices and faces are kept
+        mesh = source  # only its vertices and faces are read
         name = what
     else:
         path = Path(source)
@@ -54,9 +54,9 @@ def load_mesh(source: Any, *, what: str, cleaning: list[str] | None = None) -> t
         if not isinstance(loaded, trimesh.Trimesh):
             raise BadInputError(f"{name}: file holds no triangle mesh")
         mesh = loaded
-    copy = mesh is source
-    verts = (np.array if copy else np.asarray)(mesh.vertices, dtype=np.float64)
-    faces = (np.array if copy else np.asarray)(mesh.faces, dtype=np.int64)
+    # Read only: every cleaning step below makes new arrays, the caller's mesh is never written to.
+    verts = np.asarray(mesh.vertices, dtype=np.float64)
+    faces = np.asarray(mesh.faces, dtype=np.int64)
     if len(faces) == 0 or len(verts) == 0:
         raise BadInputError(f"{name}: mesh is empty (no triangles)")
     if not np.all(np.isfinite(verts)):
@@ -64,14 +64,18 @@ def load_mesh(source: Any, *, what: str, cleaning: list[str] | None = None) -> t
         raise BadInputError(f"{name}: {bad} vertices have NaN or infinite coordinates")
     if faces.min() < 0 or faces.max() >= len(verts):
         raise BadInputError(f"{name}: faces reference vertices that do not exist")
+    # trimesh's merge_vertices(digits_vertex=9), update_faces(nondegenerate_faces(height=1e-12)),
+    # update_faces(unique_faces()) and remove_unreferenced_vertices(), in this order, on plain
+    # arrays: one Trimesh at the end, no intermediate cache hashing.
+    keep, inverse = merged_vertices(verts, faces, digits=9)
+    merged = len(verts) - len(keep)
+    verts, faces = verts[keep], inverse[faces]
+    n_faces = len(faces)
+    faces = faces[nondegenerate_faces(verts, faces, height=1e-12)]
+    faces = faces[unique_faces(faces)]
+    if len(faces):
+        verts, faces = without_unreferenced_vertices(verts, faces)
     mesh = trimesh.Trimesh(verts, faces, process=False)
-    n_vertices = len(mesh.vertices)
-    merge_vertices(mesh, digits=9)
-    merged = n_vertices - len(mesh.vertices)
-    n_faces = len(mesh.faces)
-    mesh.update_faces(nondegenerate_faces(mesh.vertices, mesh.faces, height=1e-12))
-    mesh.update_faces(unique_faces(mesh.faces))
-    mesh.remove_unreferenced_vertices()
     if len(mesh.faces) == 0:
         raise BadInputError(f"{name}: every triangle is degenerate")
     notes = []
@@ -85,11 +89,8 @@ def load_mesh(source: Any, *, what: str, cleaning: list[str] | None = None) -> t
 
 
 def merge_vertices(mesh: trimesh.Trimesh, *, digits: int) -> None:
-    """``mesh.merge_vertices(digits_vertex=digits)`` for a mesh without normals or texture, by one lexsort.
+    """``mesh.merge_vertices(digits_vertex=digits)`` for a mesh without normals or texture (see :func:`merged_vertices`).
 
-    The same grouping (vertices equal once rounded to ``digits`` decimals), the
-    same kept vertex (the first of each group) and order (of first occurrence)
-    as trimesh's, which sorts the rows as opaque byte strings, much slower.
     Meshes with vertex normals or texture coordinates (which trimesh's merge
     also compares) are left to trimesh.
     """
@@ -97,9 +98,30 @@ def merge_vertices(mesh: trimesh.Trimesh, *, digits: int) -> None:
             or len(mesh.vertices) == 0 or len(mesh.faces) == 0):
         mesh.merge_vertices(digits_vertex=digits)
         return
-    vertices = np.asarray(mesh.vertices)
+    keep, inverse = merged_vertices(np.asarray(mesh.vertices), np.asarray(mesh.faces), digits=digits)
+    mesh.update_vertices(mask=keep, inverse=inverse)
+
+
+def merged_vertices(vertices: np.ndarray, faces: np.ndarray, *, digits: int) -> tuple[np.ndarray, np.ndarray]:
+    """The vertices kept by trimesh's ``merge_vertices(digits_vertex=digits)`` and where each one goes.
+
+    The same grouping (referenced vertices equal once rounded to ``digits``
+    decimals), the same kept vertex (the first of each group) and order (of
+    first occurrence) as trimesh's, which sorts the rows as opaque byte
+    strings, much slower. Unreferenced vertices are dropped, as trimesh does.
+
+    Returns
+    -------
+    keep : (K,) int
+        Indices of the kept vertices, in their new order.
+    inverse : (V,) int
+        New index of every old vertex (0 for unreferenced ones): the merged
+        faces are ``inverse[faces]``.
+    """
+    vertices = np.asarray(vertices)
+    faces = np.asarray(faces)
     referenced = np.zeros(len(vertices), dtype=bool)
-    referenced[np.asarray(mesh.faces)] = True
+    referenced[faces] = True
     rows = (vertices * (10**digits)).round().astype(np.int64)[referenced]
     order = np.lexsort(rows.T[::-1])  # stable: each group's first row is its first occurrence
     s = rows[order]
@@ -111,7 +133,18 @@ def merge_vertices(mesh: trimesh.Trimesh, *, digits: int) -> None:
     inverse_ref[order] = rank[np.cumsum(new) - 1]
     inverse = np.zeros(len(vertices), dtype=np.int64)
     inverse[referenced] = inverse_ref
-    mesh.update_vertices(mask=np.flatnonzero(referenced)[np.sort(first)], inverse=inverse)
+    return np.flatnonzero(referenced)[np.sort(first)], inverse
+
+
+def without_unreferenced_vertices(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``trimesh.Trimesh.remove_unreferenced_vertices()`` on arrays: the used vertices, in order, and the faces on them."""
+    referenced = np.zeros(len(vertices), dtype=bool)
+    referenced[faces] = True
+    if referenced.all():
+        return vertices, faces
+    inverse = np.zeros(len(vertices), dtype=np.int64)
+    inverse[referenced] = np.arange(np.count_nonzero(referenced))
+    return vertices[referenced], inverse[faces]
 
 
 def nondegenerate_faces(vertices: np.ndarray, faces: np.ndarray, *, height: float) -> np.ndarray:

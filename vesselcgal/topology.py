@@ -104,8 +104,14 @@ class EdgeTopology:
 
     def halfedge_vertices(self, h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Start and end vertex of each half-edge ``h``."""
-        f, e = np.divmod(np.asarray(h, dtype=np.int64), self.n_faces)[::-1]
-        return self.faces[f, e], self.faces[f, (e + 1) % 3]
+        h = np.asarray(h, dtype=np.int64)
+        n = self.n_faces
+        # Half-edge e * F + f starts at faces[f, e], the same entry of the faces' columns laid end to end,
+        # and ends where half-edge ((e + 1) % 3) * F + f starts: flat look-ups, no division.
+        columns = self.faces.T.ravel()
+        after = h + n
+        after[after >= 3 * n] -= 3 * n
+        return columns[h], columns[after]
 
     @property
     def boundary_edges(self) -> np.ndarray:
@@ -123,7 +129,7 @@ class EdgeTopology:
         """Every edge in exactly two faces (``trimesh.Trimesh.is_watertight``)."""
         return bool(len(self.counts)) and bool(np.all(self.counts == 2))
 
-    @property
+    @cached_property
     def winding_consistent(self) -> bool:
         """Every edge of two faces run both ways (``trimesh.Trimesh.is_winding_consistent``)."""
         if self.n_faces == 0:
@@ -413,6 +419,30 @@ def fan_hull_closed(mesh: trimesh.Trimesh) -> bool:
     boundary_loops(mesh)
     counts = mesh_topology(mesh).counts
     return bool(len(counts)) and bool(np.all(counts <= 2))
+
+
+def fan_hull_manifold(mesh: trimesh.Trimesh, hull: trimesh.Trimesh) -> bool:
+    """Whether manifold3d surely accepts ``hull = capped(mesh, boundary_loops(mesh))[0]``, from the mesh's edges.
+
+    manifold3d 3.x's ``Manifold(mesh)`` fails only for indices out of range,
+    for a half-edge that cannot be paired with exactly one opposite half-edge
+    (``NotManifold``, after dropping triangles with a repeated vertex) and for
+    non-finite vertices. The fan-capped hull is closed exactly when
+    :func:`fan_hull_closed` says so; its edges then each have two faces, and
+    these run it both ways when the mesh's own two-face edges do (the fans run
+    each loop edge against the mesh and each spoke both ways). So True means
+    the conversion would succeed; False only that it has to be tried.
+    """
+    try:
+        if not fan_hull_closed(mesh):
+            return False
+    except BadInputError:
+        return False
+    topo = mesh_topology(mesh)
+    f = topo.faces
+    repeated = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 2] == f[:, 0])
+    return (topo.winding_consistent and not bool(repeated.any())
+            and bool(np.isfinite(np.asarray(hull.vertices)).all()))
 
 
 def match_loops(
