@@ -275,16 +275,12 @@ def orient_inner_patches(
     BadInputError
         When I lies outside the shell (e.g. wrong units or a misplaced file).
     """
-    from .surface import Surface, build_concurrently
+    from .surface import Surface
     from .topology import edge_topology, mesh_topology
 
-    hull = Surface(shell_hull, closed=True)
-    wall = Surface(wall_surface, closed=False)  # one tree for every patch's two votes
-    # Both trees are needed (unless the inside test fails) and each is built on one thread.
-    build_concurrently([(hull, "side"), (wall, "tree")])
     # Evenly spread samples decide both tests as well as every vertex and face would,
     # at a fixed cost on a dense scan's I (light inputs are sampled whole).
-    inside = hull.inside(inner.vertices[_spread(len(inner.vertices))])
+    inside = Surface(shell_hull, closed=True).inside(inner.vertices[_spread(len(inner.vertices))])
     if inside.mean() < 0.9:
         raise BadInputError(
             f"inner I is not inside the shell S: {100 * (1 - inside.mean()):.0f}% of its vertices lie outside "
@@ -294,6 +290,7 @@ def orient_inner_patches(
     n_patches, labels = mesh_topology(inner).face_components
     faces = np.asarray(inner.faces).copy()
     step = 1e-3 * float(np.linalg.norm(shell_hull.extents))
+    wall = Surface(wall_surface, closed=False)  # one tree for every patch's two votes
     flipped_patches = 0
     for sel in _label_members(labels, n_patches):
         patch = trimesh.Trimesh(inner.vertices, faces[sel], process=False)
