@@ -127,7 +127,6 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         return float(signed_volume(capped(mesh, list(loops))[0]))
 
     shell_hull = capped(inputs.shell, list(inputs.shell_loops), cap_method, caps)[0]
-    solid = to_manifold(shell_hull, what="shell S with its openings capped")
     exterior_hull = capped(inputs.exterior, list(inputs.exterior_loops), cap_method, caps)[0]
     holes = [l for l, is_open in zip(inputs.exterior_loops, inputs.exterior_opening) if not is_open]
     fan = fan_volume(inputs.shell, inputs.shell_loops), fan_volume(inputs.exterior, inputs.exterior_loops)
@@ -135,6 +134,9 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         shell_mm3, exterior_mm3 = fan
     else:
         shell_mm3, exterior_mm3 = float(signed_volume(shell_hull)), float(signed_volume(exterior_hull))
+    # Converted after the volumes: their temporaries (a 2 M-face hull's triangles are 140 MB)
+    # are then freed memory the conversion reuses, not more memory on top of it.
+    solid = to_manifold(shell_hull, what="shell S with its openings capped")
     return CappedSurfaces(
         cap_method=cap_method,
         shell_hull=shell_hull,
