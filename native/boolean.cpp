@@ -1,11 +1,11 @@
 #include "boolean.h"
 
+#include "box_grid.h"
 #include "self_intersection.h"
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Side_of_triangle_mesh.h>
-#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <array>
@@ -29,29 +29,28 @@ PlainMesh full_difference(PointsView a_pts, TrianglesView a_tris, Mesh& b) {
   return to_plain(out);
 }
 
-using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::int64_t,
-                                                      CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
-
-// Faces of A whose boxes meet a box of B's faces.
+// Faces of A whose boxes meet a box of B's faces (closed boxes, as CGAL's box
+// intersection: a grid over B's few boxes, A's many faces scanned once).
 std::vector<char> faces_near(PointsView a_pts, TrianglesView a_tris, const Mesh& b) {
-  std::vector<Box> a_boxes, b_boxes;
-  a_boxes.reserve(static_cast<std::size_t>(a_tris.n));
-  for (std::int64_t f = 0; f < a_tris.n; ++f) {
-    CGAL::Bbox_3 box;
-    for (int c = 0; c < 3; ++c) {
-      const double* p = a_pts.data + 3 * a_tris.data[3 * f + c];
-      box += CGAL::Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
-    }
-    a_boxes.emplace_back(box, f);
-  }
+  std::vector<CGAL::Bbox_3> b_boxes;
+  b_boxes.reserve(b.number_of_faces());
   for (auto f : b.faces()) {
     CGAL::Bbox_3 box;
     for (auto v : CGAL::vertices_around_face(b.halfedge(f), b)) box += b.point(v).bbox();
-    b_boxes.emplace_back(box, static_cast<std::int64_t>(f.idx()));
+    b_boxes.push_back(box);
   }
+  const BoxGrid grid(std::move(b_boxes));
   std::vector<char> near(static_cast<std::size_t>(a_tris.n), 0);
-  CGAL::box_intersection_d(b_boxes.begin(), b_boxes.end(), a_boxes.begin(), a_boxes.end(),
-                           [&](const Box&, const Box& x) { near[static_cast<std::size_t>(x.info())] = 1; });
+  parallel_for(a_tris.n, 0, 65536, [&](std::int64_t f0, std::int64_t f1) {
+    for (std::int64_t f = f0; f < f1; ++f) {
+      const double* p[3];
+      for (int c = 0; c < 3; ++c) p[c] = a_pts.data + 3 * a_tris.data[3 * f + c];
+      const CGAL::Bbox_3 box(std::min({p[0][0], p[1][0], p[2][0]}), std::min({p[0][1], p[1][1], p[2][1]}),
+                             std::min({p[0][2], p[1][2], p[2][2]}), std::max({p[0][0], p[1][0], p[2][0]}),
+                             std::max({p[0][1], p[1][1], p[2][1]}), std::max({p[0][2], p[1][2], p[2][2]}));
+      grid.for_each_meeting(box, [&](std::int64_t) { near[static_cast<std::size_t>(f)] = 1; });
+    }
+  });
   return near;
 }
 

@@ -1,5 +1,7 @@
 #include "self_intersection.h"
 
+#include "box_grid.h"
+
 #include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
@@ -19,6 +21,10 @@ using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::int64_t,
 using Pairs = std::vector<std::pair<std::int64_t, std::int64_t>>;
 
 struct StopCollecting {};
+
+CGAL::Bbox_3 bbox_of(const Box& b) {
+  return CGAL::Bbox_3(b.min_coord(0), b.min_coord(1), b.min_coord(2), b.max_coord(0), b.max_coord(1), b.max_coord(2));
+}
 
 // The checks building a Surface_mesh makes: indices in range, three distinct
 // corners, no directed edge twice (vertex-bucketed, linear time).
@@ -263,6 +269,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
   // boxes reaching across the median against each other. The rule does not depend on the
   // thread count, so neither do the pairs found.
   constexpr std::size_t kSplitFrom = 50000;
+  constexpr std::size_t kGridFrom = 100000;
   std::vector<const Box*> lo, hi;
   if (a.size() >= kSplitFrom) {
     std::vector<double> centre(a.size());
@@ -293,7 +300,48 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
   } else {
     found.push_back(pairs_within(a, threads));
   }
-  if (!b.empty()) found.push_back(pairs_between(a, b, threads));
+  if (!b.empty()) {
+    // Few marked faces among many (the new faces of a dense output, the caps of a dense hull):
+    // a grid over the marked ones, the others scanned once, finds the same pairs as the
+    // box intersection. When the limit stops it, which pairs were found first differs: then
+    // the box intersection runs, as before.
+    bool done = false;
+    if (b.size() >= kGridFrom && a.size() * 16 <= b.size()) {
+      std::vector<CGAL::Bbox_3> boxes;
+      boxes.reserve(a.size());
+      for (const Box* x : a) boxes.push_back(bbox_of(*x));
+      const BoxGrid grid(std::move(boxes));
+      const int n_threads = resolve_threads(threads);
+      std::vector<Pairs> candidates(static_cast<std::size_t>(n_threads));
+      const std::int64_t nb = static_cast<std::int64_t>(b.size());
+      parallel_for(n_threads, n_threads, 1, [&](std::int64_t t0, std::int64_t t1) {
+        for (std::int64_t t = t0; t < t1; ++t)
+          for (std::int64_t j = nb * t / n_threads; j < nb * (t + 1) / n_threads; ++j) {
+            const Box* y = b[static_cast<std::size_t>(j)];
+            grid.for_each_meeting(bbox_of(*y), [&](std::int64_t i) {
+              candidates[static_cast<std::size_t>(t)].emplace_back(a[static_cast<std::size_t>(i)]->info(), y->info());
+            });
+          }
+      });
+      bool stopped = false;
+      Pairs part = [&] {
+        PairTester tester(P, tris, limit, threads);
+        try {
+          for (const auto& c : candidates)
+            for (const auto& pr : c) tester.add(pr.first, pr.second);
+          tester.flush();
+        } catch (const StopCollecting&) {
+          stopped = true;
+        }
+        return tester.take();
+      }();
+      if (!stopped) {
+        found.push_back(std::move(part));
+        done = true;
+      }
+    }
+    if (!done) found.push_back(pairs_between(a, b, threads));
+  }
 
   Pairs hits;
   for (auto& part : found) hits.insert(hits.end(), part.begin(), part.end());

@@ -190,3 +190,21 @@ def test_self_intersections_of_a_large_crumpled_sphere_match_pmp_on_any_thread_c
     assert len(two) == 12752
     assert two.tolist() == native.self_intersections(v, f, 0, 1).tolist()
     assert native.self_intersections(v, f, 1000, 2).tolist() == native.self_intersections(v, f, 1000, 1).tolist()
+
+
+def test_self_intersections_of_few_marked_faces_among_many_find_the_same_pairs():
+    """327k faces, 1/40 of them marked: the grid over the marked faces finds exactly the box intersection's pairs."""
+    import trimesh
+
+    s = trimesh.creation.icosphere(7, 10.0)
+    v = np.asarray(s.vertices + np.random.default_rng(7).normal(scale=0.04, size=s.vertices.shape))
+    f = np.asarray(s.faces, np.int64)
+    full = native.self_intersections(v, f, 0, 2)
+    marked = np.zeros(len(f), bool)
+    marked[np.random.default_rng(8).choice(len(f), len(f) // 40, replace=False)] = True
+    want = [p for p in full.tolist() if marked[p[0]] or marked[p[1]]]
+    assert len(want) > 100
+    assert native.self_intersections(v, f, 0, 2, marked).tolist() == want
+    assert native.self_intersections(v, f, 0, 1, marked).tolist() == want
+    # A limit that stops the search: the box intersection's first pairs, as before.
+    assert len(native.self_intersections(v, f, 10, 2, marked)) == 10
