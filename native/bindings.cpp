@@ -7,6 +7,7 @@
 #include <CGAL/exceptions.h>
 #include <CGAL/version.h>
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -236,8 +237,14 @@ py::tuple py_sample_blocks(const SlotArray& slot, const FloatArray& constant, co
   return py::make_tuple(vals, grads);
 }
 
+py::array_t<std::int64_t> index_array(const std::vector<std::int64_t>& x) {
+  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(x.size()));
+  std::copy(x.begin(), x.end(), out.mutable_data());
+  return out;
+}
+
 py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const DoubleArray& VB, const IndexArray& FB,
-                        const std::optional<py::array_t<bool>>& a_tested, bool local) {
+                        const std::optional<py::array_t<bool>>& a_tested, bool local, bool sources) {
   auto a = points_view(VA, "a vertices");
   auto af = triangles_view(FA, "a faces");
   auto b = points_view(VB, "b vertices");
@@ -248,7 +255,9 @@ py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const Doubl
     py::gil_scoped_release release;
     m = mesh_difference(a, af, b, bf, mask, local);
   }
-  return plain_to_arrays(m);
+  py::tuple arrays = plain_to_arrays(m);
+  if (!sources) return arrays;
+  return py::make_tuple(arrays[0], arrays[1], index_array(m.point_source), index_array(m.triangle_source));
 }
 
 // Rows written in place by block: every slot in range and used once (rows are written by one
@@ -553,9 +562,11 @@ PYBIND11_MODULE(_native, m) {
           "Test the needed nodes of blocks, writing inside/done rows `slots` in place (see inside.h).");
 
   m.def("difference", &py_difference, py::arg("a_vertices"), py::arg("a_faces"), py::arg("b_vertices"),
-        py::arg("b_faces"), py::arg("a_tested") = py::none(), py::arg("local") = true,
+        py::arg("b_faces"), py::arg("a_tested") = py::none(), py::arg("local") = true, py::arg("sources") = false,
         "A minus B for closed meshes (PMP::corefine_and_compute_difference). Its precondition, that\n"
         "neither operand crosses itself, is tested; in A only pairs with an `a_tested` face when given.\n"
         "`local`: for A of 100k faces or more, corefine only where B comes near A (the same\n"
-        "triangles, in another order).");
+        "triangles, in another order).\n"
+        "`sources`: also the A vertex each output vertex is and the A face each output face is\n"
+        "copied from (-1: new), both empty when whole meshes were corefined.");
 }

@@ -221,8 +221,10 @@ bool local_difference(PointsView a_pts, TrianglesView a_tris, const Mesh& b_orig
   for (auto v : patch.vertices())
     patch_index[v.idx()] = v.idx() < n_patch_original ? global[v.idx()] : index_of_new(patch.point(v));
   for (std::int64_t f = 0; f < a_tris.n; ++f)
-    if (keep_rest[static_cast<std::size_t>(f)])
+    if (keep_rest[static_cast<std::size_t>(f)]) {
       out.triangles.push_back({a_tris.data[3 * f], a_tris.data[3 * f + 1], a_tris.data[3 * f + 2]});
+      out.triangle_source.push_back(f);
+    }
   for (auto f : patch.faces()) {
     if (!keep_patch[f.idx()]) continue;
     std::array<std::int64_t, 3> t{};
@@ -237,6 +239,7 @@ bool local_difference(PointsView a_pts, TrianglesView a_tris, const Mesh& b_orig
     for (auto v : CGAL::vertices_around_face(b.halfedge(f), b)) t[c++] = index_of_new(b.point(v));
     out.triangles.push_back({t[0], t[2], t[1]});  // B's side of the wall faces away from the material
   }
+  out.triangle_source.resize(out.triangles.size(), -1);  // the patch's and B's faces are new
   // A's vertices that no kept face uses (inside B) are dropped; the others keep their order.
   std::vector<std::int64_t> renumber(out.points.size(), -1);
   for (const auto& t : out.triangles)
@@ -245,6 +248,7 @@ bool local_difference(PointsView a_pts, TrianglesView a_tris, const Mesh& b_orig
   for (std::size_t i = 0; i < renumber.size(); ++i)
     if (renumber[i] == 0) {
       out.points[static_cast<std::size_t>(next)] = out.points[i];
+      out.point_source.push_back(i < static_cast<std::size_t>(a_pts.n) ? static_cast<std::int64_t>(i) : -1);
       renumber[i] = next++;
     }
   out.points.resize(static_cast<std::size_t>(next));

@@ -38,6 +38,8 @@ Mesh build_mesh(PointsView pts, TrianglesView tris);
 struct PlainMesh {
   std::vector<std::array<double, 3>> points;
   std::vector<std::array<std::int64_t, 3>> triangles;
+  // Where a point / triangle came from when the producer says (an input's index, -1: new); else empty.
+  std::vector<std::int64_t> point_source, triangle_source;
 };
 
 // The Surface_mesh's vertices and triangles, in its index order.

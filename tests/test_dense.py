@@ -91,3 +91,22 @@ def test_local_corefinement_gives_the_triangles_of_whole_corefinement():
     whole = native().difference(hv, hf, cv, cf, None, False)
     assert len(local[1]) == len(whole[1]) and len(local[0]) == len(whole[0])
     assert _oriented_triangles(*local) == _oriented_triangles(*whole)
+    # The sources it reports: copied vertices and faces are the hull's, exactly; whole meshes report none.
+    lv, lf, v_src, f_src = native().difference(hv, hf, cv, cf, None, True, True)
+    copied = v_src >= 0
+    assert copied.sum() > 0.9 * len(lv) and np.array_equal(lv[copied], hv[v_src[copied]])
+    kept = f_src >= 0
+    assert kept.sum() > 0.9 * len(lf) and np.array_equal(v_src[lf[kept]], hf[f_src[kept]])
+    assert [len(a) for a in native().difference(hv, hf, cv, cf, None, False, True)[2:]] == [0, 0]
+    # The S triangles recorded on a corefined result are a subset of those found by coordinates.
+    from vesselcgal.checks import untested_faces
+    from vesselcgal.stages.connect import corefine, shell_provenance
+
+    shell = c.inputs.shell
+    result, method = corefine(hv, hf, c.hull.shell_solid, cavity, None, shell)
+    mesh = result.mesh()
+    provenance = shell_provenance(mesh)
+    assert method == "cgal-corefinement" and provenance is not None and provenance[0] is shell
+    by_coordinates = ~native().triangles_also_in(mesh.vertices, mesh.faces, shell.vertices, shell.faces)
+    marked = untested_faces(mesh, shell)
+    assert np.all(marked | ~by_coordinates) and marked.sum() < 1.5 * by_coordinates.sum()

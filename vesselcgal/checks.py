@@ -53,6 +53,12 @@ def untested_faces(mesh: trimesh.Trimesh, known_clean: trimesh.Trimesh | None) -
     """
     if known_clean is None:
         return None
+    from .stages.connect import shell_provenance
+
+    provenance = shell_provenance(mesh)
+    if provenance is not None and provenance[0] is known_clean:
+        # S's triangles as the corefinement copied them: no search by coordinates.
+        return ~provenance[2]
     from ._native_loader import load_native
 
     shared = load_native().triangles_also_in(

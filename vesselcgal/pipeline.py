@@ -309,9 +309,15 @@ def result_geometry(mesh: trimesh.Trimesh, inputs, hull) -> dict:
 
     # Only whether a vertex lies within 1e-9 of S's matters: a bounded search (exact
     # below its bound, inf beyond) prunes nearly everything; threads do not change it.
+    from .stages.connect import shell_provenance
+
     tree = cKDTree(inputs.shell.vertices, balanced_tree=False, compact_nodes=False)
-    d_shell, _ = tree.query(mesh.vertices, distance_upper_bound=1e-6, workers=default_threads() or -1)
-    new_vertex = d_shell > 1e-9
+    provenance = shell_provenance(mesh)
+    # Vertices the corefinement copied from S are S's (distance 0): only the others are looked up.
+    unknown = ~provenance[1] if provenance is not None and provenance[0] is inputs.shell else slice(None)
+    new_vertex = np.zeros(len(mesh.vertices), dtype=bool)
+    d_shell, _ = tree.query(mesh.vertices[unknown], distance_upper_bound=1e-6, workers=default_threads() or -1)
+    new_vertex[unknown] = d_shell > 1e-9
     inner_faces = new_vertex[mesh.faces].any(axis=1)
     area = mesh.area_faces
     pts = mesh.vertices[new_vertex]

@@ -220,7 +220,13 @@ class CgalEngine:
         caps_only = None
         if self.inputs.shell_crossing_free:
             caps_only = np.arange(len(self._hull_arrays[1])) >= len(self.inputs.shell.faces)
-        result, self._connect_method = corefine(*self._hull_arrays, self.hull.shell_solid, cavity, caps_only)
+        shell = self.inputs.shell
+        hv, hf = self._hull_arrays
+        # The hull is S's vertices and faces, then the caps' (topology.capped): its results can say which are S's.
+        starts_with_shell = (np.array_equal(hv[:len(shell.vertices)], shell.vertices)
+                             and np.array_equal(hf[:len(shell.faces)], shell.faces))
+        result, self._connect_method = corefine(hv, hf, self.hull.shell_solid, cavity, caps_only,
+                                                shell if starts_with_shell else None)
         self._tick("connect_repair", t)
         return result
 

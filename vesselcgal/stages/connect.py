@@ -15,7 +15,7 @@ import numpy as np
 import trimesh
 
 from ..surface import native
-from ..topology import mesh_topology
+from ..topology import cached_on, mesh_topology
 from ..volume import from_manifold, mesh_manifold, to_manifold
 
 
@@ -70,7 +70,7 @@ def subtract_cavity(shell_hull, cavity: trimesh.Trimesh) -> Connected:
 
 
 def corefine(hull_vertices: np.ndarray, hull_faces: np.ndarray, shell_solid, cavity: trimesh.Trimesh,
-             hull_tested: np.ndarray | None = None) -> tuple[Connected, str]:
+             hull_tested: np.ndarray | None = None, shell: trimesh.Trimesh | None = None) -> tuple[Connected, str]:
     """Capped shell minus cavity by CGAL corefinement; the result and the method used.
 
     Corefinement's precondition is that neither operand self-intersects. Scans
@@ -78,12 +78,31 @@ def corefine(hull_vertices: np.ndarray, hull_faces: np.ndarray, shell_solid, cav
     manifold3d's boolean, robust to that, is used, and the method says so.
     ``hull_tested`` (bool per hull face): only pairs with a marked face are
     tested in the hull (S's own triangles, when S was tested, need no new test).
+    ``shell``: S, when the hull's first vertices and faces are S's: the result
+    then records which of its vertices and triangles are S's (see :func:`shell_provenance`).
     """
     try:
-        v, f = native().difference(hull_vertices, hull_faces, cavity.vertices, cavity.faces, hull_tested)
-        return largest_mesh_part(trimesh.Trimesh(v, f, process=False), what="CGAL corefinement result"), "cgal-corefinement"
+        v, f, v_src, f_src = native().difference(hull_vertices, hull_faces, cavity.vertices, cavity.faces, hull_tested,
+                                                 sources=True)
     except ValueError:
         return subtract_cavity(shell_solid, cavity), "manifold3d-boolean"
+    mesh = trimesh.Trimesh(v, f, process=False)
+    if shell is not None and len(f_src):
+        # The local corefinement copied these from the hull, whose S part comes first.
+        n_v, n_f = len(shell.vertices), len(shell.faces)
+        cached_on(mesh, "shell_provenance", lambda: (shell, (v_src >= 0) & (v_src < n_v), (f_src >= 0) & (f_src < n_f)))
+    return largest_mesh_part(mesh, what="CGAL corefinement result"), "cgal-corefinement"
+
+
+def shell_provenance(mesh: trimesh.Trimesh) -> tuple | None:
+    """``(shell, vertex_is_shell's, face_is_shell's)`` recorded by :func:`corefine`, or None.
+
+    The bool arrays mark the vertices that are S's vertices and the faces that
+    are S's triangles, copied as they are (a subset of what a search by
+    coordinates finds: a patch face left whole by the corefinement is not
+    marked). None when the mesh changed since, or whole meshes were corefined.
+    """
+    return mesh._cache["vesselcgal_shell_provenance"]
 
 
 class CorefinedVessel:
