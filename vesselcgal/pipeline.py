@@ -310,6 +310,7 @@ def result_geometry(mesh: trimesh.Trimesh, inputs, hull) -> dict:
     # Only whether a vertex lies within 1e-9 of S's matters: a bounded search (exact
     # below its bound, inf beyond) prunes nearly everything; threads do not change it.
     from .stages.connect import shell_provenance
+    from .volume import face_areas
 
     tree = cKDTree(inputs.shell.vertices, balanced_tree=False, compact_nodes=False)
     provenance = shell_provenance(mesh)
@@ -319,7 +320,7 @@ def result_geometry(mesh: trimesh.Trimesh, inputs, hull) -> dict:
     d_shell, _ = tree.query(mesh.vertices[unknown], distance_upper_bound=1e-6, workers=default_threads() or -1)
     new_vertex[unknown] = d_shell > 1e-9
     inner_faces = new_vertex[mesh.faces].any(axis=1)
-    area = mesh.area_faces
+    area = face_areas(mesh.vertices, mesh.faces)
     pts = mesh.vertices[new_vertex]
     # The engine's tree of D_E's surface (built once, see CappedSurfaces.surface).
     wall = hull.surface("distance_surface").distances(pts) if len(pts) else np.zeros(0)

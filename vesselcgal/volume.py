@@ -91,3 +91,20 @@ def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     np.subtract(a[:, 2] * b[:, 0], a[:, 0] * b[:, 2], out=out[:, 1])
     np.subtract(a[:, 0] * b[:, 1], a[:, 1] * b[:, 0], out=out[:, 2])
     return out
+
+
+def face_areas(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(F,) triangle areas, equal to ``trimesh.Trimesh.area_faces`` bit for bit.
+
+    The same edge vectors (v1 - v0, v2 - v1), cross product and sum of squares
+    in the same order, without the (F, 3, 3) triangle array and its (F, 2, 3)
+    differences (several times faster on a dense output).
+    """
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    v0, v1, v2 = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
+    c = cross_rows(v1 - v0, v2 - v1)
+    c *= c
+    squares = c[:, 0] + c[:, 1]
+    squares += c[:, 2]
+    return np.sqrt(squares) / 2.0
