@@ -191,8 +191,11 @@ def prepare_vessel(mesh: MeshLike, *, what: str = "vessel mesh") -> PreparedVess
     """
     if isinstance(mesh, PreparedVessel):
         return mesh
+    one_surface = False
     if isinstance(mesh, trimesh.Trimesh):
         mesh = _check_trimesh(mesh, what)
+        # Kept on the mesh by the output's checks (its component count).
+        one_surface = mesh_topology(mesh).face_components[0] == 1
         try:
             solid = mesh_manifold(mesh, what=what)  # the checks may have converted this mesh already
         except InvalidOutputError as exc:
@@ -219,11 +222,18 @@ def prepare_vessel(mesh: MeshLike, *, what: str = "vessel mesh") -> PreparedVess
     # decompose() splits by surface connectivity: the box shell (positive volume),
     # the vessel's outer shells (negative) and sealed voids (positive, away from
     # the margin).  Voids can never be filled: merge them into the material.
-    voids = [
-        p
-        for p in air.decompose()
-        if p.volume() > 0 and not _touches_margin(_bbox(p), bounds, margin, top=True)
-    ]
+    if one_surface:
+        # A void would be a surface of its own: a vessel of one connected surface has none, and
+        # the decomposition (a second pass over the dense air) is not needed. The air is
+        # evaluated here all the same, so every cut below starts from the same solid.
+        air.num_tri()
+        voids = []
+    else:
+        voids = [
+            p
+            for p in air.decompose()
+            if p.volume() > 0 and not _touches_margin(_bbox(p), bounds, margin, top=True)
+        ]
     if voids:
         solid = solid + manifold3d.Manifold.compose(voids)
         air = box - solid
