@@ -133,3 +133,14 @@ def test_rows_among_is_exact(cup):
     assert not _rows_among(moved, v)
     signed_zero = np.array([[0.0, -0.0, 1.0]])
     assert _rows_among(signed_zero, np.array([[0.0, 0.0, 1.0], [2.0, 2.0, 2.0]]))
+
+
+@pytest.mark.parametrize("method", ["fan", "cgal"])
+def test_opening_caps_are_cap_faces_mesh(cup, method):
+    from vesselcgal.inputs import capped_surfaces
+    from vesselcgal.topology import cap_faces_mesh
+
+    inp = prepare_inputs(cup["shell"], cup["inner"], None)
+    got = capped_surfaces(inp, method).opening_caps
+    want = cap_faces_mesh(inp.shell, list(inp.shell_loops), method)
+    assert np.array_equal(got.vertices, want.vertices) and np.array_equal(got.faces, want.faces)

@@ -13,7 +13,7 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError
-from .topology import boundary_loops, cap_faces_mesh, capped, fan_hull_manifold, fan_hull_volume, match_loops
+from .topology import boundary_loops, capped, fan_hull_manifold, fan_hull_volume, match_loops
 from .volume import signed_volume, to_manifold
 
 
@@ -144,10 +144,18 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         shell_hull_mm3=shell_mm3,
         exterior_hull=exterior_hull,
         exterior_hull_mm3=exterior_mm3,
-        opening_caps=cap_faces_mesh(inputs.shell, list(inputs.shell_loops), cap_method, caps),
+        opening_caps=_cap_faces(shell_hull, len(inputs.shell.faces)),
         distance_surface=capped(inputs.exterior, holes, cap_method, caps)[0],
         fan_hull_mm3=fan,
     )
+
+
+def _cap_faces(hull: trimesh.Trimesh, n_mesh_faces: int) -> trimesh.Trimesh:
+    """``cap_faces_mesh`` of the mesh whose ``capped`` hull this is: the faces after the mesh's own, on the vertices they use."""
+    from .io import without_unreferenced_vertices
+
+    return trimesh.Trimesh(*without_unreferenced_vertices(np.asarray(hull.vertices), np.asarray(hull.faces)[n_mesh_faces:]),
+                           process=False)
 
 
 def _all_loops(mesh: trimesh.Trimesh, loops) -> bool:

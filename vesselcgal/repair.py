@@ -92,7 +92,7 @@ def clean_inner_patches(inner: trimesh.Trimesh, cleaning: list[str]) -> trimesh.
     :func:`split_nonmanifold`); each change is appended to ``cleaning``.
     """
     mesh = inner.copy()
-    if not mesh.is_winding_consistent:
+    if not edge_topology(mesh.faces).winding_consistent:  # trimesh's is_winding_consistent, without its hashing
         before = np.asarray(mesh.faces).copy()
         trimesh.repair.fix_winding(mesh)
         changed = int(np.any(np.asarray(mesh.faces) != before, axis=1).sum())
