@@ -237,6 +237,21 @@ py::tuple py_sample_blocks(const SlotArray& slot, const FloatArray& constant, co
   return py::make_tuple(vals, grads);
 }
 
+py::tuple py_component_labels(std::int64_t n, const IndexArray& a, const IndexArray& b) {
+  if (a.ndim() != 1 || b.ndim() != 1 || a.shape(0) != b.shape(0))
+    throw std::invalid_argument("a and b must be 1-D arrays of one length");
+  if (n < 0 || n >= (std::int64_t(1) << 31)) throw std::invalid_argument("n must be in [0, 2**31)");
+  py::array_t<std::int32_t> labels(static_cast<py::ssize_t>(n));
+  std::int64_t count = 0;
+  const std::int64_t *pa = a.data(), *pb = b.data(), m = a.shape(0);
+  std::int32_t* pl = labels.mutable_data();
+  {
+    py::gil_scoped_release release;
+    count = component_labels(n, pa, pb, m, pl);
+  }
+  return py::make_tuple(count, labels);
+}
+
 py::array_t<std::int64_t> index_array(const std::vector<std::int64_t>& x) {
   py::array_t<std::int64_t> out(static_cast<py::ssize_t>(x.size()));
   std::copy(x.begin(), x.end(), out.mutable_data());
@@ -315,6 +330,9 @@ PYBIND11_MODULE(_native, m) {
         "Pairs (m, 2), sorted, of intersecting face indices (PMP::self_intersections' tests).\n"
         "The mesh must be a valid polygon mesh; at most `limit` pairs (0: all). `tested` (bool per\n"
         "face): only pairs with a marked face are tested (the unmarked ones are known not to cross).");
+  m.def("component_labels", &py_component_labels, py::arg("n"), py::arg("a"), py::arg("b"),
+        "(count, labels (n,) int32): connected components of n nodes joined by the pairs (a[i], b[i]),\n"
+        "numbered in the order of their lowest node (as scipy's connected_components).");
   m.def("triangles_also_in", &py_triangles_also_in, py::arg("vertices"), py::arg("faces"),
         py::arg("other_vertices"), py::arg("other_faces"),
         "Bool per face: the triangle is also one of the other mesh's, by exact vertex coordinates.");

@@ -35,6 +35,29 @@ Mesh build_mesh(PointsView pts, TrianglesView tris) {
   return mesh;
 }
 
+std::int64_t component_labels(std::int64_t n, const std::int64_t* a, const std::int64_t* b, std::int64_t m,
+                              std::int32_t* labels) {
+  std::vector<std::int64_t> parent(static_cast<std::size_t>(n));
+  for (std::int64_t i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i;
+  auto find = [&](std::int64_t x) {
+    while (parent[static_cast<std::size_t>(x)] != x)
+      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    return x;
+  };
+  for (std::int64_t i = 0; i < m; ++i) {
+    if (a[i] < 0 || a[i] >= n || b[i] < 0 || b[i] >= n) throw std::invalid_argument("pair references a node out of range");
+    const std::int64_t r0 = find(a[i]), r1 = find(b[i]);
+    // The lower root wins: each root is its component's lowest node.
+    if (r0 != r1) parent[static_cast<std::size_t>(std::max(r0, r1))] = std::min(r0, r1);
+  }
+  std::int64_t count = 0;
+  for (std::int64_t i = 0; i < n; ++i) {
+    const std::int64_t r = find(i);
+    labels[i] = r == i ? static_cast<std::int32_t>(count++) : labels[r];  // r < i is labelled already
+  }
+  return count;
+}
+
 int resolve_threads(int requested) {
   if (requested > 0) return requested;
   unsigned hw = std::thread::hardware_concurrency();

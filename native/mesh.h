@@ -45,6 +45,12 @@ struct PlainMesh {
 // The Surface_mesh's vertices and triangles, in its index order.
 PlainMesh to_plain(const Mesh& mesh);
 
+// Connected components of nodes 0..n-1 joined by the pairs (a[i], b[i]): the count, and each
+// node's label, components numbered in the order of their lowest node (scipy's
+// connected_components numbers them so). Throws std::invalid_argument on a node out of range.
+std::int64_t component_labels(std::int64_t n, const std::int64_t* a, const std::int64_t* b, std::int64_t m,
+                              std::int32_t* labels);
+
 // Number of worker threads to use: requested if > 0, else hardware concurrency.
 int resolve_threads(int requested);
 

@@ -208,3 +208,17 @@ def test_self_intersections_of_few_marked_faces_among_many_find_the_same_pairs()
     assert native.self_intersections(v, f, 0, 1, marked).tolist() == want
     # A limit that stops the search: the box intersection's first pairs, as before.
     assert len(native.self_intersections(v, f, 10, 2, marked)) == 10
+
+
+def test_component_labels_match_scipy():
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    rng = np.random.default_rng(4)
+    n = 5000
+    a, b = rng.integers(0, n, 3500), rng.integers(0, n, 3500)
+    count, labels = native.component_labels(n, a, b)
+    want = connected_components(coo_matrix((np.ones(len(a), bool), (a, b)), shape=(n, n)), directed=False)
+    assert count == want[0] and labels.tolist() == want[1].tolist()
+    with pytest.raises(ValueError):
+        native.component_labels(3, np.array([0]), np.array([3]))

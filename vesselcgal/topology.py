@@ -145,13 +145,13 @@ class EdgeTopology:
     @cached_property
     def face_components(self) -> tuple[int, np.ndarray]:
         """The number of face-connected components and each face's label (numbered by lowest face)."""
-        from scipy.sparse import coo_matrix
-        from scipy.sparse.csgraph import connected_components
+        from ._native_loader import load_native
 
+        # The faces of each edge of two faces joined, as scipy's connected_components on the face
+        # adjacency would (the same labels), by a union-find without the sparse graph.
         n = self.n_faces
-        adj = self.face_adjacency()
-        graph = coo_matrix((np.ones(len(adj), dtype=bool), (adj[:, 0], adj[:, 1])), shape=(n, n))
-        count, labels = connected_components(graph, directed=False)
+        h1, h2 = self.pairs()
+        count, labels = load_native().component_labels(n, h1 % n, h2 % n)
         return int(count), labels
 
 
