@@ -53,3 +53,10 @@ def cylinder_cup(radius: float = 40.0, wall: float = 5.0, height: float = 100.0,
 
 def sphere(radius: float = 20.0, subdivisions: int = 5) -> trimesh.Trimesh:
     return trimesh.creation.icosphere(subdivisions, radius)
+
+
+def split_faces(mesh: trimesh.Trimesh, levels: int) -> trimesh.Trimesh:
+    """``mesh`` with every triangle split in four ``levels`` times: the same surface, scanner-like density."""
+    for _ in range(levels):
+        mesh = mesh.subdivide()
+    return mesh

@@ -11,12 +11,7 @@ import pytest
 import vesselcgal
 from vesselcgal.checks import mesh_checks
 from vesselcgal.data import build_vessel
-
-
-def _split(mesh, levels):
-    for _ in range(levels):
-        mesh = mesh.subdivide()
-    return mesh
+from shapes import split_faces
 
 
 @pytest.fixture(scope="module")
@@ -25,7 +20,7 @@ def light_and_dense():
     target = v.info["material_volume_cm3"]
     out = {}
     for levels in (0, 1):
-        s, i, e = (_split(m, levels) for m in (v.shell, v.inner, v.exterior))
+        s, i, e = (split_faces(m, levels) for m in (v.shell, v.inner, v.exterior))
         out[levels] = vesselcgal.reconstruct(s, i, e, target_volume_cm3=target, resolution=120)
         out[f"shell{levels}"] = s
     return out
@@ -85,7 +80,7 @@ def test_local_corefinement_gives_the_triangles_of_whole_corefinement():
     from vesselcgal.surface import native
 
     v = build_vessel("mug_handle")
-    s, i, e = (_split(m, 2) for m in (v.shell, v.inner, v.exterior))
+    s, i, e = (split_faces(m, 2) for m in (v.shell, v.inner, v.exterior))
     c = check_inputs(s, i, e, target_volume_cm3=v.info["material_volume_cm3"], resolution=80)
     eng = make_engine("cgal", c.inputs, 80, c.hull)
     cavity = eng.build(4.5)._cavity

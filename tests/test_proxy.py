@@ -5,22 +5,17 @@ import pytest
 import trimesh
 
 from vesselcgal.data import build_vessel
+from shapes import split_faces
 from vesselcgal.pipeline import check_inputs
 from vesselcgal.proxy import PROXY_TOLERANCE_CELLS, simplified_groups
 from vesselcgal.surface import exact_distance
 from vesselcgal.topology import boundary_loops
 
 
-def _split(mesh, levels):
-    for _ in range(levels):
-        mesh = mesh.subdivide()
-    return mesh
-
-
 @pytest.fixture(scope="module")
 def dense_hull():
     v = build_vessel("mug_handle")
-    s, i, e = (_split(m, 1) for m in (v.shell, v.inner, v.exterior))
+    s, i, e = (split_faces(m, 1) for m in (v.shell, v.inner, v.exterior))
     checked = check_inputs(s, i, e, target_volume_cm3=v.info["material_volume_cm3"], resolution=300)
     return checked.hull, checked.inputs
 
