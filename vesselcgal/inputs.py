@@ -130,7 +130,7 @@ class CappedSurfaces:
         pay for one or that hardly simplifies. ``spacing=None``: the spacing the
         fields asked for last (None if they did not).
         """
-        from .proxy import PROXY_MAX_FRACTION, PROXY_TOLERANCE_CELLS, simplified_groups, sub_mesh, worth_a_proxy
+        from .proxy import PROXY_TOLERANCE_CELLS, closed_surface_proxy, sub_mesh, worth_a_proxy
         from .surface import Surface
 
         if name not in _PROXY_SOURCE:
@@ -145,10 +145,7 @@ class CappedSurfaces:
         self._proxies["spacing"] = spacing
         tolerance = PROXY_TOLERANCE_CELLS * spacing
         if ("made", source, tolerance) not in self._proxies:
-            made = simplified_groups(mesh, groups, tolerance)
-            if made is not None and len(made[0].faces) > PROXY_MAX_FRACTION * len(mesh.faces):
-                made = None  # hardly simpler (a rough scan): the exact surface costs no more
-            self._proxies[("made", source, tolerance)] = made
+            self._proxies[("made", source, tolerance)] = closed_surface_proxy(mesh, groups, tolerance)
         made = self._proxies[("made", source, tolerance)]
         if made is None:
             return None
@@ -164,15 +161,13 @@ class CappedSurfaces:
 
         Made once per spacing; None where I is light or hardly simplifies.
         """
-        from .proxy import PROXY_MAX_FRACTION, PROXY_TOLERANCE_CELLS, open_surface_proxy, worth_a_proxy
+        from .proxy import PROXY_TOLERANCE_CELLS, open_surface_proxy
         from .surface import Surface
 
         tolerance = PROXY_TOLERANCE_CELLS * float(spacing)
         key = ("surface", "inner", tolerance)
         if key not in self._proxies:
-            proxy = open_surface_proxy(inner, tolerance) if worth_a_proxy(inner) else None
-            if proxy is not None and len(proxy.faces) > PROXY_MAX_FRACTION * len(inner.faces):
-                proxy = None
+            proxy = open_surface_proxy(inner, tolerance)
             self._proxies[key] = (Surface(proxy, closed=False), len(inner.faces)) if proxy is not None else None
         made = self._proxies[key]
         return made[0].mesh if made is not None else None

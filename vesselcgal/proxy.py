@@ -63,17 +63,32 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     return proxy, np.asarray(out.face_id, dtype=np.int64)
 
 
+def closed_surface_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: float):
+    """:func:`simplified_groups` of a closed surface where it pays, else None (measure the surface exactly).
+
+    None for a surface of at most :data:`PROXY_MIN_FACES` faces, one manifold3d
+    rejects, or one that keeps more than :data:`PROXY_MAX_FRACTION` of its faces.
+    """
+    if not worth_a_proxy(mesh):
+        return None
+    made = simplified_groups(mesh, groups, tolerance)
+    return made if made is not None and _pays(len(made[0].faces), len(mesh.faces)) else None
+
+
 def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trimesh | None:
     """The proxy of an open surface (I): its boundary loops capped by fans, simplified, the caps dropped.
 
     The caps only make the surface closed for manifold3d; they are a group of
     their own, so the proxy's faces lie on the surface and its boundary on the
-    surface's boundary. Its orientation is the surface's. None when the capped
+    surface's boundary. Its orientation is the surface's. None, as for
+    :func:`closed_surface_proxy`, where it would not pay, and when the capped
     surface is not a closed 2-manifold (then it is measured exactly).
     """
     from .errors import BadInputError
     from .topology import boundary_loops, capped
 
+    if not worth_a_proxy(mesh):
+        return None
     try:
         loops = boundary_loops(mesh)
     except BadInputError:
@@ -86,7 +101,12 @@ def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trime
     proxy, proxy_groups = made
     part = sub_mesh(proxy, proxy_groups == 0)
     part.remove_unreferenced_vertices()  # the extrusion takes its vertices as they are
-    return part
+    return part if _pays(len(part.faces), len(mesh.faces)) else None
+
+
+def _pays(proxy_faces: int, exact_faces: int) -> bool:
+    """Whether a proxy is simple enough to replace the surface (a rough scan hardly simplifies)."""
+    return proxy_faces <= PROXY_MAX_FRACTION * exact_faces
 
 
 def worth_a_proxy(mesh: trimesh.Trimesh) -> bool:
