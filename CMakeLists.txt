@@ -29,6 +29,8 @@ pybind11_add_module(_native MODULE
   native/isosurface.cpp
   native/boolean.cpp
   native/field.cpp
+  native/measures.cpp
+  native/topology.cpp
 )
 target_include_directories(_native PRIVATE native)
 target_link_libraries(_native PRIVATE CGAL::CGAL CGAL::Eigen3_support Threads::Threads)

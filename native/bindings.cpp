@@ -19,7 +19,9 @@
 #include "hole_filling.h"
 #include "inside.h"
 #include "isosurface.h"
+#include "measures.h"
 #include "self_intersection.h"
+#include "topology.h"
 
 namespace py = pybind11;
 using namespace vessel;
@@ -110,6 +112,55 @@ py::array_t<bool> py_triangles_also_in(const DoubleArray& Vm, const IndexArray& 
   auto o = out.mutable_unchecked<1>();
   for (std::size_t i = 0; i < in.size(); ++i) o(static_cast<py::ssize_t>(i)) = in[i];
   return out;
+}
+
+py::array_t<std::int64_t> index_array(const std::vector<std::int64_t>& x) {
+  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(x.size()));
+  std::copy(x.begin(), x.end(), out.mutable_data());
+  return out;
+}
+
+double py_signed_volume(const DoubleArray& V, const IndexArray& F) {
+  auto pv = points_view(V, "vertices");
+  auto tv = triangles_view(F, "faces");
+  py::gil_scoped_release release;
+  return signed_volume(pv, tv);
+}
+
+py::array_t<bool> py_surely_nondegenerate(const DoubleArray& V, const IndexArray& F, double height, double merge) {
+  auto pv = points_view(V, "vertices");
+  auto tv = triangles_view(F, "faces");
+  py::array_t<bool> out(static_cast<py::ssize_t>(tv.n));
+  bool* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    surely_nondegenerate(pv, tv, height, merge, o);
+  }
+  return out;
+}
+
+py::tuple py_edge_sort(const IndexArray& F, std::int64_t n_vertices) {
+  auto tv = triangles_view(F, "faces");
+  if (n_vertices < 0 || (n_vertices > 0 && n_vertices > (std::int64_t(1) << 62) / n_vertices))
+    throw std::invalid_argument("n_vertices squared must fit in int64");
+  EdgeSort sorted;
+  {
+    py::gil_scoped_release release;
+    sorted = sort_edges(tv, n_vertices);
+  }
+  return py::make_tuple(index_array(sorted.order), index_array(sorted.starts), index_array(sorted.unique_keys));
+}
+
+py::tuple py_weld_rounded(const DoubleArray& V, const BoolArray& referenced, double scale) {
+  auto pv = points_view(V, "vertices");
+  if (referenced.ndim() != 1 || referenced.shape(0) != pv.n)
+    throw std::invalid_argument("referenced must have one entry per vertex");
+  std::vector<std::int64_t> group, first;
+  {
+    py::gil_scoped_release release;
+    weld_rounded(pv, referenced.data(), scale, group, first);
+  }
+  return py::make_tuple(index_array(group), index_array(first));
 }
 
 py::tuple plain_to_arrays(const PlainMesh& m) {
@@ -252,12 +303,6 @@ py::tuple py_component_labels(std::int64_t n, const IndexArray& a, const IndexAr
   return py::make_tuple(count, labels);
 }
 
-py::array_t<std::int64_t> index_array(const std::vector<std::int64_t>& x) {
-  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(x.size()));
-  std::copy(x.begin(), x.end(), out.mutable_data());
-  return out;
-}
-
 py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const DoubleArray& VB, const IndexArray& FB,
                         const std::optional<py::array_t<bool>>& a_tested, bool local, bool sources) {
   auto a = points_view(VA, "a vertices");
@@ -336,6 +381,18 @@ PYBIND11_MODULE(_native, m) {
   m.def("triangles_also_in", &py_triangles_also_in, py::arg("vertices"), py::arg("faces"),
         py::arg("other_vertices"), py::arg("other_faces"),
         "Bool per face: the triangle is also one of the other mesh's, by exact vertex coordinates.");
+  m.def("signed_volume", &py_signed_volume, py::arg("vertices"), py::arg("faces"),
+        "Signed enclosed volume of the triangles (divergence theorem, compensated sum; negative: inside out).");
+  m.def("surely_nondegenerate", &py_surely_nondegenerate, py::arg("vertices"), py::arg("faces"), py::arg("height"),
+        py::arg("merge"),
+        "Bool per face: both heights surely above `height` and both edges from vertex 0 above 2 * `merge`\n"
+        "(a factor 2 to spare); unmarked faces need the exact test.");
+  m.def("edge_sort", &py_edge_sort, py::arg("faces"), py::arg("n_vertices"),
+        "(order, starts, unique_keys) int64: half-edges h = e * F + f sorted stably by their undirected\n"
+        "edge's key min * n_vertices + max, where each distinct key starts, and the keys (linear time).");
+  m.def("weld_rounded", &py_weld_rounded, py::arg("vertices"), py::arg("referenced"), py::arg("scale"),
+        "(group, first) int64: the referenced vertices grouped by round(v * scale) (numpy's rounding),\n"
+        "groups numbered by first occurrence (-1: unreferenced), and each group's first vertex.");
   m.def("triangulate_loop", &py_triangulate_loop, py::arg("loop"),
         "Triangles (m, 3) indexing the (n, 3) closed polyline, by PMP::triangulate_hole_polyline.");
   m.def("points_inside", &py_points_inside, py::arg("vertices"), py::arg("faces"), py::arg("queries"),

@@ -1,5 +1,6 @@
 import numpy as np
 import pytest
+import trimesh
 
 from vesselcgal.errors import BadInputError
 from vesselcgal.inputs import prepare_inputs
@@ -144,3 +145,33 @@ def test_opening_caps_are_cap_faces_mesh(cup, method):
     got = capped_surfaces(inp, method).opening_caps
     want = cap_faces_mesh(inp.shell, list(inp.shell_loops), method)
     assert np.array_equal(got.vertices, want.vertices) and np.array_equal(got.faces, want.faces)
+
+
+def test_edge_topology_is_the_stable_sort_of_the_edge_keys():
+    """The native linear-time sort gives numpy's stable argsort of face_edges' keys, on a scan and on a soup."""
+    from pathlib import Path
+
+    from vesselcgal.io import _merged_vertices_by_sort, merged_vertices
+    from vesselcgal.topology import edge_topology, face_edges, stable_argsort
+
+    scan = trimesh.load(Path(__file__).parents[1] / "data" / "scans" / "coffeemug_closed_scan.ply", process=False)
+    rng = np.random.default_rng(4)
+    soup = rng.integers(0, 60, size=(500, 3))  # repeated corners, edges of many faces
+    for faces, n in ((np.asarray(scan.faces), len(scan.vertices)), (soup, 70)):
+        topo = edge_topology(faces, n)
+        order, keys = stable_argsort(face_edges(faces, n)[1])
+        first = np.r_[True, keys[1:] != keys[:-1]]
+        assert np.array_equal(topo.order, order) and np.array_equal(topo.unique_keys, keys[first])
+        assert np.array_equal(topo.starts, np.flatnonzero(first))
+        assert np.array_equal(topo.counts, np.diff(np.r_[np.flatnonzero(first), len(keys)]))
+    with pytest.raises(ValueError, match="out of range"):
+        edge_topology(soup, 10)
+    # The native weld groups as the lexsort of the rounded rows does, at any rounding.
+    v = np.asarray(scan.vertices)
+    v = np.vstack([v, v[::7] + 2e-4, v[::5]])
+    faces = rng.integers(0, len(v), size=(20000, 3))
+    for digits in (9, 3):
+        referenced = np.zeros(len(v), dtype=bool)
+        referenced[faces] = True
+        got, want = merged_vertices(v, faces, digits=digits), _merged_vertices_by_sort(v, referenced, digits)
+        assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])

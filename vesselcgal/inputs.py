@@ -120,15 +120,16 @@ class CappedSurfaces:
         proxy = self.field_proxy(name, spacing)
         return proxy if proxy is not None else self.surface(name)
 
-    def field_proxy(self, name: str, spacing: float | None = None):
+    def field_proxy(self, name: str, spacing: float | None = None, *, make: bool = True):
         """The proxy :class:`~vesselcgal.surface.Surface` of a dense surface, or None (measure it exactly).
 
-        ``name``: ``"exterior_hull"``, ``"distance_surface"``, ``"shell_hull"`` or
-        ``"shell"`` (S itself, open). The proxy is the capped surface simplified
+        ``name``: ``"exterior_hull"``, ``"distance_surface"``, ``"shell_hull"``,
+        ``"shell"`` (S itself, open) or ``"exterior"`` (E itself, open). The proxy is the capped surface simplified
         within ``PROXY_TOLERANCE_CELLS * spacing`` (see :mod:`vesselcgal.proxy`),
         made once and shared by every stage; None for a surface too light to
         pay for one or that hardly simplifies. ``spacing=None``: the spacing the
-        fields asked for last (None if they did not).
+        fields asked for last (None if they did not). ``make=False``: only a
+        proxy whose capped surface was simplified already (else None).
         """
         from .proxy import PROXY_TOLERANCE_CELLS, closed_surface_proxy, sub_mesh, worth_a_proxy
         from .surface import Surface
@@ -142,8 +143,10 @@ class CappedSurfaces:
         mesh, groups = getattr(self, source), getattr(self, source + "_groups")
         if spacing is None or groups is None or not worth_a_proxy(mesh):
             return None
-        self._proxies["spacing"] = spacing
         tolerance = PROXY_TOLERANCE_CELLS * spacing
+        if not make and ("made", source, tolerance) not in self._proxies:
+            return None
+        self._proxies["spacing"] = spacing
         if ("made", source, tolerance) not in self._proxies:
             self._proxies[("made", source, tolerance)] = closed_surface_proxy(mesh, groups, tolerance)
         made = self._proxies[("made", source, tolerance)]
@@ -197,7 +200,8 @@ class CappedSurfaces:
 _SURFACE_CLOSED = {"shell_hull": True, "exterior_hull": True, "opening_caps": False, "distance_surface": False}
 #: Field surfaces: the capped surface each is simplified from and the face groups it keeps (None: all, closed).
 _PROXY_SOURCE = {"exterior_hull": ("exterior_hull", None), "distance_surface": ("exterior_hull", (0, 1)),
-                 "shell_hull": ("shell_hull", None), "shell": ("shell_hull", (0,))}
+                 "shell_hull": ("shell_hull", None), "shell": ("shell_hull", (0,)),
+                 "exterior": ("exterior_hull", (0,))}
 
 
 def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurfaces:
@@ -306,8 +310,12 @@ def _check_fan_hull(mesh: trimesh.Trimesh, hull: trimesh.Trimesh, what: str) -> 
         to_manifold(hull, what=what)
 
 
-def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exterior: trimesh.Trimesh | None) -> VesselInputs:
+def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exterior: trimesh.Trimesh | None,
+                   *, orient: bool = True) -> VesselInputs:
     """Check S, I, E and find their openings.
+
+    ``orient=False`` leaves I's patches as they are wound: the caller orients
+    them with :func:`orient_inner` on the surfaces it builds anyway.
 
     Raises
     ------
@@ -350,10 +358,14 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
         from .repair import clean_inner_patches
 
         inner = clean_inner_patches(inner, cleaning)
-        # The vote measures to the wall surface D_E uses: E and the caps of its
-        # non-opening holes, never the mouth caps (I lies right below them).
-        holes = [l for l, is_open in zip(ext_loops, opening) if not is_open]
-        inner = orient_inner_patches(inner, capped(exterior, holes)[0], hull, cleaning)
+        if orient:
+            # The vote measures to the wall surface D_E uses: E and the caps of its
+            # non-opening holes, never the mouth caps (I lies right below them).
+            from .surface import Surface
+
+            holes = [l for l, is_open in zip(ext_loops, opening) if not is_open]
+            inner = orient_inner_patches(inner, Surface(capped(exterior, holes)[0], closed=False),
+                                         Surface(hull, closed=True), _vote_step(shell), cleaning)
     return VesselInputs(shell, inner, exterior, tuple(shell_loops), tuple(ext_loops), tuple(opening), cleaning=tuple(cleaning))
 
 
@@ -366,9 +378,34 @@ def _spread(n: int, most: int = VOTE_SAMPLES) -> np.ndarray:
     return np.arange(n) if n <= most else np.linspace(0, n - 1, most).astype(np.int64)
 
 
-def orient_inner_patches(
-    inner: trimesh.Trimesh, wall_surface: trimesh.Trimesh, shell_hull: trimesh.Trimesh, cleaning: list[str]
-) -> trimesh.Trimesh:
+def _vote_step(shell: trimesh.Trimesh) -> float:
+    """How far the orientation vote moves along a face's normal: 1e-3 of S's bounding-box diagonal."""
+    return 1e-3 * float(np.linalg.norm(shell.extents))
+
+
+def orient_inner(inputs: VesselInputs, hull: CappedSurfaces, spacing: float | None = None) -> tuple[VesselInputs, list[str]]:
+    """``inputs`` with I's patches oriented into the cavity (see :func:`orient_inner_patches`), and what changed.
+
+    The tests measure the surfaces the fields measure (``hull.field_surface``
+    for a grid of ``spacing``: a dense scan's proxies, far below a cell off, or
+    the exact surfaces), so their trees are built once for both.
+
+    Raises
+    ------
+    BadInputError
+        When I lies outside the shell.
+    """
+    from dataclasses import replace
+
+    if inputs.inner is None:
+        return inputs, []
+    cleaning: list[str] = []
+    inner = orient_inner_patches(inputs.inner, hull.field_surface("distance_surface", spacing),
+                                 hull.field_surface("shell_hull", spacing), _vote_step(inputs.shell), cleaning)
+    return replace(inputs, inner=inner, cleaning=tuple(inputs.cleaning) + tuple(cleaning)), cleaning
+
+
+def orient_inner_patches(inner: trimesh.Trimesh, wall, shell_hull, step: float, cleaning: list[str]) -> trimesh.Trimesh:
     """I with every connected patch's normals pointing into the cavity.
 
     A face whose normal points into the cavity moves away from the wall when
@@ -376,17 +413,26 @@ def orient_inner_patches(
     consistently wound, then flipped when most of its area votes otherwise;
     flips are recorded in ``cleaning``.
 
+    Parameters
+    ----------
+    inner : trimesh.Trimesh
+        I, cleaned.
+    wall, shell_hull : vesselcgal.surface.Surface
+        The surface D_E measures to (E and the caps of its non-opening holes,
+        never the mouth caps: I lies right below them) and the capped shell.
+    step : float
+        How far (mm) a face centre moves along its normal for its vote.
+
     Raises
     ------
     BadInputError
         When I lies outside the shell (e.g. wrong units or a misplaced file).
     """
-    from .surface import Surface
     from .topology import edge_topology, mesh_topology
 
     # Evenly spread samples decide both tests as well as every vertex and face would,
     # at a fixed cost on a dense scan's I (light inputs are sampled whole).
-    inside = Surface(shell_hull, closed=True).inside(inner.vertices[_spread(len(inner.vertices))])
+    inside = shell_hull.inside(inner.vertices[_spread(len(inner.vertices))])
     if inside.mean() < 0.9:
         raise BadInputError(
             f"inner I is not inside the shell S: {100 * (1 - inside.mean()):.0f}% of its vertices lie outside "
@@ -395,8 +441,6 @@ def orient_inner_patches(
     # The patches of trimesh's face_adjacency (faces sharing an edge of exactly two faces).
     n_patches, labels = mesh_topology(inner).face_components
     faces = np.asarray(inner.faces).copy()
-    step = 1e-3 * float(np.linalg.norm(shell_hull.extents))
-    wall = Surface(wall_surface, closed=False)  # one tree for every patch's two votes
     flipped_patches = 0
     for sel in _label_members(labels, n_patches):
         patch = trimesh.Trimesh(inner.vertices, faces[sel], process=False)

@@ -118,10 +118,23 @@ def merged_vertices(vertices: np.ndarray, faces: np.ndarray, *, digits: int) -> 
         New index of every old vertex (0 for unreferenced ones): the merged
         faces are ``inverse[faces]``.
     """
-    vertices = np.asarray(vertices)
+    from ._native_loader import load_native
+
+    vertices = np.asarray(vertices, dtype=np.float64)
     faces = np.asarray(faces)
     referenced = np.zeros(len(vertices), dtype=bool)
     referenced[faces] = True
+    try:
+        # A hash of the rounded rows, natively: groups numbered by first occurrence directly.
+        group, first = load_native().weld_rounded(vertices, referenced, float(10**digits))
+    except ValueError:  # a coordinate beyond int64 once scaled: numpy's rows, as trimesh
+        return _merged_vertices_by_sort(vertices, referenced, digits)
+    group[group < 0] = 0
+    return first, group
+
+
+def _merged_vertices_by_sort(vertices: np.ndarray, referenced: np.ndarray, digits: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`merged_vertices` by a lexsort of the rounded rows."""
     rows = (vertices * (10**digits)).round().astype(np.int64)[referenced]
     order = np.lexsort(rows.T[::-1])  # stable: each group's first row is its first occurrence
     s = rows[order]
@@ -157,21 +170,13 @@ def nondegenerate_faces(vertices: np.ndarray, faces: np.ndarray, *, height: floa
     from trimesh.constants import tol
     from trimesh.triangles import nondegenerate
 
+    from ._native_loader import load_native
+
     v = np.asarray(vertices, dtype=np.float64)
     f = np.asarray(faces, dtype=np.int64)
-    t0 = v[f[:, 0]]
-    a = v[f[:, 1]] - t0
-    b = v[f[:, 2]] - t0
-    cx = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
-    cy = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
-    cz = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
-    twice_area = np.sqrt(cx * cx + cy * cy + cz * cz)
-    la = np.sqrt(np.einsum("ij,ij->i", a, a))
-    lb = np.sqrt(np.einsum("ij,ij->i", b, b))
-    # Heights are 2A / |a| and 2A / |b|; a factor 2 and the cross product's rounding
-    # (relative to |a||b|) cover every difference from trimesh's arithmetic.
-    sure = ((np.minimum(la, lb) > 2.0 * tol.merge)
-            & (twice_area > 2.0 * height * np.maximum(la, lb) + 1e-12 * la * lb))
+    # Heights 2A / |a| and 2A / |b| (native, one pass); a factor 2 and the cross product's
+    # rounding (relative to |a||b|) cover every difference from trimesh's arithmetic.
+    sure = load_native().surely_nondegenerate(v, f, float(height), float(tol.merge))
     out = sure.copy()
     doubt = np.flatnonzero(~sure)
     if len(doubt):

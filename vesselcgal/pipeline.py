@@ -171,8 +171,12 @@ def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[
     return fix.mesh
 
 
-def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up: str = "+z", repair: bool = True):
+def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up: str = "+z", repair: bool = True,
+                orient: bool = True):
     """S, I, E read, cleaned, brought to millimetres with +z up and analysed.
+
+    ``orient=False``: I's patches are left as wound, for the caller to orient
+    with :func:`vesselcgal.inputs.orient_inner` on the surfaces it builds.
 
     Returns
     -------
@@ -204,7 +208,7 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
         if repair:
             # E is mostly S's triangles, tested with S just above.
             e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh)
-    inputs = replace(prepare_inputs(s_mesh, i_mesh, e_mesh), shell_crossing_free=repair)
+    inputs = replace(prepare_inputs(s_mesh, i_mesh, e_mesh, orient=orient), shell_crossing_free=repair)
     cleaning.extend(inputs.cleaning)
     return inputs, cleaning
 
@@ -283,10 +287,16 @@ def check_inputs(
     check_options(engine, resolution, epsilon, max_iterations)
     vt = target_volume(target_volume_cm3, weight_g, density_g_cm3)
     units_scale(units)
-    inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up, repair=repair)
-    from .inputs import capped_surfaces
+    inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up, repair=repair, orient=False)
+    from .grid import Grid
+    from .inputs import capped_surfaces, orient_inner
+    from .stages.mouth import PAD_CELLS
 
     hull = capped_surfaces(inputs, CAP_METHODS[engine])
+    # I is oriented on the surfaces the engine measures (on its grid's proxies where dense): their trees serve both.
+    spacing = Grid.around(*inputs.shell.bounds, resolution, PAD_CELLS).spacing if engine == "cgal" else None
+    inputs, flips = orient_inner(inputs, hull, spacing)
+    cleaning.extend(flips)
     hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if vt >= hull_cm3:
         raise InfeasibleTargetError(

@@ -392,9 +392,16 @@ def first_guess(hull: "CappedSurfaces", exterior, target_cm3: float, h: float, k
     the guess by ~1e-4 mm and changes the solver's path, so the outputs of
     vessels with such holes would no longer be byte-identical to the earlier
     releases'.
+
+    Area and mean curvature of a dense E are those of its field proxy (within
+    0.005 cell) when the engine made one: measured on every edge of the scan
+    they cost more than a second, for a guess the solver refines anyway.
     """
     from .stages.offset import steiner_offset
 
+    proxy = hull.field_proxy("exterior", h, make=False)
+    if proxy is not None:
+        exterior = proxy.mesh
     fixed = hull.fan_hull_mm3[0] - hull.fan_hull_mm3[1]
     k_guess, slope = steiner_offset(exterior, target_cm3 * 1000.0, max(fixed, 0.0))
     return min(max(k_guess, 1.5 * h), 0.5 * k_max), slope / 1000.0

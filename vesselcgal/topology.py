@@ -163,18 +163,17 @@ class EdgeTopology:
 
 def edge_topology(faces: np.ndarray, n_vertices: int | None = None) -> EdgeTopology:
     """The :class:`EdgeTopology` of a face set (``n_vertices``: see :func:`face_edges`)."""
-    faces = np.asarray(faces, dtype=np.int64)
+    from ._native_loader import load_native
+
+    faces = np.ascontiguousarray(faces, dtype=np.int64)
     n = n_vertices if n_vertices is not None else (int(faces.max()) + 1 if len(faces) else 1)
-    keys = face_edges(faces, n)[1]
-    order, skeys = stable_argsort(keys)
-    del keys
-    first = np.r_[True, skeys[1:] != skeys[:-1]] if len(skeys) else np.zeros(0, dtype=bool)
-    starts = np.flatnonzero(first)
-    counts = np.diff(np.r_[starts, len(skeys)])
+    # The stable sort of face_edges' keys, natively in linear time (a counting sort by the
+    # lower vertex): the same order as np.argsort(keys, kind="stable").
+    order, starts, unique_keys = load_native().edge_sort(faces, int(n))
+    counts = np.diff(np.r_[starts, len(order)])
     # Kept with the mesh: the narrowest integers that hold them.
-    index = np.int32 if len(skeys) < 2**31 else np.int64
-    return EdgeTopology(faces, order.astype(index), starts.astype(index), counts.astype(index), skeys[first],
-                        int(n))
+    index = np.int32 if len(order) < 2**31 else np.int64
+    return EdgeTopology(faces, order.astype(index), starts.astype(index), counts.astype(index), unique_keys, int(n))
 
 
 def cached_on(mesh: trimesh.Trimesh, name: str, compute: Callable[[], Any]) -> Any:

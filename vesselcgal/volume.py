@@ -70,13 +70,22 @@ def signed_volume(mesh: trimesh.Trimesh) -> float:
     ``trimesh.Trimesh.volume`` also computes a centre of mass, dividing by the
     volume, and warns when a degenerate closed mesh encloses none; this does not.
     """
-    v = np.asarray(mesh.vertices, dtype=np.float64)
-    f = np.asarray(mesh.faces, dtype=np.int64)
+    return signed_volume_of(mesh.vertices, mesh.faces)
+
+
+def signed_volume_of(vertices: np.ndarray, faces: np.ndarray) -> float:
+    """:func:`signed_volume` of arrays: (V, 3) float vertices, (F, 3) int faces.
+
+    Summed natively in face order, relative to the vertices' mean (no
+    cancellation far from the origin) with a compensated sum: no (F, 3, 3)
+    temporary, which on a dense scan is most of the cost.
+    """
+    from ._native_loader import load_native
+
+    f = np.asarray(faces, dtype=np.int64)
     if len(f) == 0:
         return 0.0
-    # Relative to the vertices' mean: no cancellation for meshes far from the origin.
-    tri = (v - v.mean(axis=0))[f]
-    return float(np.einsum("ij,ij->", tri[:, 0], cross_rows(tri[:, 1], tri[:, 2])) / 6.0)
+    return float(load_native().signed_volume(np.asarray(vertices, dtype=np.float64), f))
 
 
 def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:

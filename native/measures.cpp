@@ -1,0 +1,63 @@
+#include "measures.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace vessel {
+
+namespace {
+
+void check_indices(PointsView pts, TrianglesView tris) {
+  for (std::int64_t i = 0; i < 3 * tris.n; ++i)
+    if (tris.data[i] < 0 || tris.data[i] >= pts.n)
+      throw std::invalid_argument("triangle " + std::to_string(i / 3) + " references vertex " +
+                                  std::to_string(tris.data[i]) + " out of range");
+}
+
+}  // namespace
+
+double signed_volume(PointsView pts, TrianglesView tris) {
+  check_indices(pts, tris);
+  if (tris.n == 0) return 0.0;
+  // Relative to the mean: no cancellation for a mesh far from the origin.
+  double mean[3] = {0.0, 0.0, 0.0};
+  for (std::int64_t i = 0; i < pts.n; ++i)
+    for (int c = 0; c < 3; ++c) mean[c] += pts.data[3 * i + c];
+  for (double& m : mean) m /= static_cast<double>(pts.n);
+  double sum = 0.0, compensation = 0.0;
+  for (std::int64_t f = 0; f < tris.n; ++f) {
+    const std::int64_t* t = tris.data + 3 * f;
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) p[k][c] = pts.data[3 * t[k] + c] - mean[c];
+    const double term = p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) +
+                        p[0][1] * (p[1][2] * p[2][0] - p[1][0] * p[2][2]) +
+                        p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
+    const double next = sum + term;
+    compensation += std::abs(sum) >= std::abs(term) ? (sum - next) + term : (term - next) + sum;
+    sum = next;
+  }
+  return (sum + compensation) / 6.0;
+}
+
+void surely_nondegenerate(PointsView pts, TrianglesView tris, double height, double merge, bool* out) {
+  check_indices(pts, tris);
+  for (std::int64_t f = 0; f < tris.n; ++f) {
+    const std::int64_t* t = tris.data + 3 * f;
+    const double* p0 = pts.data + 3 * t[0];
+    const double* p1 = pts.data + 3 * t[1];
+    const double* p2 = pts.data + 3 * t[2];
+    const double a[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+    const double b[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+    const double cx = a[1] * b[2] - a[2] * b[1], cy = a[2] * b[0] - a[0] * b[2], cz = a[0] * b[1] - a[1] * b[0];
+    const double twice_area = std::sqrt(cx * cx + cy * cy + cz * cz);
+    const double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    const double lb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+    // Heights are 2A / |a| and 2A / |b|; a factor 2 and the cross product's rounding
+    // (relative to |a||b|) cover every difference from trimesh's arithmetic.
+    out[f] = std::min(la, lb) > 2.0 * merge && twice_area > 2.0 * height * std::max(la, lb) + 1e-12 * la * lb;
+  }
+}
+
+}  // namespace vessel

@@ -1,0 +1,27 @@
+// Edge topology and vertex welding of plain face arrays, in linear time: what numpy
+// does with sorts of 3F-long keys (a dense scan's 6 M half-edges) and row lexsorts.
+#pragma once
+
+#include "mesh.h"
+
+namespace vessel {
+
+// Half-edge h = e * F + f is edge e (0..2) of face f, from faces[f][e] to faces[f][(e + 1) % 3];
+// its key is min * n_vertices + max of its two vertices.
+struct EdgeSort {
+  std::vector<std::int64_t> order;        // half-edges sorted by key, ties in half-edge order (a stable sort)
+  std::vector<std::int64_t> starts;       // position in `order` of each distinct key's first half-edge
+  std::vector<std::int64_t> unique_keys;  // the distinct keys, ascending
+};
+
+// Throws std::invalid_argument on a vertex index outside [0, n_vertices).
+EdgeSort sort_edges(TrianglesView tris, std::int64_t n_vertices);
+
+// numpy's round(v * scale) as int64 per coordinate, grouped: `group[i]` is the group of
+// vertex i among the `referenced` ones (-1 for the others), groups numbered in the order of
+// their first vertex; `first` lists each group's first vertex. Throws std::invalid_argument
+// when a rounded coordinate does not fit in int64 or is not finite.
+void weld_rounded(PointsView pts, const bool* referenced, double scale, std::vector<std::int64_t>& group,
+                  std::vector<std::int64_t>& first);
+
+}  // namespace vessel
