@@ -388,7 +388,9 @@ def orient_inner(inputs: VesselInputs, hull: CappedSurfaces, spacing: float | No
 
     The tests measure the surfaces the fields measure (``hull.field_surface``
     for a grid of ``spacing``: a dense scan's proxies, far below a cell off, or
-    the exact surfaces), so their trees are built once for both.
+    the exact surfaces), so their trees are built once for both: D_E's surface
+    for the vote and E's capped hull, which holds the cavity and so I, for the
+    inside test (B_inner's test: S's hull would be a tree for this test alone).
 
     Raises
     ------
@@ -401,7 +403,7 @@ def orient_inner(inputs: VesselInputs, hull: CappedSurfaces, spacing: float | No
         return inputs, []
     cleaning: list[str] = []
     inner = orient_inner_patches(inputs.inner, hull.field_surface("distance_surface", spacing),
-                                 hull.field_surface("shell_hull", spacing), _vote_step(inputs.shell), cleaning)
+                                 hull.field_surface("exterior_hull", spacing), _vote_step(inputs.shell), cleaning)
     return replace(inputs, inner=inner, cleaning=tuple(inputs.cleaning) + tuple(cleaning)), cleaning
 
 
@@ -419,7 +421,8 @@ def orient_inner_patches(inner: trimesh.Trimesh, wall, shell_hull, step: float, 
         I, cleaned.
     wall, shell_hull : vesselcgal.surface.Surface
         The surface D_E measures to (E and the caps of its non-opening holes,
-        never the mouth caps: I lies right below them) and the capped shell.
+        never the mouth caps: I lies right below them) and a closed surface
+        holding the cavity (the capped shell, or E capped).
     step : float
         How far (mm) a face centre moves along its normal for its vote.
 

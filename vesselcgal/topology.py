@@ -106,6 +106,12 @@ class EdgeTopology:
         """Start and end vertex of each half-edge ``h``."""
         h = np.asarray(h, dtype=np.int64)
         n = self.n_faces
+        if 4 * len(h) < n:
+            # A few half-edges (a boundary's): faces[f, e] and faces[f, (e + 1) % 3] directly,
+            # without the copy of every face the flat look-ups below need.
+            e, f = np.divmod(h, n)
+            flat = self.faces.ravel()
+            return flat[3 * f + e], flat[3 * f + (e + 1) % 3]
         # Half-edge e * F + f starts at faces[f, e], the same entry of the faces' columns laid end to end,
         # and ends where half-edge ((e + 1) % 3) * F + f starts: flat look-ups, no division.
         columns = self.faces.T.ravel()
@@ -135,7 +141,11 @@ class EdgeTopology:
         if self.n_faces == 0:
             return False
         h1, h2 = self.pairs()
-        return bool(np.all(self.halfedge_vertices(h1)[1] == self.halfedge_vertices(h2)[0]))
+        n = self.n_faces
+        columns = self.faces.T.ravel()  # see halfedge_vertices: h1's end and h2's start from one copy
+        h1 += n
+        h1[h1 >= 3 * n] -= 3 * n
+        return bool(np.all(columns[h1] == columns[h2]))
 
     def face_adjacency(self) -> np.ndarray:
         """(m, 2) pairs of distinct faces sharing an edge of two faces, each pair sorted, in key order.
