@@ -206,6 +206,57 @@ class PairTester {
   Pairs buffer_, hits_;
 };
 
+// The crossing pairs among many boxes, from a uniform grid (see box_grid.h) rather than
+// CGAL's box_self_intersection_d: the same pairs of meeting closed boxes, found in time
+// linear in the boxes for a scan's evenly sized triangles, and tested where found, on
+// every thread. Boxes far larger than the mean (a cap, a flat bottom's long triangles)
+// would span many cells: they meet each other by CGAL's box intersection and the others
+// by a grid of their own.
+template <class PairsWithin>
+Pairs grid_self_pairs(const std::vector<const Box*>& boxes, const std::vector<Point>& P, TrianglesView tris,
+                      int threads, PairsWithin pairs_within) {
+  auto extent = [](const Box& b) {
+    return std::max({b.max_coord(0) - b.min_coord(0), b.max_coord(1) - b.min_coord(1), b.max_coord(2) - b.min_coord(2)});
+  };
+  double mean = 0;
+  for (const Box* x : boxes) mean += extent(*x);
+  mean /= static_cast<double>(boxes.size());
+  std::vector<const Box*> small, big;
+  for (const Box* x : boxes) (extent(*x) > 8 * mean ? big : small).push_back(x);
+  const int n_threads = resolve_threads(threads);
+  std::vector<Pairs> hits(static_cast<std::size_t>(n_threads));
+  auto test = [&](std::vector<Pairs>& out, int t, std::int64_t f, std::int64_t g) {
+    const std::int64_t lo = std::min(f, g), hi = std::max(f, g);
+    if (faces_cross(P.data(), tris.data + 3 * lo, tris.data + 3 * hi)) out[static_cast<std::size_t>(t)].emplace_back(lo, hi);
+  };
+  // Each of `queries` against the grid of `grid_boxes`, its pairs tested on the query's thread.
+  auto scan = [&](const std::vector<const Box*>& grid_boxes, const std::vector<const Box*>& queries, bool same) {
+    std::vector<CGAL::Bbox_3> b;
+    b.reserve(grid_boxes.size());
+    for (const Box* x : grid_boxes) b.push_back(bbox_of(*x));
+    const BoxGrid grid(std::move(b));
+    const std::int64_t nq = static_cast<std::int64_t>(queries.size());
+    parallel_for(n_threads, n_threads, 1, [&](std::int64_t t0, std::int64_t t1) {
+      for (std::int64_t t = t0; t < t1; ++t)
+        for (std::int64_t j = nq * t / n_threads; j < nq * (t + 1) / n_threads; ++j) {
+          const Box* y = queries[static_cast<std::size_t>(j)];
+          grid.for_each_meeting(bbox_of(*y), [&](std::int64_t i) {
+            // Within one set each pair meets twice (once from either box) and each box itself.
+            if (!same || i < j) test(hits, static_cast<int>(t), grid_boxes[static_cast<std::size_t>(i)]->info(), y->info());
+          });
+        }
+    });
+  };
+  if (!small.empty()) scan(small, small, true);
+  Pairs out;
+  if (!big.empty()) {
+    if (!small.empty()) scan(big, small, false);
+    out = pairs_within(big, threads);
+  }
+  for (auto& h : hits) out.insert(out.end(), h.begin(), h.end());
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(PointsView pts, TrianglesView tris,
@@ -270,8 +321,11 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
   // thread count, so neither do the pairs found.
   constexpr std::size_t kSplitFrom = 50000;
   constexpr std::size_t kGridFrom = 100000;
+  // Without a limit every pair is tested: a grid finds them fastest on a dense mesh.
+  constexpr std::size_t kGridSelfFrom = 100000;
+  const bool self_grid = limit == 0 && a.size() >= kGridSelfFrom;
   std::vector<const Box*> lo, hi;
-  if (a.size() >= kSplitFrom) {
+  if (!self_grid && a.size() >= kSplitFrom) {
     std::vector<double> centre(a.size());
     for (std::size_t i = 0; i < a.size(); ++i) centre[i] = a[i]->min_coord(0) + a[i]->max_coord(0);
     std::vector<double> order = centre;
@@ -279,7 +333,9 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
     const double median = order[order.size() / 2];
     for (std::size_t i = 0; i < a.size(); ++i) (centre[i] < median ? lo : hi).push_back(a[i]);
   }
-  if (!lo.empty() && !hi.empty()) {
+  if (self_grid) {
+    found.push_back(grid_self_pairs(a, P, tris, threads, pairs_within));
+  } else if (!lo.empty() && !hi.empty()) {
     double hi_min = std::numeric_limits<double>::infinity(), lo_max = -hi_min;
     for (const Box* x : hi) hi_min = std::min(hi_min, x->min_coord(0));
     for (const Box* x : lo) lo_max = std::max(lo_max, x->max_coord(0));

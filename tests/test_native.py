@@ -222,3 +222,23 @@ def test_component_labels_match_scipy():
     assert count == want[0] and labels.tolist() == want[1].tolist()
     with pytest.raises(ValueError):
         native.component_labels(3, np.array([0]), np.array([3]))
+
+
+def test_self_intersections_of_a_dense_mesh_by_grid_are_the_box_intersections():
+    """327k faces with crossings and a few huge triangles through them: the grid (no limit) finds
+    exactly the pairs of CGAL's box intersection (run when a limit is set), on one and two threads."""
+    import trimesh
+
+    s = trimesh.creation.icosphere(7, 10.0)
+    rng = np.random.default_rng(9)
+    v = np.asarray(s.vertices + rng.normal(scale=0.03, size=s.vertices.shape))
+    n = len(v)
+    big = np.array([[-12, -12, 0.5], [12, -11, 0], [0, 13, -0.5], [-11, 0.3, -9], [11, 0, 9], [0, -10, 10]], float)
+    v = np.vstack([v, big])
+    f = np.vstack([np.asarray(s.faces, np.int64), [[n, n + 1, n + 2], [n + 3, n + 4, n + 5]]])
+    grid = native.self_intersections(v, f, 0, 2)
+    boxes = native.self_intersections(v, f, 10**12, 2)
+    assert len(grid) > 1000
+    assert grid.tolist() == boxes.tolist()
+    assert native.self_intersections(v, f, 0, 1).tolist() == grid.tolist()
+    assert np.isin(len(f) - 2, grid) and np.isin(len(f) - 1, grid)  # the huge triangles cross the sphere
