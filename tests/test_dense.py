@@ -103,7 +103,7 @@ def test_local_corefinement_gives_the_triangles_of_whole_corefinement():
     from vesselcgal.stages.connect import corefine, shell_provenance
 
     shell = c.inputs.shell
-    result, method = corefine(hv, hf, c.hull.shell_solid, cavity, None, shell)
+    result, method = corefine(hv, hf, lambda: c.hull.shell_solid, cavity, None, shell)
     mesh = result.mesh()
     provenance = shell_provenance(mesh)
     assert method == "cgal-corefinement" and provenance is not None and provenance[0] is shell

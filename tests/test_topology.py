@@ -144,3 +144,31 @@ def test_opening_caps_are_cap_faces_mesh(cup, method):
     got = capped_surfaces(inp, method).opening_caps
     want = cap_faces_mesh(inp.shell, list(inp.shell_loops), method)
     assert np.array_equal(got.vertices, want.vertices) and np.array_equal(got.faces, want.faces)
+
+
+@pytest.mark.parametrize("method", ["fan", "cgal"])
+def test_caps_close_manifold_agrees_with_manifold3d(cup, method):
+    """The caps' edge test proves the capped hull valid without its manifold3d conversion; broken caps fail it."""
+    import trimesh
+
+    from vesselcgal.errors import InvalidOutputError
+    from vesselcgal.inputs import capped_surfaces
+    from vesselcgal.topology import caps_close_manifold
+    from vesselcgal.volume import to_manifold
+
+    inp = prepare_inputs(cup["shell"], cup["inner"], None)
+    surfaces = capped_surfaces(inp, method)
+    hull = surfaces.shell_hull
+    assert caps_close_manifold(inp.shell, hull)
+    assert "shell" not in surfaces._solid  # proved valid: not converted
+    to_manifold(hull)
+    n = len(inp.shell.faces)
+    flipped = np.array(hull.faces)
+    flipped[n] = flipped[n, ::-1]
+    dropped = np.delete(np.array(hull.faces), n, axis=0)
+    doubled = np.vstack([hull.faces, hull.faces[n:n + 1]])
+    for faces in (flipped, dropped, doubled):
+        broken = trimesh.Trimesh(hull.vertices, faces, process=False)
+        assert not caps_close_manifold(inp.shell, broken)
+        with pytest.raises(InvalidOutputError):
+            to_manifold(broken)

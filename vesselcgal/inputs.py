@@ -13,7 +13,8 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError
-from .topology import boundary_loops, capped, fan_hull_manifold, fan_hull_volume, match_loops
+from .topology import (boundary_loops, capped, caps_close_manifold, fan_hull_manifold, fan_hull_volume,
+                       match_loops)
 from .volume import signed_volume, to_manifold
 
 
@@ -62,7 +63,8 @@ class CappedSurfaces:
     shell_hull : trimesh.Trimesh
         S with its openings closed: the solid the vessel occupies when full.
     shell_solid : manifold3d.Manifold
-        The same solid for the booleans.
+        The same solid for manifold3d's booleans (a property: converted on
+        first use, which the CGAL engine makes only when its corefinement refuses).
     shell_hull_mm3 : float
         Its volume.
     exterior_hull : trimesh.Trimesh
@@ -80,7 +82,6 @@ class CappedSurfaces:
 
     cap_method: str
     shell_hull: trimesh.Trimesh
-    shell_solid: object
     shell_hull_mm3: float
     exterior_hull: trimesh.Trimesh
     exterior_hull_mm3: float
@@ -95,6 +96,21 @@ class CappedSurfaces:
     _surfaces: dict = field(default_factory=dict, init=False, repr=False, compare=False)
     #: Field proxies by (surface, tolerance), and the spacing they were last asked for (see :meth:`field_surface`).
     _proxies: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    #: The manifold3d solid of ``shell_hull``, once made (see :attr:`shell_solid`).
+    _solid: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    @property
+    def shell_solid(self):
+        """``shell_hull`` as a ``manifold3d.Manifold``, converted once, on first use.
+
+        Raises
+        ------
+        InvalidOutputError
+            When manifold3d rejects the capped shell.
+        """
+        if "shell" not in self._solid:
+            self._solid["shell"] = to_manifold(self.shell_hull, what="shell S with its openings capped")
+        return self._solid["shell"]
 
     def surface(self, name: str):
         """The :class:`~vesselcgal.surface.Surface` of one of these meshes, shared by every stage and check.
@@ -228,13 +244,9 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         shell_mm3, exterior_mm3 = fan
     else:
         shell_mm3, exterior_mm3 = float(signed_volume(shell_hull)), float(signed_volume(exterior_hull))
-    # Converted after the volumes: their temporaries (a 2 M-face hull's triangles are 140 MB)
-    # are then freed memory the conversion reuses, not more memory on top of it.
-    solid = to_manifold(shell_hull, what="shell S with its openings capped")
-    return CappedSurfaces(
+    surfaces = CappedSurfaces(
         cap_method=cap_method,
         shell_hull=shell_hull,
-        shell_solid=solid,
         shell_hull_mm3=shell_mm3,
         exterior_hull=exterior_hull,
         exterior_hull_mm3=exterior_mm3,
@@ -244,6 +256,12 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
         shell_hull_groups=shell_groups,
         exterior_hull_groups=exterior_groups.astype(np.int8),
     )
+    # manifold3d converts the hull when a boolean needs it (see CappedSurfaces.shell_solid); the edge
+    # tests prove nearly every hull valid without that, the others are converted now, so that a hull
+    # manifold3d refuses is still refused here.
+    if not (fan_hull_manifold(inputs.shell, shell_hull) and caps_close_manifold(inputs.shell, shell_hull)):
+        surfaces._solid["shell"] = to_manifold(shell_hull, what="shell S with its openings capped")
+    return surfaces
 
 
 def _cap_faces(hull: trimesh.Trimesh, n_mesh_faces: int) -> trimesh.Trimesh:

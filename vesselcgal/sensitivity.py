@@ -30,7 +30,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from .errors import BadInputError, InfeasibleTargetError
+from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError
 from .io import atomic_write_bytes
 from .solver import Iteration, first_guess, solve_for_target
 
@@ -431,11 +431,15 @@ def density_sensitivity(
         timings["solve"] += t_cap - t_row
         reason = solve.reason
         try:
-            vessel = cap.prepare_vessel(best.manifold, what=f"reconstruction at ρ = {rho:g}")
+            solid = best.manifold
+            # manifold3d's volume of the output, as reconstruct reports it (the build's agrees to rounding).
+            vol = float(solid.volume()) / 1000.0
+            rel = (vol - vt) / vt
+            vessel = cap.prepare_vessel(solid, what=f"reconstruction at ρ = {rho:g}")
             fill_h, capacity, reused = _brim_full(vessel, previous_fill)
             spill_searches += not reused
             previous_fill = (fill_h, capacity)
-        except BadInputError as exc:
+        except (BadInputError, InvalidOutputError) as exc:
             fill_h, capacity, reason = nan, nan, f"{reason}; capacity: {exc}"
         timings["capacity"] += time.perf_counter() - t_cap
         corrected = None

@@ -450,15 +450,17 @@ def solve_for_target(
     """
     builds: dict[float, "Build"] = {}
     raw: dict[float, float] = {}
+    surrogate = engine.surrogate
 
     def volume_of(k: float) -> float:
         if k not in builds:
             builds[k] = engine.build(k)
+            if surrogate is not None:
+                _release_all_but_best(builds, target_cm3)
         return builds[k].volume_mm3 / 1000.0
 
     h = engine.grid.spacing
     bounds = dict(epsilon=float(epsilon), k_min=0.5 * h, k_max=engine.k_max, k_start=k_start, on_iteration=on_iteration)
-    surrogate = engine.surrogate
     if surrogate is None:
         result = solve_wall_offset(volume_of, target_cm3, max_iterations=max_iterations, **bounds)
     else:
@@ -472,3 +474,20 @@ def solve_for_target(
         result = solve_with_surrogate(volume_of, surrogate_of, target_cm3, slope=slope, max_full_builds=guided,
                                       max_bracketed_builds=max(0, int(max_iterations) - guided), **bounds)
     return TargetSolve(result, builds, raw)
+
+
+def _release_all_but_best(builds: dict, target_cm3: float) -> None:
+    """Let every build but the one :func:`solve_with_surrogate` would output now drop its mesh.
+
+    That solver outputs the build that reached the tolerance (closer than any
+    before it) or else the one with the smallest |δ|, the first of equals:
+    the same δ and order are used here, so the build it returns still holds
+    its mesh. Builds without ``release`` (the voxel engine's) are left alone.
+    """
+    def delta(b) -> float:
+        return abs((b.volume_mm3 / 1000.0 - target_cm3) / target_cm3)
+
+    best = min(builds.values(), key=delta)
+    for b in builds.values():
+        if b is not best and hasattr(b, "release"):
+            b.release()

@@ -445,6 +445,43 @@ def fan_hull_manifold(mesh: trimesh.Trimesh, hull: trimesh.Trimesh) -> bool:
             and bool(np.isfinite(np.asarray(hull.vertices)).all()))
 
 
+def caps_close_manifold(mesh: trimesh.Trimesh, hull: trimesh.Trimesh) -> bool:
+    """Whether ``hull`` (the mesh's faces, then caps of its loops) is closed and consistently wound, from the caps' edges.
+
+    For a mesh that :func:`fan_hull_manifold` accepts (its edges have at most
+    two faces, run both ways when they have two, no face repeats a vertex),
+    the hull is a closed 2-manifold for manifold3d exactly when the caps pair
+    with it: each cap edge in one or two cap faces; those in one are the mesh's
+    boundary edges, run the other way; those in two run both ways and are no
+    edge of the mesh; no cap face repeats a vertex; the added vertices are
+    finite. The caps are a few faces, so this costs nothing beside the
+    conversion (over a second for a 2 M-face hull). False only means that
+    the conversion has to be tried.
+    """
+    n_mesh_vertices, n_mesh_faces = len(mesh.vertices), len(mesh.faces)
+    n = len(hull.vertices)
+    caps = np.asarray(hull.faces, dtype=np.int64)[n_mesh_faces:]
+    if len(caps) == 0 or not np.isfinite(np.asarray(hull.vertices)[n_mesh_vertices:]).all():
+        return False
+    if np.any((caps[:, 0] == caps[:, 1]) | (caps[:, 1] == caps[:, 2]) | (caps[:, 2] == caps[:, 0])):
+        return False
+    topo = edge_topology(caps, n)
+    if np.any(topo.counts > 2) or (np.any(topo.counts == 2) and not topo.winding_consistent):
+        return False
+    # The caps' open edges, reversed, are the mesh's open edges.
+    cap_open = topo.boundary_edges
+    mesh_open = mesh_topology(mesh).boundary_edges
+    if len(cap_open) != len(mesh_open):
+        return False
+    if not np.array_equal(np.sort(cap_open[:, 1] * n + cap_open[:, 0]), np.sort(mesh_open[:, 0] * n + mesh_open[:, 1])):
+        return False
+    # Chords between two of the mesh's vertices must not be edges of the mesh.
+    a, b = np.divmod(topo.unique_keys[topo.counts == 2], n)
+    on_mesh = (a < n_mesh_vertices) & (b < n_mesh_vertices)
+    chords = a[on_mesh] * mesh_topology(mesh).n_vertices + b[on_mesh]
+    return not bool(contains_sorted(mesh_topology(mesh).unique_keys, chords).any())
+
+
 def match_loops(
     loops_e: list[np.ndarray], vertices_e: np.ndarray, loops_s: list[np.ndarray], vertices_s: np.ndarray, tol: float
 ) -> list[bool]:

@@ -28,7 +28,7 @@ from ..blocks import BlockCentreDistance, BlockLattice
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
 from ..surface import Surface, build_concurrently, default_threads, mesh_arrays, native
-from ..stages.connect import Connected, CorefinedVessel, corefine, subtract_cavity
+from ..stages.connect import Connected, CorefinedVessel, corefine
 from ..stages.constraints import BandConstraints
 from ..stages.distance import EXACT_BAND_CELLS, BandDistance
 from ..stages.inside import BandInside
@@ -83,7 +83,8 @@ class CgalEngine:
 
         t = time.perf_counter()
         self._hull_arrays = mesh_arrays(hull.shell_hull)
-        self.hull_volume = float(hull.shell_solid.volume())
+        # The capped hull's own signed volume: its manifold3d solid is made only if a boolean needs it.
+        self.hull_volume = float(hull.shell_hull_mm3)
         self.inside = BandInside(lat, self.exterior_hull, hull.surface("opening_caps"), self.band)
         inner_blocks = self.inside.block_inside | self.inside.block_mixed
         if inner_blocks.any():
@@ -207,18 +208,19 @@ class CgalEngine:
         return self.hull_volume - cavity
 
     def build(self, k: float) -> CorefinedVessel:
-        """The full vessel for wall offset k: Mesh_3 cavity, CGAL corefinement with the shell."""
+        """The full vessel for wall offset k: Mesh_3 cavity, CGAL corefinement with the shell.
+
+        V(k) is the volume of the corefined mesh's largest part, and that mesh
+        is the output if this build is (no second boolean, no manifold3d
+        conversion of the hull).
+        """
         t = time.perf_counter()
         cavity = self.isosurface.cavity(k)
         self._tick("isosurface", t)
-        t = time.perf_counter()
-        # V(k) from manifold3d's exact boolean (a fraction of CGAL's time, the same
-        # volume); CGAL's corefinement makes the output mesh, for the build kept only.
-        result = CorefinedVessel(cavity, subtract_cavity(self.hull.shell_solid, cavity), self._corefine)
-        self._tick("connect_repair", t)
-        return result
+        connected, method = self._corefine(cavity)
+        return CorefinedVessel(cavity, connected, method, self._corefine, self._note_output_method)
 
-    def _corefine(self, cavity: trimesh.Trimesh) -> Connected:
+    def _corefine(self, cavity: trimesh.Trimesh) -> tuple[Connected, str]:
         t = time.perf_counter()
         # S's triangles were tested (load_inputs): only the caps' pairs need testing.
         caps_only = None
@@ -229,12 +231,16 @@ class CgalEngine:
         # The hull is S's vertices and faces, then the caps' (topology.capped): its results can say which are S's.
         starts_with_shell = (np.array_equal(hv[:len(shell.vertices)], shell.vertices)
                              and np.array_equal(hf[:len(shell.faces)], shell.faces))
-        result, self._connect_method = corefine(hv, hf, self.hull.shell_solid, cavity, caps_only,
-                                                shell if starts_with_shell else None)
+        result = corefine(hv, hf, lambda: self.hull.shell_solid, cavity, caps_only,
+                          shell if starts_with_shell else None)
         self._tick("connect_repair", t)
         return result
 
+    def _note_output_method(self, method: str) -> None:
+        self._connect_method = method
+
     def connect_method(self) -> str:
+        """How the mesh last taken from a build (the output's) was joined."""
         return self._connect_method
 
     def counters(self) -> dict[str, int]:

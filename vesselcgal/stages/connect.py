@@ -2,37 +2,50 @@
 
 Both engines build the cavity as a closed solid that reaches through the mouth
 cap (:mod:`vesselcgal.stages.mouth`); the vessel is the capped shell minus that
-solid, reduced to its largest component. manifold3d's exact booleans give the
-volume (and the voxel engine's mesh); the CGAL engine makes the mesh it outputs
-by CGAL corefinement (:func:`corefine`), which keeps S's triangles as they are.
+solid, reduced to its largest component. The voxel engine subtracts by
+manifold3d's exact boolean (:func:`subtract_cavity`); the CGAL engine by CGAL
+corefinement (:func:`corefine`), which keeps S's triangles as they are: every
+full build's V(k) is the volume of that mesh's largest part, and the build that
+is output is that same mesh (manifold3d then only checks it and measures it).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 import trimesh
 
 from ..surface import native
 from ..topology import cached_on, mesh_topology
-from ..volume import from_manifold, mesh_manifold, to_manifold
+from ..volume import cross_rows, from_manifold, mesh_manifold, to_manifold
 
 
 @dataclass(frozen=True)
 class Connected:
-    """Outcome of connecting: the vessel and what the repair dropped."""
+    """Outcome of connecting: the vessel and what the repair dropped.
 
-    manifold: object  # manifold3d.Manifold
+    Either ``solid`` (made by manifold3d) or ``exact_mesh`` (made by CGAL,
+    kept as built: manifold3d may collapse short edges) holds the vessel.
+    """
+
     volume_mm3: float
     dropped_components: int
     dropped_volume_mm3: float
-    #: The exact mesh, when it must be kept as built (manifold3d may collapse short edges).
     exact_mesh: trimesh.Trimesh | None = None
+    solid: object = None  # manifold3d.Manifold
+
+    @property
+    def manifold(self):
+        """The vessel as a ``manifold3d.Manifold`` (an exact mesh is converted once, on first use)."""
+        if self.solid is not None:
+            return self.solid
+        return mesh_manifold(self.exact_mesh, what="CGAL corefinement result")
 
     def mesh(self) -> trimesh.Trimesh:
-        # With its cache: the exact mesh's Manifold and edge topology serve the output's checks.
-        return self.exact_mesh.copy(include_cache=True) if self.exact_mesh is not None else from_manifold(self.manifold)
+        # With its cache: the exact mesh's edge topology (and Manifold, once made) serve the output's checks.
+        return self.exact_mesh.copy(include_cache=True) if self.exact_mesh is not None else from_manifold(self.solid)
 
 
 def largest_part(vessel) -> Connected:
@@ -43,25 +56,61 @@ def largest_part(vessel) -> Connected:
     """
     parts = vessel.decompose()
     if len(parts) <= 1:
-        return Connected(vessel, float(vessel.volume()), 0, 0.0)
+        return Connected(float(vessel.volume()), 0, 0.0, solid=vessel)
     volumes = [float(p.volume()) for p in parts]
     best = max(range(len(parts)), key=lambda i: volumes[i])
     dropped = sum(abs(v) for i, v in enumerate(volumes) if i != best)
-    return Connected(parts[best], volumes[best], len(parts) - 1, dropped)
+    return Connected(volumes[best], len(parts) - 1, dropped, solid=parts[best])
 
 
-def largest_mesh_part(mesh: trimesh.Trimesh, *, what: str) -> Connected:
-    """The largest face-connected part of a closed mesh, kept exactly as it is."""
+def component_volumes(vertices: np.ndarray, faces: np.ndarray, labels: np.ndarray, count: int) -> np.ndarray:
+    """Signed volume of each labelled closed face set, by the divergence theorem.
+
+    Parameters
+    ----------
+    vertices : (V, 3) float
+    faces : (F, 3) int
+    labels : (F,) int
+        Component of each face, in ``[0, count)``.
+    count : int
+
+    Returns
+    -------
+    (count,) float
+        Each component's volume (positive for outward-oriented faces). The
+        tetrahedra reach to the vertices' mean, which cancels for a closed
+        component and keeps the products small (no cancellation far from the
+        origin); ``np.bincount`` sums them in face order, so the result is
+        deterministic.
+    """
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    if len(f) == 0:
+        return np.zeros(int(count))
+    v = v - v.mean(axis=0)
+    a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
+    bc = cross_rows(b, c)
+    bc *= a
+    det = bc[:, 0] + bc[:, 1]
+    det += bc[:, 2]
+    return np.bincount(labels, weights=det, minlength=int(count)) / 6.0
+
+
+def largest_mesh_part(mesh: trimesh.Trimesh) -> Connected:
+    """The largest face-connected part of a closed mesh, kept exactly as it is, and its volume.
+
+    The volume is the divergence-theorem sum over the part's faces (see
+    :func:`component_volumes`); no manifold3d conversion (that is made for
+    the output only, through :attr:`Connected.manifold`).
+    """
     n, labels = mesh_topology(mesh).face_components
-    dropped, dropped_volume = 0, 0.0
-    if n > 1:
-        parts = [mesh.submesh([np.nonzero(labels == i)[0]], append=True) for i in range(n)]
-        volumes = [abs(p.volume) for p in parts]
-        best = int(np.argmax(volumes))
-        dropped, dropped_volume = n - 1, float(sum(volumes) - volumes[best])
-        mesh = parts[best]
-    m = mesh_manifold(mesh, what=what)
-    return Connected(m, float(m.volume()), dropped, dropped_volume, mesh)
+    volumes = component_volumes(mesh.vertices, mesh.faces, labels, n)
+    if n <= 1:
+        return Connected(float(volumes.sum()), 0, 0.0, mesh)
+    sizes = np.abs(volumes)
+    best = int(np.argmax(sizes))
+    part = mesh.submesh([np.flatnonzero(labels == best)], append=True)
+    return Connected(float(volumes[best]), n - 1, float(sizes.sum() - sizes[best]), part)
 
 
 def subtract_cavity(shell_hull, cavity: trimesh.Trimesh) -> Connected:
@@ -69,13 +118,16 @@ def subtract_cavity(shell_hull, cavity: trimesh.Trimesh) -> Connected:
     return largest_part(shell_hull - to_manifold(cavity, what="cavity isosurface"))
 
 
-def corefine(hull_vertices: np.ndarray, hull_faces: np.ndarray, shell_solid, cavity: trimesh.Trimesh,
-             hull_tested: np.ndarray | None = None, shell: trimesh.Trimesh | None = None) -> tuple[Connected, str]:
+def corefine(hull_vertices: np.ndarray, hull_faces: np.ndarray, shell_solid: Callable[[], object],
+             cavity: trimesh.Trimesh, hull_tested: np.ndarray | None = None,
+             shell: trimesh.Trimesh | None = None) -> tuple[Connected, str]:
     """Capped shell minus cavity by CGAL corefinement; the result and the method used.
 
     Corefinement's precondition is that neither operand self-intersects. Scans
     can violate it: then (a :class:`NativeInputError`, a ``ValueError``)
     manifold3d's boolean, robust to that, is used, and the method says so.
+    ``shell_solid()`` returns the capped shell as a ``manifold3d.Manifold``; it
+    is called for that fallback only (converting a dense hull takes a second).
     ``hull_tested`` (bool per hull face): only pairs with a marked face are
     tested in the hull (S's own triangles, when S was tested, need no new test).
     ``shell``: S, when the hull's first vertices and faces are S's: the result
@@ -85,13 +137,13 @@ def corefine(hull_vertices: np.ndarray, hull_faces: np.ndarray, shell_solid, cav
         v, f, v_src, f_src = native().difference(hull_vertices, hull_faces, cavity.vertices, cavity.faces, hull_tested,
                                                  sources=True)
     except ValueError:
-        return subtract_cavity(shell_solid, cavity), "manifold3d-boolean"
+        return subtract_cavity(shell_solid(), cavity), "manifold3d-boolean"
     mesh = trimesh.Trimesh(v, f, process=False)
     if shell is not None and len(f_src):
         # The local corefinement copied these from the hull, whose S part comes first.
         n_v, n_f = len(shell.vertices), len(shell.faces)
         cached_on(mesh, "shell_provenance", lambda: (shell, (v_src >= 0) & (v_src < n_v), (f_src >= 0) & (f_src < n_f)))
-    return largest_mesh_part(mesh, what="CGAL corefinement result"), "cgal-corefinement"
+    return largest_mesh_part(mesh), "cgal-corefinement"
 
 
 def shell_provenance(mesh: trimesh.Trimesh) -> tuple | None:
@@ -106,41 +158,50 @@ def shell_provenance(mesh: trimesh.Trimesh) -> tuple | None:
 
 
 class CorefinedVessel:
-    """A build of the CGAL engine: volume and manifold from manifold3d, mesh from CGAL when asked.
+    """A build of the CGAL engine: the vessel made by :func:`corefine`, its V(k) from that mesh.
 
-    ``mesh()`` runs the CGAL corefinement once, so only the build that is
-    output pays for it; the volume of the two booleans agrees to rounding.
+    The mesh is made with the build, so the build that is output needs no
+    second corefinement. :meth:`release` drops it from a build the solver will
+    no longer output (a dense vessel is ~100 MB); ``mesh()`` would then make
+    it again from the cavity.
 
     Parameters
     ----------
     cavity : trimesh.Trimesh
-    approx : Connected
-        The manifold3d difference.
+    connected : Connected
+        ``corefine(cavity)``.
+    method : str
+        How it was made: "cgal-corefinement" or "manifold3d-boolean".
     corefine : callable
-        Cavity -> the exact :class:`Connected` (see :func:`corefine`).
+        Cavity -> (:class:`Connected`, method) (see :func:`corefine`).
+    on_mesh : callable, optional
+        Called with the method when ``mesh()`` is taken (the engine reports the output's).
     """
 
-    def __init__(self, cavity: trimesh.Trimesh, approx: Connected, corefine):
-        self._cavity, self._approx, self._corefine = cavity, approx, corefine
-        self._exact: Connected | None = None
+    def __init__(self, cavity: trimesh.Trimesh, connected: Connected, method: str, corefine,
+                 on_mesh: Callable[[str], None] | None = None):
+        self._cavity, self._corefine, self._on_mesh = cavity, corefine, on_mesh
+        self._connected: Connected | None = connected
+        self.connect_method = method
+        self.volume_mm3 = connected.volume_mm3
+        self.dropped_components = connected.dropped_components
+        self.dropped_volume_mm3 = connected.dropped_volume_mm3
+
+    def _result(self) -> Connected:
+        if self._connected is None:
+            self._connected, self.connect_method = self._corefine(self._cavity)
+        return self._connected
 
     @property
     def manifold(self):
-        return self._approx.manifold
-
-    @property
-    def volume_mm3(self) -> float:
-        return self._approx.volume_mm3
-
-    @property
-    def dropped_components(self) -> int:
-        return (self._exact or self._approx).dropped_components
-
-    @property
-    def dropped_volume_mm3(self) -> float:
-        return (self._exact or self._approx).dropped_volume_mm3
+        return self._result().manifold
 
     def mesh(self) -> trimesh.Trimesh:
-        if self._exact is None:
-            self._exact = self._corefine(self._cavity)
-        return self._exact.mesh()
+        result = self._result()
+        if self._on_mesh is not None:
+            self._on_mesh(self.connect_method)
+        return result.mesh()
+
+    def release(self) -> None:
+        """Drop the mesh (kept: the cavity, the volume and what was dropped)."""
+        self._connected = None
