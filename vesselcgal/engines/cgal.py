@@ -107,6 +107,8 @@ class CgalEngine:
                                                surface=inner)
         self._tick("constraints_setup", t)
         self._connect_method = "cgal-corefinement"
+        #: What every corefinement passes besides the cavity (see _corefine), found once.
+        self._corefine_args: tuple | None = None
         #: (k, exact) -> (blocks, node values, constant per block, their band slots).
         self._fields: dict[tuple, tuple] = {}
         self.isosurface = BandIsosurface(lat, resolution, self.field, lambda c: mouth_parts(c, self.exterior_hull))
@@ -222,17 +224,20 @@ class CgalEngine:
 
     def _corefine(self, cavity: trimesh.Trimesh) -> tuple[Connected, str]:
         t = time.perf_counter()
-        # S's triangles were tested (load_inputs): only the caps' pairs need testing.
-        caps_only = None
-        if self.inputs.shell_crossing_free:
-            caps_only = np.arange(len(self._hull_arrays[1])) >= len(self.inputs.shell.faces)
-        shell = self.inputs.shell
+        if self._corefine_args is None:
+            # S's triangles were tested (load_inputs): only the caps' pairs need testing.
+            caps_only = None
+            if self.inputs.shell_crossing_free:
+                caps_only = np.arange(len(self._hull_arrays[1])) >= len(self.inputs.shell.faces)
+            shell = self.inputs.shell
+            hv, hf = self._hull_arrays
+            # The hull is S's vertices and faces, then the caps' (topology.capped): its results can say which are S's.
+            starts_with_shell = (np.array_equal(hv[:len(shell.vertices)], shell.vertices)
+                                 and np.array_equal(hf[:len(shell.faces)], shell.faces))
+            self._corefine_args = caps_only, shell if starts_with_shell else None
+        caps_only, shell = self._corefine_args
         hv, hf = self._hull_arrays
-        # The hull is S's vertices and faces, then the caps' (topology.capped): its results can say which are S's.
-        starts_with_shell = (np.array_equal(hv[:len(shell.vertices)], shell.vertices)
-                             and np.array_equal(hf[:len(shell.faces)], shell.faces))
-        result = corefine(hv, hf, lambda: self.hull.shell_solid, cavity, caps_only,
-                          shell if starts_with_shell else None)
+        result = corefine(hv, hf, lambda: self.hull.shell_solid, cavity, caps_only, shell)
         self._tick("connect_repair", t)
         return result
 
