@@ -252,6 +252,23 @@ py::tuple py_component_labels(std::int64_t n, const IndexArray& a, const IndexAr
   return py::make_tuple(count, labels);
 }
 
+py::array_t<double> py_component_volumes(const DoubleArray& V, const IndexArray& F,
+                                         const py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>& labels,
+                                         std::int64_t count) {
+  auto pv = points_view(V, "vertices");
+  auto tv = triangles_view(F, "faces");
+  if (labels.ndim() != 1 || labels.shape(0) != tv.n) throw std::invalid_argument("labels must be one per face");
+  if (count < 0) throw std::invalid_argument("count must be non-negative");
+  py::array_t<double> volumes(static_cast<py::ssize_t>(count));
+  const std::int32_t* pl = labels.data();
+  double* out = volumes.mutable_data();
+  {
+    py::gil_scoped_release release;
+    component_volumes(pv, tv, pl, count, out);
+  }
+  return volumes;
+}
+
 py::array_t<std::int64_t> index_array(const std::vector<std::int64_t>& x) {
   py::array_t<std::int64_t> out(static_cast<py::ssize_t>(x.size()));
   std::copy(x.begin(), x.end(), out.mutable_data());
@@ -333,6 +350,10 @@ PYBIND11_MODULE(_native, m) {
   m.def("component_labels", &py_component_labels, py::arg("n"), py::arg("a"), py::arg("b"),
         "(count, labels (n,) int32): connected components of n nodes joined by the pairs (a[i], b[i]),\n"
         "numbered in the order of their lowest node (as scipy's connected_components).");
+  m.def("component_volumes", &py_component_volumes, py::arg("vertices"), py::arg("faces"), py::arg("labels"),
+        py::arg("count"),
+        "(count,) signed volume of each labelled closed face set (divergence theorem, compensated sum in face\n"
+        "order: deterministic).");
   m.def("triangles_also_in", &py_triangles_also_in, py::arg("vertices"), py::arg("faces"),
         py::arg("other_vertices"), py::arg("other_faces"),
         "Bool per face: the triangle is also one of the other mesh's, by exact vertex coordinates.");

@@ -19,7 +19,7 @@ import trimesh
 
 from ..surface import native
 from ..topology import cached_on, mesh_topology
-from ..volume import cross_rows, from_manifold, mesh_manifold, to_manifold
+from ..volume import from_manifold, mesh_manifold, to_manifold
 
 
 @dataclass(frozen=True)
@@ -64,7 +64,7 @@ def largest_part(vessel) -> Connected:
 
 
 def component_volumes(vertices: np.ndarray, faces: np.ndarray, labels: np.ndarray, count: int) -> np.ndarray:
-    """Signed volume of each labelled closed face set, by the divergence theorem.
+    """Signed volume of each labelled closed face set, by the divergence theorem (native, one pass).
 
     Parameters
     ----------
@@ -79,21 +79,14 @@ def component_volumes(vertices: np.ndarray, faces: np.ndarray, labels: np.ndarra
     (count,) float
         Each component's volume (positive for outward-oriented faces). The
         tetrahedra reach to the vertices' mean, which cancels for a closed
-        component and keeps the products small (no cancellation far from the
-        origin); ``np.bincount`` sums them in face order, so the result is
-        deterministic.
+        component and keeps the products small far from the origin; each
+        label's sum runs in face order, compensated, so the result is
+        deterministic (numpy's version costs ~0.5 s of fresh temporaries on a
+        2 M-face vessel).
     """
-    v = np.asarray(vertices, dtype=np.float64)
-    f = np.asarray(faces, dtype=np.int64)
-    if len(f) == 0:
-        return np.zeros(int(count))
-    v = v - v.mean(axis=0)
-    a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
-    bc = cross_rows(b, c)
-    bc *= a
-    det = bc[:, 0] + bc[:, 1]
-    det += bc[:, 2]
-    return np.bincount(labels, weights=det, minlength=int(count)) / 6.0
+    return native().component_volumes(np.ascontiguousarray(vertices, dtype=np.float64),
+                                      np.ascontiguousarray(faces, dtype=np.int64),
+                                      np.ascontiguousarray(labels, dtype=np.int32), int(count))
 
 
 def largest_mesh_part(mesh: trimesh.Trimesh) -> Connected:
