@@ -10,7 +10,12 @@ from ..grid import Grid
 
 
 class Build(Protocol):
-    """The vessel for one wall offset k: its volume now, its mesh when asked."""
+    """The vessel for one wall offset k: its volume now, its mesh when asked.
+
+    A build may also have ``release()``, which drops what only its mesh needs;
+    :func:`vesselcgal.solver.solve_for_target` calls it on the builds it will
+    not output (``mesh()`` must still work after it, at a cost).
+    """
 
     #: Material volume V(k), mm³.
     volume_mm3: float
