@@ -81,8 +81,8 @@ def component_volumes(vertices: np.ndarray, faces: np.ndarray, labels: np.ndarra
         tetrahedra reach to the vertices' mean, which cancels for a closed
         component and keeps the products small far from the origin; each
         label's sum runs in face order, compensated, so the result is
-        deterministic (numpy's version costs ~0.5 s of fresh temporaries on a
-        2 M-face vessel).
+        deterministic (numpy's version spent ~0.9 s per build on fresh
+        temporaries for the 1.9 M-face mug_handle@3).
     """
     return native().component_volumes(np.ascontiguousarray(vertices, dtype=np.float64),
                                       np.ascontiguousarray(faces, dtype=np.int64),
