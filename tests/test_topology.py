@@ -175,3 +175,31 @@ def test_edge_topology_is_the_stable_sort_of_the_edge_keys():
         referenced[faces] = True
         got, want = merged_vertices(v, faces, digits=digits), _merged_vertices_by_sort(v, referenced, digits)
         assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])
+
+
+@pytest.mark.parametrize("method", ["fan", "cgal"])
+def test_caps_close_manifold_agrees_with_manifold3d(cup, method):
+    """The caps' edge test proves the capped hull valid without its manifold3d conversion; broken caps fail it."""
+    import trimesh
+
+    from vesselcgal.errors import InvalidOutputError
+    from vesselcgal.inputs import capped_surfaces
+    from vesselcgal.topology import caps_close_manifold
+    from vesselcgal.volume import to_manifold
+
+    inp = prepare_inputs(cup["shell"], cup["inner"], None)
+    surfaces = capped_surfaces(inp, method)
+    hull = surfaces.shell_hull
+    assert caps_close_manifold(inp.shell, hull)
+    assert "shell" not in surfaces._solid  # proved valid: not converted
+    to_manifold(hull)
+    n = len(inp.shell.faces)
+    flipped = np.array(hull.faces)
+    flipped[n] = flipped[n, ::-1]
+    dropped = np.delete(np.array(hull.faces), n, axis=0)
+    doubled = np.vstack([hull.faces, hull.faces[n:n + 1]])
+    for faces in (flipped, dropped, doubled):
+        broken = trimesh.Trimesh(hull.vertices, faces, process=False)
+        assert not caps_close_manifold(inp.shell, broken)
+        with pytest.raises(InvalidOutputError):
+            to_manifold(broken)
