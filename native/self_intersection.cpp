@@ -454,38 +454,41 @@ void check_indices(TrianglesView tris, std::int64_t n_pts) {
 std::vector<bool> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris) {
   check_indices(m_tris, m_pts.n);
   check_indices(s_tris, s_pts.n);
+  // Keys are recomputed from the arrays rather than copied: on a dense scan the copies
+  // were ~200 MB of fresh memory, most of this function's time.
+  auto same_point = [&](std::int64_t at, const std::array<std::uint64_t, 3>& key) {
+    return coordinate_bits(s_pts.data + 3 * at) == key;
+  };
   // S's vertices by position: duplicates of a position map to its first vertex.
-  std::vector<std::array<std::uint64_t, 3>> s_bits(static_cast<std::size_t>(s_pts.n));
   std::vector<std::int64_t> s_id(static_cast<std::size_t>(s_pts.n));
   IndexTable points(static_cast<std::size_t>(s_pts.n));
   for (std::int64_t i = 0; i < s_pts.n; ++i) {
-    s_bits[static_cast<std::size_t>(i)] = coordinate_bits(s_pts.data + 3 * i);
-    const auto& key = s_bits[static_cast<std::size_t>(i)];
-    s_id[static_cast<std::size_t>(i)] =
-        points.find_or_insert(hash3(key), i, [&](std::int64_t at) { return s_bits[static_cast<std::size_t>(at)] == key; });
+    const auto key = coordinate_bits(s_pts.data + 3 * i);
+    s_id[static_cast<std::size_t>(i)] = points.find_or_insert(hash3(key), i, [&](std::int64_t at) { return same_point(at, key); });
   }
-  std::vector<std::array<std::uint64_t, 3>> s_faces(static_cast<std::size_t>(s_tris.n));
+  auto s_face = [&](std::int64_t f) {
+    const std::int64_t* t = s_tris.data + 3 * f;
+    return sorted3(s_id[static_cast<std::size_t>(t[0])], s_id[static_cast<std::size_t>(t[1])], s_id[static_cast<std::size_t>(t[2])]);
+  };
   IndexTable faces(static_cast<std::size_t>(s_tris.n));
   for (std::int64_t f = 0; f < s_tris.n; ++f) {
-    const std::int64_t* t = s_tris.data + 3 * f;
-    s_faces[static_cast<std::size_t>(f)] = sorted3(s_id[t[0]], s_id[t[1]], s_id[t[2]]);
-    const auto& key = s_faces[static_cast<std::size_t>(f)];
-    faces.find_or_insert(hash3(key), f, [&](std::int64_t at) { return s_faces[static_cast<std::size_t>(at)] == key; });
+    const auto key = s_face(f);
+    faces.find_or_insert(hash3(key), f, [&](std::int64_t at) { return s_face(at) == key; });
   }
   std::vector<std::int64_t> m_id(static_cast<std::size_t>(m_pts.n));
   for (std::int64_t i = 0; i < m_pts.n; ++i) {
     const auto key = coordinate_bits(m_pts.data + 3 * i);
-    m_id[static_cast<std::size_t>(i)] =
-        points.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return s_bits[static_cast<std::size_t>(at)] == key; });
+    m_id[static_cast<std::size_t>(i)] = points.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return same_point(at, key); });
   }
   std::vector<bool> out(static_cast<std::size_t>(m_tris.n), false);
   for (std::int64_t f = 0; f < m_tris.n; ++f) {
     const std::int64_t* t = m_tris.data + 3 * f;
-    const std::int64_t a = m_id[t[0]], b = m_id[t[1]], c = m_id[t[2]];
+    const std::int64_t a = m_id[static_cast<std::size_t>(t[0])], b = m_id[static_cast<std::size_t>(t[1])],
+                       c = m_id[static_cast<std::size_t>(t[2])];
     if (a < 0 || b < 0 || c < 0 || a == b || b == c || a == c) continue;
     const auto key = sorted3(a, b, c);
     out[static_cast<std::size_t>(f)] =
-        faces.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return s_faces[static_cast<std::size_t>(at)] == key; }) >= 0;
+        faces.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return s_face(at) == key; }) >= 0;
   }
   return out;
 }

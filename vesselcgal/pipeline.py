@@ -336,7 +336,7 @@ def result_geometry(mesh: trimesh.Trimesh, inputs, hull) -> dict:
     wall = hull.field_surface("distance_surface").distances(pts) if len(pts) else np.zeros(0)
     return {
         "surface_area_mm2": float(area.sum()),
-        "shell_area_mm2": float(inputs.shell.area),
+        "shell_area_mm2": float(face_areas(inputs.shell.vertices, inputs.shell.faces).sum()),  # trimesh's area, no (F, 3, 3) copy
         "inner_surface_area_mm2": float(area[inner_faces].sum()),
         "wall_thickness_mm": {
             "min": float(wall.min()) if len(wall) else None,
