@@ -110,3 +110,36 @@ def test_local_corefinement_gives_the_triangles_of_whole_corefinement():
     by_coordinates = ~native().triangles_also_in(mesh.vertices, mesh.faces, shell.vertices, shell.faces)
     marked = untested_faces(mesh, shell)
     assert np.all(marked | ~by_coordinates) and marked.sum() < 1.5 * by_coordinates.sum()
+
+
+def test_mouth_on_dense_shell_near_the_caps_is_the_mouth_on_all_of_it(monkeypatch):
+    """A dense S with its own hull: the mouth measures S's faces near the caps and reads the cap's side.
+
+    The chimney and the guard are those of the whole exact S and its hull's inside test.
+    """
+    from vesselcgal.engines import make_engine
+    from vesselcgal.pipeline import check_inputs
+    from vesselcgal.stages import mouth
+
+    v = build_vessel("mug_handle")
+    s, i, e = (split_faces(m, 1) for m in (v.shell, v.inner, v.exterior))
+    c = check_inputs(s, i, e, target_volume_cm3=v.info["material_volume_cm3"], resolution=120)
+    assert mouth._dense_own_hull(c.hull)
+    eng = make_engine("cgal", c.inputs, 120, c.hull)
+    near = eng.mouth
+    args = (c.inputs, c.hull, eng.grid, eng.lattice, eng.block_d, eng.distance_surface, eng.inside)
+    # The whole S and its hull, exactly (no proxies).
+    monkeypatch.setattr(mouth, "_dense_own_hull", lambda hull: False)
+    monkeypatch.setattr(type(c.hull), "field_proxy", lambda self, name, spacing=None: None)
+    whole = mouth.BandMouth(*args)
+    assert len(near.proxy) > 1000 and len(near.guard_values) > 1000
+    for name in ("proxy", "proxy_inside", "guard_values", "forced_blocks"):
+        assert np.array_equal(getattr(near, name), getattr(whole, name)), name
+    for name in ("chimney_pairs", "guard_pairs"):
+        assert all(np.array_equal(a, b) for a, b in zip(getattr(near, name), getattr(whole, name))), name
+    # The faces kept: those reaching into the box (here z >= 80), a small part of S.
+    kept = mouth.near_shell_faces(c.inputs.shell, np.array([-1e9, -1e9, 80.0]), np.full(3, 1e9))
+    shell = c.inputs.shell
+    reaching = np.asarray(shell.vertices)[np.asarray(shell.faces)][:, :, 2].max(axis=1) >= 80.0
+    assert np.array_equal(kept.faces, np.asarray(shell.faces)[reaching])
+    assert 0 < len(kept.faces) < 0.5 * len(shell.faces)

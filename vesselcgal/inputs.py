@@ -182,6 +182,11 @@ class CappedSurfaces:
                 "faces": {name: [int(exact), int(len(surface.mesh.faces))]
                           for name, (_, (surface, exact)) in sorted(made.items())}}
 
+    @property
+    def shell_hull_is_exterior_hull(self) -> bool:
+        """Whether the capped shell and the capped exterior are one mesh (E defaults to S): one proxy serves both."""
+        return self._same_hulls()
+
     def _same_hulls(self) -> bool:
         """Whether the capped shell and the capped exterior are one mesh (E defaults to S)."""
         if "same" not in self._proxies:

@@ -69,6 +69,66 @@ def chimney_proxies(near_cap: np.ndarray, inputs: VesselInputs, h: float) -> np.
     return near_cap - CHIMNEY_PROXY_CELLS * h * normals[which]
 
 
+def near_shell_margin(block_radius: float, h: float) -> float:
+    """How far beyond the sub-box S's faces are kept for :class:`BandMouth`, mm.
+
+    The stage asks S's distance at the sub-box's nodes and at the centres of
+    the blocks that meet it (at most ``block_radius`` outside), and only
+    compares it with at most ``block_radius`` plus the chimney's reach
+    (:data:`CHIMNEY_CELLS`, beyond the guard's two cells). A distance below
+    ``margin - block_radius`` is exact on the faces kept (its nearest point
+    lies within the margin); those above it are not smaller than it. Two
+    cells more than that need.
+    """
+    return 2.0 * block_radius + (CHIMNEY_CELLS + 2.0) * h
+
+
+def near_shell_faces(shell: trimesh.Trimesh, lo: np.ndarray, hi: np.ndarray) -> trimesh.Trimesh:
+    """The faces of ``shell`` whose bounding boxes meet the box ``[lo, hi]`` (the vertex array shared).
+
+    Every point of S within the box lies on one of them, so a point's distance
+    to them is its distance to S wherever the nearest point of S is in the box.
+    """
+    v = np.asarray(shell.vertices, dtype=np.float64)
+    f = np.asarray(shell.faces, dtype=np.int64)
+    # One bit per vertex and side of the box it lies beyond: a face misses the box when its three
+    # vertices share one (a byte per vertex, no (F, 3, 3) triangle array).
+    code = np.zeros(len(v), dtype=np.uint8)
+    for axis in range(3):
+        code |= (v[:, axis] < lo[axis]).astype(np.uint8) << np.uint8(2 * axis)
+        code |= (v[:, axis] > hi[axis]).astype(np.uint8) << np.uint8(2 * axis + 1)
+    keep = (code[f[:, 0]] & code[f[:, 1]] & code[f[:, 2]]) == 0
+    return trimesh.Trimesh(v, f[keep], process=False)
+
+
+def cap_side_inside(points: np.ndarray, near_cap: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """Inside S's hull, for points nearer the opening's cap than S: on the cap's inner side at the nearest point.
+
+    The segment from such a point to its nearest cap point meets neither S nor
+    the cap, so the point is inside the hull exactly where the cap's inner
+    side faces it. At a face's interior the segment lies along the face's
+    normal, at an edge or corner within the normals of the faces there: with
+    every cap face's normal less than 90 degrees from the opening's (see
+    ``_cap_faces_up``), the sign against the opening's normal tells the side.
+    Points on the cap count as inside, as ``Side_of_triangle_mesh`` counts them.
+    """
+    return np.einsum("ij,j->i", points - near_cap, normal) <= 0.0
+
+
+def _cap_faces_up(cap_vertices: np.ndarray, cap_faces: np.ndarray, normal: np.ndarray) -> bool:
+    """Whether every face of the cap turns less than 90 degrees from the opening's outward normal."""
+    t = cap_vertices[cap_faces]
+    n = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
+    return bool(np.all(n @ normal > 0.0))
+
+
+def _dense_own_hull(hull: CappedSurfaces) -> bool:
+    """Whether S's hull is dense and not E's: its field proxy would be made for the mouth alone."""
+    from ..proxy import worth_a_proxy
+
+    return worth_a_proxy(hull.shell_hull) and not hull.shell_hull_is_exterior_hull
+
+
 class VoxelMouth:
     """Chimney and shell guard on the dense grid: flat node indices into it.
 
@@ -156,9 +216,19 @@ class BandMouth:
         start = np.array([b.start for b in box])
         normals, centroids = opening_cap_frames(inputs)
         reach = CHIMNEY_CELLS * h
-        # S's own distance and inside tests, on their proxies where S is dense (see vesselcgal.proxy).
-        shell = hull.field_proxy("shell", h) or Surface(inputs.shell, closed=False)
-        shell_hull = hull.field_proxy("shell_hull", h) or Surface(hull.shell_hull, closed=True)
+        # S's own distance and inside tests. Where S is dense they would need a proxy of S's hull made for
+        # this stage alone (E's, which the fields measure, is another mesh), slower than all the rest of it:
+        # with one opening, S's faces near the sub-box serve instead, exactly (see near_shell_faces), and a
+        # node's side of the cap is read at its nearest cap point (see cap_side_inside).
+        near_shell = len(centroids) == 1 and _dense_own_hull(hull) and _cap_faces_up(cv, cf, normals[0])
+        if near_shell:
+            lo = np.asarray(sub.origin) - near_shell_margin(lat.radius, h)
+            hi = np.asarray(sub.origin) + (np.asarray(sub.shape) - 1) * h + near_shell_margin(lat.radius, h)
+            shell, shell_hull = Surface(near_shell_faces(inputs.shell, lo, hi), closed=False), None
+        else:
+            # On their proxies where S is dense (see vesselcgal.proxy).
+            shell = hull.field_proxy("shell", h) or Surface(inputs.shell, closed=False)
+            shell_hull = hull.field_proxy("shell_hull", h) or Surface(hull.shell_hull, closed=True)
         if len(centroids) == 1:
             # One cap lies in a slab about its plane: the distance to the slab bounds
             # the distance to the cap from below, so far layers need no query; nor do
@@ -171,16 +241,19 @@ class BandMouth:
             tol = 1e-9 * h  # the sum's rounding: keep borderline nodes
             rows = np.flatnonzero(slab <= reach + tol)
             pts = sub.node_points(np.stack(np.unravel_index(rows, sub.shape), axis=1))
-            in_hull = shell_hull.inside(pts)
-            keep = ~in_hull | (slab[rows] < h + tol)
-            rows, pts, in_hull = rows[keep], pts[keep], in_hull[keep]
+            if shell_hull is not None:
+                in_hull = shell_hull.inside(pts)
+                keep = ~in_hull | (slab[rows] < h + tol)
+                rows, pts, in_hull = rows[keep], pts[keep], in_hull[keep]
         else:
             pts = sub.all_points()
             rows = np.arange(len(pts))
             in_hull = shell_hull.inside(pts)
         d_cap, near_cap = native().unsigned_distance(cv, cf, pts, default_threads(), True)
         near = d_cap <= reach
-        rows, pts, d_cap, near_cap, in_hull = rows[near], pts[near], d_cap[near], near_cap[near], in_hull[near]
+        rows, pts, d_cap, near_cap = rows[near], pts[near], d_cap[near], near_cap[near]
+        if shell_hull is not None:
+            in_hull = in_hull[near]
         # The shell's distance only decides where it may be below the cap's: bound it
         # from below by the distance at the node's block centre first.
         b_lo = start // BLOCK
@@ -194,6 +267,8 @@ class BandMouth:
         d_shell = d_blk[blk] - np.linalg.norm(pts - lat.centres(blk), axis=1)
         close = np.flatnonzero(d_shell <= d_cap)
         d_shell[close] = shell.distances(pts[close])
+        if shell_hull is None:
+            in_hull = cap_side_inside(pts, near_cap, normals[0])
         chim = (d_cap < d_shell) & (~in_hull | (d_cap < h))
         rows, near_cap = rows[chim], near_cap[chim]
         if len(rows) == 0:
