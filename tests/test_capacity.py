@@ -310,3 +310,28 @@ def test_spill_hint_gives_the_searched_result_or_falls_back(name):
     # Below the floor nothing is held: the full search runs.
     assert cap._spill_at(vessel, searched.floor_height_mm - 1.0) is None
     assert rim >= searched.fill_plane_height_mm - 1e-9
+
+
+@pytest.mark.parametrize("levels", [1, 2])
+@pytest.mark.parametrize("rim", ["slanted", "notched"])
+def test_search_from_a_low_hint_on_the_surface_guess_is_the_search_by_cuts(monkeypatch, rim, levels):
+    """From a hint below the spill level the bisection runs on a guess read off the surface, checked by two cuts:
+    the same level, volume and curve as the bisection by cuts, with fewer cuts."""
+    from shapes import split_faces
+
+    if rim == "slanted":
+        n = np.array([-0.1, 0.0, 1.0])
+        solid = cup_manifold().trim_by_plane(tuple(-n / np.linalg.norm(n)), -90.0 / np.linalg.norm(n))
+    else:
+        solid = cup_manifold() - box((30, -10, 80.0), (50, 10, 110))
+    mesh = split_faces(from_manifold(solid), levels)
+    cuts = []
+    pockets = cap._pockets
+    monkeypatch.setattr(cap, "_pockets", lambda v, h: cuts.append(h) or pockets(v, h))
+    guessed = cap.measure_capacity(mesh, spill_hint_mm=50.0)
+    n_guessed = len(cuts)
+    monkeypatch.setattr(cap, "_surface_guess", lambda *a: None)
+    cuts.clear()
+    by_cuts = cap.measure_capacity(mesh.copy(), spill_hint_mm=50.0)
+    assert json.dumps(guessed.to_dict()) == json.dumps(by_cuts.to_dict())
+    assert n_guessed == 4 < len(cuts)

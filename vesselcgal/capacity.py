@@ -37,7 +37,7 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError, InvalidOutputError
-from .topology import mesh_topology
+from .topology import cached_value, mesh_topology
 from .volume import mesh_manifold, signed_volume
 
 __all__ = [
@@ -109,6 +109,8 @@ class PreparedVessel:
     margin: float
     vertex_z: np.ndarray
     z_eps: float
+    #: The checked triangle mesh of ``solid`` when one was given (its surface guides the spill search).
+    mesh: trimesh.Trimesh | None = field(default=None, repr=False)
 
     @property
     def z_min(self) -> float:
@@ -162,7 +164,10 @@ def _check_trimesh(mesh: trimesh.Trimesh, what: str) -> trimesh.Trimesh:
             )
     if not mesh_topology(mesh).winding_consistent:
         raise BadInputError(f"{what} has inconsistent face winding (some faces are flipped)")
-    if signed_volume(mesh) < 0:  # closed but inside-out: unambiguous, fix it
+    # The checks may have converted this mesh already: its Manifold's volume has the same sign,
+    # without the (F, 3, 3) triangles of a second divergence sum.
+    converted = cached_value(mesh, "manifold")
+    if (converted.volume() if converted is not None else signed_volume(mesh)) < 0:  # inside-out: fix it
         mesh = mesh.copy()
         mesh.invert()
     return mesh
@@ -237,9 +242,14 @@ def prepare_vessel(mesh: MeshLike, *, what: str = "vessel mesh") -> PreparedVess
     if voids:
         solid = solid + manifold3d.Manifold.compose(voids)
         air = box - solid
-    vz = np.unique(np.asarray(solid.to_mesh64().vert_properties[:, 2], dtype=np.float64))
+    if isinstance(mesh, trimesh.Trimesh) and not voids and solid.num_vert() == len(mesh.vertices):
+        # The solid's vertices are the mesh's, as given: no copy of the dense solid's mesh.
+        vz = np.unique(np.asarray(mesh.vertices[:, 2], dtype=np.float64))
+    else:
+        vz = np.unique(np.asarray(solid.to_mesh64().vert_properties[:, 2], dtype=np.float64))
     z_eps = max(1e-9 * float(ext.max()), 100.0 * float(solid.get_tolerance()))
-    return PreparedVessel(solid=solid, air=air, bounds=bounds, margin=margin, vertex_z=vz, z_eps=z_eps)
+    return PreparedVessel(solid=solid, air=air, bounds=bounds, margin=margin, vertex_z=vz, z_eps=z_eps,
+                          mesh=mesh if isinstance(mesh, trimesh.Trimesh) and not voids else None)
 
 
 def _touches_margin(bb: np.ndarray, bounds: np.ndarray, margin: float, *, top: bool = False) -> bool:
@@ -250,6 +260,15 @@ def _touches_margin(bb: np.ndarray, bounds: np.ndarray, margin: float, *, top: b
     if bb[0, 2] < bounds[0, 2] - eps:
         return True
     return bool(top and bb[1, 2] > bounds[1, 2] + eps)
+
+
+def _cut_height(vessel: PreparedVessel, height: float) -> float:
+    """Where :func:`_pockets` cuts for ``height``: ``z_eps`` below the lowest vertex height within ``z_eps`` of it."""
+    vz, eps = vessel.vertex_z, vessel.z_eps
+    i0, i1 = np.searchsorted(vz, [height - eps, height + eps], side="left")
+    if i1 > i0:
+        height = float(vz[i0]) - eps
+    return height
 
 
 def _pockets(vessel: PreparedVessel, height: float) -> list[manifold3d.Manifold]:
@@ -267,10 +286,7 @@ def _pockets(vessel: PreparedVessel, height: float) -> list[manifold3d.Manifold]
     pocket to the outside.  Such a plane is moved ``z_eps`` below the vertex
     (a volume error of ~1e-9 relative).
     """
-    vz, eps = vessel.vertex_z, vessel.z_eps
-    i0, i1 = np.searchsorted(vz, [height - eps, height + eps], side="left")
-    if i1 > i0:
-        height = float(vz[i0]) - eps
+    height = _cut_height(vessel, height)
     if height <= vessel.z_min:
         return []
     cut = vessel.air.trim_by_plane((0.0, 0.0, -1.0), -float(height))
@@ -421,6 +437,28 @@ def _search_spill(
     def holds(h: float) -> bool:
         return _still_held(vessel, pockets(h), ref)
 
+    if start is not None and (guess := _surface_guess(vessel, ref, best_h)) is not None:
+        # The same search on a guess of holds() read off the surface, then two cuts to check it:
+        # holds() is monotone above best_h (a pocket merged with the outside air stays merged), so
+        # the guesses are all right when they are right at the highest height guessed held (the
+        # result) and at the lowest guessed not held. Then the search's cuts are those two.
+        said: dict[float, bool] = {}
+
+        def guessed(h: float) -> bool:
+            said[h] = guess(h)
+            return said[h]
+
+        lo = _bisect_spill(vessel, rel_tol, best_h, step, guessed)
+        above = [h for h, held in said.items() if not held]
+        if holds(lo) and (not above or not holds(min(above))):
+            return lo, pockets(lo)
+    lo = _bisect_spill(vessel, rel_tol, best_h, step, holds)
+    return lo, pockets(lo)
+
+
+def _bisect_spill(vessel: PreparedVessel, rel_tol: float, best_h: float, step: float, holds) -> float:
+    """The highest height found to hold by bisection from ``best_h`` (which holds), snapped to a vertex height."""
+    H = vessel.height
     top = vessel.z_max + max(1e-3 * H, 10 * rel_tol * H)  # all air connected: never holds
     lo, hi = best_h, best_h + step  # the next scan sample normally no longer holds
     while hi <= vessel.z_max - 1e-9 * H and holds(hi):  # unless other pockets spilled there
@@ -447,7 +485,61 @@ def _search_spill(
         if holds(c):
             lo = c
             break
-    return lo, pockets(lo)
+    return lo
+
+
+def _surface_guess(vessel: PreparedVessel, ref: manifold3d.Manifold, start: float):
+    """A guess of "``ref`` still holds at h" for h above ``start``, from the vessel's surface alone, or None.
+
+    Below the plane the liquid's wall (the surface about its floor) and the
+    outside (about the vessel's lowest vertex) are separate pieces of the
+    surface; they join once the plane passes the lowest point of the rim,
+    where the liquid spills. Two faces sharing an edge join below the plane
+    where the edge reaches below it. One labelling of the faces joined below
+    ``start``, then per height a small one of the edges above it. None without
+    the mesh, or where the floor's face is not found or already joined to the
+    outside at ``start`` (then the guess would be wrong; the search cuts).
+    """
+    mesh = vessel.mesh
+    if mesh is None:
+        return None
+    from ._native_loader import load_native
+
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    faces = np.asarray(mesh.faces, dtype=np.int64)
+    floor = np.asarray(ref.to_mesh64().vert_properties[:, :3], dtype=np.float64)
+    floor = floor[np.argmin(floor[:, 2])]
+    near = np.flatnonzero(v[:, 2] == floor[2])  # the floor's vertex is one of the mesh's, as it is
+    near = near[np.all(v[near] == floor, axis=1)]
+    if len(near) == 0:
+        return None
+    topo = mesh_topology(mesh)
+    n = topo.n_faces
+    h1, h2 = topo.pairs()
+    a, b = topo.halfedge_vertices(h1)
+    reach = np.minimum(v[a, 2], v[b, 2])  # the edge reaches below a plane above its lower end
+    f1, f2 = h1 % n, h2 % n
+    seeds = np.array([np.flatnonzero(np.any(faces == near[0], axis=1))[0],
+                      np.flatnonzero(np.any(faces == int(np.argmin(v[:, 2])), axis=1))[0]])
+    native = load_native()
+    c0 = _cut_height(vessel, start)
+    joined = reach < c0
+    count, labels = native.component_labels(n, f1[joined], f2[joined])
+    if labels[seeds[0]] == labels[seeds[1]]:
+        return None
+    rest = ~joined
+    r_reach, r1, r2 = reach[rest], labels[f1[rest]].astype(np.int64), labels[f2[rest]].astype(np.int64)
+    s0, s1 = int(labels[seeds[0]]), int(labels[seeds[1]])
+
+    def guess(h: float) -> bool:
+        c = _cut_height(vessel, h)
+        if c <= c0:
+            return True
+        on = r_reach < c
+        _, lab = native.component_labels(int(count), r1[on], r2[on])
+        return bool(lab[s0] != lab[s1])
+
+    return guess
 
 
 def spill_height(

@@ -192,6 +192,11 @@ def cached_on(mesh: trimesh.Trimesh, name: str, compute: Callable[[], Any]) -> A
     return value
 
 
+def cached_value(mesh: trimesh.Trimesh, name: str) -> Any:
+    """What :func:`cached_on` keeps for ``mesh`` under ``name`` in its current state, or None (nothing computed)."""
+    return mesh._cache["vesselcgal_" + name]
+
+
 def mesh_topology(mesh: trimesh.Trimesh) -> EdgeTopology:
     """The :class:`EdgeTopology` of a mesh's faces, computed once per state of the mesh."""
     def compute() -> EdgeTopology:
