@@ -334,4 +334,4 @@ def test_search_from_a_low_hint_on_the_surface_guess_is_the_search_by_cuts(monke
     cuts.clear()
     by_cuts = cap.measure_capacity(mesh.copy(), spill_hint_mm=50.0)
     assert json.dumps(guessed.to_dict()) == json.dumps(by_cuts.to_dict())
-    assert n_guessed == 4 < len(cuts)
+    assert n_guessed == 3 < len(cuts)

@@ -391,12 +391,17 @@ def _still_held(vessel: PreparedVessel, pockets: list[manifold3d.Manifold], ref:
 
 
 def _search_spill(
-    vessel: PreparedVessel, rel_tol: float, start: tuple[float, list[manifold3d.Manifold]] | None = None
-) -> tuple[float, list[manifold3d.Manifold]]:
+    vessel: PreparedVessel, rel_tol: float, start: tuple[float, list[manifold3d.Manifold]] | None = None,
+    guess: tuple | None = None,
+) -> tuple[float, list[manifold3d.Manifold]] | None:
     """Spill height and the pockets held at it.
 
     ``start``: a height known to hold its largest pocket also just above it,
     with its pockets: the search then bisects from there to the top.
+    ``guess``: ``(guess, at_least)`` with ``start``, a guess of "still holds"
+    (:func:`_surface_guess`) to bisect on and a height that must hold: the
+    bisection's result when two cuts confirm it and it is at least
+    ``at_least`` (which then holds too), else None.
     """
     z0, H = vessel.z_min, vessel.height
     cache: dict[float, list[manifold3d.Manifold]] = {}
@@ -437,21 +442,22 @@ def _search_spill(
     def holds(h: float) -> bool:
         return _still_held(vessel, pockets(h), ref)
 
-    if start is not None and (guess := _surface_guess(vessel, ref, best_h)) is not None:
-        # The same search on a guess of holds() read off the surface, then two cuts to check it:
-        # holds() is monotone above best_h (a pocket merged with the outside air stays merged), so
-        # the guesses are all right when they are right at the highest height guessed held (the
-        # result) and at the lowest guessed not held. Then the search's cuts are those two.
+    if guess is not None:
+        # The same search on the guess, then two cuts to check it: holds() is monotone above best_h
+        # (a pocket merged with the outside air stays merged), so the guesses are all right when
+        # they are right at the highest height guessed held (the result) and at the lowest guessed
+        # not held. Then the search by cuts would have found the same height.
         said: dict[float, bool] = {}
 
         def guessed(h: float) -> bool:
-            said[h] = guess(h)
+            said[h] = guess[0](h)
             return said[h]
 
         lo = _bisect_spill(vessel, rel_tol, best_h, step, guessed)
         above = [h for h, held in said.items() if not held]
-        if holds(lo) and (not above or not holds(min(above))):
+        if lo >= guess[1] and holds(lo) and (not above or not holds(min(above))):
             return lo, pockets(lo)
+        return None
     lo = _bisect_spill(vessel, rel_tol, best_h, step, holds)
     return lo, pockets(lo)
 
@@ -628,7 +634,15 @@ def _spill_at(vessel: PreparedVessel, hint: float) -> tuple[float, list[manifold
     ref = max(held, key=lambda p: p.volume())
     if ref.volume() <= vessel.tiny_volume:
         return None
-    if _still_held(vessel, _pockets(vessel, 0.5 * (h0 + h1)), ref):
+    mid = 0.5 * (h0 + h1)
+    guess = _surface_guess(vessel, ref, h0)
+    if guess is not None and guess(mid):
+        # Guessed to hold above h0: bisect from h0 on the guess; the two cuts that confirm its
+        # result (at least mid) also show that it holds at mid.
+        found = _search_spill(vessel, DEFAULT_REL_TOL, start=(h0, held), guess=(guess, mid))
+        if found is not None:
+            return found
+    if _still_held(vessel, _pockets(vessel, mid), ref):
         # Still holds above: the spill level is higher; bisect from h0 up.
         return _search_spill(vessel, DEFAULT_REL_TOL, start=(h0, held))
     return h0, held
