@@ -237,14 +237,20 @@ class BandMouth:
             n0, c0 = normals[0], centroids[0]
             flat = float(np.abs((cv - c0) @ n0).max())
             x, y, z = ((axis - c0[a]) * n0[a] for a, axis in enumerate(sub.axes()))
-            slab = (np.abs(x[:, None, None] + y[None, :, None] + z[None, None, :]) - flat).ravel()
+            along = (x[:, None, None] + y[None, :, None] + z[None, None, :]).ravel()
+            slab = np.abs(along) - flat
             tol = 1e-9 * h  # the sum's rounding: keep borderline nodes
             rows = np.flatnonzero(slab <= reach + tol)
-            pts = sub.node_points(np.stack(np.unravel_index(rows, sub.shape), axis=1))
             if shell_hull is not None:
+                pts = sub.node_points(np.stack(np.unravel_index(rows, sub.shape), axis=1))
                 in_hull = shell_hull.inside(pts)
                 keep = ~in_hull | (slab[rows] < h + tol)
                 rows, pts, in_hull = rows[keep], pts[keep], in_hull[keep]
+            else:
+                # A cell or more below the slab: inside by the cap's side (every cap point is less
+                # far along the normal) and a cell or more off the cap, so never chimney.
+                rows = rows[(along[rows] >= 0.0) | (slab[rows] < h + tol)]
+                pts = sub.node_points(np.stack(np.unravel_index(rows, sub.shape), axis=1))
         else:
             pts = sub.all_points()
             rows = np.arange(len(pts))
