@@ -335,3 +335,18 @@ def test_search_from_a_low_hint_on_the_surface_guess_is_the_search_by_cuts(monke
     by_cuts = cap.measure_capacity(mesh.copy(), spill_hint_mm=50.0)
     assert json.dumps(guessed.to_dict()) == json.dumps(by_cuts.to_dict())
     assert n_guessed == 3 < len(cuts)
+
+
+def test_inverted_mesh_with_its_manifold_cached_is_fixed(cup, cup_result):
+    """The orientation is read off the Manifold the checks kept on the mesh: inside-out is still fixed."""
+    from vesselcgal.topology import cached_value
+    from vesselcgal.volume import mesh_manifold
+
+    inv = cup.copy()
+    inv.invert()
+    assert mesh_manifold(inv).volume() < 0 and cached_value(inv, "manifold") is not None
+    r = cap.measure_capacity(inv, fill_height_mm=H, n_curve=50)
+    assert r.capacity_ml == pytest.approx(cup_result.capacity_ml, rel=1e-9)
+    mesh = cup.copy()
+    mesh_manifold(mesh)
+    assert json.dumps(cap.measure_capacity(mesh).to_dict()) == json.dumps(cap.measure_capacity(cup.copy()).to_dict())
