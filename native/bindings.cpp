@@ -151,6 +151,19 @@ py::tuple py_edge_sort(const IndexArray& F, std::int64_t n_vertices) {
   return py::make_tuple(index_array(sorted.order), index_array(sorted.starts), index_array(sorted.unique_keys));
 }
 
+py::array_t<bool> py_first_unique_faces(const IndexArray& F) {
+  auto tv = triangles_view(F, "faces");
+  std::vector<bool> first;
+  {
+    py::gil_scoped_release release;
+    first = first_unique_faces(tv);
+  }
+  py::array_t<bool> out(static_cast<py::ssize_t>(first.size()));
+  bool* o = out.mutable_data();
+  for (std::size_t i = 0; i < first.size(); ++i) o[i] = first[i];
+  return out;
+}
+
 py::tuple py_weld_rounded(const DoubleArray& V, const BoolArray& referenced, double scale) {
   auto pv = points_view(V, "vertices");
   if (referenced.ndim() != 1 || referenced.shape(0) != pv.n)
@@ -411,6 +424,8 @@ PYBIND11_MODULE(_native, m) {
   m.def("edge_sort", &py_edge_sort, py::arg("faces"), py::arg("n_vertices"),
         "(order, starts, unique_keys) int64: half-edges h = e * F + f sorted stably by their undirected\n"
         "edge's key min * n_vertices + max, where each distinct key starts, and the keys (linear time).");
+  m.def("first_unique_faces", &py_first_unique_faces, py::arg("faces"),
+        "Bool per face: no earlier face has the same three vertices (trimesh's unique_faces), by hashing.");
   m.def("weld_rounded", &py_weld_rounded, py::arg("vertices"), py::arg("referenced"), py::arg("scale"),
         "(group, first) int64: the referenced vertices grouped by round(v * scale) (numpy's rounding),\n"
         "groups numbered by first occurrence (-1: unreferenced), and each group's first vertex.");

@@ -1,5 +1,6 @@
 #include "topology.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -78,6 +79,30 @@ struct RowTable {
 };
 
 }  // namespace
+
+std::vector<bool> first_unique_faces(TrianglesView tris) {
+  auto sorted = [&](std::int64_t f) {
+    std::array<std::uint64_t, 3> t{static_cast<std::uint64_t>(tris.data[3 * f]), static_cast<std::uint64_t>(tris.data[3 * f + 1]),
+                                   static_cast<std::uint64_t>(tris.data[3 * f + 2])};
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  RowTable table(static_cast<std::size_t>(tris.n));
+  std::vector<bool> out(static_cast<std::size_t>(tris.n), false);
+  for (std::int64_t f = 0; f < tris.n; ++f) {
+    const auto key = sorted(f);
+    for (std::size_t s = static_cast<std::size_t>(hash3(key)) & table.mask;; s = (s + 1) & table.mask) {
+      const std::int64_t at = table.slot[s];
+      if (at < 0) {
+        table.slot[s] = f;
+        out[static_cast<std::size_t>(f)] = true;
+        break;
+      }
+      if (sorted(at) == key) break;
+    }
+  }
+  return out;
+}
 
 void weld_rounded(PointsView pts, const bool* referenced, double scale, std::vector<std::int64_t>& group,
                   std::vector<std::int64_t>& first) {

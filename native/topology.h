@@ -24,4 +24,8 @@ EdgeSort sort_edges(TrianglesView tris, std::int64_t n_vertices);
 void weld_rounded(PointsView pts, const bool* referenced, double scale, std::vector<std::int64_t>& group,
                   std::vector<std::int64_t>& first);
 
+// Per face: whether no earlier face uses the same three vertices (in any order), by hashing:
+// trimesh's unique_faces, the first face of each set, in linear time.
+std::vector<bool> first_unique_faces(TrianglesView tris);
+
 }  // namespace vessel

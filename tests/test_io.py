@@ -61,3 +61,14 @@ def test_merged_vertices_and_unreferenced_match_trimesh():
     ref.remove_unreferenced_vertices()
     got_v, got_f = without_unreferenced_vertices(v, f)
     assert np.array_equal(got_v, ref.vertices) and np.array_equal(got_f, ref.faces)
+
+
+def test_unique_faces_keep_the_first_of_each_set_like_trimesh():
+    from vesselcgal.io import _unique_faces_by_sort, unique_faces
+
+    rng = np.random.default_rng(5)
+    f = rng.integers(0, 40, size=(3000, 3))  # many repeats, in every corner order, and repeated corners
+    f = np.vstack([f, f[:500, [2, 0, 1]], f[:300, ::-1]])[rng.permutation(3800)]
+    want = np.zeros(len(f), dtype=bool)
+    want[trimesh.Trimesh(rng.normal(size=(40, 3)), f, process=False).unique_faces()] = True
+    assert np.array_equal(unique_faces(f), want) and np.array_equal(_unique_faces_by_sort(f), want)

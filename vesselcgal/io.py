@@ -186,6 +186,14 @@ def nondegenerate_faces(vertices: np.ndarray, faces: np.ndarray, *, height: floa
 
 def unique_faces(faces: np.ndarray) -> np.ndarray:
     """``trimesh.Trimesh.unique_faces()``: (F,) bool, the first face of each set of faces on the same vertices."""
+    from ._native_loader import load_native
+
+    # A hash of each face's sorted corners, natively: the first of each set in one pass.
+    return load_native().first_unique_faces(np.ascontiguousarray(faces, dtype=np.int64))
+
+
+def _unique_faces_by_sort(faces: np.ndarray) -> np.ndarray:
+    """:func:`unique_faces` by sorting the faces' keys (what the native hash replaces; the tests compare)."""
     from .topology import stable_argsort
 
     f = np.sort(np.asarray(faces, dtype=np.int64), axis=1)
