@@ -350,3 +350,24 @@ def test_inverted_mesh_with_its_manifold_cached_is_fixed(cup, cup_result):
     mesh = cup.copy()
     mesh_manifold(mesh)
     assert json.dumps(cap.measure_capacity(mesh).to_dict()) == json.dumps(cap.measure_capacity(cup.copy()).to_dict())
+
+
+def test_rim_with_many_pits_splits_like_decompose(monkeypatch):
+    """A rim top with 100 pits: cuts just below the rim leave over a hundred pieces, which are split
+    without decompose(); the capacity, fill height and curve are decompose()'s."""
+    ring = (R_IN + R_OUT) / 2
+    pits = [box((ring * math.cos(a) - 0.4, ring * math.sin(a) - 0.4, H - 0.5),
+                (ring * math.cos(a) + 0.4, ring * math.sin(a) + 0.4, H + 1))
+            for a in np.linspace(0, 2 * math.pi, 100, endpoint=False)]
+    pitted = from_manifold(cup_manifold() - M.compose(pits))
+    vessel = cap.prepare_vessel(pitted)
+    cut = vessel.air.trim_by_plane((0.0, 0.0, -1.0), -(H - 0.2))
+    assert len(cut.decompose()) > cap._MANY_PIECES
+    fast = cap.measure_capacity(pitted, n_curve=20).to_dict()
+    monkeypatch.setattr(cap, "_MANY_PIECES", 10**9)
+    slow = cap.measure_capacity(pitted, n_curve=20).to_dict()
+    assert fast["capacity_ml"] == pytest.approx(slow["capacity_ml"], rel=1e-12)
+    assert fast["fill_plane_height_mm"] == pytest.approx(slow["fill_plane_height_mm"], abs=1e-9)
+    assert np.allclose(np.asarray(fast["filling_curve"], float), np.asarray(slow["filling_curve"], float), rtol=1e-12)
+    got = cap._pockets(vessel, H - 0.2)
+    assert len(got) == 101  # the cavity and every pit

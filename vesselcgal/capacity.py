@@ -271,6 +271,57 @@ def _cut_height(vessel: PreparedVessel, height: float) -> float:
     return height
 
 
+#: Above this many pieces a cut is split without manifold3d's ``decompose()``, which copies the
+#: whole mesh once per piece: a rough rim cut just below its top leaves hundreds of pits
+#: (618 pieces of a 514 k-triangle cut took 22 s).
+_MANY_PIECES = 64
+
+
+def _cut_pieces(cut: manifold3d.Manifold, vessel: PreparedVessel) -> list[manifold3d.Manifold]:
+    """``cut.decompose()``, less the pieces :func:`_pockets` drops anyway when there are many.
+
+    Up to :data:`_MANY_PIECES` pieces this is ``decompose()`` itself. Beyond,
+    the pieces are labelled by a union-find over the cut's triangles, measured
+    (signed volume, bounding box) on its arrays, and only those :func:`_pockets`
+    can keep are made into manifolds, each from its own triangles: every
+    negative shell, and the positive ones neither tiny nor touching the box
+    margin (the outside air).
+    """
+    from ._native_loader import load_native
+    from .stages.connect import component_volumes
+
+    mesh = cut.to_mesh64()
+    v = np.asarray(mesh.vert_properties[:, :3], dtype=np.float64)
+    f = np.asarray(mesh.tri_verts, dtype=np.int64)
+    if len(f) == 0:
+        return []
+    # A manifold's pieces are its vertex-connected ones (manifold3d splits pinched vertices):
+    # a union-find over each triangle's corners, no edge sort.
+    n, vertex_labels = load_native().component_labels(len(v), np.r_[f[:, 0], f[:, 1]], np.r_[f[:, 1], f[:, 2]])
+    labels = vertex_labels[f[:, 0]]
+    if n <= _MANY_PIECES:
+        return cut.decompose()
+    volumes = component_volumes(v, f, labels, n)
+    corners = v[f]
+    lo = np.full((n, 3), np.inf)
+    hi = np.full((n, 3), -np.inf)
+    np.minimum.at(lo, labels, corners.min(axis=1))
+    np.maximum.at(hi, labels, corners.max(axis=1))
+    wanted = [i for i in range(n) if volumes[i] < 0 or (volumes[i] > vessel.tiny_volume and not _touches_margin(
+        np.stack([lo[i], hi[i]]), vessel.bounds, vessel.margin))]
+    order = np.argsort(labels, kind="stable")
+    members = np.split(order, np.cumsum(np.bincount(labels, minlength=n))[:-1])
+    pieces = []
+    for i in wanted:
+        used, tris = np.unique(f[members[i]], return_inverse=True)
+        piece = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=np.ascontiguousarray(v[used]),
+                                                      tri_verts=np.ascontiguousarray(tris.reshape(-1, 3), dtype=np.uint64)))
+        if piece.status() != manifold3d.Error.NoError:
+            return cut.decompose()  # a piece manifold3d would not take alone: its own split
+        pieces.append(piece)
+    return pieces
+
+
 def _pockets(vessel: PreparedVessel, height: float) -> list[manifold3d.Manifold]:
     """Enclosed liquid pockets below ``z = height``, one manifold per pocket.
 
@@ -294,7 +345,7 @@ def _pockets(vessel: PreparedVessel, height: float) -> list[manifold3d.Manifold]
     ztol = 1e-6 * max(vessel.height, 1.0)
     pockets: list[tuple[manifold3d.Manifold, np.ndarray]] = []
     islands: list[tuple[manifold3d.Manifold, np.ndarray]] = []
-    for comp in cut.decompose():
+    for comp in _cut_pieces(cut, vessel):
         v = comp.volume()
         bb = _bbox(comp)
         if v < 0:
