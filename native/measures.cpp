@@ -1,8 +1,10 @@
 #include "measures.h"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace vessel {
 
@@ -15,30 +17,56 @@ void check_indices(PointsView pts, TrianglesView tris) {
                                   std::to_string(tris.data[i]) + " out of range");
 }
 
+// Neumaier's compensated sum: the same terms in the same order give the same bits.
+struct CompensatedSum {
+  double sum = 0.0, compensation = 0.0;
+  void add(double term) {
+    const double next = sum + term;
+    compensation += std::abs(sum) >= std::abs(term) ? (sum - next) + term : (term - next) + sum;
+    sum = next;
+  }
+  double value() const { return sum + compensation; }
+};
+
+// The vertices' mean: volumes are summed relative to it (no cancellation far from the origin).
+std::array<double, 3> vertex_mean(PointsView pts) {
+  std::array<double, 3> mean{0.0, 0.0, 0.0};
+  for (std::int64_t i = 0; i < pts.n; ++i)
+    for (int c = 0; c < 3; ++c) mean[static_cast<std::size_t>(c)] += pts.data[3 * i + c];
+  if (pts.n > 0)
+    for (double& m : mean) m /= static_cast<double>(pts.n);
+  return mean;
+}
+
+// Six times the signed volume of the tetrahedron (mean, t0, t1, t2).
+double tetra_term(PointsView pts, const std::int64_t* t, const std::array<double, 3>& mean) {
+  double p[3][3];
+  for (int k = 0; k < 3; ++k)
+    for (int c = 0; c < 3; ++c) p[k][c] = pts.data[3 * t[k] + c] - mean[static_cast<std::size_t>(c)];
+  return p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) + p[0][1] * (p[1][2] * p[2][0] - p[1][0] * p[2][2]) +
+         p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
+}
+
 }  // namespace
 
 double signed_volume(PointsView pts, TrianglesView tris) {
   check_indices(pts, tris);
   if (tris.n == 0) return 0.0;
-  // Relative to the mean: no cancellation for a mesh far from the origin.
-  double mean[3] = {0.0, 0.0, 0.0};
-  for (std::int64_t i = 0; i < pts.n; ++i)
-    for (int c = 0; c < 3; ++c) mean[c] += pts.data[3 * i + c];
-  for (double& m : mean) m /= static_cast<double>(pts.n);
-  double sum = 0.0, compensation = 0.0;
-  for (std::int64_t f = 0; f < tris.n; ++f) {
-    const std::int64_t* t = tris.data + 3 * f;
-    double p[3][3];
-    for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < 3; ++c) p[k][c] = pts.data[3 * t[k] + c] - mean[c];
-    const double term = p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) +
-                        p[0][1] * (p[1][2] * p[2][0] - p[1][0] * p[2][2]) +
-                        p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
-    const double next = sum + term;
-    compensation += std::abs(sum) >= std::abs(term) ? (sum - next) + term : (term - next) + sum;
-    sum = next;
-  }
-  return (sum + compensation) / 6.0;
+  const auto mean = vertex_mean(pts);
+  CompensatedSum total;
+  for (std::int64_t f = 0; f < tris.n; ++f) total.add(tetra_term(pts, tris.data + 3 * f, mean));
+  return total.value() / 6.0;
+}
+
+void component_volumes(PointsView pts, TrianglesView tris, const std::int32_t* labels, std::int64_t count,
+                       double* volumes) {
+  check_indices(pts, tris);
+  for (std::int64_t f = 0; f < tris.n; ++f)
+    if (labels[f] < 0 || labels[f] >= count) throw std::invalid_argument("label out of range");
+  const auto mean = vertex_mean(pts);
+  std::vector<CompensatedSum> part(static_cast<std::size_t>(count));
+  for (std::int64_t f = 0; f < tris.n; ++f) part[static_cast<std::size_t>(labels[f])].add(tetra_term(pts, tris.data + 3 * f, mean));
+  for (std::int64_t c = 0; c < count; ++c) volumes[c] = part[static_cast<std::size_t>(c)].value() / 6.0;
 }
 
 void surely_nondegenerate(PointsView pts, TrianglesView tris, double height, double merge, bool* out) {

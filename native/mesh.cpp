@@ -58,36 +58,6 @@ std::int64_t component_labels(std::int64_t n, const std::int64_t* a, const std::
   return count;
 }
 
-void component_volumes(PointsView pts, TrianglesView tris, const std::int32_t* labels, std::int64_t count,
-                       double* volumes) {
-  for (std::int64_t i = 0; i < 3 * tris.n; ++i)
-    if (tris.data[i] < 0 || tris.data[i] >= pts.n)
-      throw std::invalid_argument("triangle " + std::to_string(i / 3) + " references a vertex out of range");
-  for (std::int64_t f = 0; f < tris.n; ++f)
-    if (labels[f] < 0 || labels[f] >= count) throw std::invalid_argument("label out of range");
-  std::vector<double> sum(static_cast<std::size_t>(count), 0.0), compensation(static_cast<std::size_t>(count), 0.0);
-  double mean[3] = {0.0, 0.0, 0.0};
-  for (std::int64_t i = 0; i < pts.n; ++i)
-    for (int c = 0; c < 3; ++c) mean[c] += pts.data[3 * i + c];
-  if (pts.n > 0)
-    for (double& m : mean) m /= static_cast<double>(pts.n);
-  for (std::int64_t f = 0; f < tris.n; ++f) {
-    const std::int64_t* t = tris.data + 3 * f;
-    double p[3][3];
-    for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < 3; ++c) p[k][c] = pts.data[3 * t[k] + c] - mean[c];
-    const double term = p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) +
-                        p[0][1] * (p[1][2] * p[2][0] - p[1][0] * p[2][2]) +
-                        p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
-    double& s = sum[static_cast<std::size_t>(labels[f])];
-    const double next = s + term;
-    compensation[static_cast<std::size_t>(labels[f])] += std::abs(s) >= std::abs(term) ? (s - next) + term : (term - next) + s;
-    s = next;
-  }
-  for (std::int64_t c = 0; c < count; ++c)
-    volumes[c] = (sum[static_cast<std::size_t>(c)] + compensation[static_cast<std::size_t>(c)]) / 6.0;
-}
-
 int resolve_threads(int requested) {
   if (requested > 0) return requested;
   unsigned hw = std::thread::hardware_concurrency();

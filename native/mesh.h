@@ -51,13 +51,6 @@ PlainMesh to_plain(const Mesh& mesh);
 std::int64_t component_labels(std::int64_t n, const std::int64_t* a, const std::int64_t* b, std::int64_t m,
                               std::int32_t* labels);
 
-// Signed volume of each labelled face set (divergence theorem; labels in [0, count)), written to
-// volumes[count]: tetrahedra to the vertices' mean (no cancellation far from the origin), summed
-// per label in face order with Neumaier's compensation, so deterministic and accurate to
-// rounding. Throws std::invalid_argument on an index or label out of range.
-void component_volumes(PointsView pts, TrianglesView tris, const std::int32_t* labels, std::int64_t count,
-                       double* volumes);
-
 // Number of worker threads to use: requested if > 0, else hardware concurrency.
 int resolve_threads(int requested);
 

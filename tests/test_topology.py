@@ -203,3 +203,19 @@ def test_caps_close_manifold_agrees_with_manifold3d(cup, method):
         assert not caps_close_manifold(inp.shell, broken)
         with pytest.raises(InvalidOutputError):
             to_manifold(broken)
+
+
+def test_exterior_found_among_the_shell_by_its_triangles(monkeypatch):
+    """E's self-intersection check finds its triangles among S's; that answers whether E lies on S too."""
+    import vesselcgal.inputs as inputs_mod
+    from vesselcgal.data import build_vessel
+    from vesselcgal.pipeline import load_inputs
+
+    def no_search(*_):
+        raise AssertionError("E's vertices were searched among S's again")
+
+    monkeypatch.setattr(inputs_mod, "_rows_among", no_search)
+    v = build_vessel("mug_handle")
+    inputs, _ = load_inputs(v.shell, v.inner, v.exterior)
+    assert inputs.exterior is not inputs.shell and inputs_mod._triangles_of(inputs.exterior, inputs.shell)
+    assert sum(inputs.exterior_opening) == 1 and len(inputs.exterior_loops) > 1

@@ -61,9 +61,13 @@ def untested_faces(mesh: trimesh.Trimesh, known_clean: trimesh.Trimesh | None) -
         return ~provenance[2]
     from ._native_loader import load_native
 
-    shared = load_native().triangles_also_in(
+    from .topology import cached_on
+
+    # Kept on the mesh: when every triangle is one of known_clean's, its vertices are too
+    # (vesselcgal.inputs.prepare_inputs then needs no search of E's vertices among S's).
+    _, shared = cached_on(mesh, "triangles_also_in", lambda: (known_clean, load_native().triangles_also_in(
         np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64),
-        np.asarray(known_clean.vertices, dtype=np.float64), np.asarray(known_clean.faces, dtype=np.int64))
+        np.asarray(known_clean.vertices, dtype=np.float64), np.asarray(known_clean.faces, dtype=np.int64))))
     return ~shared
 
 

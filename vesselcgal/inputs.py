@@ -322,6 +322,15 @@ def _rows_among(points: np.ndarray, pool: np.ndarray) -> bool:
     return bool(np.array_equal(pool[order[at]], np.asarray(points, dtype=np.float64)))
 
 
+def _triangles_of(mesh: trimesh.Trimesh, other: trimesh.Trimesh) -> bool:
+    """Whether every triangle of ``mesh`` was found to be one of ``other``'s (so every vertex, all
+    being used, is one of its vertices), as the self-intersection check recorded; False if unknown."""
+    from .topology import cached_value
+
+    found = cached_value(mesh, "triangles_also_in")
+    return found is not None and found[0] is other and bool(np.all(found[1]))
+
+
 def _check_fan_hull(mesh: trimesh.Trimesh, hull: trimesh.Trimesh, what: str) -> None:
     """Raise as ``to_manifold(hull)`` would, for ``hull`` the mesh with every loop fan-capped.
 
@@ -360,7 +369,8 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
         exterior = shell
     ext_loops = _named_loops(exterior, "exterior E")
     tol = 1e-6 * float(np.linalg.norm(shell.extents))
-    if exterior is not shell and not _rows_among(exterior.vertices, shell.vertices):
+    on_shell = exterior is shell or _triangles_of(exterior, shell) or _rows_among(exterior.vertices, shell.vertices)
+    if not on_shell:
         # Some vertex of E is not one of S's (else every distance below is 0).
         from scipy.spatial import cKDTree
 
