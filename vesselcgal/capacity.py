@@ -37,7 +37,7 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError, InvalidOutputError
-from .topology import cached_value, mesh_topology
+from .topology import cached_value, label_members, mesh_topology
 from .volume import mesh_manifold, signed_volume
 
 __all__ = [
@@ -309,8 +309,7 @@ def _cut_pieces(cut: manifold3d.Manifold, vessel: PreparedVessel) -> list[manifo
     np.maximum.at(hi, labels, corners.max(axis=1))
     wanted = [i for i in range(n) if volumes[i] < 0 or (volumes[i] > vessel.tiny_volume and not _touches_margin(
         np.stack([lo[i], hi[i]]), vessel.bounds, vessel.margin))]
-    order = np.argsort(labels, kind="stable")
-    members = np.split(order, np.cumsum(np.bincount(labels, minlength=n))[:-1])
+    members = label_members(labels, n)
     pieces = []
     for i in wanted:
         used, tris = np.unique(f[members[i]], return_inverse=True)

@@ -464,7 +464,7 @@ def orient_inner_patches(inner: trimesh.Trimesh, wall, shell_hull, step: float, 
     BadInputError
         When I lies outside the shell (e.g. wrong units or a misplaced file).
     """
-    from .topology import edge_topology, mesh_topology
+    from .topology import edge_topology, label_members, mesh_topology
 
     # Evenly spread samples decide both tests as well as every vertex and face would,
     # at a fixed cost on a dense scan's I (light inputs are sampled whole).
@@ -478,7 +478,7 @@ def orient_inner_patches(inner: trimesh.Trimesh, wall, shell_hull, step: float, 
     n_patches, labels = mesh_topology(inner).face_components
     faces = np.asarray(inner.faces).copy()
     flipped_patches = 0
-    for sel in _label_members(labels, n_patches):
+    for sel in label_members(labels, n_patches):
         patch = trimesh.Trimesh(inner.vertices, faces[sel], process=False)
         if not edge_topology(patch.faces).winding_consistent:  # else trimesh's fix_winding does nothing
             trimesh.repair.fix_winding(patch)
@@ -495,9 +495,3 @@ def orient_inner_patches(inner: trimesh.Trimesh, wall, shell_hull, step: float, 
     if flipped_patches:
         cleaning.append(f"flipped {flipped_patches} of {n_patches} inner patches whose normals pointed out of the cavity")
     return trimesh.Trimesh(inner.vertices, faces, process=False)
-
-
-def _label_members(labels: np.ndarray, n: int) -> list:
-    """For each label 0..n-1, the indices carrying it, ascending (``np.nonzero(labels == l)[0]``, from one sort)."""
-    order = np.argsort(labels, kind="stable")
-    return np.split(order, np.cumsum(np.bincount(labels, minlength=n))[:-1])

@@ -186,6 +186,12 @@ def edge_topology(faces: np.ndarray, n_vertices: int | None = None) -> EdgeTopol
     return EdgeTopology(faces, order.astype(index), starts.astype(index), counts.astype(index), unique_keys, int(n))
 
 
+def label_members(labels: np.ndarray, n: int) -> list:
+    """For each label 0..n-1, the indices carrying it, ascending (``np.nonzero(labels == l)[0]``, from one sort)."""
+    order = np.argsort(labels, kind="stable")
+    return np.split(order, np.cumsum(np.bincount(labels, minlength=n))[:-1])
+
+
 def cached_on(mesh: trimesh.Trimesh, name: str, compute: Callable[[], Any]) -> Any:
     """``compute()``, once per state of ``mesh``.
 
