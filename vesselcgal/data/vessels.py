@@ -538,7 +538,7 @@ class _Profile:
             pieces.append(
                 (
                     _resample(
-                        lambda t: np.stack([a * np.sin(t), zc - b * np.cos(t)], axis=1),
+                        lambda t: np.stack([a * _libm(math.sin, t), zc - b * _libm(math.cos, t)], axis=1),
                         phi0,
                         math.pi / 2,
                         step,
@@ -570,7 +570,7 @@ class _Profile:
             pieces.append(
                 (
                     _resample(
-                        lambda t: np.stack([r0 * np.sin(t), zc - d * np.cos(t)], axis=1),
+                        lambda t: np.stack([r0 * _libm(math.sin, t), zc - d * _libm(math.cos, t)], axis=1),
                         math.pi / 2,
                         0.0,
                         step,
@@ -612,6 +612,19 @@ class _Profile:
             outer = np.concatenate([outer, base])
         d, _ = cKDTree(outer).query(inner)
         return float(d.min()), float(d.max())
+
+
+def _libm(fn, *args) -> np.ndarray:
+    """``fn`` (a function of :mod:`math`) applied elementwise to float64 arrays.
+
+    numpy sends float64 sin, cos, arctan2 and power to SIMD code that differs from
+    machine to machine in the last bits (SVML on AVX-512 CPUs, libm elsewhere); the
+    generated vessels, and with them the output hashes the tests freeze, must be the
+    same bits on every machine.
+    """
+    arrays = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64) for a in args))
+    flat = np.fromiter(map(fn, *(a.ravel().tolist() for a in arrays)), dtype=np.float64, count=arrays[0].size)
+    return flat.reshape(arrays[0].shape)
 
 
 def _area_factor(spec: VesselSpec) -> float:
@@ -688,7 +701,7 @@ def _revolve(prof: np.ndarray, segments: int, min_edge: float):
             verts.append(np.array([[0.0, 0.0, z]]))
         else:
             th = 2 * math.pi * np.arange(n) / n
-            verts.append(np.stack([r * np.cos(th), r * np.sin(th), np.full(n, z)], axis=1))
+            verts.append(np.stack([r * _libm(math.cos, th), r * _libm(math.sin, th), np.full(n, z)], axis=1))
     faces: list[list[int]] = []
     seg: list[int] = []
     for k in range(len(prof) - 1):
@@ -725,8 +738,8 @@ def _warp(spec: VesselSpec, v: np.ndarray) -> np.ndarray:
         v[:, 0] *= spec.oval[0]
         v[:, 1] *= spec.oval[1]
     elif spec.warp == "lobed":
-        th = np.arctan2(v[:, 1], v[:, 0])
-        f = 1.0 + spec.lobe_amplitude * np.cos(spec.lobes * th)
+        th = _libm(math.atan2, v[:, 1], v[:, 0])
+        f = 1.0 + spec.lobe_amplitude * _libm(math.cos, spec.lobes * th)
         v[:, :2] *= f[:, None]
     return v
 
@@ -738,7 +751,7 @@ def _unwarp_radius(spec: VesselSpec, v: np.ndarray) -> np.ndarray:
         return np.hypot(x / spec.oval[0], y / spec.oval[1])
     r = np.hypot(x, y)
     if spec.warp == "lobed":
-        r = r / (1.0 + spec.lobe_amplitude * np.cos(spec.lobes * np.arctan2(y, x)))
+        r = r / (1.0 + spec.lobe_amplitude * _libm(math.cos, spec.lobes * _libm(math.atan2, y, x)))
     return r
 
 
@@ -780,10 +793,10 @@ def _handle_mesh(spec: VesselSpec, prof: _Profile, h: HandleSpec, tube_segments:
     def bez(t):
         t = t[:, None]
         return (
-            (1 - t) ** 3 * ctrl[0]
+            _libm(math.pow, 1 - t, 3.0) * ctrl[0]
             + 3 * (1 - t) ** 2 * t * ctrl[1]
             + 3 * (1 - t) * t**2 * ctrl[2]
-            + t**3 * ctrl[3]
+            + _libm(math.pow, t, 3.0) * ctrl[3]
         )
 
     step = 1.5
@@ -796,7 +809,7 @@ def _handle_mesh(spec: VesselSpec, prof: _Profile, h: HandleSpec, tube_segments:
     tb = np.linspace(0.0, 1.0, 2001)
     d1 = np.gradient(bez(tb), tb, axis=0)
     d2 = np.gradient(d1, tb, axis=0)
-    curv = np.abs(d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / np.maximum(np.hypot(*d1.T) ** 3, 1e-12)
+    curv = np.abs(d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / np.maximum(_libm(math.pow, np.hypot(*d1.T), 3.0), 1e-12)
     if curv.max() * rho > 0.8:
         raise BadInputError(f"{name}: handle bends too sharply for its tube radius")
 
@@ -810,8 +823,8 @@ def _handle_mesh(spec: VesselSpec, prof: _Profile, h: HandleSpec, tube_segments:
     phi = 2 * math.pi * np.arange(tube_segments) / tube_segments
     rings = (
         centre[:, None, :]
-        + rho * np.cos(phi)[None, :, None] * nrm3[:, None, :]
-        + rho * np.sin(phi)[None, :, None] * e_b[None, None, :]
+        + rho * _libm(math.cos, phi)[None, :, None] * nrm3[:, None, :]
+        + rho * _libm(math.sin, phi)[None, :, None] * e_b[None, None, :]
     )
     m = len(path)
     verts = np.concatenate([rings.reshape(-1, 3), centre[[0, -1]]])
@@ -873,7 +886,7 @@ def _noise(spec: VesselSpec, v: np.ndarray) -> np.ndarray:
             beta = rng.uniform(0.0, 2 * math.pi)
             phase = rng.uniform(0.0, 2 * math.pi)
             arg = (v[:, other] * math.cos(beta) + v[:, 2] * math.sin(beta)) * (2 * math.pi / lam)
-            disp += amp * np.sin(arg + phase)
+            disp += amp * _libm(math.sin, arg + phase)
         # the x shift depends on (y, z) only and the y shift on (x, z): div = 0
         out[:, axis] += disp
     return out
