@@ -82,6 +82,43 @@ def test_self_crossing_scan_is_repaired_locally(scans_dir):
     assert repair_self_intersections(out, what="shell S") is None
 
 
+@pytest.mark.parametrize("source", ["coffeemug_closed_scan.ply", "mug_handle"])
+def test_shell_tested_alongside_the_load_gives_the_plain_load(scans_dir, source):
+    """check_inputs tests S on a second thread while the rest loads: a crossing S (the coffee
+    mug's scan) is built again from the repair, a clean one (a generated mug) is kept."""
+    from vesselcgal.data import build_vessel
+    from vesselcgal.pipeline import check_inputs, load_inputs
+
+    if source.endswith(".ply"):
+        mesh = trimesh.load(scans_dir / source, process=False)
+        mesh.merge_vertices()
+        split = cut_interior(mesh, band_mm=10.0)
+        parts, target = (split.shell, split.inner, None), mesh.volume / 1000.0
+    else:
+        v = build_vessel(source)
+        parts, target = (v.shell, v.inner, v.exterior), v.info["material_volume_cm3"]
+    checked = check_inputs(*parts, target_volume_cm3=target, resolution=100)
+    plain, cleaning = load_inputs(*parts)
+    assert np.array_equal(checked.inputs.shell.vertices, plain.shell.vertices)
+    assert np.array_equal(checked.inputs.shell.faces, plain.shell.faces)
+    assert np.array_equal(checked.inputs.exterior.faces, plain.exterior.faces)
+    crossed = [c for c in checked.cleaning if "crossed itself" in c]
+    assert crossed == [c for c in cleaning if "crossed itself" in c]
+    assert bool(crossed) == source.endswith(".ply")
+    assert checked.inputs.shell_crossing_free
+
+
+def test_a_shell_cgal_cannot_test_is_named_when_tested_alongside():
+    """An edge in three faces: the test on the second thread refuses S; the plain load names it."""
+    from vesselcgal.errors import BadInputError
+    from vesselcgal.pipeline import check_inputs
+
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [1, 1, 1]], dtype=float)
+    f = np.array([[0, 1, 2], [0, 1, 3], [0, 1, 4], [2, 1, 5]])
+    with pytest.raises(BadInputError, match="shell S"):
+        check_inputs(trimesh.Trimesh(v, f, process=False), target_volume_cm3=1e-6, resolution=50)
+
+
 def test_native_failures_are_vessel_errors():
     with pytest.raises(NativeInputError, match="out of range") as info:
         native.self_intersections(np.zeros((3, 3)), np.array([[0, 1, 5]]), 0)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import gc
 import time
 from dataclasses import dataclass, replace
+from functools import partial
 from typing import Any, Callable
 
 import numpy as np
@@ -153,14 +154,16 @@ def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) ->
 
 
 def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[str],
-                               known_clean: trimesh.Trimesh | None = None) -> trimesh.Trimesh:
+                               known_clean: trimesh.Trimesh | None = None,
+                               crossing: np.ndarray | None = None) -> trimesh.Trimesh:
     """The mesh with its crossing faces repaired locally (S's crossings would pass into the output).
 
     ``known_clean``: a mesh already free of crossings whose triangles need no new test.
+    ``crossing``: the mesh's crossing faces, when they were found already.
     """
     from .repair import repair_self_intersections
 
-    fix = repair_self_intersections(mesh, what=what, known_clean=known_clean)
+    fix = repair_self_intersections(mesh, what=what, known_clean=known_clean, crossing=crossing)
     if fix is None:
         return mesh
     cleaning.append(
@@ -184,6 +187,21 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     cleaning : list of str
         Every change made to the inputs, for the report.
     """
+    inputs, cleaning, _ = _load_inputs(shell, inner, exterior, units=units, up=up, repair=repair, orient=orient)
+    return inputs, cleaning
+
+
+def _load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str, up: str, repair: bool, orient: bool,
+                 speculate: bool = False, shell_crossings: np.ndarray | None = None):
+    """:func:`load_inputs`, with S's crossing test run alongside the rest when ``speculate``.
+
+    ``speculate=True``: S's exact self-intersection test (native, off the GIL) runs on a
+    second thread while E and I load and the caller builds its surfaces (manifold3d's,
+    on the main thread); the rest assumes S crosses nowhere, as nearly every S does. The
+    third value is then that test's future: its crossing faces, for the caller to check
+    and, if there are any, to load again with them as ``shell_crossings`` (which repairs S
+    without testing it again). Otherwise the third value is None.
+    """
     from .capacity import up_axis_rotation
     from .inputs import prepare_inputs
 
@@ -199,8 +217,16 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
         return m
 
     s_mesh = consistent_winding(drop_stray_pieces(to_internal(shell, "shell S"), what="shell S", cleaning=cleaning), "shell S", cleaning)
-    if repair:
-        s_mesh = without_self_intersections(s_mesh, "shell S", cleaning)
+    pending = None
+    if repair and speculate and shell_crossings is None:
+        from .checks import crossing_faces
+        from .surface import in_background
+
+        # One thread: the main thread's own native steps take the other core.
+        pending = in_background(partial(crossing_faces, threads=1), np.asarray(s_mesh.vertices, dtype=np.float64),
+                                np.asarray(s_mesh.faces, dtype=np.int64))
+    elif repair:
+        s_mesh = without_self_intersections(s_mesh, "shell S", cleaning, crossing=shell_crossings)
     i_mesh = to_internal(inner, "inner I")
     e_mesh = to_internal(exterior, "exterior E")
     if e_mesh is not None:
@@ -210,7 +236,7 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
             e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh)
     inputs = replace(prepare_inputs(s_mesh, i_mesh, e_mesh, orient=orient), shell_crossing_free=repair)
     cleaning.extend(inputs.cleaning)
-    return inputs, cleaning
+    return inputs, cleaning, pending
 
 
 @dataclass(frozen=True)
@@ -287,16 +313,29 @@ def check_inputs(
     check_options(engine, resolution, epsilon, max_iterations)
     vt = target_volume(target_volume_cm3, weight_g, density_g_cm3)
     units_scale(units)
-    inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up, repair=repair, orient=False)
     from .grid import Grid
     from .inputs import capped_surfaces, orient_inner
     from .stages.mouth import PAD_CELLS
 
-    hull = capped_surfaces(inputs, CAP_METHODS[engine])
-    # I is oriented on the surfaces the engine measures (on its grid's proxies where dense): their trees serve both.
-    spacing = Grid.around(*inputs.shell.bounds, resolution, PAD_CELLS).spacing if engine == "cgal" else None
-    inputs, flips = orient_inner(inputs, hull, spacing)
-    cleaning.extend(flips)
+    def surfaces(shell_crossings=None, speculate=False):
+        inputs, cleaning, pending = _load_inputs(shell, inner, exterior, units=units, up=up, repair=repair,
+                                                 orient=False, speculate=speculate, shell_crossings=shell_crossings)
+        hull = capped_surfaces(inputs, CAP_METHODS[engine])
+        # I is oriented on the surfaces the engine measures (on its grid's proxies where dense): their trees serve both.
+        spacing = Grid.around(*inputs.shell.bounds, resolution, PAD_CELLS).spacing if engine == "cgal" else None
+        inputs, flips = orient_inner(inputs, hull, spacing)
+        return inputs, cleaning + flips, hull, pending
+
+    # S's crossing test runs while the rest is built on the guess that S is clean; when it is
+    # not (or the test refuses S), everything is built again from the repaired S.
+    inputs, cleaning, hull, pending = surfaces(speculate=True)
+    if pending is not None:
+        try:
+            crossing = pending.result()
+        except ValueError:  # CGAL cannot test S: the plain load says why, naming S
+            crossing = None
+        if crossing is None or len(crossing):
+            inputs, cleaning, hull, _ = surfaces(shell_crossings=crossing)
     hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if vt >= hull_cm3:
         raise InfeasibleTargetError(

@@ -142,7 +142,8 @@ def _grow(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
 
 
 def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: int = 6,
-                              known_clean: trimesh.Trimesh | None = None) -> SelfIntersectionRepair | None:
+                              known_clean: trimesh.Trimesh | None = None,
+                              crossing: np.ndarray | None = None) -> SelfIntersectionRepair | None:
     """Remove the faces of a mesh that cross each other and fill the holes left, locally.
 
     The crossing faces and ``ring`` rings of faces around them are removed; each
@@ -164,6 +165,9 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     known_clean : trimesh.Trimesh, optional
         A mesh already free of crossings (S, for E): pairs of two of its
         triangles are not tested again.
+    crossing : (C,) int, optional
+        The mesh's crossing faces (:func:`vesselcgal.checks.crossing_faces`), when
+        they were found already: the first test is skipped.
 
     Returns
     -------
@@ -181,7 +185,8 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     vertices = np.asarray(mesh.vertices, dtype=np.float64)
     faces = np.asarray(mesh.faces, dtype=np.int64)
     try:
-        crossing = crossing_faces(vertices, faces, tested=untested_faces(mesh, known_clean))
+        if crossing is None:
+            crossing = crossing_faces(vertices, faces, tested=untested_faces(mesh, known_clean))
     except ValueError as exc:  # CGAL's test refuses a mesh that is not edge-manifold
         raise BadInputError(f"{what}: {exc}; repair the mesh (it must be a 2-manifold with boundary)") from None
     if len(crossing) == 0:

@@ -13,7 +13,7 @@ import trimesh
 
 from ._native_loader import default_threads, load_native
 
-__all__ = ["Surface", "build_concurrently", "default_threads", "exact_distance", "mesh_arrays", "native"]
+__all__ = ["Surface", "build_concurrently", "default_threads", "exact_distance", "in_background", "mesh_arrays", "native"]
 
 
 def native():
@@ -98,6 +98,29 @@ def build_concurrently(parts) -> None:
     with ThreadPoolExecutor(max_workers=workers) as pool:
         for future in [pool.submit(getattr, s, what) for s, what in parts]:
             future.result()
+
+
+def in_background(native_call, *args):
+    """``native_call(*args)`` started on a thread of its own; returns its ``concurrent.futures.Future``.
+
+    For a native function that releases the GIL (the exact tests and queries of
+    ``vesselcgal._native``): it runs while the main thread works on, e.g. in
+    manifold3d, which keeps the GIL and one core. The result does not depend on the
+    overlap; the thread ends with the call.
+    """
+    from concurrent.futures import Future
+    import threading
+
+    future: Future = Future()
+
+    def run():
+        try:
+            future.set_result(native_call(*args))
+        except BaseException as exc:  # handed to whoever asks for the result
+            future.set_exception(exc)
+
+    threading.Thread(target=run, name="vesselcgal-background", daemon=True).start()
+    return future
 
 
 def exact_distance(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, *, threads: int | None = None) -> np.ndarray:
