@@ -312,6 +312,25 @@ def test_spill_hint_gives_the_searched_result_or_falls_back(name):
     assert rim >= searched.fill_plane_height_mm - 1e-9
 
 
+def test_dense_vessels_cut_by_booleans_give_the_trimmed_capacity(monkeypatch):
+    """A dense vessel's air is cut by booleans (box below the plane less the solid) instead of
+    trims of the evaluated air: the same capacity, fill and curve; the hint and the search
+    still give the same bits."""
+    from vesselcgal.data import build_vessel
+
+    truth = build_vessel("mug_handle").truth
+    trimmed = cap.measure_capacity(truth, n_curve=20).to_dict()
+    monkeypatch.setattr(cap, "BOOLEAN_CUTS_FROM_TRIANGLES", 0)
+    vessel = cap.prepare_vessel(truth)
+    searched = cap.measure_capacity(vessel, n_curve=20)
+    cut = searched.to_dict()
+    assert cut["capacity_ml"] == pytest.approx(trimmed["capacity_ml"], rel=1e-12)
+    assert cut["fill_plane_height_mm"] == trimmed["fill_plane_height_mm"]
+    assert np.allclose(np.asarray(cut["filling_curve"], float), np.asarray(trimmed["filling_curve"], float), rtol=1e-12)
+    hinted = cap.measure_capacity(truth, n_curve=20, spill_hint_mm=searched.fill_plane_height_mm)
+    assert hinted.capacity_ml == searched.capacity_ml
+
+
 @pytest.mark.parametrize("levels", [1, 2])
 @pytest.mark.parametrize("rim", ["slanted", "notched"])
 def test_search_from_a_low_hint_on_the_surface_guess_is_the_search_by_cuts(monkeypatch, rim, levels):
@@ -352,22 +371,24 @@ def test_inverted_mesh_with_its_manifold_cached_is_fixed(cup, cup_result):
     assert json.dumps(cap.measure_capacity(mesh).to_dict()) == json.dumps(cap.measure_capacity(cup.copy()).to_dict())
 
 
-def test_rim_with_many_pits_splits_like_decompose(monkeypatch):
-    """A rim top with 100 pits: cuts just below the rim leave over a hundred pieces, which are split
-    without decompose(); the capacity, fill height and curve are decompose()'s."""
+@pytest.mark.parametrize("pits_n", [100, 0])
+def test_cuts_split_like_decompose(monkeypatch, pits_n):
+    """A rim top with 100 pits: cuts just below the rim leave over a hundred pieces; without pits,
+    a few. Split by their own triangles, the capacity, fill height and curve are decompose()'s."""
     ring = (R_IN + R_OUT) / 2
     pits = [box((ring * math.cos(a) - 0.4, ring * math.sin(a) - 0.4, H - 0.5),
                 (ring * math.cos(a) + 0.4, ring * math.sin(a) + 0.4, H + 1))
-            for a in np.linspace(0, 2 * math.pi, 100, endpoint=False)]
-    pitted = from_manifold(cup_manifold() - M.compose(pits))
+            for a in np.linspace(0, 2 * math.pi, pits_n, endpoint=False)]
+    pitted = from_manifold(cup_manifold() - M.compose(pits)) if pits else from_manifold(cup_manifold())
     vessel = cap.prepare_vessel(pitted)
     cut = vessel.air.trim_by_plane((0.0, 0.0, -1.0), -(H - 0.2))
-    assert len(cut.decompose()) > cap._MANY_PIECES
+    assert len(cut.decompose()) == (pits_n + 2 if pits else 2)  # pits, cavity and outside air
     fast = cap.measure_capacity(pitted, n_curve=20).to_dict()
-    monkeypatch.setattr(cap, "_MANY_PIECES", 10**9)
+    monkeypatch.setattr(cap, "_BY_DECOMPOSE", True)
     slow = cap.measure_capacity(pitted, n_curve=20).to_dict()
     assert fast["capacity_ml"] == pytest.approx(slow["capacity_ml"], rel=1e-12)
     assert fast["fill_plane_height_mm"] == pytest.approx(slow["fill_plane_height_mm"], abs=1e-9)
     assert np.allclose(np.asarray(fast["filling_curve"], float), np.asarray(slow["filling_curve"], float), rtol=1e-12)
+    monkeypatch.setattr(cap, "_BY_DECOMPOSE", False)
     got = cap._pockets(vessel, H - 0.2)
-    assert len(got) == 101  # the cavity and every pit
+    assert len(got) == pits_n + 1  # the cavity and every pit

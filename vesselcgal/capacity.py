@@ -230,8 +230,7 @@ def prepare_vessel(mesh: MeshLike, *, what: str = "vessel mesh") -> PreparedVess
     if one_surface:
         # A void would be a surface of its own: a vessel of one connected surface has none, and
         # the decomposition (a second pass over the dense air) is not needed. The air is
-        # evaluated here all the same, so every cut below starts from the same solid.
-        air.num_tri()
+        # evaluated on the first cut, if ever (see _air_below).
         voids = []
     else:
         voids = [
@@ -271,17 +270,17 @@ def _cut_height(vessel: PreparedVessel, height: float) -> float:
     return height
 
 
-#: Above this many pieces a cut is split without manifold3d's ``decompose()``, which copies the
-#: whole mesh once per piece: a rough rim cut just below its top leaves hundreds of pits
-#: (618 pieces of a 514 k-triangle cut took 22 s).
-_MANY_PIECES = 64
+#: manifold3d's ``decompose()`` copies the whole cut once per piece: 618 pieces of a rough rim's
+#: 514 k-triangle cut took 22 s, and the two of a 1.9 M-triangle cut 0.5 s, most of it for the
+#: outside air, which is dropped anyway. Cuts are split by their own triangles instead; True splits
+#: them by ``decompose()`` (the tests compare the two).
+_BY_DECOMPOSE = False
 
 
 def _cut_pieces(cut: manifold3d.Manifold, vessel: PreparedVessel) -> list[manifold3d.Manifold]:
-    """``cut.decompose()``, less the pieces :func:`_pockets` drops anyway when there are many.
+    """``cut.decompose()``, less the pieces :func:`_pockets` drops anyway.
 
-    Up to :data:`_MANY_PIECES` pieces this is ``decompose()`` itself. Beyond,
-    the pieces are labelled by a union-find over the cut's triangles, measured
+    The pieces are labelled by a union-find over the cut's triangles, measured
     (signed volume, bounding box) on its arrays, and only those :func:`_pockets`
     can keep are made into manifolds, each from its own triangles: every
     negative shell, and the positive ones neither tiny nor touching the box
@@ -290,6 +289,8 @@ def _cut_pieces(cut: manifold3d.Manifold, vessel: PreparedVessel) -> list[manifo
     from ._native_loader import load_native
     from .stages.connect import component_volumes
 
+    if _BY_DECOMPOSE:
+        return cut.decompose()
     mesh = cut.to_mesh64()
     v = np.asarray(mesh.vert_properties[:, :3], dtype=np.float64)
     f = np.asarray(mesh.tri_verts, dtype=np.int64)
@@ -299,16 +300,15 @@ def _cut_pieces(cut: manifold3d.Manifold, vessel: PreparedVessel) -> list[manifo
     # a union-find over each triangle's corners, no edge sort.
     n, vertex_labels = load_native().component_labels(len(v), np.r_[f[:, 0], f[:, 1]], np.r_[f[:, 1], f[:, 2]])
     labels = vertex_labels[f[:, 0]]
-    if n <= _MANY_PIECES:
-        return cut.decompose()
     volumes = component_volumes(v, f, labels, n)
-    corners = v[f]
-    lo = np.full((n, 3), np.inf)
-    hi = np.full((n, 3), -np.inf)
-    np.minimum.at(lo, labels, corners.min(axis=1))
-    np.maximum.at(hi, labels, corners.max(axis=1))
+    # Bounds per piece over its vertices (every vertex of a manifold is used by its triangles).
+    lo = np.full((3, n), np.inf)
+    hi = np.full((3, n), -np.inf)
+    for axis in range(3):
+        np.minimum.at(lo[axis], vertex_labels, v[:, axis])
+        np.maximum.at(hi[axis], vertex_labels, v[:, axis])
     wanted = [i for i in range(n) if volumes[i] < 0 or (volumes[i] > vessel.tiny_volume and not _touches_margin(
-        np.stack([lo[i], hi[i]]), vessel.bounds, vessel.margin))]
+        np.stack([lo[:, i], hi[:, i]]), vessel.bounds, vessel.margin))]
     members = label_members(labels, n)
     pieces = []
     for i in wanted:
@@ -319,6 +319,28 @@ def _cut_pieces(cut: manifold3d.Manifold, vessel: PreparedVessel) -> list[manifo
             return cut.decompose()  # a piece manifold3d would not take alone: its own split
         pieces.append(piece)
     return pieces
+
+
+#: A solid of at least this many triangles is cut by booleans (see :func:`_air_below`).
+BOOLEAN_CUTS_FROM_TRIANGLES = 100_000
+
+
+def _air_below(vessel: PreparedVessel, height: float) -> manifold3d.Manifold:
+    """The air around the vessel below ``z = height``.
+
+    A dense vessel's air is cut by one boolean, the box below the plane less the
+    solid: on 1.9 M triangles that costs what a cut of the evaluated air costs (about
+    as much as evaluating the air), and the air is never evaluated, so a vessel
+    measured at its spill hint costs one such step instead of two. A light vessel's
+    air is evaluated once and trimmed, cheaper there per cut, and a spill search cuts
+    many times. The choice depends on the solid alone, so every way to a height
+    (hint or search) gives the same bits.
+    """
+    if vessel.solid.num_tri() < BOOLEAN_CUTS_FROM_TRIANGLES:
+        return vessel.air.trim_by_plane((0.0, 0.0, -1.0), -float(height))
+    lo, hi = vessel.bounds[0] - vessel.margin, vessel.bounds[1] + vessel.margin
+    hi[2] = min(float(height), hi[2])
+    return manifold3d.Manifold.cube(tuple(hi - lo)).translate(tuple(lo)) - vessel.solid
 
 
 def _pockets(vessel: PreparedVessel, height: float) -> list[manifold3d.Manifold]:
@@ -339,7 +361,7 @@ def _pockets(vessel: PreparedVessel, height: float) -> list[manifold3d.Manifold]
     height = _cut_height(vessel, height)
     if height <= vessel.z_min:
         return []
-    cut = vessel.air.trim_by_plane((0.0, 0.0, -1.0), -float(height))
+    cut = _air_below(vessel, height)
     tiny = vessel.tiny_volume
     ztol = 1e-6 * max(vessel.height, 1.0)
     pockets: list[tuple[manifold3d.Manifold, np.ndarray]] = []
