@@ -103,14 +103,14 @@ py::array_t<bool> py_triangles_also_in(const DoubleArray& Vm, const IndexArray& 
   auto mf = triangles_view(Fm, "faces");
   auto sv = points_view(Vs, "other_vertices");
   auto sf = triangles_view(Fs, "other_faces");
-  std::vector<bool> in;
+  std::vector<std::uint8_t> in;
   {
     py::gil_scoped_release release;
     in = triangles_also_in(mv, mf, sv, sf);
   }
   py::array_t<bool> out(static_cast<py::ssize_t>(in.size()));
   auto o = out.mutable_unchecked<1>();
-  for (std::size_t i = 0; i < in.size(); ++i) o(static_cast<py::ssize_t>(i)) = in[i];
+  for (std::size_t i = 0; i < in.size(); ++i) o(static_cast<py::ssize_t>(i)) = in[i] != 0;
   return out;
 }
 

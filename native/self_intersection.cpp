@@ -451,7 +451,7 @@ void check_indices(TrianglesView tris, std::int64_t n_pts) {
 
 }  // namespace
 
-std::vector<bool> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris) {
+std::vector<std::uint8_t> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris) {
   check_indices(m_tris, m_pts.n);
   check_indices(s_tris, s_pts.n);
   // Keys are recomputed from the arrays rather than copied: on a dense scan the copies
@@ -475,21 +475,27 @@ std::vector<bool> triangles_also_in(PointsView m_pts, TrianglesView m_tris, Poin
     const auto key = s_face(f);
     faces.find_or_insert(hash3(key), f, [&](std::int64_t at) { return s_face(at) == key; });
   }
+  // The lookups below only read the tables (candidate -1 inserts nothing): they run on
+  // every core, each thread writing its own range of bytes.
   std::vector<std::int64_t> m_id(static_cast<std::size_t>(m_pts.n));
-  for (std::int64_t i = 0; i < m_pts.n; ++i) {
-    const auto key = coordinate_bits(m_pts.data + 3 * i);
-    m_id[static_cast<std::size_t>(i)] = points.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return same_point(at, key); });
-  }
-  std::vector<bool> out(static_cast<std::size_t>(m_tris.n), false);
-  for (std::int64_t f = 0; f < m_tris.n; ++f) {
-    const std::int64_t* t = m_tris.data + 3 * f;
-    const std::int64_t a = m_id[static_cast<std::size_t>(t[0])], b = m_id[static_cast<std::size_t>(t[1])],
-                       c = m_id[static_cast<std::size_t>(t[2])];
-    if (a < 0 || b < 0 || c < 0 || a == b || b == c || a == c) continue;
-    const auto key = sorted3(a, b, c);
-    out[static_cast<std::size_t>(f)] =
-        faces.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return s_face(at) == key; }) >= 0;
-  }
+  parallel_for(m_pts.n, 0, 1 << 16, [&](std::int64_t i0, std::int64_t i1) {
+    for (std::int64_t i = i0; i < i1; ++i) {
+      const auto key = coordinate_bits(m_pts.data + 3 * i);
+      m_id[static_cast<std::size_t>(i)] = points.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return same_point(at, key); });
+    }
+  });
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(m_tris.n), 0);
+  parallel_for(m_tris.n, 0, 1 << 16, [&](std::int64_t f0, std::int64_t f1) {
+    for (std::int64_t f = f0; f < f1; ++f) {
+      const std::int64_t* t = m_tris.data + 3 * f;
+      const std::int64_t a = m_id[static_cast<std::size_t>(t[0])], b = m_id[static_cast<std::size_t>(t[1])],
+                         c = m_id[static_cast<std::size_t>(t[2])];
+      if (a < 0 || b < 0 || c < 0 || a == b || b == c || a == c) continue;
+      const auto key = sorted3(a, b, c);
+      out[static_cast<std::size_t>(f)] =
+          faces.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return s_face(at) == key; }) >= 0;
+    }
+  });
   return out;
 }
 

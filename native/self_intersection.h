@@ -25,6 +25,6 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
 
 // For each triangle of mesh M: whether it is also a triangle of mesh S, by
 // exact vertex coordinates (any rotation of its corners, either orientation).
-std::vector<bool> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris);
+std::vector<std::uint8_t> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris);
 
 }  // namespace vessel

@@ -361,13 +361,15 @@ def result_geometry(mesh: trimesh.Trimesh, inputs, hull) -> dict:
     from .stages.connect import shell_provenance
     from .volume import face_areas
 
-    tree = cKDTree(inputs.shell.vertices, balanced_tree=False, compact_nodes=False)
     provenance = shell_provenance(mesh)
-    # Vertices the corefinement copied from S are S's (distance 0): only the others are looked up.
-    unknown = ~provenance[1] if provenance is not None and provenance[0] is inputs.shell else slice(None)
-    new_vertex = np.zeros(len(mesh.vertices), dtype=bool)
-    d_shell, _ = tree.query(mesh.vertices[unknown], distance_upper_bound=1e-6, workers=default_threads() or -1)
-    new_vertex[unknown] = d_shell > 1e-9
+    if provenance is not None and provenance[0] is inputs.shell:
+        # The corefinement copied S's vertices and marked them; every other vertex is new (it
+        # reuses S's vertex where it meets one): no search, no tree of S's vertices.
+        new_vertex = ~provenance[1]
+    else:
+        tree = cKDTree(inputs.shell.vertices, balanced_tree=False, compact_nodes=False)
+        d_shell, _ = tree.query(mesh.vertices, distance_upper_bound=1e-6, workers=default_threads() or -1)
+        new_vertex = d_shell > 1e-9
     inner_faces = new_vertex[mesh.faces].any(axis=1)
     area = face_areas(mesh.vertices, mesh.faces)
     pts = mesh.vertices[new_vertex]
