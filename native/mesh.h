@@ -100,6 +100,25 @@ inline std::uint64_t hash3(const std::array<std::uint64_t, 3>& t) {
   return mix(t[0] ^ mix(t[1] ^ mix(t[2] + 0x9E3779B97F4A7C15ull)));
 }
 
+// Calls body(i, key_of(i)) for i in [i0, i1), in order, with the slot of an open-addressing
+// table (`slots`, capacity mask + 1) at which each key's probe starts prefetched a batch
+// ahead: the tables of a dense mesh are far larger than the caches, and one miss per
+// lookup was most of the time of these passes. The order, so the result, is unchanged.
+template <class KeyOf, class Body>
+void in_order_prefetched(std::int64_t i0, std::int64_t i1, const std::int64_t* slots, std::size_t mask, KeyOf key_of,
+                         Body body) {
+  constexpr std::int64_t batch = 16;
+  std::array<std::array<std::uint64_t, 3>, batch> keys;
+  for (std::int64_t b = i0; b < i1; b += batch) {
+    const std::int64_t n = std::min(batch, i1 - b);
+    for (std::int64_t j = 0; j < n; ++j) {
+      keys[static_cast<std::size_t>(j)] = key_of(b + j);
+      __builtin_prefetch(slots + (static_cast<std::size_t>(hash3(keys[static_cast<std::size_t>(j)])) & mask));
+    }
+    for (std::int64_t j = 0; j < n; ++j) body(b + j, keys[static_cast<std::size_t>(j)]);
+  }
+}
+
 // Coordinates of block `id` (a flat C-order index) in a lattice of shape[0] x shape[1] x shape[2] blocks.
 inline void block_coords(std::int64_t id, const std::int64_t shape[3], std::int64_t out[3]) {
   out[0] = id / (shape[1] * shape[2]);

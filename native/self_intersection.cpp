@@ -420,6 +420,8 @@ class IndexTable {
     mask_ = cap - 1;
   }
   // The stored index equal to `key` under `same`, else stores `candidate` (when >= 0) and returns it / -1.
+  const std::int64_t* slots() const { return slots_.data(); }
+  std::size_t mask() const { return mask_; }
   template <class Same>
   std::int64_t find_or_insert(std::uint64_t hash, std::int64_t candidate, Same same) {
     for (std::size_t i = static_cast<std::size_t>(hash) & mask_;; i = (i + 1) & mask_) {
@@ -462,27 +464,26 @@ std::vector<std::uint8_t> triangles_also_in(PointsView m_pts, TrianglesView m_tr
   // S's vertices by position: duplicates of a position map to its first vertex.
   std::vector<std::int64_t> s_id(static_cast<std::size_t>(s_pts.n));
   IndexTable points(static_cast<std::size_t>(s_pts.n));
-  for (std::int64_t i = 0; i < s_pts.n; ++i) {
-    const auto key = coordinate_bits(s_pts.data + 3 * i);
+  auto s_point = [&](std::int64_t i) { return coordinate_bits(s_pts.data + 3 * i); };
+  in_order_prefetched(0, s_pts.n, points.slots(), points.mask(), s_point, [&](std::int64_t i, const std::array<std::uint64_t, 3>& key) {
     s_id[static_cast<std::size_t>(i)] = points.find_or_insert(hash3(key), i, [&](std::int64_t at) { return same_point(at, key); });
-  }
+  });
   auto s_face = [&](std::int64_t f) {
     const std::int64_t* t = s_tris.data + 3 * f;
     return sorted3(s_id[static_cast<std::size_t>(t[0])], s_id[static_cast<std::size_t>(t[1])], s_id[static_cast<std::size_t>(t[2])]);
   };
   IndexTable faces(static_cast<std::size_t>(s_tris.n));
-  for (std::int64_t f = 0; f < s_tris.n; ++f) {
-    const auto key = s_face(f);
+  in_order_prefetched(0, s_tris.n, faces.slots(), faces.mask(), s_face, [&](std::int64_t f, const std::array<std::uint64_t, 3>& key) {
     faces.find_or_insert(hash3(key), f, [&](std::int64_t at) { return s_face(at) == key; });
-  }
+  });
   // The lookups below only read the tables (candidate -1 inserts nothing): they run on
   // every core, each thread writing its own range of bytes.
   std::vector<std::int64_t> m_id(static_cast<std::size_t>(m_pts.n));
   parallel_for(m_pts.n, 0, 1 << 16, [&](std::int64_t i0, std::int64_t i1) {
-    for (std::int64_t i = i0; i < i1; ++i) {
-      const auto key = coordinate_bits(m_pts.data + 3 * i);
+    auto m_point = [&](std::int64_t i) { return coordinate_bits(m_pts.data + 3 * i); };
+    in_order_prefetched(i0, i1, points.slots(), points.mask(), m_point, [&](std::int64_t i, const std::array<std::uint64_t, 3>& key) {
       m_id[static_cast<std::size_t>(i)] = points.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return same_point(at, key); });
-    }
+    });
   });
   std::vector<std::uint8_t> out(static_cast<std::size_t>(m_tris.n), 0);
   parallel_for(m_tris.n, 0, 1 << 16, [&](std::int64_t f0, std::int64_t f1) {

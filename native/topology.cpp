@@ -89,8 +89,7 @@ std::vector<bool> first_unique_faces(TrianglesView tris) {
   };
   RowTable table(static_cast<std::size_t>(tris.n));
   std::vector<bool> out(static_cast<std::size_t>(tris.n), false);
-  for (std::int64_t f = 0; f < tris.n; ++f) {
-    const auto key = sorted(f);
+  in_order_prefetched(0, tris.n, table.slot.data(), table.mask, sorted, [&](std::int64_t f, const std::array<std::uint64_t, 3>& key) {
     for (std::size_t s = static_cast<std::size_t>(hash3(key)) & table.mask;; s = (s + 1) & table.mask) {
       const std::int64_t at = table.slot[s];
       if (at < 0) {
@@ -100,7 +99,7 @@ std::vector<bool> first_unique_faces(TrianglesView tris) {
       }
       if (sorted(at) == key) break;
     }
-  }
+  });
   return out;
 }
 
@@ -122,10 +121,16 @@ void weld_rounded(PointsView pts, const bool* referenced, double scale, std::vec
   RowTable table(n_ref);
   group.assign(n, -1);
   first.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!referenced[i]) continue;
+  auto bits_of = [&](std::int64_t i) {
     std::array<std::uint64_t, 3> bits{};
-    for (int c = 0; c < 3; ++c) bits[static_cast<std::size_t>(c)] = static_cast<std::uint64_t>(rows[i][static_cast<std::size_t>(c)]);
+    for (int c = 0; c < 3; ++c)
+      bits[static_cast<std::size_t>(c)] = static_cast<std::uint64_t>(rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)]);
+    return bits;
+  };
+  in_order_prefetched(0, static_cast<std::int64_t>(n), table.slot.data(), table.mask, bits_of,
+                      [&](std::int64_t row, const std::array<std::uint64_t, 3>& bits) {
+    const std::size_t i = static_cast<std::size_t>(row);
+    if (!referenced[i]) return;
     for (std::size_t s = static_cast<std::size_t>(hash3(bits)) & table.mask;; s = (s + 1) & table.mask) {
       const std::int64_t at = table.slot[s];
       if (at < 0) {
@@ -139,7 +144,7 @@ void weld_rounded(PointsView pts, const bool* referenced, double scale, std::vec
         break;
       }
     }
-  }
+  });
 }
 
 }  // namespace vessel
