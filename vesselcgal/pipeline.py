@@ -18,7 +18,7 @@ import numpy as np
 import trimesh
 
 from .engines import CAP_METHODS, ENGINES, EngineName, make_engine
-from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
+from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError, VesselError
 from .io import drop_stray_pieces, load_mesh, units_scale
 from .sanity import input_warnings, longest_side_mm, units_hint
 from .solver import Iteration, first_guess, solve_for_target
@@ -187,20 +187,19 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     cleaning : list of str
         Every change made to the inputs, for the report.
     """
-    inputs, cleaning, _ = _load_inputs(shell, inner, exterior, units=units, up=up, repair=repair, orient=orient)
-    return inputs, cleaning
+    return _load_inputs(shell, inner, exterior, units=units, up=up, repair=repair, orient=orient)
 
 
 def _load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str, up: str, repair: bool, orient: bool,
-                 speculate: bool = False, shell_crossings: np.ndarray | None = None):
-    """:func:`load_inputs`, with S's crossing test run alongside the rest when ``speculate``.
+                 shell_crossings: np.ndarray | None = None, started: list | None = None):
+    """:func:`load_inputs`, with S's crossing test run alongside the rest when ``started`` is a list.
 
-    ``speculate=True``: S's exact self-intersection test (native, off the GIL) runs on a
-    second thread while E and I load and the caller builds its surfaces (manifold3d's,
-    on the main thread); the rest assumes S crosses nowhere, as nearly every S does. The
-    third value is then that test's future: its crossing faces, for the caller to check
-    and, if there are any, to load again with them as ``shell_crossings`` (which repairs S
-    without testing it again). Otherwise the third value is None.
+    ``started``: S's exact self-intersection test (native, off the GIL) is started on a
+    second thread, its future appended to the list, and the rest loads (and the caller
+    builds its surfaces, manifold3d's, on the main thread) as if S crossed nowhere, as
+    nearly every S does. The caller checks the future (:func:`_shell_test`) and, if S
+    crosses itself, loads again with its crossing faces as ``shell_crossings``, which
+    repairs S without testing it again.
     """
     from .capacity import up_axis_rotation
     from .inputs import prepare_inputs
@@ -217,14 +216,13 @@ def _load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str, up: str, 
         return m
 
     s_mesh = consistent_winding(drop_stray_pieces(to_internal(shell, "shell S"), what="shell S", cleaning=cleaning), "shell S", cleaning)
-    pending = None
-    if repair and speculate and shell_crossings is None:
+    if repair and started is not None and shell_crossings is None:
         from .checks import crossing_faces
         from .surface import in_background
 
         # One thread: the main thread's own native steps take the other core.
-        pending = in_background(partial(crossing_faces, threads=1), np.asarray(s_mesh.vertices, dtype=np.float64),
-                                np.asarray(s_mesh.faces, dtype=np.int64))
+        started.append(in_background(partial(crossing_faces, threads=1), np.asarray(s_mesh.vertices, dtype=np.float64),
+                                     np.asarray(s_mesh.faces, dtype=np.int64)))
     elif repair:
         s_mesh = without_self_intersections(s_mesh, "shell S", cleaning, crossing=shell_crossings)
     i_mesh = to_internal(inner, "inner I")
@@ -236,7 +234,19 @@ def _load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str, up: str, 
             e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh)
     inputs = replace(prepare_inputs(s_mesh, i_mesh, e_mesh, orient=orient), shell_crossing_free=repair)
     cleaning.extend(inputs.cleaning)
-    return inputs, cleaning, pending
+    return inputs, cleaning
+
+
+def _shell_test(future) -> tuple[bool, np.ndarray | None]:
+    """Whether S's test (started by :func:`_load_inputs`) found it clean, and its crossing faces.
+
+    (False, None) when CGAL refused to test S: the plain load then names the problem.
+    """
+    try:
+        crossing = future.result()
+    except ValueError:
+        return False, None
+    return len(crossing) == 0, crossing
 
 
 @dataclass(frozen=True)
@@ -317,25 +327,28 @@ def check_inputs(
     from .inputs import capped_surfaces, orient_inner
     from .stages.mouth import PAD_CELLS
 
-    def surfaces(shell_crossings=None, speculate=False):
-        inputs, cleaning, pending = _load_inputs(shell, inner, exterior, units=units, up=up, repair=repair,
-                                                 orient=False, speculate=speculate, shell_crossings=shell_crossings)
+    def surfaces(shell_crossings=None, started=None):
+        inputs, cleaning = _load_inputs(shell, inner, exterior, units=units, up=up, repair=repair, orient=False,
+                                        shell_crossings=shell_crossings, started=started)
         hull = capped_surfaces(inputs, CAP_METHODS[engine])
         # I is oriented on the surfaces the engine measures (on its grid's proxies where dense): their trees serve both.
         spacing = Grid.around(*inputs.shell.bounds, resolution, PAD_CELLS).spacing if engine == "cgal" else None
         inputs, flips = orient_inner(inputs, hull, spacing)
-        return inputs, cleaning + flips, hull, pending
+        return inputs, cleaning + flips, hull
 
-    # S's crossing test runs while the rest is built on the guess that S is clean; when it is
-    # not (or the test refuses S), everything is built again from the repaired S.
-    inputs, cleaning, hull, pending = surfaces(speculate=True)
-    if pending is not None:
-        try:
-            crossing = pending.result()
-        except ValueError:  # CGAL cannot test S: the plain load says why, naming S
-            crossing = None
-        if crossing is None or len(crossing):
-            inputs, cleaning, hull, _ = surfaces(shell_crossings=crossing)
+    # S's crossing test runs while the rest is built on the guess that S is clean. When it is
+    # not (or the test refuses S), everything is built again from the repaired S; an error met
+    # on the way stands only if S was clean (the repair might have avoided it).
+    started: list = []
+    try:
+        inputs, cleaning, hull = surfaces(started=started)
+    except VesselError:
+        if not started or _shell_test(started[0])[0]:
+            raise
+        inputs, cleaning, hull = surfaces(shell_crossings=_shell_test(started[0])[1])
+    else:
+        if started and not _shell_test(started[0])[0]:
+            inputs, cleaning, hull = surfaces(shell_crossings=_shell_test(started[0])[1])
     hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if vt >= hull_cm3:
         raise InfeasibleTargetError(
