@@ -108,6 +108,41 @@ def test_shell_tested_alongside_the_load_gives_the_plain_load(scans_dir, source)
     assert checked.inputs.shell_crossing_free
 
 
+@pytest.mark.parametrize("source", ["coffeemug_closed_scan.ply", "mug_handle"])
+def test_an_error_while_the_shell_is_tested_alongside_stands_only_for_a_clean_shell(scans_dir, source, monkeypatch):
+    """The first build of the surfaces fails (as it might on a crossing S): a crossing S is loaded
+    again from its repair and goes on; a clean S's error is raised."""
+    import vesselcgal.inputs as inputs_module
+    from vesselcgal.data import build_vessel
+    from vesselcgal.errors import BadInputError
+    from vesselcgal.pipeline import check_inputs
+
+    if source.endswith(".ply"):
+        mesh = trimesh.load(scans_dir / source, process=False)
+        mesh.merge_vertices()
+        split = cut_interior(mesh, band_mm=10.0)
+        parts, target = (split.shell, split.inner, None), mesh.volume / 1000.0
+    else:
+        v = build_vessel(source)
+        parts, target = (v.shell, v.inner, v.exterior), v.info["material_volume_cm3"]
+    real, calls = inputs_module.orient_inner, []
+
+    def fails_once(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 1:
+            raise BadInputError("inner I: failed on the first build")
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(inputs_module, "orient_inner", fails_once)
+    if source.endswith(".ply"):
+        checked = check_inputs(*parts, target_volume_cm3=target, resolution=100)
+        assert any("crossed itself" in c for c in checked.cleaning) and len(calls) == 2
+    else:
+        with pytest.raises(BadInputError, match="failed on the first build"):
+            check_inputs(*parts, target_volume_cm3=target, resolution=100)
+        assert len(calls) == 1
+
+
 def test_a_shell_cgal_cannot_test_is_named_when_tested_alongside():
     """An edge in three faces: the test on the second thread refuses S; the plain load names it."""
     from vesselcgal.errors import BadInputError
