@@ -82,21 +82,26 @@ def test_self_crossing_scan_is_repaired_locally(scans_dir):
     assert repair_self_intersections(out, what="shell S") is None
 
 
-@pytest.mark.parametrize("source", ["coffeemug_closed_scan.ply", "mug_handle"])
-def test_shell_tested_alongside_the_load_gives_the_plain_load(scans_dir, source):
-    """check_inputs tests S on a second thread while the rest loads: a crossing S (the coffee
-    mug's scan) is built again from the repair, a clean one (a generated mug) is kept."""
+def _vessel_parts(scans_dir, source: str):
+    """(S, I, E) and V_t of a real scan cut 10 mm below its rim (its S crosses itself) or a generated vessel."""
     from vesselcgal.data import build_vessel
-    from vesselcgal.pipeline import check_inputs, load_inputs
 
     if source.endswith(".ply"):
         mesh = trimesh.load(scans_dir / source, process=False)
         mesh.merge_vertices()
         split = cut_interior(mesh, band_mm=10.0)
-        parts, target = (split.shell, split.inner, None), mesh.volume / 1000.0
-    else:
-        v = build_vessel(source)
-        parts, target = (v.shell, v.inner, v.exterior), v.info["material_volume_cm3"]
+        return (split.shell, split.inner, None), mesh.volume / 1000.0
+    v = build_vessel(source)
+    return (v.shell, v.inner, v.exterior), v.info["material_volume_cm3"]
+
+
+@pytest.mark.parametrize("source", ["coffeemug_closed_scan.ply", "mug_handle"])
+def test_shell_tested_alongside_the_load_gives_the_plain_load(scans_dir, source):
+    """check_inputs tests S on a second thread while the rest loads: a crossing S (the coffee
+    mug's scan) is built again from the repair, a clean one (a generated mug) is kept."""
+    from vesselcgal.pipeline import check_inputs, load_inputs
+
+    parts, target = _vessel_parts(scans_dir, source)
     checked = check_inputs(*parts, target_volume_cm3=target, resolution=100)
     plain, cleaning = load_inputs(*parts)
     assert np.array_equal(checked.inputs.shell.vertices, plain.shell.vertices)
@@ -113,18 +118,10 @@ def test_an_error_while_the_shell_is_tested_alongside_stands_only_for_a_clean_sh
     """The first build of the surfaces fails (as it might on a crossing S): a crossing S is loaded
     again from its repair and goes on; a clean S's error is raised."""
     import vesselcgal.inputs as inputs_module
-    from vesselcgal.data import build_vessel
     from vesselcgal.errors import BadInputError
     from vesselcgal.pipeline import check_inputs
 
-    if source.endswith(".ply"):
-        mesh = trimesh.load(scans_dir / source, process=False)
-        mesh.merge_vertices()
-        split = cut_interior(mesh, band_mm=10.0)
-        parts, target = (split.shell, split.inner, None), mesh.volume / 1000.0
-    else:
-        v = build_vessel(source)
-        parts, target = (v.shell, v.inner, v.exterior), v.info["material_volume_cm3"]
+    parts, target = _vessel_parts(scans_dir, source)
     real, calls = inputs_module.orient_inner, []
 
     def fails_once(*args, **kwargs):
