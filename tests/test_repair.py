@@ -96,59 +96,47 @@ def _vessel_parts(scans_dir, source: str):
 
 
 @pytest.mark.parametrize("source", ["coffeemug_closed_scan.ply", "mug_handle"])
-def test_shell_tested_alongside_the_load_gives_the_plain_load(scans_dir, source):
-    """check_inputs tests S on a second thread while the rest loads: a crossing S (the coffee
-    mug's scan) is built again from the repair, a clean one (a generated mug) is kept."""
-    from vesselcgal.pipeline import check_inputs, load_inputs
+def test_shell_tested_alongside_the_load_gives_the_plain_load(scans_dir, source, monkeypatch):
+    """load_inputs tests S on a second thread while I and E load: the same S, E and cleaning as
+    with the test run first, for a crossing S (the coffee mug's scan, repaired) and a clean one."""
+    from concurrent.futures import Future
 
-    parts, target = _vessel_parts(scans_dir, source)
-    checked = check_inputs(*parts, target_volume_cm3=target, resolution=100)
-    plain, cleaning = load_inputs(*parts)
-    assert np.array_equal(checked.inputs.shell.vertices, plain.shell.vertices)
-    assert np.array_equal(checked.inputs.shell.faces, plain.shell.faces)
-    assert np.array_equal(checked.inputs.exterior.faces, plain.exterior.faces)
-    crossed = [c for c in checked.cleaning if "crossed itself" in c]
-    assert crossed == [c for c in cleaning if "crossed itself" in c]
-    assert bool(crossed) == source.endswith(".ply")
-    assert checked.inputs.shell_crossing_free
+    import vesselcgal.surface as surface_module
+    from vesselcgal.pipeline import load_inputs
+
+    parts, _ = _vessel_parts(scans_dir, source)
+    threaded, cleaning = load_inputs(*parts)
+
+    def at_once(call, *args):
+        done: Future = Future()
+        done.set_result(call(*args))
+        return done
+
+    monkeypatch.setattr(surface_module, "in_background", at_once)
+    plain, plain_cleaning = load_inputs(*parts)
+    assert np.array_equal(threaded.shell.vertices, plain.shell.vertices)
+    assert np.array_equal(threaded.shell.faces, plain.shell.faces)
+    assert np.array_equal(threaded.exterior.faces, plain.exterior.faces)
+    assert cleaning == plain_cleaning
+    assert any("crossed itself" in c for c in cleaning) == source.endswith(".ply")
 
 
-@pytest.mark.parametrize("source", ["coffeemug_closed_scan.ply", "mug_handle"])
-def test_an_error_while_the_shell_is_tested_alongside_stands_only_for_a_clean_shell(scans_dir, source, monkeypatch):
-    """The first build of the surfaces fails (as it might on a crossing S): a crossing S is loaded
-    again from its repair and goes on; a clean S's error is raised."""
-    import vesselcgal.inputs as inputs_module
+def test_a_shell_cgal_cannot_test_is_named_when_tested_alongside(monkeypatch):
+    """CGAL refuses to test S on the second thread (as for a mesh it cannot build): the repair
+    tests it again and the error names S."""
+    import vesselcgal.repair as repair_module
+    from vesselcgal.data import build_vessel
     from vesselcgal.errors import BadInputError
-    from vesselcgal.pipeline import check_inputs
+    from vesselcgal.pipeline import load_inputs
 
-    parts, target = _vessel_parts(scans_dir, source)
-    real, calls = inputs_module.orient_inner, []
+    def refuses(*args, **kwargs):
+        raise ValueError("an edge is used twice in one direction")
 
-    def fails_once(*args, **kwargs):
-        calls.append(1)
-        if len(calls) == 1:
-            raise BadInputError("inner I: failed on the first build")
-        return real(*args, **kwargs)
-
-    monkeypatch.setattr(inputs_module, "orient_inner", fails_once)
-    if source.endswith(".ply"):
-        checked = check_inputs(*parts, target_volume_cm3=target, resolution=100)
-        assert any("crossed itself" in c for c in checked.cleaning) and len(calls) == 2
-    else:
-        with pytest.raises(BadInputError, match="failed on the first build"):
-            check_inputs(*parts, target_volume_cm3=target, resolution=100)
-        assert len(calls) == 1
-
-
-def test_a_shell_cgal_cannot_test_is_named_when_tested_alongside():
-    """An edge in three faces: the test on the second thread refuses S; the plain load names it."""
-    from vesselcgal.errors import BadInputError
-    from vesselcgal.pipeline import check_inputs
-
-    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [1, 1, 1]], dtype=float)
-    f = np.array([[0, 1, 2], [0, 1, 3], [0, 1, 4], [2, 1, 5]])
-    with pytest.raises(BadInputError, match="shell S"):
-        check_inputs(trimesh.Trimesh(v, f, process=False), target_volume_cm3=1e-6, resolution=50)
+    monkeypatch.setattr("vesselcgal.checks.crossing_faces", refuses)
+    monkeypatch.setattr(repair_module, "crossing_faces", refuses)
+    v = build_vessel("mug_handle")
+    with pytest.raises(BadInputError, match="shell S: an edge is used twice"):
+        load_inputs(v.shell, v.inner, v.exterior)
 
 
 def test_native_failures_are_vessel_errors():

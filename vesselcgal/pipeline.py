@@ -11,14 +11,13 @@ from __future__ import annotations
 import gc
 import time
 from dataclasses import dataclass, replace
-from functools import partial
 from typing import Any, Callable
 
 import numpy as np
 import trimesh
 
 from .engines import CAP_METHODS, ENGINES, EngineName, make_engine
-from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError, VesselError
+from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
 from .io import drop_stray_pieces, load_mesh, units_scale
 from .sanity import input_warnings, longest_side_mm, units_hint
 from .solver import Iteration, first_guess, solve_for_target
@@ -187,22 +186,10 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     cleaning : list of str
         Every change made to the inputs, for the report.
     """
-    return _load_inputs(shell, inner, exterior, units=units, up=up, repair=repair, orient=orient)
-
-
-def _load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str, up: str, repair: bool, orient: bool,
-                 shell_crossings: np.ndarray | None = None, started: list | None = None):
-    """:func:`load_inputs`, with S's crossing test run alongside the rest when ``started`` is a list.
-
-    ``started``: S's exact self-intersection test (native, off the GIL) is started on a
-    second thread, its future appended to the list, and the rest loads (and the caller
-    builds its surfaces, manifold3d's, on the main thread) as if S crossed nowhere, as
-    nearly every S does. The caller checks the future (:func:`_shell_test`) and, if S
-    crosses itself, loads again with its crossing faces as ``shell_crossings``, which
-    repairs S without testing it again.
-    """
     from .capacity import up_axis_rotation
+    from .checks import crossing_faces
     from .inputs import prepare_inputs
+    from .surface import in_background
 
     scale = units_scale(units)
     rotation = up_axis_rotation(up)
@@ -216,37 +203,26 @@ def _load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str, up: str, 
         return m
 
     s_mesh = consistent_winding(drop_stray_pieces(to_internal(shell, "shell S"), what="shell S", cleaning=cleaning), "shell S", cleaning)
-    if repair and started is not None and shell_crossings is None:
-        from .checks import crossing_faces
-        from .surface import in_background
-
-        # One thread: the main thread's own native steps take the other core.
-        started.append(in_background(partial(crossing_faces, threads=1), np.asarray(s_mesh.vertices, dtype=np.float64),
-                                     np.asarray(s_mesh.faces, dtype=np.int64)))
-    elif repair:
-        s_mesh = without_self_intersections(s_mesh, "shell S", cleaning, crossing=shell_crossings)
+    # S's exact crossing test (native, off the GIL) runs on a second thread while I and E are
+    # read and cleaned, which do not depend on it; S is repaired, and E tested, once it is done.
+    s_test = in_background(crossing_faces, np.asarray(s_mesh.vertices, dtype=np.float64),
+                           np.asarray(s_mesh.faces, dtype=np.int64)) if repair else None
     i_mesh = to_internal(inner, "inner I")
     e_mesh = to_internal(exterior, "exterior E")
     if e_mesh is not None:
         e_mesh = consistent_winding(drop_stray_pieces(e_mesh, what="exterior E", cleaning=cleaning), "exterior E", cleaning)
-        if repair:
+    if repair:
+        try:
+            crossing = s_test.result()
+        except ValueError:  # CGAL cannot test S: the repair tests it again and says why, naming S
+            crossing = None
+        s_mesh = without_self_intersections(s_mesh, "shell S", cleaning, crossing=crossing)
+        if e_mesh is not None:
             # E is mostly S's triangles, tested with S just above.
             e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh)
     inputs = replace(prepare_inputs(s_mesh, i_mesh, e_mesh, orient=orient), shell_crossing_free=repair)
     cleaning.extend(inputs.cleaning)
     return inputs, cleaning
-
-
-def _shell_test(future) -> tuple[bool, np.ndarray | None]:
-    """Whether S's test (started by :func:`_load_inputs`) found it clean, and its crossing faces.
-
-    (False, None) when CGAL refused to test S: the plain load then names the problem.
-    """
-    try:
-        crossing = future.result()
-    except ValueError:
-        return False, None
-    return len(crossing) == 0, crossing
 
 
 @dataclass(frozen=True)
@@ -327,28 +303,12 @@ def check_inputs(
     from .inputs import capped_surfaces, orient_inner
     from .stages.mouth import PAD_CELLS
 
-    def surfaces(shell_crossings=None, started=None):
-        inputs, cleaning = _load_inputs(shell, inner, exterior, units=units, up=up, repair=repair, orient=False,
-                                        shell_crossings=shell_crossings, started=started)
-        hull = capped_surfaces(inputs, CAP_METHODS[engine])
-        # I is oriented on the surfaces the engine measures (on its grid's proxies where dense): their trees serve both.
-        spacing = Grid.around(*inputs.shell.bounds, resolution, PAD_CELLS).spacing if engine == "cgal" else None
-        inputs, flips = orient_inner(inputs, hull, spacing)
-        return inputs, cleaning + flips, hull
-
-    # S's crossing test runs while the rest is built on the guess that S is clean. When it is
-    # not (or the test refuses S), everything is built again from the repaired S; an error met
-    # on the way stands only if S was clean (the repair might have avoided it).
-    started: list = []
-    try:
-        inputs, cleaning, hull = surfaces(started=started)
-    except VesselError:
-        if not started or _shell_test(started[0])[0]:
-            raise
-        inputs, cleaning, hull = surfaces(shell_crossings=_shell_test(started[0])[1])
-    else:
-        if started and not _shell_test(started[0])[0]:
-            inputs, cleaning, hull = surfaces(shell_crossings=_shell_test(started[0])[1])
+    inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up, repair=repair, orient=False)
+    hull = capped_surfaces(inputs, CAP_METHODS[engine])
+    # I is oriented on the surfaces the engine measures (on its grid's proxies where dense): their trees serve both.
+    spacing = Grid.around(*inputs.shell.bounds, resolution, PAD_CELLS).spacing if engine == "cgal" else None
+    inputs, flips = orient_inner(inputs, hull, spacing)
+    cleaning.extend(flips)
     hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if vt >= hull_cm3:
         raise InfeasibleTargetError(
