@@ -419,9 +419,10 @@ class IndexTable {
     slots_.assign(cap, -1);
     mask_ = cap - 1;
   }
-  // The stored index equal to `key` under `same`, else stores `candidate` (when >= 0) and returns it / -1.
+  // The slots and capacity mask, for in_order_prefetched.
   const std::int64_t* slots() const { return slots_.data(); }
   std::size_t mask() const { return mask_; }
+  // The stored index equal to `key` under `same`, else stores `candidate` (when >= 0) and returns it / -1.
   template <class Same>
   std::int64_t find_or_insert(std::uint64_t hash, std::int64_t candidate, Same same) {
     for (std::size_t i = static_cast<std::size_t>(hash) & mask_;; i = (i + 1) & mask_) {

@@ -24,13 +24,12 @@ def has_coincident_vertices(vertices: np.ndarray) -> bool:
 
 
 def crossing_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 0,
-                   tested: np.ndarray | None = None, threads: int | None = None) -> np.ndarray:
+                   tested: np.ndarray | None = None) -> np.ndarray:
     """Indices of the faces in CGAL's self-intersecting pairs (of at most ``limit`` pairs; 0: all).
 
     ``tested``: a bool per face; pairs of two unmarked faces are not tested (they
     are known not to cross, e.g. triangles of an already tested S), which makes
-    a check of a dense mesh cost its marked faces only. ``threads``: default
-    :func:`vesselcgal.surface.default_threads` (the pairs do not depend on it).
+    a check of a dense mesh cost its marked faces only.
 
     Raises
     ------
@@ -42,8 +41,8 @@ def crossing_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 0,
     from .surface import default_threads
 
     mask = None if tested is None else np.ascontiguousarray(tested, dtype=bool)
-    pairs = load_native().self_intersections(np.asarray(vertices, dtype=np.float64), np.asarray(faces, dtype=np.int64),
-                                             limit, default_threads() if threads is None else threads, mask)
+    pairs = load_native().self_intersections(np.asarray(vertices, dtype=np.float64),
+                                             np.asarray(faces, dtype=np.int64), limit, default_threads(), mask)
     return np.unique(pairs) if len(pairs) else np.zeros(0, dtype=np.int64)
 
 

@@ -104,22 +104,15 @@ def in_background(native_call, *args):
     """``native_call(*args)`` started on a thread of its own; returns its ``concurrent.futures.Future``.
 
     For a native function that releases the GIL (the exact tests and queries of
-    ``vesselcgal._native``): it runs while the main thread works on, e.g. in
-    manifold3d, which keeps the GIL and one core. The result does not depend on the
-    overlap; the thread ends with the call.
+    ``vesselcgal._native``): it runs while the main thread goes on with work that
+    does not need its result (reading and cleaning the other inputs). The result
+    does not depend on the overlap.
     """
-    from concurrent.futures import Future
-    import threading
+    from concurrent.futures import ThreadPoolExecutor
 
-    future: Future = Future()
-
-    def run():
-        try:
-            future.set_result(native_call(*args))
-        except BaseException as exc:  # handed to whoever asks for the result
-            future.set_exception(exc)
-
-    threading.Thread(target=run, name="vesselcgal-background", daemon=True).start()
+    pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="vesselcgal-background")
+    future = pool.submit(native_call, *args)
+    pool.shutdown(wait=False)  # the thread ends with the call
     return future
 
 
