@@ -108,11 +108,20 @@ def in_background(native_call, *args):
     does not need its result (reading and cleaning the other inputs). The result
     does not depend on the overlap.
     """
-    from concurrent.futures import ThreadPoolExecutor
+    import threading
+    from concurrent.futures import Future
 
-    pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="vesselcgal-background")
-    future = pool.submit(native_call, *args)
-    pool.shutdown(wait=False)  # the thread ends with the call
+    future: Future = Future()
+
+    def run():
+        try:
+            future.set_result(native_call(*args))
+        except BaseException as exc:  # handed to whoever asks for the result
+            future.set_exception(exc)
+
+    # A daemon thread, not an executor's: an interrupted process (a batch worker on SIGINT)
+    # exits at once instead of joining the test at exit, while its cluster shuts down.
+    threading.Thread(target=run, name="vesselcgal-background", daemon=True).start()
     return future
 
 
