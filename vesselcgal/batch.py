@@ -960,8 +960,11 @@ def _run_on_dask(
                         processes=True,
                         memory_limit=memory_limit,
                         dashboard_address=None,
-                        # The workers' own warnings (a task cancelled by a shutdown) are no news to the user.
-                        silence_logs=logging.ERROR,
+                        # The workers' own logs are no news to the user: every failure that matters
+                        # reaches the batch as a task's exception and is reported per vessel.  At ERROR a
+                        # shutdown on a signal could print a heartbeat's traceback (the scheduler closed
+                        # first), so only CRITICAL passes.
+                        silence_logs=logging.CRITICAL,
                         host="127.0.0.1",
                         # Share the cores between the workers' native threads (results do not
                         # depend on the thread count, only the CPU contention does).
