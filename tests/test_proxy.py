@@ -77,3 +77,25 @@ def test_a_rough_surface_that_hardly_simplifies_keeps_its_exact_form():
     proxy, groups = simplified_groups(sphere, np.zeros(len(sphere.faces), np.int64), 0.002)
     assert len(proxy.faces) > 0.5 * len(sphere.faces)
     assert set(np.unique(groups)) == {0}
+
+
+def test_flat_edges_tell_a_noisy_scan_from_a_subdivided_one(monkeypatch):
+    """A scan whose noise is far above the tolerance is never handed to manifold3d; a subdivided one is."""
+    import vesselcgal.proxy as proxy_module
+    from vesselcgal.proxy import PROXY_MIN_FLAT_EDGES, closed_surface_proxy, flat_edge_fraction
+
+    once = split_faces(trimesh.creation.icosphere(5, 40.0), 1)  # 82 k faces
+    # Half its edges lie inside the original faces, in their planes; the other half bend with the sphere.
+    assert 0.45 < flat_edge_fraction(once, 0.002) < 0.55
+    twice = split_faces(trimesh.creation.icosphere(4, 40.0), 2)  # 82 k faces, three quarters of the edges flat
+    assert 0.7 < flat_edge_fraction(twice, 0.002) < 0.8
+    rough = twice.copy()
+    rough.vertices += np.random.default_rng(7).normal(scale=0.02, size=rough.vertices.shape)
+    assert flat_edge_fraction(rough, 0.002) < 0.5 * PROXY_MIN_FLAT_EDGES
+    asked = []
+    real = proxy_module.simplified_groups
+    monkeypatch.setattr(proxy_module, "simplified_groups", lambda *a: asked.append(1) or real(*a))
+    groups = np.zeros(len(twice.faces), np.int64)
+    assert closed_surface_proxy(rough, groups, 0.002) is None and asked == []
+    made = closed_surface_proxy(twice, groups, 0.002)
+    assert asked == [1] and made is not None and len(made[0].faces) < 0.1 * len(twice.faces)

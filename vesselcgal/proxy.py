@@ -10,7 +10,9 @@ the cavity is subtracted from the exact capped shell.
 
 A surface is proxied only when it has more than :data:`PROXY_MIN_FACES`
 faces and the proxy has at most half as many; lighter inputs are measured
-exactly, as before.
+exactly, as before. A real scan's noise is far above the tolerance, so it
+hardly simplifies: :func:`flat_edge_fraction` tells so before manifold3d is
+asked (on a 1.9 M-face noisy scan, three such attempts cost 9 s for nothing).
 """
 
 from __future__ import annotations
@@ -26,6 +28,11 @@ PROXY_MIN_FACES = 60_000
 PROXY_TOLERANCE_CELLS = 0.005
 #: A proxy is used only if it has at most this fraction of the faces.
 PROXY_MAX_FRACTION = 0.5
+#: A surface is simplified only if at least this fraction of its edges is flat within the tolerance
+#: (see :func:`flat_edge_fraction`). To lose half its faces, a surface must lose about half its
+#: vertices, and a vertex off its neighbours' plane by the tolerance stays; the bar is set lower
+#: than that, so only a surface that cannot pay is skipped.
+PROXY_MIN_FLAT_EDGES = 0.25
 
 
 def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: float):
@@ -69,7 +76,7 @@ def closed_surface_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: f
     None for a surface of at most :data:`PROXY_MIN_FACES` faces, one manifold3d
     rejects, or one that keeps more than :data:`PROXY_MAX_FRACTION` of its faces.
     """
-    if not worth_a_proxy(mesh):
+    if not worth_a_proxy(mesh) or flat_edge_fraction(mesh, tolerance) < PROXY_MIN_FLAT_EDGES:
         return None
     made = simplified_groups(mesh, groups, tolerance)
     return made if made is not None and _pays(len(made[0].faces), len(mesh.faces)) else None
@@ -87,7 +94,7 @@ def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trime
     from .errors import BadInputError
     from .topology import boundary_loops, capped
 
-    if not worth_a_proxy(mesh):
+    if not worth_a_proxy(mesh) or flat_edge_fraction(mesh, tolerance) < PROXY_MIN_FLAT_EDGES:
         return None
     try:
         loops = boundary_loops(mesh)
@@ -102,6 +109,54 @@ def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trime
     part = sub_mesh(proxy, proxy_groups == 0)
     part.remove_unreferenced_vertices()  # the extrusion takes its vertices as they are
     return part if _pays(len(part.faces), len(mesh.faces)) else None
+
+
+def flat_edge_fraction(mesh: trimesh.Trimesh, tolerance: float, *, sample: int = 32) -> float:
+    """Fraction of the interior edges whose two faces are flat within ``tolerance`` (a sample of them).
+
+    An edge is flat when the far vertex of either face lies within ``tolerance``
+    of the other face's plane. A simplification within ``tolerance`` can only
+    remove vertices where the surface is flat at that scale (in a plane or
+    along a straight crease): a subdivided or smooth surface has nearly every
+    edge flat, a scan whose noise exceeds the tolerance few. The sample is the
+    edges whose lower vertex index is a multiple of ``sample``: both faces of
+    such an edge are found by sorting only their half-edges.
+    """
+    f = np.asarray(mesh.faces, dtype=np.int64)
+    if len(f) == 0:
+        return 0.0
+    n = len(f)
+    # The sampled half-edges h = e * F + f (edge e of face f), column by column: no (3F, 2) edge array.
+    h = np.concatenate([np.flatnonzero(np.minimum(f[:, e], f[:, (e + 1) % 3]) % sample == 0) + e * n for e in range(3)])
+    e, g = np.divmod(h, n)
+    a, b = f[g, e], f[g, (e + 1) % 3]
+    k = np.minimum(a, b) * (int(f.max()) + 1) + np.maximum(a, b)
+    order = np.argsort(k, kind="stable")
+    h, k = h[order], k[order]
+    # An edge of exactly two faces: equal keys at i, i + 1 and different ones around them.
+    same = k[1:] == k[:-1]
+    single = same & np.r_[True, ~same[:-1]] & np.r_[~same[1:], True]
+    i = np.flatnonzero(single)
+    if len(i) == 0:
+        return 0.0
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    flat = f.ravel()
+
+    def far_offset(h_this: np.ndarray, h_other: np.ndarray) -> np.ndarray:
+        # Half-edge e * F + f: its face's corners e, e + 1 run along the edge, e + 2 is the far one.
+        e, g = np.divmod(h_this, n)
+        a, b, c = (v[flat[3 * g + (e + j) % 3]] for j in range(3))
+        normal = np.cross(b - a, c - a)
+        length = np.linalg.norm(normal, axis=1)
+        eo, go = np.divmod(h_other, n)
+        d = v[flat[3 * go + (eo + 2) % 3]]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            off = np.abs(np.einsum("ij,ij->i", normal, d - a)) / length
+        return np.where(length > 0, off, np.inf)
+
+    h1, h2 = h[i], h[i + 1]
+    flat_edges = np.maximum(far_offset(h1, h2), far_offset(h2, h1)) < tolerance
+    return float(np.count_nonzero(flat_edges)) / len(flat_edges)
 
 
 def _pays(proxy_faces: int, exact_faces: int) -> bool:
