@@ -18,6 +18,7 @@ from scipy.sparse.csgraph import connected_components
 
 from .checks import crossing_faces, edge_use_counts, untested_faces
 from .errors import BadInputError
+from .io import without_unreferenced_vertices
 from .topology import boundary_loops, cgal_cap_loop, edge_topology, face_edges
 
 
@@ -137,8 +138,47 @@ def _grow(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
     touched[faces[region].ravel()] = True
     grown = np.zeros(len(faces), dtype=bool)
     grown[region] = True
-    grown |= touched[faces].any(axis=1)
+    for j in range(3):  # column by column: no (F, 3) temporary
+        grown |= touched[faces[:, j]]
     return grown
+
+
+def _hole_loops(region_faces: np.ndarray) -> list[np.ndarray]:
+    """The loops of the holes the removal of ``region_faces`` opens, as :func:`boundary_loops` of the holed mesh.
+
+    The region touches no boundary of the mesh, so its own boundary edges, run
+    the other way, are the holes' edges as the kept faces run them: the same
+    loops, from the region's faces only.
+
+    Raises
+    ------
+    BadInputError
+        When a hole is pinched (two loops share a vertex).
+    """
+    from .topology import loops_of_edges
+
+    edges = edge_topology(region_faces).boundary_edges
+    return loops_of_edges(edges[:, ::-1])
+
+
+def _around_fills(kept: np.ndarray, fills: np.ndarray, n_vertices: int) -> np.ndarray:
+    """The fills and the kept faces sharing a vertex with them: every face that can use a fill's edge.
+
+    Kept faces away from the fills are the input's, which was edge-manifold and
+    consistently wound, so these faces decide both for the filled mesh.
+    """
+    at_fill = np.zeros(n_vertices, dtype=bool)
+    at_fill[fills.ravel()] = True
+    near = at_fill[kept[:, 0]] | at_fill[kept[:, 1]] | at_fill[kept[:, 2]]
+    return np.concatenate([kept[near], fills])
+
+
+def _fills_join_consistently(around: np.ndarray, fills: np.ndarray, n_vertices: int) -> bool:
+    """Whether every fill edge is used by two faces running it both ways (no new boundary, no flipped fill)."""
+    topo = edge_topology(around, n_vertices)
+    _, fill_keys = face_edges(fills, n_vertices)
+    at = np.searchsorted(topo.unique_keys, fill_keys)
+    return bool(np.all(topo.counts[at] == 2)) and topo.winding_consistent
 
 
 def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: int = 6,
@@ -180,8 +220,6 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
         Naming ``what``: when CGAL cannot test the mesh, its boundary is pinched,
         or no repair within ``max_rings`` rings leaves it free of crossings.
     """
-    from .surface import exact_distance
-
     vertices = np.asarray(mesh.vertices, dtype=np.float64)
     faces = np.asarray(mesh.faces, dtype=np.int64)
     try:
@@ -205,39 +243,88 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     for _ring in range(1, max_rings + 1):
         region = _grow(faces, np.flatnonzero(region)) & ~keep_always
         kept = faces[~region]
-        holed = trimesh.Trimesh(vertices, kept, process=False)
+        # Every step below reads the region and the faces around it, not the whole (dense) mesh.
         try:
-            loops = boundary_loops(holed)
+            new_loops = _hole_loops(faces[region])
         except BadInputError:
             last_problem = "the removed region pinches the surface"
             continue
-        new_loops = [l for l in loops if not on_boundary[l].all()]
         try:
             fills = [cgal_cap_loop(vertices, loop) for loop in new_loops]
         except (ValueError, RuntimeError):
             last_problem = "a hole could not be triangulated"
             continue
-        repaired_faces = np.concatenate([kept] + fills) if fills else kept
-        repaired = trimesh.Trimesh(vertices, repaired_faces, process=False)
-        repaired.remove_unreferenced_vertices()
-        if not _edge_manifold(repaired.faces):
+        filled = np.concatenate(fills) if fills else np.zeros((0, 3), dtype=np.int64)
+        around = _around_fills(kept, filled, len(vertices))
+        if not _edge_manifold(around):
             last_problem = "a filled hole reuses an edge of the surface"
             continue
         # Kept faces do not cross each other (every crossing face was removed): test the fills.
-        fills_only = np.arange(len(repaired.faces)) >= len(kept)
-        if len(crossing_faces(repaired.vertices, repaired.faces, tested=fills_only)):
+        repaired_faces = np.concatenate([kept, filled])
+        fills_only = np.arange(len(repaired_faces)) >= len(kept)
+        if len(crossing_faces(vertices, repaired_faces, tested=fills_only)):
             last_problem = "the filled holes still cross the surface"
             continue
-        if len(boundary_loops(repaired)) != len(original_loops) or not repaired.is_winding_consistent:
+        if not _fills_join_consistently(around, filled, len(vertices)):
             last_problem = "the filled holes do not join the surface consistently"
             continue
-        removed_vertices = np.setdiff1d(np.unique(faces[region]), np.unique(kept))
-        shift = exact_distance(repaired.vertices, repaired.faces, vertices[removed_vertices]) if len(removed_vertices) else np.zeros(1)
+        in_region = np.zeros(len(vertices), dtype=bool)
+        in_region[faces[region].ravel()] = True
+        used = np.zeros(len(vertices), dtype=bool)
+        used[repaired_faces.ravel()] = True
+        removed_vertices = np.flatnonzero(in_region & ~used)
+        shift = _largest_shift(vertices, repaired_faces, filled, faces[region], removed_vertices)
+        out_vertices, out_faces = without_unreferenced_vertices(vertices, repaired_faces)
+        repaired = trimesh.Trimesh(out_vertices, out_faces, process=False)
         return SelfIntersectionRepair(
-            repaired, int(len(crossing)), int(region.sum()), int(sum(len(f) for f in fills)), float(np.max(shift))
+            repaired, int(len(crossing)), int(region.sum()), int(len(filled)), shift
         )
     raise BadInputError(
         f"{what} crosses itself at {len(crossing)} faces and a local repair (up to {max_rings} rings of faces "
         f"around them removed and the holes refilled) failed: {last_problem}. Repair the scan first "
         "(e.g. MeshLab's or MeshFix's self-intersection removal)"
     )
+
+
+def _largest_shift(vertices: np.ndarray, faces: np.ndarray, fills: np.ndarray, region_faces: np.ndarray,
+                   removed: np.ndarray) -> float:
+    """Largest exact distance of the ``removed`` vertices from the surface ``faces`` (mm).
+
+    Measured against the faces that can be that close only: each removed
+    piece's distance to its fill bounds the answer, so faces whose bounding box
+    stays farther from the piece than that bound cannot be nearer (no tree of
+    the whole dense mesh). With many pieces, the whole surface is measured.
+    """
+    from .surface import exact_distance
+
+    if len(removed) == 0:
+        return 0.0
+    if len(removed) > 10_000:
+        return float(np.max(exact_distance(vertices, faces, vertices[removed])))
+    # The removed region's pieces (vertex-connected), each with its removed vertices.
+    used, local = np.unique(region_faces, return_inverse=True)
+    local = local.reshape(-1, 3)
+    graph = coo_matrix((np.ones(2 * len(local), dtype=np.int8), (np.r_[local[:, 0], local[:, 1]], np.r_[local[:, 1], local[:, 2]])),
+                       shape=(len(used), len(used)))
+    _, label = connected_components(graph, directed=False)
+    piece = label[np.searchsorted(used, removed)]
+    points = vertices[removed]
+    bound = exact_distance(vertices, fills, points) if len(fills) else np.full(len(removed), np.inf)
+    if not np.all(np.isfinite(bound)):
+        return float(np.max(exact_distance(vertices, faces, points)))
+    # Each face's bounding box, axis by axis (no (F, 3, 3) array of corners).
+    lo, hi = [], []
+    for axis in range(3):
+        c = [vertices[faces[:, j], axis] for j in range(3)]
+        lo.append(np.minimum(np.minimum(c[0], c[1]), c[2]))
+        hi.append(np.maximum(np.maximum(c[0], c[1]), c[2]))
+    near = np.zeros(len(faces), dtype=bool)
+    for p in np.unique(piece):
+        mine = piece == p
+        reach = float(bound[mine].max())
+        box_lo, box_hi = points[mine].min(axis=0) - reach, points[mine].max(axis=0) + reach
+        meets = np.ones(len(faces), dtype=bool)
+        for axis in range(3):
+            meets &= (lo[axis] <= box_hi[axis]) & (hi[axis] >= box_lo[axis])
+        near |= meets
+    return float(np.max(exact_distance(vertices, faces[near], points)))

@@ -263,7 +263,17 @@ def boundary_loops(mesh: trimesh.Trimesh) -> list[np.ndarray]:
         When a boundary vertex has more than one outgoing boundary edge
         (a pinched, non-manifold boundary).
     """
-    edges = mesh_topology(mesh).boundary_edges
+    return loops_of_edges(mesh_topology(mesh).boundary_edges)
+
+
+def loops_of_edges(edges: np.ndarray) -> list[np.ndarray]:
+    """The loops (see :func:`boundary_loops`) that directed boundary edges (m, 2) form.
+
+    Raises
+    ------
+    BadInputError
+        As :func:`boundary_loops`.
+    """
     if len(edges) == 0:
         return []
     nxt: dict[int, int] = {}
