@@ -356,6 +356,28 @@ def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
     raise BadInputError("CGAL hole filling returned a cap that does not follow its loop")
 
 
+def _cap_crosses_mesh(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarray) -> bool:
+    """Whether cap triangles ``tris`` cross the mesh's faces (CGAL's exact test).
+
+    Only the mesh faces whose bounding box meets the cap's can cross it: those
+    and the cap are tested, not the whole (dense) mesh.
+    """
+    from .checks import crossing_faces
+
+    corners = vertices[np.unique(tris)]
+    lo, hi = corners.min(axis=0), corners.max(axis=0)
+    meets = np.ones(len(mesh_faces), dtype=bool)
+    for axis in range(3):
+        c = [vertices[mesh_faces[:, j], axis] for j in range(3)]
+        meets &= (np.minimum(np.minimum(c[0], c[1]), c[2]) <= hi[axis]) & (np.maximum(np.maximum(c[0], c[1]), c[2]) >= lo[axis])
+    near = mesh_faces[meets]
+    tested = np.r_[np.zeros(len(near), dtype=bool), np.ones(len(tris), dtype=bool)]
+    try:
+        return len(crossing_faces(vertices, np.concatenate([near, tris]), tested=tested, limit=1)) > 0
+    except ValueError:  # not a polygon mesh together (e.g. a cap edge twice): not a cap to keep
+        return True
+
+
 def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh_edges: EdgeTopology) -> bool:
     """Whether a cap uses, besides the loop's own edges, an edge the mesh already has."""
     n_vertices = mesh_edges.n_vertices
@@ -396,6 +418,11 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
                 # between two loop vertices (a chord of a ragged scan boundary): the capped
                 # mesh would not be a 2-manifold. A fan from a new vertex cannot.
                 if _reuses_mesh_edge(tris, loop, mesh_topology(mesh)):
+                    tris = None
+                # Across a ragged rim, CGAL's minimal-area cap can cut through the faces next
+                # to it: the capped mesh would cross itself, which corefinement does not take
+                # and the output would inherit. The fan, from a point inside the loop, does not.
+                elif _cap_crosses_mesh(verts[0], faces[0], tris):
                     tris = None
                 if cgal_caps is not None:
                     cgal_caps[key] = tris
