@@ -10,6 +10,7 @@ from vesselcgal.errors import NativeError, NativeInputError, VesselError
 from vesselcgal.prepare import cut_interior
 from vesselcgal.repair import clean_inner_patches, repair_self_intersections, split_nonmanifold
 from vesselcgal.topology import boundary_loops
+from shapes import jittered
 
 native = load_native()
 
@@ -147,26 +148,13 @@ def test_native_failures_are_vessel_errors():
         native.triangulate_loop(np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0]], dtype=float))
 
 
-def _jittered(mesh: trimesh.Trimesh, amplitude: float) -> trimesh.Trimesh:
-    """``mesh`` with every vertex moved by up to ``amplitude`` per axis, as a function of its position."""
-    b = np.ascontiguousarray(mesh.vertices).view(np.uint64).reshape(-1, 3)
-    h = (b[:, 0] * np.uint64(0x9E3779B97F4A7C15)) ^ (b[:, 1] * np.uint64(0xC2B2AE3D27D4EB4F)) ^ (b[:, 2] * np.uint64(0x165667B19E3779F9))
-    out = np.array(mesh.vertices, dtype=np.float64)
-    for k in range(3):
-        h = h ^ (h >> np.uint64(29))
-        h = h * np.uint64(0xBF58476D1CE4E5B9)
-        h = h ^ (h >> np.uint64(32))
-        out[:, k] += ((h >> np.uint64(11)).astype(np.float64) / float(1 << 53) * 2.0 - 1.0) * amplitude
-    return trimesh.Trimesh(out, mesh.faces, process=False)
-
-
 def test_local_repair_of_a_noisy_dense_shell_measures_as_the_whole_mesh_would():
     """The repair reads only the faces around its holes; the result is checked here on the whole mesh."""
     from vesselcgal.data import build_vessel
     from vesselcgal.surface import exact_distance
 
     shell = build_vessel("mug_handle").shell.subdivide()
-    noisy = _jittered(shell, 0.06)
+    noisy = jittered(shell, 0.06)
     fix = repair_self_intersections(noisy, what="shell S")
     assert fix is not None and fix.intersecting_faces > 0
     out = fix.mesh

@@ -219,3 +219,24 @@ def test_exterior_found_among_the_shell_by_its_triangles(monkeypatch):
     inputs, _ = load_inputs(v.shell, v.inner, v.exterior)
     assert inputs.exterior is not inputs.shell and inputs_mod._triangles_of(inputs.exterior, inputs.shell)
     assert sum(inputs.exterior_opening) == 1 and len(inputs.exterior_loops) > 1
+
+
+def test_a_cgal_cap_that_would_cross_a_ragged_rim_becomes_a_fan():
+    """CGAL's minimal-area cap of a noisy rim can cut through the faces beside it; the capped shell must not cross itself."""
+    from vesselcgal.checks import crossing_faces
+    from vesselcgal.data import build_vessel
+    from vesselcgal.repair import repair_self_intersections
+    from vesselcgal.topology import _cap_crosses_mesh, boundary_loops, capped, cgal_cap_loop
+    from shapes import jittered
+
+    shell = jittered(build_vessel("bowl").shell.subdivide(), 0.12)
+    fix = repair_self_intersections(shell, what="shell S")
+    shell = fix.mesh if fix is not None else shell
+    loops = boundary_loops(shell)
+    v = np.asarray(shell.vertices)
+    assert _cap_crosses_mesh(v, np.asarray(shell.faces), cgal_cap_loop(v, loops[0]))  # the case is real
+    hull, owner = capped(shell, loops, "cgal")
+    cap = np.arange(len(hull.faces)) >= len(shell.faces)
+    assert len(crossing_faces(hull.vertices, hull.faces, tested=cap)) == 0
+    assert hull.is_watertight and hull.is_winding_consistent
+    assert len(hull.vertices) == len(shell.vertices) + 1  # the fan's centre
