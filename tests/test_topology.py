@@ -221,12 +221,13 @@ def test_exterior_found_among_the_shell_by_its_triangles(monkeypatch):
     assert sum(inputs.exterior_opening) == 1 and len(inputs.exterior_loops) > 1
 
 
-def test_a_cgal_cap_that_would_cross_a_ragged_rim_becomes_a_fan():
-    """CGAL's minimal-area cap of a noisy rim can cut through the faces beside it; the capped shell must not cross itself."""
+def test_a_cgal_cap_that_would_cross_a_ragged_rim_is_patched_by_local_fans():
+    """CGAL's minimal-area cap of a noisy rim can cut through the faces beside it; the capped shell must not
+    cross itself, and only the cap triangles near the crossing are replaced (no fan of slivers across the mouth)."""
     from vesselcgal.checks import crossing_faces
     from vesselcgal.data import build_vessel
     from vesselcgal.repair import repair_self_intersections
-    from vesselcgal.topology import _cap_crosses_mesh, boundary_loops, capped, cgal_cap_loop
+    from vesselcgal.topology import _cap_crossings, boundary_loops, capped, cgal_cap_loop
     from shapes import jittered
 
     shell = jittered(build_vessel("bowl").shell.subdivide(), 0.12)
@@ -234,9 +235,14 @@ def test_a_cgal_cap_that_would_cross_a_ragged_rim_becomes_a_fan():
     shell = fix.mesh if fix is not None else shell
     loops = boundary_loops(shell)
     v = np.asarray(shell.vertices)
-    assert _cap_crosses_mesh(v, np.asarray(shell.faces), cgal_cap_loop(v, loops[0]))  # the case is real
+    cgal = cgal_cap_loop(v, loops[0])
+    assert len(_cap_crossings(v, np.asarray(shell.faces), cgal)) > 0  # the case is real
     hull, owner = capped(shell, loops, "cgal")
     cap = np.arange(len(hull.faces)) >= len(shell.faces)
     assert len(crossing_faces(hull.vertices, hull.faces, tested=cap)) == 0
     assert hull.is_watertight and hull.is_winding_consistent
-    assert len(hull.vertices) == len(shell.vertices) + 1  # the fan's centre
+    # Most of CGAL's cap is kept; a few new vertices (the local fans' centres) close the rest.
+    kept = {tuple(t) for t in np.sort(cgal, axis=1)}
+    assert sum(tuple(t) in kept for t in np.sort(hull.faces[cap], axis=1)) > 0.9 * len(cgal)
+    assert 0 < len(hull.vertices) - len(shell.vertices) < 10
+    assert hull.volume == pytest.approx(capped(shell, loops, "fan")[0].volume, rel=1e-3)

@@ -356,26 +356,78 @@ def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
     raise BadInputError("CGAL hole filling returned a cap that does not follow its loop")
 
 
-def _cap_crosses_mesh(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarray) -> bool:
-    """Whether cap triangles ``tris`` cross the mesh's faces (CGAL's exact test).
+def _uncrossed_cap(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarray,
+                   rounds: int = 3) -> tuple[np.ndarray | None, np.ndarray]:
+    """A cap that does not cross the mesh: ``tris`` with its crossing triangles replaced by fans.
+
+    The crossing cap triangles and, each round, one more ring of cap triangles
+    around them are removed; each hole this leaves in the cap is closed by a
+    fan from its centroid (new vertices -1, -2, ... in the returned triangles,
+    at ``centres``). A fan across the whole loop instead would be one triangle
+    per loop edge, all meeting at one point: long slivers, whose boxes make an
+    inside test of a dense rim many times slower. None when no round gives a
+    cap free of crossings (the caller fans the loop).
+
+    Returns
+    -------
+    tris : (T, 3) int or None
+    centres : (m, 3) float
+    """
+    crossing = _cap_crossings(vertices, mesh_faces, tris)
+    if crossing is None:
+        return None, np.zeros((0, 3))
+    if len(crossing) == 0:
+        return tris, np.zeros((0, 3))
+    region = np.zeros(len(tris), dtype=bool)
+    region[crossing] = True
+    for _ in range(rounds):
+        touched = np.zeros(int(tris.max()) + 1, dtype=bool)
+        touched[tris[region].ravel()] = True
+        region |= touched[tris].any(axis=1)
+        try:
+            # Each removed piece's outline, run against its triangles, so that a fan
+            # cap_loop builds against it is wound as the triangles it replaces.
+            holes = loops_of_edges(edge_topology(tris[region]).boundary_edges[:, ::-1])
+        except BadInputError:
+            continue  # a removed piece pinched at a vertex: take one more ring
+        kept = [tris[~region]]
+        centres = []
+        for hole in holes:
+            c, fan = cap_loop(vertices, hole)
+            centres.append(c)
+            kept.append(np.where(fan < 0, -len(centres), fan))
+        patched = np.concatenate(kept)
+        points = np.concatenate([vertices, np.asarray(centres)])
+        on_points = np.where(patched < 0, len(vertices) - 1 - patched, patched)
+        left = _cap_crossings(points, mesh_faces, on_points)
+        if left is not None and len(left) == 0:
+            return patched, np.asarray(centres)
+    return None, np.zeros((0, 3))
+
+
+def _cap_crossings(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarray) -> np.ndarray | None:
+    """The cap triangles (indices into ``tris``) that cross the mesh's faces or each other; None: not testable.
 
     Only the mesh faces whose bounding box meets the cap's can cross it: those
-    and the cap are tested, not the whole (dense) mesh.
+    and the cap are tested (CGAL's exact test), not the whole (dense) mesh.
     """
     from .checks import crossing_faces
 
     corners = vertices[np.unique(tris)]
     lo, hi = corners.min(axis=0), corners.max(axis=0)
-    meets = np.ones(len(mesh_faces), dtype=bool)
+    # A face's box misses the cap's exactly when its three corners lie beyond one side of
+    # it: one bit per side and vertex, and an AND over each face's corners.
+    outside = np.zeros(len(vertices), dtype=np.uint8)
     for axis in range(3):
-        c = [vertices[mesh_faces[:, j], axis] for j in range(3)]
-        meets &= (np.minimum(np.minimum(c[0], c[1]), c[2]) <= hi[axis]) & (np.maximum(np.maximum(c[0], c[1]), c[2]) >= lo[axis])
-    near = mesh_faces[meets]
+        outside |= (vertices[:, axis] < lo[axis]).astype(np.uint8) << (2 * axis)
+        outside |= (vertices[:, axis] > hi[axis]).astype(np.uint8) << (2 * axis + 1)
+    near = mesh_faces[(outside[mesh_faces[:, 0]] & outside[mesh_faces[:, 1]] & outside[mesh_faces[:, 2]]) == 0]
     tested = np.r_[np.zeros(len(near), dtype=bool), np.ones(len(tris), dtype=bool)]
     try:
-        return len(crossing_faces(vertices, np.concatenate([near, tris]), tested=tested, limit=1)) > 0
+        found = crossing_faces(vertices, np.concatenate([near, tris]), tested=tested)
     except ValueError:  # not a polygon mesh together (e.g. a cap edge twice): not a cap to keep
-        return True
+        return None
+    return found[found >= len(near)] - len(near)
 
 
 def _reuses_mesh_edge(tris: np.ndarray, loop: np.ndarray, mesh_edges: EdgeTopology) -> bool:
@@ -407,11 +459,11 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
     owner = []
     n = len(mesh.vertices)
     for li, loop in enumerate(loops):
-        tris = None
+        tris, centres = None, np.zeros((0, 3))
         if method == "cgal":
             key = (id(mesh), np.asarray(loop, dtype=np.int64).tobytes())
             if cgal_caps is not None and key in cgal_caps:
-                tris = cgal_caps[key]
+                tris, centres = cgal_caps[key]
             else:
                 tris = cgal_cap_loop(verts[0], loop)
                 # A cap triangle across the loop can reuse an edge the mesh already has
@@ -419,18 +471,21 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
                 # mesh would not be a 2-manifold. A fan from a new vertex cannot.
                 if _reuses_mesh_edge(tris, loop, mesh_topology(mesh)):
                     tris = None
-                # Across a ragged rim, CGAL's minimal-area cap can cut through the faces next
-                # to it: the capped mesh would cross itself, which corefinement does not take
-                # and the output would inherit. The fan, from a point inside the loop, does not.
-                elif _cap_crosses_mesh(verts[0], faces[0], tris):
-                    tris = None
+                else:
+                    # Across a ragged rim, CGAL's minimal-area cap can cut through the faces next
+                    # to it: the capped mesh would cross itself, which corefinement does not take
+                    # and the output would inherit. Those cap triangles are replaced by fans.
+                    tris, centres = _uncrossed_cap(verts[0], faces[0], tris)
                 if cgal_caps is not None:
-                    cgal_caps[key] = tris
+                    cgal_caps[key] = (tris, centres)
         if tris is None:
             c, tris = cap_loop(verts[0], loop)
-            tris = np.where(tris < 0, n, tris)
-            verts.append(c[None, :])
-            n += 1
+            centres = c[None, :]
+        if len(centres):
+            # New vertices -1, -2, ... become n, n + 1, ...
+            tris = np.where(tris < 0, n - 1 - tris, tris)
+            verts.append(centres)
+            n += len(centres)
         faces.append(tris)
         owner.append(np.full(len(tris), li))
     out = trimesh.Trimesh(np.concatenate(verts), np.concatenate(faces), process=False)
