@@ -32,28 +32,34 @@ SCANS = ("coffeemug_closed_scan.ply", "room_essentials_mug_closed_scan.ply")
 SCALING = (100, 200, 300, 450, 600)
 #: Scanner-density cases: ``name@L`` is the vessel with every triangle of S, I and E split
 #: in four L times (flat midpoint subdivision: the same surfaces, 4^L times the faces).
+#: ``name@L~A``: then moved by scanner-like noise of up to A mm per axis (vesselcgal.data.scan_noise),
+#: as a real scan's surface is rough at the scale of its triangles and a split one is flat.
 DENSE = ("mug_handle", "mug_handle@1", "mug_handle@2", "mug_handle@3",
-         "coffeemug_closed_scan.ply", "coffeemug_closed_scan.ply@2", "coffeemug_closed_scan.ply@3")
+         "coffeemug_closed_scan.ply", "coffeemug_closed_scan.ply@2", "coffeemug_closed_scan.ply@3",
+         "mug_handle@2~0.01", "mug_handle@3~0.01")
 
 
 def _scans_dir() -> Path:
     return Path(__file__).resolve().parents[1] / "data" / "scans"
 
 
-def densify(mesh, levels: int):
-    """``mesh`` with every triangle split in four ``levels`` times (edge midpoints shared)."""
+def densify(mesh, levels: int, noise_mm: float = 0.0):
+    """``mesh`` with every triangle split in four ``levels`` times (edge midpoints shared), then ``noise_mm`` of noise."""
+    from vesselcgal.data import scan_noise
+
     for _ in range(levels):
         mesh = mesh.subdivide()
-    return mesh
+    return scan_noise(mesh, noise_mm) if noise_mm else mesh
 
 
 def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
-    """Input files and target volume (cm³) of a catalogue vessel or a real scan (``name@L``: densified)."""
+    """Input files and target volume (cm³) of a catalogue vessel or a real scan (``name@L~A``: densified, noisy)."""
     import trimesh
 
     name, _, level = name.partition("@")
-    levels = int(level or 0)
-    tag = f"{name}@{levels}"
+    level, _, noise = level.partition("~")
+    levels, noise_mm = int(level or 0), float(noise or 0.0)
+    tag = f"{name}@{levels}" + (f"~{noise_mm:g}" if noise_mm else "")
     if name.endswith(".ply"):
         from vesselcgal.prepare import cut_interior
 
@@ -61,8 +67,8 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
         mesh.merge_vertices()
         split = cut_interior(mesh, band_mm=15.0)
         s, i = workdir / f"{tag}.S.ply", workdir / f"{tag}.I.ply"
-        densify(split.shell, levels).export(s)
-        densify(split.inner, levels).export(i)
+        densify(split.shell, levels, noise_mm).export(s)
+        densify(split.inner, levels, noise_mm).export(i)
         return [str(s), str(i)], float(mesh.volume / 1000.0)
     from vesselcgal.data import build_vessel
 
@@ -72,7 +78,7 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
         m = getattr(v, part)
         p = workdir / f"{tag}.{part}.ply"
         if m is not None:
-            densify(m, levels).export(p)
+            densify(m, levels, noise_mm).export(p)
         paths.append(str(p) if m is not None else "")
     return paths, float(v.info["material_volume_cm3"])
 
@@ -184,7 +190,8 @@ def dense_table(rows: list[dict]) -> str:
     series: dict[str, list[dict]] = {}
     for (name, eng), c in by.items():
         if eng == "cgal" and "seconds" in c:
-            series.setdefault(name.partition("@")[0], []).append(c)
+            base, _, rest = name.partition("@")
+            series.setdefault(base + ("~" + rest.partition("~")[2] if "~" in rest else ""), []).append(c)
     for base, runs in series.items():
         runs.sort(key=lambda c: c["shell_faces"])
         if len(runs) > 1:

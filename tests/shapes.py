@@ -63,13 +63,7 @@ def split_faces(mesh: trimesh.Trimesh, levels: int) -> trimesh.Trimesh:
 
 
 def jittered(mesh: trimesh.Trimesh, amplitude: float) -> trimesh.Trimesh:
-    """``mesh`` with every vertex moved by up to ``amplitude`` per axis, as a function of its position."""
-    b = np.ascontiguousarray(mesh.vertices).view(np.uint64).reshape(-1, 3)
-    h = (b[:, 0] * np.uint64(0x9E3779B97F4A7C15)) ^ (b[:, 1] * np.uint64(0xC2B2AE3D27D4EB4F)) ^ (b[:, 2] * np.uint64(0x165667B19E3779F9))
-    out = np.array(mesh.vertices, dtype=np.float64)
-    for k in range(3):
-        h = h ^ (h >> np.uint64(29))
-        h = h * np.uint64(0xBF58476D1CE4E5B9)
-        h = h ^ (h >> np.uint64(32))
-        out[:, k] += ((h >> np.uint64(11)).astype(np.float64) / float(1 << 53) * 2.0 - 1.0) * amplitude
-    return trimesh.Trimesh(out, mesh.faces, process=False)
+    """``mesh`` with scanner-like noise (see :func:`vesselcgal.data.scan_noise`)."""
+    from vesselcgal.data import scan_noise
+
+    return scan_noise(mesh, amplitude)

@@ -1,5 +1,6 @@
 """Synthetic ground-truth vessels for tests and benchmarks (see :mod:`.vessels`)."""
 
+from .noise import scan_noise
 from .vessels import (
     CATALOGUE,
     LABEL_NAMES,
@@ -23,5 +24,6 @@ __all__ = [
     "boundary_loops",
     "build_vessel",
     "catalogue_names",
+    "scan_noise",
     "write_vessel",
 ]
