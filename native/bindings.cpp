@@ -127,6 +127,18 @@ double py_signed_volume(const DoubleArray& V, const IndexArray& F) {
   return signed_volume(pv, tv);
 }
 
+py::array_t<double> py_face_areas(const DoubleArray& V, const IndexArray& F, int threads) {
+  auto pv = points_view(V, "vertices");
+  auto tv = triangles_view(F, "faces");
+  py::array_t<double> out(static_cast<py::ssize_t>(tv.n));
+  double* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    face_areas(pv, tv, threads, o);
+  }
+  return out;
+}
+
 py::array_t<bool> py_surely_nondegenerate(const DoubleArray& V, const IndexArray& F, double height, double merge) {
   auto pv = points_view(V, "vertices");
   auto tv = triangles_view(F, "faces");
@@ -417,6 +429,8 @@ PYBIND11_MODULE(_native, m) {
         "Bool per face: the triangle is also one of the other mesh's, by exact vertex coordinates.");
   m.def("signed_volume", &py_signed_volume, py::arg("vertices"), py::arg("faces"),
         "Signed enclosed volume of the triangles (divergence theorem, compensated sum; negative: inside out).");
+  m.def("face_areas", &py_face_areas, py::arg("vertices"), py::arg("faces"), py::arg("threads") = 0,
+        "(F,) triangle areas, trimesh's area_faces bit for bit (the same products in the same order).");
   m.def("surely_nondegenerate", &py_surely_nondegenerate, py::arg("vertices"), py::arg("faces"), py::arg("height"),
         py::arg("merge"),
         "Bool per face: both heights surely above `height` and both edges from vertex 0 above 2 * `merge`\n"

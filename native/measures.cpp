@@ -69,6 +69,21 @@ void component_volumes(PointsView pts, TrianglesView tris, const std::int32_t* l
   for (std::int64_t c = 0; c < count; ++c) volumes[c] = part[static_cast<std::size_t>(c)].value() / 6.0;
 }
 
+void face_areas(PointsView pts, TrianglesView tris, int threads, double* out) {
+  check_indices(pts, tris);
+  parallel_for(tris.n, threads, 1 << 16, [&](std::int64_t f0, std::int64_t f1) {
+    for (std::int64_t f = f0; f < f1; ++f) {
+      const double* a = pts.data + 3 * tris.data[3 * f];
+      const double* b = pts.data + 3 * tris.data[3 * f + 1];
+      const double* c = pts.data + 3 * tris.data[3 * f + 2];
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const double w[3] = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
+      const double x = u[1] * w[2] - u[2] * w[1], y = u[2] * w[0] - u[0] * w[2], z = u[0] * w[1] - u[1] * w[0];
+      out[f] = std::sqrt((x * x + y * y) + z * z) / 2.0;
+    }
+  });
+}
+
 void surely_nondegenerate(PointsView pts, TrianglesView tris, double height, double merge, bool* out) {
   check_indices(pts, tris);
   for (std::int64_t f = 0; f < tris.n; ++f) {

@@ -19,6 +19,10 @@ double signed_volume(PointsView pts, TrianglesView tris);
 void component_volumes(PointsView pts, TrianglesView tris, const std::int32_t* labels, std::int64_t count,
                        double* volumes);
 
+// Per face: the triangle's area, |(v1 - v0) x (v2 - v1)| / 2, with numpy's operations in numpy's
+// order (trimesh.Trimesh.area_faces bit for bit), on every thread.
+void face_areas(PointsView pts, TrianglesView tris, int threads, double* out);
+
 // Per face: whether both heights of the triangle (2A / |v1 - v0|, 2A / |v2 - v0|) are
 // surely above `height` and both edges longer than 2 * `merge`, with a factor 2 to spare
 // (the estimate numpy would make; faces not marked need the exact test).

@@ -88,32 +88,17 @@ def signed_volume_of(vertices: np.ndarray, faces: np.ndarray) -> float:
     return float(load_native().signed_volume(np.asarray(vertices, dtype=np.float64), f))
 
 
-def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``np.cross(a, b)`` of (n, 3) arrays, the same products and differences column by column.
-
-    Equal to numpy's bit for bit (it computes ``a1 b2 - a2 b1`` ... the same
-    way) and about three times faster on long arrays (no axis moves, fewer
-    temporaries).
-    """
-    out = np.empty((len(a), 3), dtype=np.result_type(a, b))
-    np.subtract(a[:, 1] * b[:, 2], a[:, 2] * b[:, 1], out=out[:, 0])
-    np.subtract(a[:, 2] * b[:, 0], a[:, 0] * b[:, 2], out=out[:, 1])
-    np.subtract(a[:, 0] * b[:, 1], a[:, 1] * b[:, 0], out=out[:, 2])
-    return out
-
-
 def face_areas(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """(F,) triangle areas, equal to ``trimesh.Trimesh.area_faces`` bit for bit.
 
-    The same edge vectors (v1 - v0, v2 - v1), cross product and sum of squares
-    in the same order, without the (F, 3, 3) triangle array and its (F, 2, 3)
-    differences (several times faster on a dense output).
+    Native, on every thread: the same edge vectors (v1 - v0, v2 - v1), cross
+    product and sum of squares in numpy's order, without the (F, 3, 3)
+    triangle array and its (F, 2, 3) differences (0.3 s of a 1.9 M-face
+    output's report in numpy).
     """
-    v = np.asarray(vertices, dtype=np.float64)
+    from ._native_loader import default_threads, load_native
+
     f = np.asarray(faces, dtype=np.int64)
-    v0, v1, v2 = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
-    c = cross_rows(v1 - v0, v2 - v1)
-    c *= c
-    squares = c[:, 0] + c[:, 1]
-    squares += c[:, 2]
-    return np.sqrt(squares) / 2.0
+    if len(f) == 0:
+        return np.zeros(0)
+    return load_native().face_areas(np.asarray(vertices, dtype=np.float64), f, default_threads())
