@@ -60,10 +60,21 @@ def test_distance_surface_proxy_keeps_the_mouth_open(dense_hull):
     assert len(boundary_loops(shell)) == 1
 
 
+def test_inner_patches_get_a_proxy_from_ten_thousand_faces(dense_hull):
+    """I split once (15.9 k faces) is simplified for the constraint fields; its boundary stays on I's."""
+    hull, inputs = dense_hull
+    inner = inputs.inner
+    proxy = hull.inner_proxy(inner, 0.4)
+    assert proxy is not None and len(proxy.faces) < 0.5 * len(inner.faces)
+    assert exact_distance(inner.vertices, inner.faces, proxy.vertices).max() == 0.0
+    assert len(boundary_loops(proxy)) == len(boundary_loops(inner))
+
+
 def test_light_surfaces_are_measured_exactly():
     v = build_vessel("mug_handle")
     checked = check_inputs(v.shell, v.inner, v.exterior, target_volume_cm3=v.info["material_volume_cm3"], resolution=300)
     hull = checked.hull
+    assert hull.inner_proxy(checked.inputs.inner, 0.4) is None  # 4 k faces
     for name in ("exterior_hull", "distance_surface", "shell_hull", "shell"):
         assert hull.field_proxy(name, 0.4) is None
     assert hull.field_surface("exterior_hull", 0.4) is hull.surface("exterior_hull")

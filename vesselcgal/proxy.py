@@ -9,7 +9,7 @@ simplified by manifold3d so that no point of it moves by ``tolerance`` or more
 the cavity is subtracted from the exact capped shell.
 
 A surface is proxied only when it has more than :data:`PROXY_MIN_FACES`
-faces and the proxy has at most half as many; lighter inputs are measured
+faces (I: :data:`INNER_PROXY_MIN_FACES`) and the proxy has at most half as many; lighter inputs are measured
 exactly, as before. A real scan's noise is far above the tolerance, so it
 hardly simplifies: :func:`flat_edge_fraction` tells so before manifold3d is
 asked (on a 1.9 M-face noisy scan, three such attempts cost 9 s for nothing).
@@ -22,6 +22,10 @@ import trimesh
 
 #: Surfaces with fewer faces are measured exactly: a proxy would not pay for its simplification.
 PROXY_MIN_FACES = 60_000
+#: The same for I, whose extrusions the constraint fields measure at every iteration over the whole
+#: region they cover: at 15.9 k faces its proxy (6.7 k) took 0.4 s off a 6 s reconstruction. Light
+#: inputs' I (4 k faces at most in the catalogue) stay exact.
+INNER_PROXY_MIN_FACES = 10_000
 #: The proxy's tolerance in grid cells, far below what the grid resolves. manifold3d's bound is
 #: approximate: on a 1.6 M-face hull the farthest original vertex lay 2.1 tolerances off the
 #: proxy (99 % within one), so the proxy stays within about 0.01 cell.
@@ -83,7 +87,8 @@ def closed_surface_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: f
 
 
 def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trimesh | None:
-    """The proxy of an open surface (I): its boundary loops capped by fans, simplified, the caps dropped.
+    """The proxy of an open surface (I, above :data:`INNER_PROXY_MIN_FACES` faces): its boundary loops capped
+    by fans, simplified, the caps dropped.
 
     The caps only make the surface closed for manifold3d; they are a group of
     their own, so the proxy's faces lie on the surface and its boundary on the
@@ -94,7 +99,7 @@ def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trime
     from .errors import BadInputError
     from .topology import boundary_loops, capped
 
-    if not worth_a_proxy(mesh) or flat_edge_fraction(mesh, tolerance) < PROXY_MIN_FLAT_EDGES:
+    if len(mesh.faces) <= INNER_PROXY_MIN_FACES or flat_edge_fraction(mesh, tolerance) < PROXY_MIN_FLAT_EDGES:
         return None
     try:
         loops = boundary_loops(mesh)
