@@ -9,6 +9,7 @@ reconstructed by the CGAL engine at increasing r for the scaling table.
     python -m benchmarks.run --quick               # 3 vessels, r = 150, scaling up to 300
     python -m benchmarks.run --out benchmarks/results
     python -m benchmarks.run --dense               # scanner density: every triangle split ×4, ×16, ×64, r = 300
+    python -m benchmarks.run --dense --repeat 3    # the same, the median of three runs per case
 
 Prints the tables and writes ``bench.md`` and ``bench.json`` into ``--out``.
 Seconds are wall-clock, load to written report; ratio = voxel s / cgal s.
@@ -230,6 +231,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--scaling-vessel", default="mug_handle")
     p.add_argument("--no-voxel", action="store_true", help="skip the voxel reference (no ratios)")
     p.add_argument("--dense", action="store_true", help="scanner-density cases (r = 300 unless --resolutions)")
+    p.add_argument("--repeat", type=int, default=1,
+                   help="--dense: run each case this many times and keep the median run (a noisy machine)")
     p.add_argument("--out", type=Path, default=Path("benchmarks/results"))
     a = p.parse_args(argv)
     if a.dense:
@@ -269,9 +272,14 @@ def _dense(a: argparse.Namespace) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         for name in vessels:
             for eng in engines:
-                row = run_one(name, eng, resolution, Path(tmp))
+                runs = [run_one(name, eng, resolution, Path(tmp)) for _ in range(max(1, a.repeat))]
+                timed = sorted((r for r in runs if "seconds" in r), key=lambda r: r["seconds"])
+                row = timed[(len(timed) - 1) // 2] if timed else runs[0]
+                if len(timed) > 1:
+                    row["seconds_of_runs"] = [r["seconds"] for r in runs if "seconds" in r]
                 rows.append(row)
-                print(f"{name} r={resolution} {eng}: " + (f"{row['seconds']:.1f} s, {row['peak_mb']:.0f} MB"
+                runs_s = f" (runs {', '.join(f'{x:.1f}' for x in row['seconds_of_runs'])})" if "seconds_of_runs" in row else ""
+                print(f"{name} r={resolution} {eng}: " + (f"{row['seconds']:.1f} s, {row['peak_mb']:.0f} MB{runs_s}"
                                                         if "seconds" in row else row["error"][:200]), flush=True)
     text = (f"# Dense benchmark ({time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, r = {resolution})\n\n"
             f"{dense_table(rows)}\n")
