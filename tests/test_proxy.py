@@ -30,8 +30,11 @@ def test_dense_surfaces_get_proxies_far_below_a_cell(dense_hull):
         p = proxy.mesh
         assert len(p.faces) < 0.5 * len(exact.faces)
         assert p.is_watertight and p.is_winding_consistent
-        # Its vertices are original ones; every original vertex is within about two tolerances of it.
-        assert exact_distance(exact.vertices, exact.faces, p.vertices).max() == 0.0
+        # Its vertices are original ones or midpoints of its long edges (split for the inside tests, at
+        # most 10 cells), on it; every original vertex is within about two tolerances of it.
+        on_exact = exact_distance(exact.vertices, exact.faces, p.vertices)
+        assert on_exact.max() < tol and np.mean(on_exact == 0.0) > 0.5
+        assert p.edges_unique_length.max() <= 10 * h + 1e-9
         off = exact_distance(p.vertices, p.faces, exact.vertices)
         assert off.max() < 2.5 * tol and np.quantile(off, 0.99) < tol, name
         assert p.volume == pytest.approx(exact.volume, rel=1e-4)

@@ -147,7 +147,8 @@ class CappedSurfaces:
         fields asked for last (None if they did not). ``make=False``: only a
         proxy whose capped surface was simplified already (else None).
         """
-        from .proxy import PROXY_TOLERANCE_CELLS, closed_surface_proxy, sub_mesh, worth_a_proxy
+        from .proxy import (PROXY_MAX_EDGE_CELLS, PROXY_TOLERANCE_CELLS, closed_surface_proxy, sub_mesh,
+                            without_long_edges, worth_a_proxy)
         from .surface import Surface
 
         if name not in _PROXY_SOURCE:
@@ -170,7 +171,11 @@ class CappedSurfaces:
             return None
         if ("surface", name, tolerance) not in self._proxies:
             proxy, proxy_groups = made
-            part = proxy if kept_groups is None else sub_mesh(proxy, np.isin(proxy_groups, kept_groups))
+            if kept_groups is None:
+                # The closed proxy holds the inside tests: its long slivers are split (see proxy.py).
+                part = without_long_edges(proxy, PROXY_MAX_EDGE_CELLS * spacing)
+            else:
+                part = sub_mesh(proxy, np.isin(proxy_groups, kept_groups))
             exact_faces = int(np.isin(groups, kept_groups).sum()) if kept_groups is not None else len(mesh.faces)
             self._proxies[("surface", name, tolerance)] = (Surface(part, closed=kept_groups is None), exact_faces)
         return self._proxies[("surface", name, tolerance)][0]

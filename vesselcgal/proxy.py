@@ -5,7 +5,8 @@ cell) costs the fields its full density in every AABB tree and every query,
 and the grid cannot see the difference. The fields (D_E, B_inner, the mouth)
 therefore measure to a proxy of each capped surface: the same surface
 simplified by manifold3d so that no point of it moves by ``tolerance`` or more
-(its vertices are a subset of the original ones). The output keeps S exact:
+(its vertices are a subset of the original ones; the closed proxies' long edges
+are then split at their midpoints, see :data:`PROXY_MAX_EDGE_CELLS`). The output keeps S exact:
 the cavity is subtracted from the exact capped shell.
 
 A surface is proxied only when it has more than :data:`PROXY_MIN_FACES`
@@ -32,6 +33,12 @@ INNER_PROXY_MIN_FACES = 10_000
 PROXY_TOLERANCE_CELLS = 0.005
 #: A proxy is used only if it has at most this fraction of the faces.
 PROXY_MAX_FRACTION = 0.5
+#: The closed proxies' edges are split to at most this many grid cells for the inside tests:
+#: simplification leaves flat regions (a cylinder's wall, a flat floor) in a few long slivers,
+#: whose boxes made CGAL's inside test (a ray cast) of a split cylinder_cup's hull slow: inside_mask
+#: 2.4-2.8 s against 0.9-1.0 s split, the same k. D_E's open surface keeps its long edges (its
+#: distance queries were slower split).
+PROXY_MAX_EDGE_CELLS = 10.0
 #: A surface is simplified only if at least this fraction of its edges is flat within the tolerance
 #: (see :func:`flat_edge_fraction`). To lose half its faces, a surface must lose about half its
 #: vertices, and a vertex off its neighbours' plane by the tolerance stays; the bar is set lower
@@ -162,6 +169,22 @@ def flat_edge_fraction(mesh: trimesh.Trimesh, tolerance: float, *, sample: int =
     h1, h2 = h[i], h[i + 1]
     flat_edges = np.maximum(far_offset(h1, h2), far_offset(h2, h1)) < tolerance
     return float(np.count_nonzero(flat_edges)) / len(flat_edges)
+
+
+def without_long_edges(mesh: trimesh.Trimesh, max_edge: float) -> trimesh.Trimesh:
+    """``mesh`` with its faces split until no edge is longer than ``max_edge`` (the same surface, closed as it was).
+
+    trimesh's ``subdivide_to_size``: new vertices at edge midpoints, each face
+    split in its own plane, so the surface does not move (beyond the midpoints'
+    rounding).
+    """
+    faces = np.asarray(mesh.faces)
+    v = np.asarray(mesh.vertices)
+    longest = max(float(np.linalg.norm(v[faces[:, j]] - v[faces[:, (j + 1) % 3]], axis=1).max()) for j in range(3)) if len(faces) else 0.0
+    if longest <= max_edge:
+        return mesh
+    vertices, faces = trimesh.remesh.subdivide_to_size(v, faces, max_edge)
+    return trimesh.Trimesh(vertices, faces, process=False)
 
 
 def _pays(proxy_faces: int, exact_faces: int) -> bool:
