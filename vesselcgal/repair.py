@@ -19,7 +19,8 @@ from scipy.sparse.csgraph import connected_components
 from .checks import crossing_faces, edge_use_counts, untested_faces
 from .errors import BadInputError
 from .io import without_unreferenced_vertices
-from .topology import boundary_loops, cgal_cap_loop, edge_topology, face_edges
+from .topology import (boundary_loops, cgal_cap_loop, edge_topology, face_edges, faces_meeting_box, grown_by_a_ring,
+                       hole_loops)
 
 
 def split_nonmanifold(mesh: trimesh.Trimesh) -> tuple[trimesh.Trimesh, int, int]:
@@ -132,35 +133,6 @@ def _edge_manifold(faces: np.ndarray) -> bool:
     return not bool(np.any(directed[1:] == directed[:-1])) and bool(np.all(edge_use_counts(faces) <= 2))
 
 
-def _grow(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
-    """The region plus every face sharing a vertex with it (one ring)."""
-    touched = np.zeros(int(faces.max()) + 1, dtype=bool)
-    touched[faces[region].ravel()] = True
-    grown = np.zeros(len(faces), dtype=bool)
-    grown[region] = True
-    for j in range(3):  # column by column: no (F, 3) temporary
-        grown |= touched[faces[:, j]]
-    return grown
-
-
-def _hole_loops(region_faces: np.ndarray) -> list[np.ndarray]:
-    """The loops of the holes the removal of ``region_faces`` opens, as :func:`boundary_loops` of the holed mesh.
-
-    The region touches no boundary of the mesh, so its own boundary edges, run
-    the other way, are the holes' edges as the kept faces run them: the same
-    loops, from the region's faces only.
-
-    Raises
-    ------
-    BadInputError
-        When a hole is pinched (two loops share a vertex).
-    """
-    from .topology import loops_of_edges
-
-    edges = edge_topology(region_faces).boundary_edges
-    return loops_of_edges(edges[:, ::-1])
-
-
 def _around_fills(kept: np.ndarray, fills: np.ndarray, n_vertices: int) -> np.ndarray:
     """The fills and the kept faces sharing a vertex with them: every face that can use a fill's edge.
 
@@ -241,11 +213,11 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     region[crossing] = True
     last_problem = ""
     for _ring in range(1, max_rings + 1):
-        region = _grow(faces, np.flatnonzero(region)) & ~keep_always
+        region = grown_by_a_ring(faces, np.flatnonzero(region)) & ~keep_always
         kept = faces[~region]
         # Every step below reads the region and the faces around it, not the whole (dense) mesh.
         try:
-            new_loops = _hole_loops(faces[region])
+            new_loops = hole_loops(faces[region])  # the region touches no boundary (keep_always)
         except BadInputError:
             last_problem = "the removed region pinches the surface"
             continue
@@ -312,19 +284,9 @@ def _largest_shift(vertices: np.ndarray, faces: np.ndarray, fills: np.ndarray, r
     bound = exact_distance(vertices, fills, points) if len(fills) else np.full(len(removed), np.inf)
     if not np.all(np.isfinite(bound)):
         return float(np.max(exact_distance(vertices, faces, points)))
-    # Each face's bounding box, axis by axis (no (F, 3, 3) array of corners).
-    lo, hi = [], []
-    for axis in range(3):
-        c = [vertices[faces[:, j], axis] for j in range(3)]
-        lo.append(np.minimum(np.minimum(c[0], c[1]), c[2]))
-        hi.append(np.maximum(np.maximum(c[0], c[1]), c[2]))
     near = np.zeros(len(faces), dtype=bool)
     for p in np.unique(piece):
         mine = piece == p
         reach = float(bound[mine].max())
-        box_lo, box_hi = points[mine].min(axis=0) - reach, points[mine].max(axis=0) + reach
-        meets = np.ones(len(faces), dtype=bool)
-        for axis in range(3):
-            meets &= (lo[axis] <= box_hi[axis]) & (hi[axis] >= box_lo[axis])
-        near |= meets
+        near |= faces_meeting_box(vertices, faces, points[mine].min(axis=0) - reach, points[mine].max(axis=0) + reach)
     return float(np.max(exact_distance(vertices, faces[near], points)))

@@ -303,6 +303,48 @@ def loops_of_edges(edges: np.ndarray) -> list[np.ndarray]:
     return loops
 
 
+def faces_meeting_box(vertices: np.ndarray, faces: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """(F,) bool: the faces whose bounding boxes meet the box ``[lo, hi]``.
+
+    A face's box misses it exactly when its three corners lie beyond one side:
+    one bit per side and vertex, and an AND over each face's corners (a byte per
+    vertex, no (F, 3, 3) triangle array).
+    """
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    code = np.zeros(len(v), dtype=np.uint8)
+    for axis in range(3):
+        code |= (v[:, axis] < lo[axis]).astype(np.uint8) << np.uint8(2 * axis)
+        code |= (v[:, axis] > hi[axis]).astype(np.uint8) << np.uint8(2 * axis + 1)
+    return (code[f[:, 0]] & code[f[:, 1]] & code[f[:, 2]]) == 0
+
+
+def grown_by_a_ring(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """(F,) bool: the faces ``region`` (indices) plus every face sharing a vertex with them."""
+    touched = np.zeros(int(faces.max()) + 1, dtype=bool)
+    touched[faces[region].ravel()] = True
+    grown = np.zeros(len(faces), dtype=bool)
+    grown[region] = True
+    for j in range(3):  # column by column: no (F, 3) temporary
+        grown |= touched[faces[:, j]]
+    return grown
+
+
+def hole_loops(region_faces: np.ndarray) -> list[np.ndarray]:
+    """The loops of the holes that removing ``region_faces`` opens, as :func:`boundary_loops` of what is left.
+
+    For a region that touches no boundary of its mesh: its own boundary edges, run
+    the other way, are the holes' edges as the remaining faces run them, so the
+    loops come from the region's faces only.
+
+    Raises
+    ------
+    BadInputError
+        When a hole is pinched (two loops share a vertex).
+    """
+    return loops_of_edges(edge_topology(region_faces).boundary_edges[:, ::-1])
+
+
 def loop_length(vertices: np.ndarray, loop: np.ndarray) -> float:
     p = vertices[loop]
     return float(np.linalg.norm(p - np.roll(p, -1, axis=0), axis=1).sum())
@@ -381,13 +423,11 @@ def _uncrossed_cap(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarra
     region = np.zeros(len(tris), dtype=bool)
     region[crossing] = True
     for _ in range(rounds):
-        touched = np.zeros(int(tris.max()) + 1, dtype=bool)
-        touched[tris[region].ravel()] = True
-        region |= touched[tris].any(axis=1)
+        region = grown_by_a_ring(tris, np.flatnonzero(region))
         try:
-            # Each removed piece's outline, run against its triangles, so that a fan
-            # cap_loop builds against it is wound as the triangles it replaces.
-            holes = loops_of_edges(edge_topology(tris[region]).boundary_edges[:, ::-1])
+            # Each removed piece's outline, as the cap around it runs it: a fan cap_loop builds
+            # against it is wound as the triangles it replaces.
+            holes = hole_loops(tris[region])
         except BadInputError:
             continue  # a removed piece pinched at a vertex: take one more ring
         kept = [tris[~region]]
@@ -414,14 +454,7 @@ def _cap_crossings(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarra
     from .checks import crossing_faces
 
     corners = vertices[np.unique(tris)]
-    lo, hi = corners.min(axis=0), corners.max(axis=0)
-    # A face's box misses the cap's exactly when its three corners lie beyond one side of
-    # it: one bit per side and vertex, and an AND over each face's corners.
-    outside = np.zeros(len(vertices), dtype=np.uint8)
-    for axis in range(3):
-        outside |= (vertices[:, axis] < lo[axis]).astype(np.uint8) << (2 * axis)
-        outside |= (vertices[:, axis] > hi[axis]).astype(np.uint8) << (2 * axis + 1)
-    near = mesh_faces[(outside[mesh_faces[:, 0]] & outside[mesh_faces[:, 1]] & outside[mesh_faces[:, 2]]) == 0]
+    near = mesh_faces[faces_meeting_box(vertices, mesh_faces, corners.min(axis=0), corners.max(axis=0))]
     tested = np.r_[np.zeros(len(near), dtype=bool), np.ones(len(tris), dtype=bool)]
     try:
         found = crossing_faces(vertices, np.concatenate([near, tris]), tested=tested)

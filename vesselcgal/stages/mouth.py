@@ -89,16 +89,11 @@ def near_shell_faces(shell: trimesh.Trimesh, lo: np.ndarray, hi: np.ndarray) -> 
     Every point of S within the box lies on one of them, so a point's distance
     to them is its distance to S wherever the nearest point of S is in the box.
     """
+    from ..topology import faces_meeting_box
+
     v = np.asarray(shell.vertices, dtype=np.float64)
     f = np.asarray(shell.faces, dtype=np.int64)
-    # One bit per vertex and side of the box it lies beyond: a face misses the box when its three
-    # vertices share one (a byte per vertex, no (F, 3, 3) triangle array).
-    code = np.zeros(len(v), dtype=np.uint8)
-    for axis in range(3):
-        code |= (v[:, axis] < lo[axis]).astype(np.uint8) << np.uint8(2 * axis)
-        code |= (v[:, axis] > hi[axis]).astype(np.uint8) << np.uint8(2 * axis + 1)
-    keep = (code[f[:, 0]] & code[f[:, 1]] & code[f[:, 2]]) == 0
-    return trimesh.Trimesh(v, f[keep], process=False)
+    return trimesh.Trimesh(v, f[faces_meeting_box(v, f, lo, hi)], process=False)
 
 
 def cap_side_inside(points: np.ndarray, near_cap: np.ndarray, normal: np.ndarray) -> np.ndarray:
