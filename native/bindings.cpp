@@ -163,6 +163,19 @@ py::tuple py_edge_sort(const IndexArray& F, std::int64_t n_vertices) {
   return py::make_tuple(index_array(sorted.order), index_array(sorted.starts), index_array(sorted.unique_keys));
 }
 
+py::tuple py_canonical_order(const DoubleArray& V, const IndexArray& F, int threads) {
+  auto pv = points_view(V, "vertices");
+  auto tv = triangles_view(F, "faces");
+  std::vector<std::int64_t> order, faces;
+  {
+    py::gil_scoped_release release;
+    canonical_order(pv, tv, threads, order, faces);
+  }
+  py::array_t<std::int64_t> f({static_cast<py::ssize_t>(tv.n), static_cast<py::ssize_t>(3)});
+  std::copy(faces.begin(), faces.end(), f.mutable_data());
+  return py::make_tuple(index_array(order), f);
+}
+
 py::array_t<bool> py_first_unique_faces(const IndexArray& F) {
   auto tv = triangles_view(F, "faces");
   std::vector<bool> first;
@@ -346,7 +359,7 @@ py::array_t<double> py_component_volumes(const DoubleArray& V, const IndexArray&
 }
 
 py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const DoubleArray& VB, const IndexArray& FB,
-                        const std::optional<py::array_t<bool>>& a_tested, bool local, bool sources) {
+                        const std::optional<py::array_t<bool>>& a_tested, bool local, bool sources, bool a_clean) {
   auto a = points_view(VA, "a vertices");
   auto af = triangles_view(FA, "a faces");
   auto b = points_view(VB, "b vertices");
@@ -355,7 +368,7 @@ py::tuple py_difference(const DoubleArray& VA, const IndexArray& FA, const Doubl
   PlainMesh m;
   {
     py::gil_scoped_release release;
-    m = mesh_difference(a, af, b, bf, mask, local);
+    m = mesh_difference(a, af, b, bf, mask, local, a_clean);
   }
   py::tuple arrays = plain_to_arrays(m);
   if (!sources) return arrays;
@@ -438,6 +451,9 @@ PYBIND11_MODULE(_native, m) {
   m.def("edge_sort", &py_edge_sort, py::arg("faces"), py::arg("n_vertices"),
         "(order, starts, unique_keys) int64: half-edges h = e * F + f sorted stably by their undirected\n"
         "edge's key min * n_vertices + max, where each distinct key starts, and the keys (linear time).");
+  m.def("canonical_order", &py_canonical_order, py::arg("vertices"), py::arg("faces"), py::arg("threads") = 0,
+        "(vertex_order, faces) int64: the vertices by (x, y, z) as numpy's stable lexsort, and the faces\n"
+        "renumbered, rotated to start at their lowest vertex and sorted by rows, stably (vesselcgal.io).");
   m.def("first_unique_faces", &py_first_unique_faces, py::arg("faces"),
         "Bool per face: no earlier face has the same three vertices (trimesh's unique_faces), by hashing.");
   m.def("weld_rounded", &py_weld_rounded, py::arg("vertices"), py::arg("referenced"), py::arg("scale"),
@@ -688,10 +704,12 @@ PYBIND11_MODULE(_native, m) {
 
   m.def("difference", &py_difference, py::arg("a_vertices"), py::arg("a_faces"), py::arg("b_vertices"),
         py::arg("b_faces"), py::arg("a_tested") = py::none(), py::arg("local") = true, py::arg("sources") = false,
+        py::arg("a_clean") = false,
         "A minus B for closed meshes (PMP::corefine_and_compute_difference). Its precondition, that\n"
         "neither operand crosses itself, is tested; in A only pairs with an `a_tested` face when given.\n"
         "`local`: for A of 100k faces or more, corefine only where B comes near A (the same\n"
         "triangles, in another order).\n"
         "`sources`: also the A vertex each output vertex is and the A face each output face is\n"
-        "copied from (-1: new), both empty when whole meshes were corefined.");
+        "copied from (-1: new), both empty when whole meshes were corefined.\n"
+        "`a_clean`: A was tested already (by an earlier call): it is not tested again.");
 }

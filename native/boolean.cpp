@@ -260,11 +260,12 @@ bool local_difference(PointsView a_pts, TrianglesView a_tris, const Mesh& b_orig
 }  // namespace
 
 PlainMesh mesh_difference(PointsView a_pts, TrianglesView a_tris, PointsView b_pts, TrianglesView b_tris,
-                          const std::vector<bool>& a_tested, bool local) {
+                          const std::vector<bool>& a_tested, bool local, bool a_clean) {
   Mesh b = build_mesh(b_pts, b_tris);
   if (!CGAL::is_closed(b)) throw std::invalid_argument("difference needs two closed meshes");
   // Corefinement's precondition: neither operand self-intersects.
-  if (!self_intersecting_pairs(a_pts, a_tris, a_tested, 1, 0).empty())
+  // `a_clean`: the caller tested this A already (the solver's builds share one capped shell).
+  if (!a_clean && !self_intersecting_pairs(a_pts, a_tris, a_tested, 1, 0).empty())
     throw std::invalid_argument("first operand of the difference self-intersects");
   if (!self_intersecting_pairs(b_pts, b_tris, {}, 1, 0).empty())
     throw std::invalid_argument("second operand of the difference self-intersects");

@@ -13,6 +13,6 @@ namespace vessel {
 // corefining whole meshes, in another order); whole meshes when a side test
 // is degenerate. Throws std::runtime_error when CGAL reports a non-manifold result.
 PlainMesh mesh_difference(PointsView a_pts, TrianglesView a_tris, PointsView b_pts, TrianglesView b_tris,
-                          const std::vector<bool>& a_tested, bool local);
+                          const std::vector<bool>& a_tested, bool local, bool a_clean = false);
 
 }  // namespace vessel

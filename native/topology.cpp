@@ -1,7 +1,9 @@
 #include "topology.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <thread>
 #include <stdexcept>
 #include <string>
 
@@ -145,6 +147,80 @@ void weld_rounded(PointsView pts, const bool* referenced, double scale, std::vec
       }
     }
   });
+}
+
+namespace {
+
+// Sorts `items` by `less` (a strict total order) in two halves on two threads, then merges them.
+template <class T, class Less>
+void sort_in_halves(std::vector<T>& items, int threads, Less less) {
+  const std::size_t n = items.size(), mid = n / 2;
+  if (n < 100000 || resolve_threads(threads) < 2) {
+    std::sort(items.begin(), items.end(), less);
+    return;
+  }
+  std::thread other([&] { std::sort(items.begin() + static_cast<std::ptrdiff_t>(mid), items.end(), less); });
+  std::sort(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(mid), less);
+  other.join();
+  std::vector<T> merged(n);
+  std::merge(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(mid), items.begin() + static_cast<std::ptrdiff_t>(mid),
+             items.end(), merged.begin(), less);
+  items.swap(merged);
+}
+
+// Rows sorted with their index, contiguously (an index sort reading the rows at random
+// was three times slower on a million vertices).
+struct PointRow {
+  double x, y, z;
+  std::int64_t index;
+};
+struct FaceRow {
+  std::int64_t a, b, c, index;
+};
+
+}  // namespace
+
+void canonical_order(PointsView pts, TrianglesView tris, int threads, std::vector<std::int64_t>& vertex_order,
+                     std::vector<std::int64_t>& faces) {
+  const std::int64_t V = pts.n, F = tris.n;
+  for (std::int64_t i = 0; i < 3 * F; ++i)
+    if (tris.data[i] < 0 || tris.data[i] >= V) throw std::invalid_argument("triangle references a vertex out of range");
+  std::vector<PointRow> points(static_cast<std::size_t>(V));
+  for (std::int64_t i = 0; i < V; ++i)
+    points[static_cast<std::size_t>(i)] = {pts.data[3 * i], pts.data[3 * i + 1], pts.data[3 * i + 2], i};
+  sort_in_halves(points, threads, [](const PointRow& p, const PointRow& q) {
+    if (p.x != q.x) return p.x < q.x;
+    if (p.y != q.y) return p.y < q.y;
+    if (p.z != q.z) return p.z < q.z;
+    return p.index < q.index;
+  });
+  vertex_order.resize(static_cast<std::size_t>(V));
+  std::vector<std::int64_t> rank(static_cast<std::size_t>(V));
+  for (std::int64_t i = 0; i < V; ++i) {
+    vertex_order[static_cast<std::size_t>(i)] = points[static_cast<std::size_t>(i)].index;
+    rank[static_cast<std::size_t>(points[static_cast<std::size_t>(i)].index)] = i;
+  }
+  std::vector<FaceRow> rows(static_cast<std::size_t>(F));
+  for (std::int64_t f = 0; f < F; ++f) {
+    const std::int64_t t[3] = {rank[static_cast<std::size_t>(tris.data[3 * f])], rank[static_cast<std::size_t>(tris.data[3 * f + 1])],
+                               rank[static_cast<std::size_t>(tris.data[3 * f + 2])]};
+    // numpy's argmin: the first lowest corner.
+    const int s = (t[1] < t[0] && t[1] <= t[2]) ? 1 : (t[2] < t[0] && t[2] < t[1]) ? 2 : 0;
+    rows[static_cast<std::size_t>(f)] = {t[s], t[(s + 1) % 3], t[(s + 2) % 3], f};
+  }
+  sort_in_halves(rows, threads, [](const FaceRow& p, const FaceRow& q) {
+    if (p.a != q.a) return p.a < q.a;
+    if (p.b != q.b) return p.b < q.b;
+    if (p.c != q.c) return p.c < q.c;
+    return p.index < q.index;
+  });
+  faces.resize(static_cast<std::size_t>(3 * F));
+  for (std::int64_t i = 0; i < F; ++i) {
+    const FaceRow& r = rows[static_cast<std::size_t>(i)];
+    faces[static_cast<std::size_t>(3 * i)] = r.a;
+    faces[static_cast<std::size_t>(3 * i + 1)] = r.b;
+    faces[static_cast<std::size_t>(3 * i + 2)] = r.c;
+  }
 }
 
 }  // namespace vessel

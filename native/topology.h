@@ -28,4 +28,12 @@ void weld_rounded(PointsView pts, const bool* referenced, double scale, std::vec
 // trimesh's unique_faces, the first face of each set, in linear time.
 std::vector<bool> first_unique_faces(TrianglesView tris);
 
+// The written order of a mesh: `vertex_order` lists the vertices by (x, y, z), ties by index
+// (numpy's stable lexsort); `faces` are renumbered to that order, each rotated to start at its
+// lowest vertex (orientation kept), and sorted by (a, b, c), ties by index. Two halves are
+// sorted on two threads and merged; the keys with their index are distinct, so the result
+// does not depend on the thread count.
+void canonical_order(PointsView pts, TrianglesView tris, int threads, std::vector<std::int64_t>& vertex_order,
+                     std::vector<std::int64_t>& faces);
+
 }  // namespace vessel

@@ -72,3 +72,29 @@ def test_unique_faces_keep_the_first_of_each_set_like_trimesh():
     want = np.zeros(len(f), dtype=bool)
     want[trimesh.Trimesh(rng.normal(size=(40, 3)), f, process=False).unique_faces()] = True
     assert np.array_equal(unique_faces(f), want) and np.array_equal(_unique_faces_by_sort(f), want)
+
+
+def test_canonical_order_is_numpys_stable_lexsorts():
+    """The native canonical order is the numpy one it replaced, ties (equal points, repeated faces, -0.0) included."""
+    from vesselcgal.io import canonical_order
+
+    base = trimesh.creation.icosphere(4)
+    v = np.vstack([base.vertices, base.vertices[:50]])  # coincident points: ties by index
+    v[0], v[1] = 0.0, -0.0
+    f = np.vstack([base.faces, base.faces[:20], len(base.vertices) + np.arange(3)[None]])
+    mesh = trimesh.Trimesh(v, f, process=False)
+    order = np.lexsort((v[:, 2], v[:, 1], v[:, 0]))
+    rank = np.empty(len(v), dtype=np.int64)
+    rank[order] = np.arange(len(v))
+    g = rank[f]
+    g = np.take_along_axis(g, (np.argmin(g, axis=1)[:, None] + np.arange(3)[None, :]) % 3, axis=1)
+    g = g[np.lexsort((g[:, 2], g[:, 1], g[:, 0]))]
+    out = canonical_order(mesh)
+    assert np.array_equal(out.vertices, v[order]) and np.array_equal(out.faces, g)
+    # The same on two threads as on one (the halves are merged).
+    from vesselcgal._native_loader import load_native
+
+    big = trimesh.creation.icosphere(7)
+    one = load_native().canonical_order(np.asarray(big.vertices), np.asarray(big.faces, dtype=np.int64), 1)
+    two = load_native().canonical_order(np.asarray(big.vertices), np.asarray(big.faces, dtype=np.int64), 2)
+    assert all(np.array_equal(a, b) for a, b in zip(one, two))

@@ -73,6 +73,27 @@ def test_inner_patches_get_a_proxy_from_ten_thousand_faces(dense_hull):
     assert len(boundary_loops(proxy)) == len(boundary_loops(inner))
 
 
+def test_a_flat_patch_simplifies_although_its_cap_lies_on_it():
+    """A planar loop's fan lies on a flat patch, face against face: raised, it lets the patch simplify."""
+    from vesselcgal.proxy import open_surface_proxy
+
+    # A flat floor (a disc in z = 0) and a cylinder wall (open at both ends), split to scanner density.
+    floor = trimesh.creation.cylinder(radius=20.0, height=1.0, sections=64)
+    floor = trimesh.Trimesh(floor.vertices, floor.faces[floor.triangles_center[:, 2] < -0.49], process=False)
+    floor.remove_unreferenced_vertices()
+    floor.vertices[:, 2] = 0.0
+    floor = split_faces(floor, 4)
+    assert len(floor.faces) > 10_000
+    tol = 0.002
+    proxy = open_surface_proxy(floor, tol)
+    # Before the fan was raised manifold3d kept nearly every face of such a floor.
+    assert proxy is not None and len(proxy.faces) < 0.05 * len(floor.faces)
+    assert exact_distance(proxy.vertices, proxy.faces, floor.vertices).max() < tol
+    assert exact_distance(floor.vertices, floor.faces, proxy.vertices).max() == 0.0
+    assert len(boundary_loops(proxy)) == 1
+    assert np.allclose(proxy.face_normals, floor.face_normals[0])  # its orientation is the patch's
+
+
 def test_light_surfaces_are_measured_exactly():
     v = build_vessel("mug_handle")
     checked = check_inputs(v.shell, v.inner, v.exterior, target_volume_cm3=v.info["material_volume_cm3"], resolution=300)

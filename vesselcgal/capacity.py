@@ -162,11 +162,13 @@ def _check_trimesh(mesh: trimesh.Trimesh, what: str) -> trimesh.Trimesh:
                 "non-manifold edges): capacity needs the closed material solid; "
                 "close the holes first"
             )
-    if not mesh_topology(mesh).winding_consistent:
-        raise BadInputError(f"{what} has inconsistent face winding (some faces are flipped)")
-    # The checks may have converted this mesh already: its Manifold's volume has the same sign,
+    # The checks may have converted this mesh already. manifold3d pairs every half-edge with
+    # one running the other way, so a Manifold made of these faces proves their winding
+    # consistent (a 2 M-face output's winding test took 0.25 s); its volume has the same sign,
     # without the (F, 3, 3) triangles of a second divergence sum.
     converted = cached_value(mesh, "manifold")
+    if converted is None and not mesh_topology(mesh).winding_consistent:
+        raise BadInputError(f"{what} has inconsistent face winding (some faces are flipped)")
     if (converted.volume() if converted is not None else signed_volume(mesh)) < 0:  # inside-out: fix it
         mesh = mesh.copy()
         mesh.invert()

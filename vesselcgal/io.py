@@ -384,15 +384,14 @@ def canonical_order(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     depends on memory addresses (e.g. with the thread count); sorting makes the
     written file depend on the geometry alone.
     """
-    v = np.asarray(mesh.vertices, dtype=np.float64)
-    f = np.asarray(mesh.faces, dtype=np.int64)
-    order = np.lexsort((v[:, 2], v[:, 1], v[:, 0]))
-    rank = np.empty(len(v), dtype=np.int64)
-    rank[order] = np.arange(len(v))
-    f = rank[f]
-    shift = np.argmin(f, axis=1)
-    f = np.take_along_axis(f, (shift[:, None] + np.arange(3)[None, :]) % 3, axis=1)  # rotate, keep orientation
-    f = f[np.lexsort((f[:, 2], f[:, 1], f[:, 0]))]
+    from ._native_loader import default_threads, load_native
+
+    v = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
+    f = np.ascontiguousarray(mesh.faces, dtype=np.int64)
+    if len(f) == 0:
+        return trimesh.Trimesh(v[np.lexsort((v[:, 2], v[:, 1], v[:, 0]))] if len(v) else v, f, process=False)
+    # numpy's stable lexsorts of the vertices and of the rotated faces, natively (a 2 M-face output: 0.66 -> 0.2 s).
+    order, f = load_native().canonical_order(v, f, default_threads())
     return trimesh.Trimesh(v[order], f, process=False)
 
 

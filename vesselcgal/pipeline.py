@@ -195,22 +195,31 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     rotation = up_axis_rotation(up)
     cleaning: list[str] = []
 
-    def to_internal(source: Any, what: str) -> trimesh.Trimesh | None:
+    def to_internal(source: Any, what: str, notes: list[str]) -> trimesh.Trimesh | None:
         if source is None:
             return None
-        m = load_mesh(source, what=what, cleaning=cleaning)
+        m = load_mesh(source, what=what, cleaning=notes)
         m.vertices = (np.asarray(m.vertices) * scale) @ rotation.T
         return m
 
-    s_mesh = consistent_winding(drop_stray_pieces(to_internal(shell, "shell S"), what="shell S", cleaning=cleaning), "shell S", cleaning)
+    def cleaned(source: Any, what: str, notes: list[str]) -> trimesh.Trimesh | None:
+        m = to_internal(source, what, notes)
+        return None if m is None else consistent_winding(drop_stray_pieces(m, what=what, cleaning=notes), what, notes)
+
+    # I and E are read and cleaned on a second thread while S is (most of that work is numpy
+    # and native code off the GIL): on a dense scan the main thread had a core to itself here.
+    # Each keeps its own notes, reported in the order S, I, E whatever the timing, and a bad
+    # S is reported before a bad I or E, as when they were read one after the other.
+    i_notes: list[str] = []
+    e_notes: list[str] = []
+    others = in_background(lambda: (to_internal(inner, "inner I", i_notes), cleaned(exterior, "exterior E", e_notes)))
+    s_mesh = cleaned(shell, "shell S", cleaning)
     # S's exact crossing test (native, off the GIL) runs on a second thread while I and E are
     # read and cleaned, which do not depend on it; S is repaired, and E tested, once it is done.
     s_test = in_background(crossing_faces, np.asarray(s_mesh.vertices, dtype=np.float64),
                            np.asarray(s_mesh.faces, dtype=np.int64)) if repair else None
-    i_mesh = to_internal(inner, "inner I")
-    e_mesh = to_internal(exterior, "exterior E")
-    if e_mesh is not None:
-        e_mesh = consistent_winding(drop_stray_pieces(e_mesh, what="exterior E", cleaning=cleaning), "exterior E", cleaning)
+    i_mesh, e_mesh = others.result()
+    cleaning.extend(i_notes + e_notes)
     if repair:
         try:
             crossing = s_test.result()

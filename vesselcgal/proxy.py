@@ -113,6 +113,7 @@ def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trime
     except BadInputError:
         return None
     closed, owner = capped(mesh, loops, "fan")
+    closed = _with_raised_fans(closed, mesh, loops)
     groups = np.r_[np.zeros(len(mesh.faces), dtype=np.int64), np.full(len(owner), 2, dtype=np.int64)]
     made = simplified_groups(closed, groups, tolerance)
     if made is None:
@@ -121,6 +122,46 @@ def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trime
     part = sub_mesh(proxy, proxy_groups == 0)
     part.remove_unreferenced_vertices()  # the extrusion takes its vertices as they are
     return part if _pays(len(part.faces), len(mesh.faces)) else None
+
+
+#: How far each fan's centre is raised off its loop (see :func:`_with_raised_fans`), in the loop's RMS radius.
+FAN_RAISE_RADII = 0.5
+
+
+def _with_raised_fans(closed: trimesh.Trimesh, mesh: trimesh.Trimesh, loops: list) -> trimesh.Trimesh:
+    """``closed`` (``mesh`` with one fan per loop, centres last) with each fan's centre raised off the loop.
+
+    A flat patch's loop is planar and its fan lies on the patch itself, face
+    against face: manifold3d then keeps nearly every triangle of the patch (a
+    split cavity floor kept 57 k of its 64 k faces; I's proxy had 60.8 k faces
+    instead of 3.9 k). Raised along the loop's normal by :data:`FAN_RAISE_RADII`
+    of its radius, away from the faces next to the loop, the fan is a cone that
+    meets the patch at the loop only. The caps are dropped from the proxy, so
+    where they lie does not matter otherwise. A loop without a normal (no area)
+    keeps its centre.
+    """
+    v = np.array(closed.vertices, dtype=np.float64)
+    n = len(mesh.vertices)
+    faces = np.asarray(mesh.faces, dtype=np.int64)
+    mv = np.asarray(mesh.vertices, dtype=np.float64)
+    for i, loop in enumerate(loops):
+        loop = np.asarray(loop, dtype=np.int64)
+        centre = v[n + i]
+        p = mv[loop] - centre
+        normal = np.cross(p, np.roll(p, -1, axis=0)).sum(axis=0)
+        length = float(np.linalg.norm(normal))
+        radius = float(np.sqrt((p * p).sum(axis=1).mean()))
+        if not length > 1e-12 * max(radius, 1e-300) ** 2:
+            continue
+        normal /= length
+        # The faces at the loop: raise the centre to the side they do not lie on.
+        on_loop = np.zeros(len(mv), dtype=bool)
+        on_loop[loop] = True
+        near = np.unique(faces[on_loop[faces].any(axis=1)])
+        near = near[~on_loop[near]]
+        side = float(((mv[near] - centre) @ normal).mean()) if len(near) else 0.0
+        v[n + i] = centre + (-1.0 if side > 0 else 1.0) * FAN_RAISE_RADII * radius * normal
+    return trimesh.Trimesh(v, closed.faces, process=False)
 
 
 def flat_edge_fraction(mesh: trimesh.Trimesh, tolerance: float, *, sample: int = 32) -> float:

@@ -109,6 +109,7 @@ class CgalEngine:
         self._connect_method = "cgal-corefinement"
         #: What every corefinement passes besides the cavity (see _corefine), found once.
         self._corefine_args: tuple | None = None
+        self._hull_corefined = False  # an earlier build corefined the hull: its test is not repeated
         #: (k, exact) -> (blocks, node values, constant per block, their band slots).
         self._fields: dict[tuple, tuple] = {}
         self.isosurface = BandIsosurface(lat, resolution, self.field, lambda c: mouth_parts(c, self.exterior_hull))
@@ -237,7 +238,10 @@ class CgalEngine:
             self._corefine_args = caps_only, shell if starts_with_shell else None
         caps_only, shell = self._corefine_args
         hv, hf = self._hull_arrays
-        result = corefine(hv, hf, lambda: self.hull.shell_solid, cavity, caps_only, shell)
+        result = corefine(hv, hf, lambda: self.hull.shell_solid, cavity, caps_only, shell,
+                          hull_clean=self._hull_corefined)
+        # The hull passed corefinement's self-intersection test: later builds need not repeat it.
+        self._hull_corefined = self._hull_corefined or result[1] == "cgal-corefinement"
         self._tick("connect_repair", t)
         return result
 

@@ -113,7 +113,7 @@ def subtract_cavity(shell_hull, cavity: trimesh.Trimesh) -> Connected:
 
 def corefine(hull_vertices: np.ndarray, hull_faces: np.ndarray, shell_solid: Callable[[], object],
              cavity: trimesh.Trimesh, hull_tested: np.ndarray | None = None,
-             shell: trimesh.Trimesh | None = None) -> tuple[Connected, str]:
+             shell: trimesh.Trimesh | None = None, hull_clean: bool = False) -> tuple[Connected, str]:
     """Capped shell minus cavity by CGAL corefinement; the result and the method used.
 
     Corefinement's precondition is that neither operand self-intersects. Scans
@@ -125,10 +125,12 @@ def corefine(hull_vertices: np.ndarray, hull_faces: np.ndarray, shell_solid: Cal
     tested in the hull (S's own triangles, when S was tested, need no new test).
     ``shell``: S, when the hull's first vertices and faces are S's: the result
     then records which of its vertices and triangles are S's (see :func:`shell_provenance`).
+    ``hull_clean``: an earlier corefinement took this hull, so it is not tested again (the
+    test scans every face of a dense hull, 0.1 s at 2 M faces, at every build).
     """
     try:
         v, f, v_src, f_src = native().difference(hull_vertices, hull_faces, cavity.vertices, cavity.faces, hull_tested,
-                                                 sources=True)
+                                                 sources=True, a_clean=hull_clean)
     except ValueError:
         return subtract_cavity(shell_solid(), cavity), "manifold3d-boolean"
     mesh = trimesh.Trimesh(v, f, process=False)
