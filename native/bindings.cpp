@@ -79,14 +79,20 @@ std::vector<bool> face_mask(const std::optional<py::array_t<bool>>& mask, std::i
 }
 
 py::array_t<std::int64_t> py_self_intersections(const DoubleArray& V, const IndexArray& F, std::int64_t limit,
-                                                int threads, const std::optional<py::array_t<bool>>& tested) {
+                                                int threads, const std::optional<py::array_t<bool>>& tested,
+                                                std::optional<py::array_t<std::uint8_t>> found) {
   auto pv = points_view(V, "vertices");
   auto tv = triangles_view(F, "faces");
   const std::vector<bool> mask = face_mask(tested, tv.n, "tested");
+  std::uint8_t* flag = nullptr;
+  if (found) {
+    if (found->size() < 1 || !found->writeable()) throw std::invalid_argument("found must be a writeable uint8 array");
+    flag = found->mutable_data();
+  }
   std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
   {
     py::gil_scoped_release release;
-    pairs = self_intersecting_pairs(pv, tv, mask, limit, threads);
+    pairs = self_intersecting_pairs(pv, tv, mask, limit, threads, flag);
   }
   py::array_t<std::int64_t> out({static_cast<std::int64_t>(pairs.size()), static_cast<std::int64_t>(2)});
   auto o = out.mutable_unchecked<2>();
@@ -426,10 +432,11 @@ PYBIND11_MODULE(_native, m) {
         "(distance (n,), closest points (n, 3) or None). Runs without the GIL on `threads`\n"
         "threads (0: all cores).");
   m.def("self_intersections", &py_self_intersections, py::arg("vertices"), py::arg("faces"),
-        py::arg("limit") = 0, py::arg("threads") = 0, py::arg("tested") = py::none(),
+        py::arg("limit") = 0, py::arg("threads") = 0, py::arg("tested") = py::none(), py::arg("found") = py::none(),
         "Pairs (m, 2), sorted, of intersecting face indices (PMP::self_intersections' tests).\n"
         "The mesh must be a valid polygon mesh; at most `limit` pairs (0: all). `tested` (bool per\n"
-        "face): only pairs with a marked face are tested (the unmarked ones are known not to cross).");
+        "face): only pairs with a marked face are tested (the unmarked ones are known not to cross).\n"
+        "`found` (uint8 array): set to 1 as soon as a first pair is found, while the test goes on.");
   m.def("component_labels", &py_component_labels, py::arg("n"), py::arg("a"), py::arg("b"),
         "(count, labels (n,) int32): connected components of n nodes joined by the pairs (a[i], b[i]),\n"
         "numbered in the order of their lowest node (as scipy's connected_components).");

@@ -22,6 +22,11 @@ using Pairs = std::vector<std::pair<std::int64_t, std::int64_t>>;
 
 struct StopCollecting {};
 
+// Marks `found` (see self_intersecting_pairs); a relaxed store: the flag only ever goes 0 -> 1.
+void signal_found(std::uint8_t* found) {
+  if (found) __atomic_store_n(found, std::uint8_t(1), __ATOMIC_RELAXED);
+}
+
 CGAL::Bbox_3 bbox_of(const Box& b) {
   return CGAL::Bbox_3(b.min_coord(0), b.min_coord(1), b.min_coord(2), b.max_coord(0), b.max_coord(1), b.max_coord(2));
 }
@@ -170,8 +175,8 @@ bool faces_cross(const Point* P, const std::int64_t* a, const std::int64_t* b) {
 // output does not depend on the thread count.
 class PairTester {
  public:
-  PairTester(const std::vector<Point>& pts, TrianglesView tris, std::int64_t limit, int threads)
-      : P_(pts.data()), tris_(tris), limit_(limit), threads_(threads) {
+  PairTester(const std::vector<Point>& pts, TrianglesView tris, std::int64_t limit, int threads, std::uint8_t* found)
+      : P_(pts.data()), tris_(tris), limit_(limit), threads_(threads), found_(found) {
     buffer_.reserve(kBuffer);
   }
   void add(std::int64_t f, std::int64_t g) {
@@ -187,7 +192,10 @@ class PairTester {
         Pairs& out = found[static_cast<std::size_t>(t)];
         for (std::int64_t i = n * t / n_threads; i < n * (t + 1) / n_threads; ++i) {
           const auto& pr = buffer_[static_cast<std::size_t>(i)];
-          if (faces_cross(P_, tris_.data + 3 * pr.first, tris_.data + 3 * pr.second)) out.push_back(pr);
+          if (faces_cross(P_, tris_.data + 3 * pr.first, tris_.data + 3 * pr.second)) {
+            out.push_back(pr);
+            signal_found(found_);
+          }
         }
       }
     });
@@ -203,6 +211,7 @@ class PairTester {
   TrianglesView tris_;
   std::int64_t limit_;
   int threads_;
+  std::uint8_t* found_;
   Pairs buffer_, hits_;
 };
 
@@ -214,7 +223,7 @@ class PairTester {
 // by a grid of their own.
 template <class PairsWithin>
 Pairs grid_self_pairs(const std::vector<const Box*>& boxes, const std::vector<Point>& P, TrianglesView tris,
-                      int threads, PairsWithin pairs_within) {
+                      int threads, PairsWithin pairs_within, std::uint8_t* found) {
   auto extent = [](const Box& b) {
     return std::max({b.max_coord(0) - b.min_coord(0), b.max_coord(1) - b.min_coord(1), b.max_coord(2) - b.min_coord(2)});
   };
@@ -227,7 +236,10 @@ Pairs grid_self_pairs(const std::vector<const Box*>& boxes, const std::vector<Po
   std::vector<Pairs> hits(static_cast<std::size_t>(n_threads));
   auto test = [&](std::vector<Pairs>& out, int t, std::int64_t f, std::int64_t g) {
     const std::int64_t lo = std::min(f, g), hi = std::max(f, g);
-    if (faces_cross(P.data(), tris.data + 3 * lo, tris.data + 3 * hi)) out[static_cast<std::size_t>(t)].emplace_back(lo, hi);
+    if (faces_cross(P.data(), tris.data + 3 * lo, tris.data + 3 * hi)) {
+      out[static_cast<std::size_t>(t)].emplace_back(lo, hi);
+      signal_found(found);
+    }
   };
   // Each of `queries` against the grid of `grid_boxes`, its pairs tested on the query's thread.
   auto scan = [&](const std::vector<const Box*>& grid_boxes, const std::vector<const Box*>& queries, bool same) {
@@ -261,7 +273,8 @@ Pairs grid_self_pairs(const std::vector<const Box*>& boxes, const std::vector<Po
 
 std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(PointsView pts, TrianglesView tris,
                                                                            const std::vector<bool>& tested,
-                                                                           std::int64_t limit, int threads) {
+                                                                           std::int64_t limit, int threads,
+                                                                           std::uint8_t* found_flag) {
   if (!tested.empty() && static_cast<std::int64_t>(tested.size()) != tris.n)
     throw std::invalid_argument("the tested mask must have one entry per face");
   check_polygon_mesh(pts.n, tris);
@@ -280,7 +293,10 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
     const Point &p = P[t[0]], &q = P[t[1]], &r = P[t[2]];
     const bool is_tested = tested.empty() || tested[static_cast<std::size_t>(f)];
     if (CGAL::collinear(p, q, r)) {
-      if (is_tested) degenerate.emplace_back(f, f);  // as PMP: a degenerate face gets no box
+      if (is_tested) {
+        degenerate.emplace_back(f, f);  // as PMP: a degenerate face gets no box
+        signal_found(found_flag);
+      }
       continue;
     }
     (is_tested ? marked : others).emplace_back(p.bbox() + q.bbox() + r.bbox(), f);
@@ -294,7 +310,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
   const std::ptrdiff_t cutoff = 2000;  // PMP's
   // The box pairs one intersection reports, tested by a PairTester of their own.
   auto tested_pairs = [&](int test_threads, auto intersect) {
-    PairTester tester(P, tris, limit, test_threads);
+    PairTester tester(P, tris, limit, test_threads, found_flag);
     try {
       intersect([&](const Box* x, const Box* y) { tester.add(x->info(), y->info()); });
       tester.flush();
@@ -334,7 +350,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
     for (std::size_t i = 0; i < a.size(); ++i) (centre[i] < median ? lo : hi).push_back(a[i]);
   }
   if (self_grid) {
-    found.push_back(grid_self_pairs(a, P, tris, threads, pairs_within));
+    found.push_back(grid_self_pairs(a, P, tris, threads, pairs_within, found_flag));
   } else if (!lo.empty() && !hi.empty()) {
     double hi_min = std::numeric_limits<double>::infinity(), lo_max = -hi_min;
     for (const Box* x : hi) hi_min = std::min(hi_min, x->min_coord(0));
@@ -381,7 +397,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
       });
       bool stopped = false;
       Pairs part = [&] {
-        PairTester tester(P, tris, limit, threads);
+        PairTester tester(P, tris, limit, threads, found_flag);
         try {
           for (const auto& c : candidates)
             for (const auto& pr : c) tester.add(pr.first, pr.second);

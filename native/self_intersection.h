@@ -17,11 +17,14 @@ namespace vessel {
 // triangles, already tested) costs only its boxes. At most `limit` pairs
 // (<= 0: all), sorted. The pair tests run on `threads` threads; the result
 // does not depend on their number.
+// `found`, when given, is set to 1 as soon as a first crossing pair is found, while the
+// test goes on: a caller on another thread may read it to stop work that assumed none.
 // Throws std::invalid_argument on an index out of range, a repeated vertex or a
 // directed edge used twice (as building a Surface_mesh would).
 std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(PointsView pts, TrianglesView tris,
                                                                            const std::vector<bool>& tested,
-                                                                           std::int64_t limit, int threads);
+                                                                           std::int64_t limit, int threads,
+                                                                           std::uint8_t* found = nullptr);
 
 // For each triangle of mesh M: whether it is also a triangle of mesh S, by
 // exact vertex coordinates (any rotation of its corners, either orientation).

@@ -122,6 +122,50 @@ def test_shell_tested_alongside_the_load_gives_the_plain_load(scans_dir, source,
     assert any("crossed itself" in c for c in cleaning) == source.endswith(".ply")
 
 
+@pytest.mark.parametrize("source", ["coffeemug_closed_scan.ply", "mug_handle"])
+def test_checks_going_on_while_the_shell_is_tested_give_the_inputs_in_order(scans_dir, source, monkeypatch):
+    """check_inputs caps, proxies and orients as if S were free of crossings while its test runs: for a
+    crossing S (the coffee mug's scan) that work is done again on the repaired S, and either way the
+    inputs, the caps and the cleaning are those of doing it in order."""
+    import vesselcgal.pipeline as pipeline
+    from vesselcgal.inputs import capped_surfaces, orient_inner
+
+    parts, target = _vessel_parts(scans_dir, source)
+    finishes = []
+    original = pipeline.ReadInputs.finish
+
+    def counted(self, crossing, **kwargs):
+        finishes.append(None if crossing is None else len(crossing))
+        return original(self, crossing, **kwargs)
+
+    monkeypatch.setattr(pipeline.ReadInputs, "finish", counted)
+    checked = pipeline.check_inputs(*parts, target_volume_cm3=0.5 * target, resolution=120)
+    crossing = source.endswith(".ply")
+    assert finishes == ([0, 3] if crossing else [0])
+    monkeypatch.setattr(pipeline.ReadInputs, "finish", original)
+    inputs, cleaning = pipeline.load_inputs(*parts, orient=False)
+    hull = capped_surfaces(inputs, "cgal")
+    from vesselcgal.grid import Grid
+    from vesselcgal.stages.mouth import PAD_CELLS
+
+    inputs, flips = orient_inner(inputs, hull, Grid.around(*inputs.shell.bounds, 120, PAD_CELLS).spacing)
+    for name in ("shell", "inner", "exterior"):
+        a, b = getattr(checked.inputs, name), getattr(inputs, name)
+        assert np.array_equal(a.vertices, b.vertices) and np.array_equal(a.faces, b.faces), name
+    assert np.array_equal(checked.hull.shell_hull.faces, hull.shell_hull.faces)
+    assert checked.cleaning == cleaning + flips
+    assert any("crossed itself" in c for c in checked.cleaning) == crossing
+
+
+def test_the_crossing_test_raises_its_flag_at_a_first_crossing():
+    """The flag a caller on another thread reads: 1 for a crossing mesh, 0 for a clean one."""
+    clean = trimesh.creation.icosphere(3)
+    flag = np.zeros(1, dtype=np.uint8)
+    assert len(native.self_intersections(clean.vertices, clean.faces, 0, 2, None, flag)) == 0 and flag[0] == 0
+    crossing = trimesh.util.concatenate([clean, clean.copy().apply_translation([0.5, 0, 0])])
+    assert len(native.self_intersections(crossing.vertices, crossing.faces, 0, 2, None, flag)) > 0 and flag[0] == 1
+
+
 def test_a_shell_cgal_cannot_test_is_named_when_tested_alongside(monkeypatch):
     """CGAL refuses to test S on the second thread (as for a mesh it cannot build): the repair
     tests it again and the error names S."""

@@ -24,12 +24,14 @@ def has_coincident_vertices(vertices: np.ndarray) -> bool:
 
 
 def crossing_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 0,
-                   tested: np.ndarray | None = None) -> np.ndarray:
+                   tested: np.ndarray | None = None, found: np.ndarray | None = None) -> np.ndarray:
     """Indices of the faces in CGAL's self-intersecting pairs (of at most ``limit`` pairs; 0: all).
 
     ``tested``: a bool per face; pairs of two unmarked faces are not tested (they
     are known not to cross, e.g. triangles of an already tested S), which makes
     a check of a dense mesh cost its marked faces only.
+    ``found``: a (1,) uint8 array set to 1 as soon as a first crossing is found,
+    while the test goes on (another thread may read it).
 
     Raises
     ------
@@ -42,7 +44,7 @@ def crossing_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 0,
 
     mask = None if tested is None else np.ascontiguousarray(tested, dtype=bool)
     pairs = load_native().self_intersections(np.asarray(vertices, dtype=np.float64),
-                                             np.asarray(faces, dtype=np.int64), limit, default_threads(), mask)
+                                             np.asarray(faces, dtype=np.int64), limit, default_threads(), mask, found)
     return np.unique(pairs) if len(pairs) else np.zeros(0, dtype=np.int64)
 
 
@@ -61,14 +63,17 @@ def untested_faces(mesh: trimesh.Trimesh, known_clean: trimesh.Trimesh | None) -
         return ~provenance[2]
     from ._native_loader import load_native
 
-    from .topology import cached_on
+    from .topology import cached_value, keep_on
 
     # Kept on the mesh: when every triangle is one of known_clean's, its vertices are too
     # (vesselcgal.inputs.prepare_inputs then needs no search of E's vertices among S's).
-    _, shared = cached_on(mesh, "triangles_also_in", lambda: (known_clean, load_native().triangles_also_in(
-        np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64),
-        np.asarray(known_clean.vertices, dtype=np.float64), np.asarray(known_clean.faces, dtype=np.int64))))
-    return ~shared
+    # Computed against another mesh (S before its repair) it is computed again.
+    found = cached_value(mesh, "triangles_also_in")
+    if found is None or found[0] is not known_clean:
+        found = keep_on(mesh, "triangles_also_in", (known_clean, load_native().triangles_also_in(
+            np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64),
+            np.asarray(known_clean.vertices, dtype=np.float64), np.asarray(known_clean.faces, dtype=np.int64))))
+    return ~found[1]
 
 
 def self_intersecting_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 1000,

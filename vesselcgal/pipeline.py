@@ -186,9 +186,71 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     cleaning : list of str
         Every change made to the inputs, for the report.
     """
+    read = read_inputs(shell, inner, exterior, units=units, up=up, repair=repair)
+    return read.finish(read.shell_crossing(), orient=orient)
+
+
+@dataclass
+class ReadInputs:
+    """S, I and E read and cleaned, S's crossing test running on a second thread (:func:`read_inputs`).
+
+    :meth:`finish` repairs S and E and analyses them, given S's crossing faces:
+    those the test found (:meth:`shell_crossing`), or none, to go on while the
+    test runs (see :func:`check_inputs`); a finish on none is the finish on what
+    the test finds when it finds nothing.
+    """
+
+    shell: trimesh.Trimesh
+    inner: trimesh.Trimesh | None
+    exterior: trimesh.Trimesh | None
+    cleaning: list
+    repair: bool
+    shell_test: Any  # concurrent.futures.Future of crossing_faces(S), None without repair
+    shell_crossing_seen: np.ndarray | None = None  # (1,) uint8: the test has found a crossing already
+
+    def shell_crosses_itself_already(self) -> bool:
+        """Whether S's test, still running or not, has found a crossing (a finish on none is then in vain)."""
+        return self.shell_crossing_seen is not None and bool(self.shell_crossing_seen[0])
+
+    def shell_crossing(self) -> np.ndarray | None:
+        """S's crossing faces (waits for the test); None when CGAL could not test S (the repair says why)."""
+        if self.shell_test is None:
+            return None
+        try:
+            return self.shell_test.result()
+        except ValueError:  # CGAL cannot test S: the repair tests it again and says why, naming S
+            return None
+
+    def finish(self, crossing: np.ndarray | None, *, orient: bool = True, proceed: Callable[[], None] = lambda: None):
+        """``(inputs, cleaning)``: S repaired at ``crossing`` and E where it crosses, then analysed.
+
+        ``proceed()`` is called between steps (it may raise to stop a finish that is in vain).
+        """
+        from .inputs import prepare_inputs
+
+        cleaning = list(self.cleaning)
+        s_mesh, e_mesh = self.shell, self.exterior
+        if self.repair:
+            s_mesh = without_self_intersections(s_mesh, "shell S", cleaning, crossing=crossing)
+            proceed()
+            if e_mesh is not None:
+                # E is mostly S's triangles, tested with S just above.
+                e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh)
+            proceed()
+        inputs = replace(prepare_inputs(s_mesh, self.inner, e_mesh, orient=orient), shell_crossing_free=self.repair)
+        cleaning.extend(inputs.cleaning)
+        return inputs, cleaning
+
+
+class _InVain(Exception):
+    """A finish that assumed S free of crossings learns that it is not (see :func:`check_inputs`)."""
+
+
+def read_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up: str = "+z",
+                repair: bool = True) -> ReadInputs:
+    """S, I, E read, cleaned and brought to millimetres with +z up; S's crossing test started (see :class:`ReadInputs`)."""
     from .capacity import up_axis_rotation
     from .checks import crossing_faces
-    from .inputs import prepare_inputs
     from .surface import in_background
 
     scale = units_scale(units)
@@ -214,24 +276,14 @@ def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     e_notes: list[str] = []
     others = in_background(lambda: (to_internal(inner, "inner I", i_notes), cleaned(exterior, "exterior E", e_notes)))
     s_mesh = cleaned(shell, "shell S", cleaning)
-    # S's exact crossing test (native, off the GIL) runs on a second thread while I and E are
-    # read and cleaned, which do not depend on it; S is repaired, and E tested, once it is done.
-    s_test = in_background(crossing_faces, np.asarray(s_mesh.vertices, dtype=np.float64),
-                           np.asarray(s_mesh.faces, dtype=np.int64)) if repair else None
+    # S's exact crossing test (native, off the GIL) runs on a second thread while the rest goes on;
+    # it raises a flag at its first crossing.
+    seen = np.zeros(1, dtype=np.uint8)
+    s_test = in_background(lambda: crossing_faces(np.asarray(s_mesh.vertices, dtype=np.float64),
+                                                  np.asarray(s_mesh.faces, dtype=np.int64), found=seen)) if repair else None
     i_mesh, e_mesh = others.result()
     cleaning.extend(i_notes + e_notes)
-    if repair:
-        try:
-            crossing = s_test.result()
-        except ValueError:  # CGAL cannot test S: the repair tests it again and says why, naming S
-            crossing = None
-        s_mesh = without_self_intersections(s_mesh, "shell S", cleaning, crossing=crossing)
-        if e_mesh is not None:
-            # E is mostly S's triangles, tested with S just above.
-            e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh)
-    inputs = replace(prepare_inputs(s_mesh, i_mesh, e_mesh, orient=orient), shell_crossing_free=repair)
-    cleaning.extend(inputs.cleaning)
-    return inputs, cleaning
+    return ReadInputs(s_mesh, i_mesh, e_mesh, cleaning, repair, s_test, seen if repair else None)
 
 
 @dataclass(frozen=True)
@@ -312,12 +364,41 @@ def check_inputs(
     from .inputs import capped_surfaces, orient_inner
     from .stages.mouth import PAD_CELLS
 
-    inputs, cleaning = load_inputs(shell, inner, exterior, units=units, up=up, repair=repair, orient=False)
-    hull = capped_surfaces(inputs, CAP_METHODS[engine])
-    # I is oriented on the surfaces the engine measures (on its grid's proxies where dense): their trees serve both.
-    spacing = Grid.around(*inputs.shell.bounds, resolution, PAD_CELLS).spacing if engine == "cgal" else None
-    inputs, flips = orient_inner(inputs, hull, spacing)
-    cleaning.extend(flips)
+    read = read_inputs(shell, inner, exterior, units=units, up=up, repair=repair)
+
+    def finish(crossing, proceed=lambda: None):
+        inputs, cleaning = read.finish(crossing, orient=False, proceed=proceed)
+        proceed()
+        hull = capped_surfaces(inputs, CAP_METHODS[engine])
+        proceed()
+        # I is oriented on the surfaces the engine measures (on its grid's proxies where dense): their trees serve both.
+        spacing = Grid.around(*inputs.shell.bounds, resolution, PAD_CELLS).spacing if engine == "cgal" else None
+        inputs, flips = orient_inner(inputs, hull, spacing)
+        return inputs, cleaning + flips, hull
+
+    if read.shell_test is None:
+        inputs, cleaning, hull = finish(None)
+    else:
+        # While S's crossing test runs (1.5 s on both cores for 1.9 M faces), the rest goes on as if it
+        # finds nothing, which it does for most inputs: E's test, the caps, E's proxy and I's
+        # orientation fill the cores the test leaves idle (a 1.9 M-face vessel: 6.2 -> 5.6 s). The
+        # test raises a flag at its first crossing, which stops that between steps; then, or should
+        # CGAL fail to test S, all of it is done again on the repaired S, as if in order. So is an
+        # error raised meanwhile, which the crossings may have caused.
+        def proceed():
+            if read.shell_crosses_itself_already():
+                raise _InVain
+
+        try:
+            inputs, cleaning, hull = finish(np.zeros(0, dtype=np.int64), proceed)
+            failed = None
+        except (BadInputError, InvalidOutputError, _InVain) as exc:
+            failed = exc
+        crossing = read.shell_crossing()
+        if crossing is None or len(crossing):
+            inputs, cleaning, hull = finish(crossing)
+        elif failed is not None:
+            raise failed
     hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if vt >= hull_cm3:
         raise InfeasibleTargetError(

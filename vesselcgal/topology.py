@@ -207,6 +207,12 @@ def cached_on(mesh: trimesh.Trimesh, name: str, compute: Callable[[], Any]) -> A
     return value
 
 
+def keep_on(mesh: trimesh.Trimesh, name: str, value: Any) -> Any:
+    """Keep ``value`` for ``mesh`` under ``name`` in its current state (replacing what :func:`cached_on` kept)."""
+    mesh._cache["vesselcgal_" + name] = value
+    return value
+
+
 def cached_value(mesh: trimesh.Trimesh, name: str) -> Any:
     """What :func:`cached_on` keeps for ``mesh`` under ``name`` in its current state, or None (nothing computed)."""
     return mesh._cache["vesselcgal_" + name]
