@@ -270,17 +270,23 @@ def _dense(a: argparse.Namespace) -> int:
     engines = ["cgal"] if a.no_voxel else ["cgal", "voxel"]
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for name in vessels:
-            for eng in engines:
-                runs = [run_one(name, eng, resolution, Path(tmp)) for _ in range(max(1, a.repeat))]
-                timed = sorted((r for r in runs if "seconds" in r), key=lambda r: r["seconds"])
-                row = timed[(len(timed) - 1) // 2] if timed else runs[0]
-                if len(timed) > 1:
-                    row["seconds_of_runs"] = [r["seconds"] for r in runs if "seconds" in r]
-                rows.append(row)
-                runs_s = f" (runs {', '.join(f'{x:.1f}' for x in row['seconds_of_runs'])})" if "seconds_of_runs" in row else ""
-                print(f"{name} r={resolution} {eng}: " + (f"{row['seconds']:.1f} s, {row['peak_mb']:.0f} MB{runs_s}"
-                                                        if "seconds" in row else row["error"][:200]), flush=True)
+        # Rounds over every case: a slow spell of a shared machine then slows one run of each case,
+        # not all the runs of one, and the ratios between cases hold.
+        cases = [(name, eng) for name in vessels for eng in engines]
+        all_runs: dict = {case: [] for case in cases}
+        for _ in range(max(1, a.repeat)):
+            for name, eng in cases:
+                all_runs[(name, eng)].append(run_one(name, eng, resolution, Path(tmp)))
+        for name, eng in cases:
+            runs = all_runs[(name, eng)]
+            timed = sorted((r for r in runs if "seconds" in r), key=lambda r: r["seconds"])
+            row = timed[(len(timed) - 1) // 2] if timed else runs[0]
+            if len(timed) > 1:
+                row["seconds_of_runs"] = [r["seconds"] for r in runs if "seconds" in r]
+            rows.append(row)
+            runs_s = f" (runs {', '.join(f'{x:.1f}' for x in row['seconds_of_runs'])})" if "seconds_of_runs" in row else ""
+            print(f"{name} r={resolution} {eng}: " + (f"{row['seconds']:.1f} s, {row['peak_mb']:.0f} MB{runs_s}"
+                                                    if "seconds" in row else row["error"][:200]), flush=True)
     text = (f"# Dense benchmark ({time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, r = {resolution})\n\n"
             f"{dense_table(rows)}\n")
     print(text)
