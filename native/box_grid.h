@@ -47,11 +47,21 @@ class BoxGrid {
     items_.resize(static_cast<std::size_t>(start_.back()));
     std::vector<std::int64_t> fill(start_.begin(), start_.end() - 1);
     for_each_cell_pass(fill, &items_);
+    low_.resize(boxes_.size());
+    for (std::size_t i = 0; i < boxes_.size(); ++i)
+      for (int d = 0; d < 3; ++d) low_[i].c[d] = static_cast<std::int32_t>(cell_of(boxes_[i].min(d), d));
   }
 
   // Calls f(i) once for each box i of the grid whose closed box meets `q`.
   template <class F>
   void for_each_meeting(const CGAL::Bbox_3& q, F f) const {
+    for_each_meeting_below(q, static_cast<std::int64_t>(boxes_.size()), f);
+  }
+
+  // The same for the boxes i < `below` only (a set against itself: each pair once, without
+  // the box tests of the other half).
+  template <class F>
+  void for_each_meeting_below(const CGAL::Bbox_3& q, std::int64_t below, F f) const {
     if (boxes_.empty() || !meet(q, bound_)) return;
     std::int64_t lo[3], hi[3];
     for (int d = 0; d < 3; ++d) {
@@ -62,15 +72,16 @@ class BoxGrid {
       for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
         for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
           const std::int64_t c = (x * n_[1] + y) * n_[2] + z;
+          // A box first met in a lower cell along an axis (its low cell, or the query's, is below
+          // this one) was reported there: a pair is reported in the cell of the low corner of the
+          // boxes' common part, which both cover (cell_of is monotone), in integers.
+          const bool first_x = x == lo[0], first_y = y == lo[1], first_z = z == lo[2];
           for (std::int64_t k = start_[static_cast<std::size_t>(c)]; k < start_[static_cast<std::size_t>(c) + 1]; ++k) {
             const std::int64_t i = items_[static_cast<std::size_t>(k)];
-            const CGAL::Bbox_3& b = boxes_[static_cast<std::size_t>(i)];
-            if (!meet(q, b)) continue;
-            // Reported in one cell only: the one holding the low corner of the two boxes' common part
-            // (cell_of is monotone, so that cell is one both boxes cover).
-            if (cell_of(std::max(q.xmin(), b.xmin()), 0) == x && cell_of(std::max(q.ymin(), b.ymin()), 1) == y &&
-                cell_of(std::max(q.zmin(), b.zmin()), 2) == z)
-              f(i);
+            if (i >= below) continue;
+            const Cell& l = low_[static_cast<std::size_t>(i)];
+            if ((!first_x && l.c[0] < x) || (!first_y && l.c[1] < y) || (!first_z && l.c[2] < z)) continue;
+            if (meet(q, boxes_[static_cast<std::size_t>(i)])) f(i);
           }
         }
   }
@@ -111,7 +122,11 @@ class BoxGrid {
     }
   }
 
+  struct Cell {
+    std::int32_t c[3];
+  };
   std::vector<CGAL::Bbox_3> boxes_;
+  std::vector<Cell> low_;  // each box's low corner cell
   CGAL::Bbox_3 bound_;
   double inv_cell_ = 1;
   std::int64_t n_[3] = {1, 1, 1};
