@@ -103,21 +103,37 @@ py::array_t<std::int64_t> py_self_intersections(const DoubleArray& V, const Inde
   return out;
 }
 
+py::array_t<std::int64_t> index_array(const std::vector<std::int64_t>& x);
+
 py::array_t<bool> py_triangles_also_in(const DoubleArray& Vm, const IndexArray& Fm, const DoubleArray& Vs,
                                        const IndexArray& Fs) {
   auto mv = points_view(Vm, "vertices");
   auto mf = triangles_view(Fm, "faces");
   auto sv = points_view(Vs, "other_vertices");
   auto sf = triangles_view(Fs, "other_faces");
-  std::vector<std::uint8_t> in;
+  std::vector<std::int64_t> in;
   {
     py::gil_scoped_release release;
     in = triangles_also_in(mv, mf, sv, sf);
   }
   py::array_t<bool> out(static_cast<py::ssize_t>(in.size()));
   auto o = out.mutable_unchecked<1>();
-  for (std::size_t i = 0; i < in.size(); ++i) o(static_cast<py::ssize_t>(i)) = in[i] != 0;
+  for (std::size_t i = 0; i < in.size(); ++i) o(static_cast<py::ssize_t>(i)) = in[i] >= 0;
   return out;
+}
+
+py::array_t<std::int64_t> py_triangle_matches(const DoubleArray& Vm, const IndexArray& Fm, const DoubleArray& Vs,
+                                              const IndexArray& Fs) {
+  auto mv = points_view(Vm, "vertices");
+  auto mf = triangles_view(Fm, "faces");
+  auto sv = points_view(Vs, "other_vertices");
+  auto sf = triangles_view(Fs, "other_faces");
+  std::vector<std::int64_t> in;
+  {
+    py::gil_scoped_release release;
+    in = triangles_also_in(mv, mf, sv, sf);
+  }
+  return index_array(in);
 }
 
 py::array_t<std::int64_t> index_array(const std::vector<std::int64_t>& x) {
@@ -447,6 +463,9 @@ PYBIND11_MODULE(_native, m) {
   m.def("triangles_also_in", &py_triangles_also_in, py::arg("vertices"), py::arg("faces"),
         py::arg("other_vertices"), py::arg("other_faces"),
         "Bool per face: the triangle is also one of the other mesh's, by exact vertex coordinates.");
+  m.def("triangle_matches", &py_triangle_matches, py::arg("vertices"), py::arg("faces"),
+        py::arg("other_vertices"), py::arg("other_faces"),
+        "Int64 per face: the other mesh's triangle with the same corners (exact coordinates), or -1.");
   m.def("signed_volume", &py_signed_volume, py::arg("vertices"), py::arg("faces"),
         "Signed enclosed volume of the triangles (divergence theorem, compensated sum; negative: inside out).");
   m.def("face_areas", &py_face_areas, py::arg("vertices"), py::arg("faces"), py::arg("threads") = 0,

@@ -472,7 +472,7 @@ void check_indices(TrianglesView tris, std::int64_t n_pts) {
 
 }  // namespace
 
-std::vector<std::uint8_t> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris) {
+std::vector<std::int64_t> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris) {
   check_indices(m_tris, m_pts.n);
   check_indices(s_tris, s_pts.n);
   // Keys are recomputed from the arrays rather than copied: on a dense scan the copies
@@ -504,7 +504,7 @@ std::vector<std::uint8_t> triangles_also_in(PointsView m_pts, TrianglesView m_tr
       m_id[static_cast<std::size_t>(i)] = points.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return same_point(at, key); });
     });
   });
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(m_tris.n), 0);
+  std::vector<std::int64_t> out(static_cast<std::size_t>(m_tris.n), -1);
   parallel_for(m_tris.n, 0, 1 << 16, [&](std::int64_t f0, std::int64_t f1) {
     for (std::int64_t f = f0; f < f1; ++f) {
       const std::int64_t* t = m_tris.data + 3 * f;
@@ -512,8 +512,7 @@ std::vector<std::uint8_t> triangles_also_in(PointsView m_pts, TrianglesView m_tr
                          c = m_id[static_cast<std::size_t>(t[2])];
       if (a < 0 || b < 0 || c < 0 || a == b || b == c || a == c) continue;
       const auto key = sorted3(a, b, c);
-      out[static_cast<std::size_t>(f)] =
-          faces.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return s_face(at) == key; }) >= 0;
+      out[static_cast<std::size_t>(f)] = faces.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return s_face(at) == key; });
     }
   });
   return out;

@@ -26,8 +26,9 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
                                                                            std::int64_t limit, int threads,
                                                                            std::uint8_t* found = nullptr);
 
-// For each triangle of mesh M: whether it is also a triangle of mesh S, by
-// exact vertex coordinates (any rotation of its corners, either orientation).
-std::vector<std::uint8_t> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris);
+// For each triangle of mesh M: the triangle of mesh S with the same corners, by exact
+// vertex coordinates (any rotation of its corners, either orientation), or -1 (the first
+// such triangle of S, should S repeat one).
+std::vector<std::int64_t> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris);
 
 }  // namespace vessel

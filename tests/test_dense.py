@@ -126,8 +126,12 @@ def test_mouth_on_dense_shell_near_the_caps_is_the_mouth_on_all_of_it(monkeypatc
     c = check_inputs(s, i, e, target_volume_cm3=v.info["material_volume_cm3"], resolution=120)
     assert mouth._dense_own_hull(c.hull)
     eng = make_engine("cgal", c.inputs, 120, c.hull)
-    near = eng.mouth
+    on_proxy = eng.mouth  # S near the caps as E's proxy and the handle's faces of S (E is S's triangles)
     args = (c.inputs, c.hull, eng.grid, eng.lattice, eng.block_d, eng.distance_surface, eng.inside)
+    assert mouth.exterior_proxy(c.inputs, c.hull, eng.grid.spacing) is not None
+    with monkeypatch.context() as m:
+        m.setattr(mouth, "exterior_proxy", lambda *a: None)
+        near = mouth.BandMouth(*args)  # S's exact faces near the caps
     # The whole S and its hull, exactly (no proxies).
     monkeypatch.setattr(mouth, "_dense_own_hull", lambda hull: False)
     monkeypatch.setattr(type(c.hull), "field_proxy", lambda self, name, spacing=None: None)
@@ -137,6 +141,16 @@ def test_mouth_on_dense_shell_near_the_caps_is_the_mouth_on_all_of_it(monkeypatc
         assert np.array_equal(getattr(near, name), getattr(whole, name)), name
     for name in ("chimney_pairs", "guard_pairs"):
         assert all(np.array_equal(a, b) for a, b in zip(getattr(near, name), getattr(whole, name))), name
+    # On E's proxy: S's distance within the proxy's tolerance, so the same nodes but at a border.
+    from vesselcgal.proxy import PROXY_TOLERANCE_CELLS
+
+    tol = 2.5 * PROXY_TOLERANCE_CELLS * eng.grid.spacing
+    assert abs(len(on_proxy.guard_values) - len(whole.guard_values)) <= 0.001 * len(whole.guard_values)
+    common = {tuple(k): val for k, val in zip(np.stack(whole.guard_pairs, axis=1).tolist(), whole.guard_values)}
+    moved = [abs(val - common[tuple(k)]) for k, val in zip(np.stack(on_proxy.guard_pairs, axis=1).tolist(),
+                                                         on_proxy.guard_values) if tuple(k) in common]
+    assert len(moved) >= 0.999 * len(whole.guard_values) and max(moved) <= tol + 1e-6
+    assert abs(len(on_proxy.proxy) - len(whole.proxy)) <= 0.001 * len(whole.proxy)
     # The faces kept: those reaching into the box (here z >= 80), a small part of S.
     kept = mouth.near_shell_faces(c.inputs.shell, np.array([-1e9, -1e9, 80.0]), np.full(3, 1e9))
     shell = c.inputs.shell

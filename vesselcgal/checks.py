@@ -70,9 +70,11 @@ def untested_faces(mesh: trimesh.Trimesh, known_clean: trimesh.Trimesh | None) -
     # Computed against another mesh (S before its repair) it is computed again.
     found = cached_value(mesh, "triangles_also_in")
     if found is None or found[0] is not known_clean:
-        found = keep_on(mesh, "triangles_also_in", (known_clean, load_native().triangles_also_in(
+        # (known_clean, whether each face is one of its triangles, which one or -1).
+        matches = load_native().triangle_matches(
             np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64),
-            np.asarray(known_clean.vertices, dtype=np.float64), np.asarray(known_clean.faces, dtype=np.int64))))
+            np.asarray(known_clean.vertices, dtype=np.float64), np.asarray(known_clean.faces, dtype=np.int64))
+        found = keep_on(mesh, "triangles_also_in", (known_clean, matches >= 0, matches))
     return ~found[1]
 
 

@@ -83,17 +83,52 @@ def near_shell_margin(block_radius: float, h: float) -> float:
     return 2.0 * block_radius + (CHIMNEY_CELLS + 2.0) * h
 
 
-def near_shell_faces(shell: trimesh.Trimesh, lo: np.ndarray, hi: np.ndarray) -> trimesh.Trimesh:
+def near_shell_faces(shell: trimesh.Trimesh, lo: np.ndarray, hi: np.ndarray,
+                     exterior: tuple | None = None) -> trimesh.Trimesh:
     """The faces of ``shell`` whose bounding boxes meet the box ``[lo, hi]`` (the vertex array shared).
 
     Every point of S within the box lies on one of them, so a point's distance
     to them is its distance to S wherever the nearest point of S is in the box.
+
+    ``exterior``: ``(the S triangle each face of E is, E's proxy, its tolerance)``
+    (see :func:`exterior_proxy`). Where every face of E is one of S's, S is E
+    plus the triangles of S that E lacks (a handle), and E's proxy is E within
+    its tolerance: E's proxy faces meeting the box grown by two tolerances and
+    S's own faces there that E lacks serve instead (on a 1.9 M-face shell 232 k
+    exact faces, whose distances took 0.6 s).
     """
     from ..topology import faces_meeting_box
 
     v = np.asarray(shell.vertices, dtype=np.float64)
     f = np.asarray(shell.faces, dtype=np.int64)
-    return trimesh.Trimesh(v, f[faces_meeting_box(v, f, lo, hi)], process=False)
+    near = faces_meeting_box(v, f, lo, hi)
+    if exterior is not None:
+        e_to_s, proxy, tolerance = exterior
+        if len(e_to_s) and int(e_to_s.min()) >= 0:
+            in_e = np.zeros(len(f), dtype=bool)
+            in_e[e_to_s] = True
+            pv, pf = np.asarray(proxy.vertices), np.asarray(proxy.faces)
+            grow = 2.5 * tolerance  # manifold3d's bound is approximate (see vesselcgal.proxy)
+            pf = pf[faces_meeting_box(pv, pf, lo - grow, hi + grow)]
+            own = f[near & ~in_e]
+            return trimesh.Trimesh(np.concatenate([pv, v]), np.concatenate([pf, own + len(pv)]), process=False)
+    return trimesh.Trimesh(v, f[near], process=False)
+
+
+def exterior_proxy(inputs: VesselInputs, hull: CappedSurfaces, h: float) -> tuple | None:
+    """``(the S triangle each face of E is, E's own faces' proxy, its tolerance)`` for :func:`near_shell_faces`, or None.
+
+    None unless E's proxy was made already (for the fields) and E's faces were
+    matched against this S (by the self-intersection test of E).
+    """
+    from ..proxy import PROXY_TOLERANCE_CELLS
+    from ..topology import cached_value
+
+    proxy = hull.field_proxy("exterior", h, make=False)
+    found = cached_value(inputs.exterior, "triangles_also_in") if inputs.exterior is not None else None
+    if proxy is None or found is None or found[0] is not inputs.shell:
+        return None
+    return found[2], proxy.mesh, PROXY_TOLERANCE_CELLS * h
 
 
 def cap_side_inside(points: np.ndarray, near_cap: np.ndarray, normal: np.ndarray) -> np.ndarray:
@@ -219,7 +254,8 @@ class BandMouth:
         if near_shell:
             lo = np.asarray(sub.origin) - near_shell_margin(lat.radius, h)
             hi = np.asarray(sub.origin) + (np.asarray(sub.shape) - 1) * h + near_shell_margin(lat.radius, h)
-            shell, shell_hull = Surface(near_shell_faces(inputs.shell, lo, hi), closed=False), None
+            shell, shell_hull = Surface(near_shell_faces(inputs.shell, lo, hi, exterior_proxy(inputs, hull, h)),
+                                        closed=False), None
         else:
             # On their proxies where S is dense (see vesselcgal.proxy).
             shell = hull.field_proxy("shell", h) or Surface(inputs.shell, closed=False)
