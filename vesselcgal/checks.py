@@ -150,6 +150,14 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
         out.update(closed=False, open_edges=0, manifold=False, self_intersecting_faces=0, components=0, volume_mm3=0.0,
                    valid=False)
         return out
+    from .surface import in_background
+
+    # The exact crossing test (native, off the GIL) runs on a second thread while manifold3d
+    # converts the mesh (the two took 0.25 s and 1.2 s one after the other at 2 M faces).
+    # Only arrays cross to the thread (trimesh's caches are not for two threads at once).
+    tested = untested_faces(mesh, known_clean)
+    crossing_test = in_background(lambda: self_intersecting_faces(verts, faces, limit=self_intersection_limit,
+                                                                  tested=tested))
     topo = mesh_topology(mesh)
     counts = topo.counts
     out["closed"] = bool(np.all(counts == 2))
@@ -164,8 +172,7 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
         out["volume_mm3"] = float(mesh.volume) if out["closed"] else 0.0
         out["manifold_status"] = str(exc)
     out["components"] = topo.face_components[0]
-    out["self_intersecting_faces"], reason = self_intersecting_faces(
-        verts, faces, limit=self_intersection_limit, tested=untested_faces(mesh, known_clean))
+    out["self_intersecting_faces"], reason = crossing_test.result()
     if reason:
         out["self_intersections_not_tested"] = reason
     out["valid"] = bool(

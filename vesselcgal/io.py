@@ -384,15 +384,34 @@ def canonical_order(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     depends on memory addresses (e.g. with the thread count); sorting makes the
     written file depend on the geometry alone.
     """
+    from .topology import cached_value
+
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    # vesselcgal.reconstruct sorts its output while it checks it (see keep_written_order).
+    order, f = cached_value(mesh, "written_order") or canonical_order_arrays(v, np.asarray(mesh.faces))
+    return trimesh.Trimesh(v[order], f, process=False)
+
+
+def canonical_order_arrays(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(vertex order, faces renumbered and sorted)`` of :func:`canonical_order`, on plain arrays.
+
+    numpy's stable lexsorts of the vertices and of the rotated faces, natively
+    (a 2 M-face output: 0.66 -> 0.2 s), off the GIL.
+    """
     from ._native_loader import default_threads, load_native
 
-    v = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
-    f = np.ascontiguousarray(mesh.faces, dtype=np.int64)
+    v = np.ascontiguousarray(vertices, dtype=np.float64)
+    f = np.ascontiguousarray(faces, dtype=np.int64)
     if len(f) == 0:
-        return trimesh.Trimesh(v[np.lexsort((v[:, 2], v[:, 1], v[:, 0]))] if len(v) else v, f, process=False)
-    # numpy's stable lexsorts of the vertices and of the rotated faces, natively (a 2 M-face output: 0.66 -> 0.2 s).
-    order, f = load_native().canonical_order(v, f, default_threads())
-    return trimesh.Trimesh(v[order], f, process=False)
+        return np.lexsort((v[:, 2], v[:, 1], v[:, 0])) if len(v) else np.zeros(0, dtype=np.int64), f
+    return load_native().canonical_order(v, f, default_threads())
+
+
+def keep_written_order(mesh: trimesh.Trimesh, order: tuple[np.ndarray, np.ndarray]) -> None:
+    """Keep ``canonical_order_arrays(mesh)`` on the mesh for :func:`write_mesh` (until the mesh changes)."""
+    from .topology import keep_on
+
+    keep_on(mesh, "written_order", order)
 
 
 def _binary_ply_double(mesh: trimesh.Trimesh, units: str | None = None) -> bytes:

@@ -18,7 +18,7 @@ import trimesh
 
 from .engines import CAP_METHODS, ENGINES, EngineName, make_engine
 from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
-from .io import drop_stray_pieces, load_mesh, units_scale
+from .io import canonical_order_arrays, drop_stray_pieces, keep_written_order, load_mesh, units_scale
 from .sanity import input_warnings, longest_side_mm, units_hint
 from .solver import Iteration, first_guess, solve_for_target
 
@@ -415,32 +415,49 @@ def result_geometry(mesh: trimesh.Trimesh, inputs, hull) -> dict:
     The reconstructed inner surface is every output face with a vertex that is
     not one of S's; its wall thickness at a vertex is the distance to E.
     """
+    return result_geometry_in_background(mesh, inputs, hull).result()
+
+
+def result_geometry_in_background(mesh: trimesh.Trimesh, inputs, hull):
+    """:func:`result_geometry` on a second thread: its ``concurrent.futures.Future``.
+
+    What reads the mesh's cache is read here; the thread gets arrays and the
+    distance surface (whose tree no other stage builds meanwhile).
+    """
+    from .stages.connect import shell_provenance
+    from .surface import in_background
+
+    provenance = shell_provenance(mesh)
+    # The corefinement copied S's vertices and marked them; every other vertex is new (it
+    # reuses S's vertex where it meets one): no search, no tree of S's vertices.
+    known_new = ~provenance[1] if provenance is not None and provenance[0] is inputs.shell else None
+    v, f = np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)
+    sv, sf = np.asarray(inputs.shell.vertices, dtype=np.float64), np.asarray(inputs.shell.faces, dtype=np.int64)
+    # The engine's tree of D_E's surface (built once; its proxy where E is dense, see CappedSurfaces.field_surface).
+    wall_surface = hull.field_surface("distance_surface")
+    return in_background(lambda: _geometry(v, f, sv, sf, known_new, wall_surface))
+
+
+def _geometry(v: np.ndarray, f: np.ndarray, sv: np.ndarray, sf: np.ndarray, new_vertex: np.ndarray | None,
+              wall_surface) -> dict:
     from scipy.spatial import cKDTree
 
     from .surface import default_threads
-
-    # Only whether a vertex lies within 1e-9 of S's matters: a bounded search (exact
-    # below its bound, inf beyond) prunes nearly everything; threads do not change it.
-    from .stages.connect import shell_provenance
     from .volume import face_areas
 
-    provenance = shell_provenance(mesh)
-    if provenance is not None and provenance[0] is inputs.shell:
-        # The corefinement copied S's vertices and marked them; every other vertex is new (it
-        # reuses S's vertex where it meets one): no search, no tree of S's vertices.
-        new_vertex = ~provenance[1]
-    else:
-        tree = cKDTree(inputs.shell.vertices, balanced_tree=False, compact_nodes=False)
-        d_shell, _ = tree.query(mesh.vertices, distance_upper_bound=1e-6, workers=default_threads() or -1)
+    if new_vertex is None:
+        # Only whether a vertex lies within 1e-9 of S's matters: a bounded search (exact
+        # below its bound, inf beyond) prunes nearly everything; threads do not change it.
+        tree = cKDTree(sv, balanced_tree=False, compact_nodes=False)
+        d_shell, _ = tree.query(v, distance_upper_bound=1e-6, workers=default_threads() or -1)
         new_vertex = d_shell > 1e-9
-    inner_faces = new_vertex[mesh.faces].any(axis=1)
-    area = face_areas(mesh.vertices, mesh.faces)
-    pts = mesh.vertices[new_vertex]
-    # The engine's tree of D_E's surface (built once; its proxy where E is dense, see CappedSurfaces.field_surface).
-    wall = hull.field_surface("distance_surface").distances(pts) if len(pts) else np.zeros(0)
+    inner_faces = new_vertex[f].any(axis=1)
+    area = face_areas(v, f)
+    pts = v[new_vertex]
+    wall = wall_surface.distances(pts) if len(pts) else np.zeros(0)
     return {
         "surface_area_mm2": float(area.sum()),
-        "shell_area_mm2": float(face_areas(inputs.shell.vertices, inputs.shell.faces).sum()),  # trimesh's area, no (F, 3, 3) copy
+        "shell_area_mm2": float(face_areas(sv, sf).sum()),  # trimesh's area, no (F, 3, 3) copy
         "inner_surface_area_mm2": float(area[inner_faces].sum()),
         "wall_thickness_mm": {
             "min": float(wall.min()) if len(wall) else None,
@@ -576,6 +593,14 @@ def reconstruct(
     del eng, builds, best
     gc.collect()
 
+    from .surface import in_background
+
+    # The output in the caller's frame and units, and its written order (native, off the GIL) on a
+    # second thread while the checks and the capacity run; so are the areas and wall thickness.
+    out = mesh.copy()
+    out.vertices = (np.asarray(out.vertices) @ rotation) / scale
+    written_order = in_background(canonical_order_arrays, np.asarray(out.vertices), np.asarray(out.faces))
+    geometry_future = result_geometry_in_background(mesh, inputs, checked.hull)
     t = time.perf_counter()
     # The output keeps S's triangles: when S was tested, only the others are.
     checks = mesh_checks(mesh, known_clean=inputs.shell if inputs.shell_crossing_free else None)
@@ -598,7 +623,7 @@ def reconstruct(
         checks["capacity_error"] = str(exc)
     timings["capacity"] = time.perf_counter() - t
     t = time.perf_counter()
-    geometry = result_geometry(mesh, inputs, checked.hull)
+    geometry = geometry_future.result()
     timings["geometry"] = time.perf_counter() - t
     from .report import build_report
 
@@ -629,9 +654,7 @@ def reconstruct(
     proxies = checked.hull.proxy_report()
     if proxies:  # dense inputs only: the fields measured simplified surfaces (see vesselcgal.proxy)
         report["field_proxies"] = proxies
-    # Back to the caller's frame and units.
-    out = mesh.copy()
-    out.vertices = (np.asarray(out.vertices) @ rotation) / scale
+    keep_written_order(out, written_order.result())
     result = Result(out, report)
     if check:
         from .report import failed_checks
