@@ -584,7 +584,7 @@ def reconstruct(
         hint = units_hint(longest_side_mm(inputs.shell), units, vt, hull_cm3)
         raise InfeasibleTargetError(f"{exc}.{hint}".replace("..", ".")) from None
     best = builds[solve.k_mm]
-    mesh = best.mesh()  # the CGAL engine's corefinement runs here, for this build only
+    mesh = best.mesh(keep=False)  # the CGAL engine's corefinement runs here, for this build only
     timings.update(eng.timings)
     built = {"volume_mm3": best.volume_mm3, "dropped_components": best.dropped_components,
              "connect_method": eng.connect_method(), "counters": eng.counters(), "grid_shape": list(eng.grid.shape)}
@@ -597,8 +597,11 @@ def reconstruct(
 
     # The output in the caller's frame and units, and its written order (native, off the GIL) on a
     # second thread while the checks and the capacity run; so are the areas and wall thickness.
-    out = mesh.copy()
-    out.vertices = (np.asarray(out.vertices) @ rotation) / scale
+    if scale == 1.0 and np.array_equal(rotation, np.eye(3)):
+        out = mesh  # millimetres, +z up: the same mesh (a copy took 0.2 s at 2 M faces); only read from here on
+    else:
+        out = mesh.copy()
+        out.vertices = (np.asarray(out.vertices) @ rotation) / scale
     written_order = in_background(canonical_order_arrays, np.asarray(out.vertices), np.asarray(out.faces))
     geometry_future = result_geometry_in_background(mesh, inputs, checked.hull)
     t = time.perf_counter()
@@ -654,6 +657,8 @@ def reconstruct(
     proxies = checked.hull.proxy_report()
     if proxies:  # dense inputs only: the fields measured simplified surfaces (see vesselcgal.proxy)
         report["field_proxies"] = proxies
+    if out is mesh:
+        out._cache.clear()  # the output's edge topology and Manifold were for the checks
     keep_written_order(out, written_order.result())
     result = Result(out, report)
     if check:

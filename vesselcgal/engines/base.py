@@ -27,8 +27,11 @@ class Build(Protocol):
     def manifold(self):
         """The vessel as a ``manifold3d.Manifold``."""
 
-    def mesh(self) -> trimesh.Trimesh:
-        """The vessel as a closed mesh (may be computed on the first call)."""
+    def mesh(self, keep: bool = True) -> trimesh.Trimesh:
+        """The vessel as a closed mesh (may be computed on the first call).
+
+        ``keep=False``: the build hands its mesh over without a copy and forgets it.
+        """
 
 
 class Engine(Protocol):

@@ -43,9 +43,12 @@ class Connected:
             return self.solid
         return mesh_manifold(self.exact_mesh, what="CGAL corefinement result")
 
-    def mesh(self) -> trimesh.Trimesh:
+    def mesh(self, keep: bool = True) -> trimesh.Trimesh:
+        """The vessel's mesh; ``keep=False``: the exact mesh itself, for a caller that drops this (no copy)."""
+        if self.exact_mesh is None:
+            return from_manifold(self.solid)
         # With its cache: the exact mesh's edge topology (and Manifold, once made) serve the output's checks.
-        return self.exact_mesh.copy(include_cache=True) if self.exact_mesh is not None else from_manifold(self.solid)
+        return self.exact_mesh.copy(include_cache=True) if keep else self.exact_mesh
 
 
 def largest_part(vessel) -> Connected:
@@ -191,11 +194,14 @@ class CorefinedVessel:
     def manifold(self):
         return self._result().manifold
 
-    def mesh(self) -> trimesh.Trimesh:
+    def mesh(self, keep: bool = True) -> trimesh.Trimesh:
+        """The vessel's mesh; ``keep=False`` hands it over (no copy: 0.12 s at 2 M faces) and forgets it."""
         result = self._result()
         if self._on_mesh is not None:
             self._on_mesh(self.connect_method)
-        return result.mesh()
+        if not keep:
+            self._connected = None
+        return result.mesh(keep)
 
     def release(self) -> None:
         """Drop the mesh (kept: the cavity, the volume and what was dropped)."""
