@@ -182,7 +182,23 @@ py::tuple py_edge_sort(const IndexArray& F, std::int64_t n_vertices) {
     py::gil_scoped_release release;
     sorted = sort_edges(tv, n_vertices);
   }
-  return py::make_tuple(index_array(sorted.order), index_array(sorted.starts), index_array(sorted.unique_keys));
+  const std::size_t H = sorted.order.size(), E = sorted.starts.size();
+  if (H >= (std::size_t(1) << 31))
+    return py::make_tuple(index_array(sorted.order), index_array(sorted.starts), index_array(sorted.unique_keys));
+  // The narrowest integers that hold them, and each key's count, filled off the GIL: the
+  // conversions in numpy took as long as the sort on a 2 M-face mesh.
+  py::array_t<std::int32_t> order(static_cast<py::ssize_t>(H)), starts(static_cast<py::ssize_t>(E)),
+      counts(static_cast<py::ssize_t>(E));
+  {
+    std::int32_t *o = order.mutable_data(), *st = starts.mutable_data(), *c = counts.mutable_data();
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < H; ++i) o[i] = static_cast<std::int32_t>(sorted.order[i]);
+    for (std::size_t i = 0; i < E; ++i) {
+      st[i] = static_cast<std::int32_t>(sorted.starts[i]);
+      c[i] = static_cast<std::int32_t>((i + 1 < E ? sorted.starts[i + 1] : static_cast<std::int64_t>(H)) - sorted.starts[i]);
+    }
+  }
+  return py::make_tuple(order, starts, index_array(sorted.unique_keys), counts);
 }
 
 py::tuple py_canonical_order(const DoubleArray& V, const IndexArray& F, int threads) {
@@ -475,8 +491,9 @@ PYBIND11_MODULE(_native, m) {
         "Bool per face: both heights surely above `height` and both edges from vertex 0 above 2 * `merge`\n"
         "(a factor 2 to spare); unmarked faces need the exact test.");
   m.def("edge_sort", &py_edge_sort, py::arg("faces"), py::arg("n_vertices"),
-        "(order, starts, unique_keys) int64: half-edges h = e * F + f sorted stably by their undirected\n"
-        "edge's key min * n_vertices + max, where each distinct key starts, and the keys (linear time).");
+        "(order, starts, unique_keys[, counts]): half-edges h = e * F + f sorted stably by their undirected\n"
+        "edge's key min * n_vertices + max, where each distinct key starts, and the keys (linear time);\n"
+        "below 2^31 half-edges order, starts and each key's count as int32, else the first three as int64.");
   m.def("canonical_order", &py_canonical_order, py::arg("vertices"), py::arg("faces"), py::arg("threads") = 0,
         "(vertex_order, faces) int64: the vertices by (x, y, z) as numpy's stable lexsort, and the faces\n"
         "renumbered, rotated to start at their lowest vertex and sorted by rows, stably (vesselcgal.io).");

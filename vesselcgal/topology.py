@@ -179,11 +179,14 @@ def edge_topology(faces: np.ndarray, n_vertices: int | None = None) -> EdgeTopol
     n = n_vertices if n_vertices is not None else (int(faces.max()) + 1 if len(faces) else 1)
     # The stable sort of face_edges' keys, natively in linear time (a counting sort by the
     # lower vertex): the same order as np.argsort(keys, kind="stable").
-    order, starts, unique_keys = load_native().edge_sort(faces, int(n))
-    counts = np.diff(np.r_[starts, len(order)])
-    # Kept with the mesh: the narrowest integers that hold them.
-    index = np.int32 if len(order) < 2**31 else np.int64
-    return EdgeTopology(faces, order.astype(index), starts.astype(index), counts.astype(index), unique_keys, int(n))
+    # Kept with the mesh: the narrowest integers that hold them (int32 below 2^31 half-edges, from the native side).
+    sorted_edges = load_native().edge_sort(faces, int(n))
+    if len(sorted_edges) == 4:
+        order, starts, unique_keys, counts = sorted_edges
+    else:
+        order, starts, unique_keys = sorted_edges
+        counts = np.diff(np.r_[starts, len(order)])
+    return EdgeTopology(faces, order, starts, counts, unique_keys, int(n))
 
 
 def label_members(labels: np.ndarray, n: int) -> list:
