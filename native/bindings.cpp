@@ -105,17 +105,20 @@ py::array_t<std::int64_t> py_self_intersections(const DoubleArray& V, const Inde
 
 py::array_t<std::int64_t> index_array(const std::vector<std::int64_t>& x);
 
-py::array_t<bool> py_triangles_also_in(const DoubleArray& Vm, const IndexArray& Fm, const DoubleArray& Vs,
-                                       const IndexArray& Fs) {
+// triangles_also_in on the arrays (views checked, the GIL released): shared by the two bindings below.
+std::vector<std::int64_t> triangle_matches_of(const DoubleArray& Vm, const IndexArray& Fm, const DoubleArray& Vs,
+                                              const IndexArray& Fs) {
   auto mv = points_view(Vm, "vertices");
   auto mf = triangles_view(Fm, "faces");
   auto sv = points_view(Vs, "other_vertices");
   auto sf = triangles_view(Fs, "other_faces");
-  std::vector<std::int64_t> in;
-  {
-    py::gil_scoped_release release;
-    in = triangles_also_in(mv, mf, sv, sf);
-  }
+  py::gil_scoped_release release;
+  return triangles_also_in(mv, mf, sv, sf);
+}
+
+py::array_t<bool> py_triangles_also_in(const DoubleArray& Vm, const IndexArray& Fm, const DoubleArray& Vs,
+                                       const IndexArray& Fs) {
+  const std::vector<std::int64_t> in = triangle_matches_of(Vm, Fm, Vs, Fs);
   py::array_t<bool> out(static_cast<py::ssize_t>(in.size()));
   auto o = out.mutable_unchecked<1>();
   for (std::size_t i = 0; i < in.size(); ++i) o(static_cast<py::ssize_t>(i)) = in[i] >= 0;
@@ -124,16 +127,7 @@ py::array_t<bool> py_triangles_also_in(const DoubleArray& Vm, const IndexArray& 
 
 py::array_t<std::int64_t> py_triangle_matches(const DoubleArray& Vm, const IndexArray& Fm, const DoubleArray& Vs,
                                               const IndexArray& Fs) {
-  auto mv = points_view(Vm, "vertices");
-  auto mf = triangles_view(Fm, "faces");
-  auto sv = points_view(Vs, "other_vertices");
-  auto sf = triangles_view(Fs, "other_faces");
-  std::vector<std::int64_t> in;
-  {
-    py::gil_scoped_release release;
-    in = triangles_also_in(mv, mf, sv, sf);
-  }
-  return index_array(in);
+  return index_array(triangle_matches_of(Vm, Fm, Vs, Fs));
 }
 
 py::array_t<std::int64_t> index_array(const std::vector<std::int64_t>& x) {
