@@ -381,7 +381,7 @@ def check_inputs(
     else:
         # While S's crossing test runs (1.5 s on both cores for 1.9 M faces), the rest goes on as if it
         # finds nothing, which it does for most inputs: E's test, the caps, E's proxy and I's
-        # orientation fill the cores the test leaves idle (a 1.9 M-face vessel: 6.2 -> 5.6 s). The
+        # orientation fill the cores the test leaves idle (a 1.9 M-face vessel: 6.2 -> 5.3 s). The
         # test raises a flag at its first crossing, which stops that between steps; then, or should
         # CGAL fail to test S, all of it is done again on the repaired S, as if in order. So is an
         # error raised meanwhile, which the crossings may have caused.
@@ -409,20 +409,14 @@ def check_inputs(
     return CheckedInputs(inputs, cleaning, vt, hull)
 
 
-def result_geometry(mesh: trimesh.Trimesh, inputs, hull) -> dict:
-    """Surface areas and wall thickness statistics of a finished vessel (mm, mm²).
+def result_geometry_in_background(mesh: trimesh.Trimesh, inputs, hull):
+    """Surface areas and wall thickness statistics of a finished vessel (mm, mm²), computed on a
+    second thread: the ``concurrent.futures.Future`` of their dict.
 
     The reconstructed inner surface is every output face with a vertex that is
-    not one of S's; its wall thickness at a vertex is the distance to E.
-    """
-    return result_geometry_in_background(mesh, inputs, hull).result()
-
-
-def result_geometry_in_background(mesh: trimesh.Trimesh, inputs, hull):
-    """:func:`result_geometry` on a second thread: its ``concurrent.futures.Future``.
-
-    What reads the mesh's cache is read here; the thread gets arrays and the
-    distance surface (whose tree no other stage builds meanwhile).
+    not one of S's; its wall thickness at a vertex is the distance to E. What
+    reads the mesh's cache is read here; the thread gets arrays and the distance
+    surface (whose tree no other stage builds meanwhile).
     """
     from .stages.connect import shell_provenance
     from .surface import in_background

@@ -142,8 +142,14 @@ def _with_raised_fans(closed: trimesh.Trimesh, mesh: trimesh.Trimesh, loops: lis
     """
     v = np.array(closed.vertices, dtype=np.float64)
     n = len(mesh.vertices)
-    faces = np.asarray(mesh.faces, dtype=np.int64)
     mv = np.asarray(mesh.vertices, dtype=np.float64)
+    # The faces at any loop, found once: each loop then reads its own among these few (a ragged I
+    # has hundreds of loops, and a pass over all faces per loop would grow as their product).
+    on_any = np.zeros(len(mv), dtype=bool)
+    for loop in loops:
+        on_any[loop] = True
+    faces = np.asarray(mesh.faces, dtype=np.int64)
+    faces = faces[on_any[faces].any(axis=1)]
     for i, loop in enumerate(loops):
         loop = np.asarray(loop, dtype=np.int64)
         centre = v[n + i]
@@ -155,10 +161,8 @@ def _with_raised_fans(closed: trimesh.Trimesh, mesh: trimesh.Trimesh, loops: lis
             continue
         normal /= length
         # The faces at the loop: raise the centre to the side they do not lie on.
-        on_loop = np.zeros(len(mv), dtype=bool)
-        on_loop[loop] = True
-        near = np.unique(faces[on_loop[faces].any(axis=1)])
-        near = near[~on_loop[near]]
+        near = np.unique(faces[np.isin(faces, loop).any(axis=1)])
+        near = near[~np.isin(near, loop)]
         side = float(((mv[near] - centre) @ normal).mean()) if len(near) else 0.0
         v[n + i] = centre + (-1.0 if side > 0 else 1.0) * FAN_RAISE_RADII * radius * normal
     return trimesh.Trimesh(v, closed.faces, process=False)
