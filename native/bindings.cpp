@@ -195,17 +195,27 @@ py::tuple py_edge_sort(const IndexArray& F, std::int64_t n_vertices) {
   return py::make_tuple(order, starts, index_array(sorted.unique_keys), counts);
 }
 
-py::tuple py_canonical_order(const DoubleArray& V, const IndexArray& F, int threads) {
+// (vertex order, faces renumbered) of one of topology.h's orders, the GIL released while it runs.
+template <class Order>
+py::tuple order_and_faces(const DoubleArray& V, const IndexArray& F, int threads, Order order) {
   auto pv = points_view(V, "vertices");
   auto tv = triangles_view(F, "faces");
-  std::vector<std::int64_t> order, faces;
+  std::vector<std::int64_t> vertex_order, faces;
   {
     py::gil_scoped_release release;
-    canonical_order(pv, tv, threads, order, faces);
+    order(pv, tv, threads, vertex_order, faces);
   }
   py::array_t<std::int64_t> f({static_cast<py::ssize_t>(tv.n), static_cast<py::ssize_t>(3)});
   std::copy(faces.begin(), faces.end(), f.mutable_data());
-  return py::make_tuple(index_array(order), f);
+  return py::make_tuple(index_array(vertex_order), f);
+}
+
+py::tuple py_canonical_order(const DoubleArray& V, const IndexArray& F, int threads) {
+  return order_and_faces(V, F, threads, canonical_order);
+}
+
+py::tuple py_spatial_order(const DoubleArray& V, const IndexArray& F, int threads) {
+  return order_and_faces(V, F, threads, spatial_order);
 }
 
 py::array_t<bool> py_first_unique_faces(const IndexArray& F) {
@@ -491,6 +501,9 @@ PYBIND11_MODULE(_native, m) {
   m.def("canonical_order", &py_canonical_order, py::arg("vertices"), py::arg("faces"), py::arg("threads") = 0,
         "(vertex_order, faces) int64: the vertices by (x, y, z) as numpy's stable lexsort, and the faces\n"
         "renumbered, rotated to start at their lowest vertex and sorted by rows, stably (vesselcgal.io).");
+  m.def("spatial_order", &py_spatial_order, py::arg("vertices"), py::arg("faces"), py::arg("threads") = 0,
+        "(vertex_order, faces) int64: the faces by the Morton code of their centroid (ties by index), renumbered\n"
+        "to the vertices in the order those faces first use them, unused vertices last (vesselcgal.io).");
   m.def("first_unique_faces", &py_first_unique_faces, py::arg("faces"),
         "Bool per face: no earlier face has the same three vertices (trimesh's unique_faces), by hashing.");
   m.def("weld_rounded", &py_weld_rounded, py::arg("vertices"), py::arg("referenced"), py::arg("scale"),

@@ -31,10 +31,18 @@ CGAL::Bbox_3 bbox_of(const Box& b) {
   return CGAL::Bbox_3(b.min_coord(0), b.min_coord(1), b.min_coord(2), b.max_coord(0), b.max_coord(1), b.max_coord(2));
 }
 
+// Each vertex's outgoing half-edges, bucketed by vertex: slots start[v] .. start[v + 1] hold
+// the target t[c + 1] and the face of every corner c at v.
+struct VertexStars {
+  std::vector<std::int64_t> start, target, face_of;
+};
+
 // The checks building a Surface_mesh makes: indices in range, three distinct
-// corners, no directed edge twice (vertex-bucketed, linear time).
-void check_polygon_mesh(std::int64_t n_pts, TrianglesView tris) {
-  std::vector<std::int64_t> start(static_cast<std::size_t>(n_pts) + 1, 0);
+// corners, no directed edge twice (vertex-bucketed, linear time). Returns the buckets.
+VertexStars check_polygon_mesh(std::int64_t n_pts, TrianglesView tris) {
+  VertexStars s;
+  std::vector<std::int64_t>& start = s.start;
+  start.assign(static_cast<std::size_t>(n_pts) + 1, 0);
   for (std::int64_t f = 0; f < tris.n; ++f) {
     const std::int64_t* t = tris.data + 3 * f;
     for (int c = 0; c < 3; ++c)
@@ -47,7 +55,10 @@ void check_polygon_mesh(std::int64_t n_pts, TrianglesView tris) {
   }
   for (std::size_t v = 0; v < static_cast<std::size_t>(n_pts); ++v) start[v + 1] += start[v];
   std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
-  std::vector<std::int64_t> target(static_cast<std::size_t>(3 * tris.n)), face_of(target.size());
+  std::vector<std::int64_t>& target = s.target;
+  std::vector<std::int64_t>& face_of = s.face_of;
+  target.resize(static_cast<std::size_t>(3 * tris.n));
+  face_of.resize(target.size());
   for (std::int64_t f = 0; f < tris.n; ++f) {
     const std::int64_t* t = tris.data + 3 * f;
     for (int c = 0; c < 3; ++c) {
@@ -63,6 +74,77 @@ void check_polygon_mesh(std::int64_t n_pts, TrianglesView tris) {
           throw std::invalid_argument(
               "triangle " + std::to_string(std::max(face_of[static_cast<std::size_t>(a)], face_of[static_cast<std::size_t>(b)])) +
               " makes the mesh non-manifold (edge used twice in one direction)");
+  return s;
+}
+
+// Whether the faces around vertex v provably meet one another only at v and along their
+// shared edges: v's star is one closed fan whose projection onto a coordinate plane is an
+// embedding. Every projected face (v, a, b) turns the same way (exact 2D orientations),
+// the edges a -> b close up, and they wind around v exactly once (the crossings of a ray
+// from v, counted exactly by comparing coordinates), so the faces' angular sectors tile
+// the turn around v once and do not overlap. Each face projects one-to-one, so two faces
+// of the fan share in 3D only what their projections share: v, or their common edge.
+// Any pair of faces sharing such a vertex then passes PMP's tests below without them
+// (on a dense scan most tested pairs are such neighbours). False when unsure: a boundary
+// vertex, a fold, a projection at a steep angle; those pairs are tested as before.
+bool fan_embedded(const std::vector<Point>& P, TrianglesView tris, const VertexStars& s, std::int64_t v) {
+  const std::int64_t s0 = s.start[static_cast<std::size_t>(v)], s1 = s.start[static_cast<std::size_t>(v) + 1];
+  if (s1 - s0 < 3 || s1 - s0 > 64) return false;
+  auto third = [&](std::int64_t slot) {
+    const std::int64_t* t = tris.data + 3 * s.face_of[static_cast<std::size_t>(slot)];
+    const std::int64_t a = s.target[static_cast<std::size_t>(slot)];
+    return t[0] != v && t[0] != a ? t[0] : (t[1] != v && t[1] != a ? t[1] : t[2]);
+  };
+  const Point& pv = P[static_cast<std::size_t>(v)];
+  double n[3] = {0, 0, 0};
+  for (std::int64_t i = s0; i < s1; ++i) {
+    const K::Vector_3 c = CGAL::cross_product(P[static_cast<std::size_t>(s.target[static_cast<std::size_t>(i)])] - pv,
+                                              P[static_cast<std::size_t>(third(i))] - pv);
+    n[0] += c.x();
+    n[1] += c.y();
+    n[2] += c.z();
+  }
+  const double ax = std::abs(n[0]), ay = std::abs(n[1]), az = std::abs(n[2]);
+  const int drop = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
+  if (!(std::abs(n[drop]) > 0)) return false;
+  // The same cyclic projections as Projected's: they keep the orientation seen from +axis.
+  auto project = [drop](const Point& p) {
+    return drop == 0 ? K::Point_2(p.y(), p.z()) : drop == 1 ? K::Point_2(p.z(), p.x()) : K::Point_2(p.x(), p.y());
+  };
+  const CGAL::Orientation turn = n[drop] > 0 ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN;
+  const K::Point_2 q = project(pv);
+  int crossings = 0;
+  for (std::int64_t i = s0; i < s1; ++i) {
+    std::int64_t a = s.target[static_cast<std::size_t>(i)], b = third(i);
+    bool closes = false;  // b -> v is another face's v -> b: the fan goes on past this face
+    for (std::int64_t j = s0; j < s1 && !closes; ++j) closes = s.target[static_cast<std::size_t>(j)] == b;
+    if (!closes) return false;
+    const K::Point_2 pa = project(P[static_cast<std::size_t>(a)]), pb = project(P[static_cast<std::size_t>(b)]);
+    if (CGAL::orientation(q, pa, pb) != turn) return false;
+    // Counter-clockwise from a to b: it crosses the ray from q along +first coordinate iff it goes up
+    // across q's line (half-open, so each crossing counts once); clockwise fans are read backwards.
+    const K::Point_2& lo = turn == CGAL::LEFT_TURN ? pa : pb;
+    const K::Point_2& hi = turn == CGAL::LEFT_TURN ? pb : pa;
+    if (lo.y() < q.y() && q.y() <= hi.y()) ++crossings;
+  }
+  return crossings == 1;
+}
+
+// fan_embedded for every vertex of a marked face (all vertices without a mask), in parallel.
+std::vector<std::uint8_t> embedded_fans(const std::vector<Point>& P, TrianglesView tris, const VertexStars& s,
+                                        const std::vector<bool>& tested, int threads) {
+  const std::int64_t n = static_cast<std::int64_t>(P.size());
+  std::vector<std::uint8_t> wanted(static_cast<std::size_t>(n), tested.empty() ? 1 : 0);
+  if (!tested.empty())
+    for (std::int64_t f = 0; f < tris.n; ++f)
+      if (tested[static_cast<std::size_t>(f)])
+        for (int c = 0; c < 3; ++c) wanted[static_cast<std::size_t>(tris.data[3 * f + c])] = 1;
+  std::vector<std::uint8_t> ok(static_cast<std::size_t>(n), 0);
+  parallel_for(n, threads, 1 << 14, [&](std::int64_t v0, std::int64_t v1) {
+    for (std::int64_t v = v0; v < v1; ++v)
+      if (wanted[static_cast<std::size_t>(v)]) ok[static_cast<std::size_t>(v)] = fan_embedded(P, tris, s, v) ? 1 : 0;
+  });
+  return ok;
 }
 
 // Projections of the two triangles onto the coordinate plane that t1 faces most.
@@ -133,7 +215,7 @@ bool strictly_one_side(const Point& p, const Point& q, const Point& r, const Poi
 // the other face, others when the triangles meet. Before CGAL's (slower,
 // dynamically filtered) do_intersect, exact sufficient tests settle most pairs:
 // separated projections, then points strictly on one side of a plane.
-bool faces_cross(const Point* P, const std::int64_t* a, const std::int64_t* b) {
+bool faces_cross(const Point* P, const std::uint8_t* fan_ok, const std::int64_t* a, const std::int64_t* b) {
   int sa[3], sb[3], shared = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -142,6 +224,8 @@ bool faces_cross(const Point* P, const std::int64_t* a, const std::int64_t* b) {
         sb[shared] = j;
         ++shared;
       }
+  // Neighbours around an embedded fan meet only at the shared vertex or edge (fan_embedded).
+  if ((shared == 1 || shared == 2) && (fan_ok[a[sa[0]]] || (shared == 2 && fan_ok[a[sa[1]]]))) return false;
   if (shared >= 2) {
     const Point& p = P[a[sa[0]]];
     const Point& q = P[a[sa[1]]];
@@ -175,8 +259,9 @@ bool faces_cross(const Point* P, const std::int64_t* a, const std::int64_t* b) {
 // output does not depend on the thread count.
 class PairTester {
  public:
-  PairTester(const std::vector<Point>& pts, TrianglesView tris, std::int64_t limit, int threads, std::uint8_t* found)
-      : P_(pts.data()), tris_(tris), limit_(limit), threads_(threads), found_(found) {
+  PairTester(const std::vector<Point>& pts, const std::vector<std::uint8_t>& fan_ok, TrianglesView tris,
+             std::int64_t limit, int threads, std::uint8_t* found)
+      : P_(pts.data()), fan_ok_(fan_ok.data()), tris_(tris), limit_(limit), threads_(threads), found_(found) {
     buffer_.reserve(kBuffer);
   }
   void add(std::int64_t f, std::int64_t g) {
@@ -192,7 +277,7 @@ class PairTester {
         Pairs& out = found[static_cast<std::size_t>(t)];
         for (std::int64_t i = n * t / n_threads; i < n * (t + 1) / n_threads; ++i) {
           const auto& pr = buffer_[static_cast<std::size_t>(i)];
-          if (faces_cross(P_, tris_.data + 3 * pr.first, tris_.data + 3 * pr.second)) {
+          if (faces_cross(P_, fan_ok_, tris_.data + 3 * pr.first, tris_.data + 3 * pr.second)) {
             out.push_back(pr);
             signal_found(found_);
           }
@@ -208,6 +293,7 @@ class PairTester {
  private:
   static constexpr std::size_t kBuffer = std::size_t(1) << 20;
   const Point* P_;
+  const std::uint8_t* fan_ok_;
   TrianglesView tris_;
   std::int64_t limit_;
   int threads_;
@@ -222,8 +308,9 @@ class PairTester {
 // would span many cells: they meet each other by CGAL's box intersection and the others
 // by a grid of their own.
 template <class PairsWithin>
-Pairs grid_self_pairs(const std::vector<const Box*>& boxes, const std::vector<Point>& P, TrianglesView tris,
-                      int threads, PairsWithin pairs_within, std::uint8_t* found) {
+Pairs grid_self_pairs(const std::vector<const Box*>& boxes, const std::vector<Point>& P,
+                      const std::vector<std::uint8_t>& fan_ok, TrianglesView tris, int threads,
+                      PairsWithin pairs_within, std::uint8_t* found) {
   auto extent = [](const Box& b) {
     return std::max({b.max_coord(0) - b.min_coord(0), b.max_coord(1) - b.min_coord(1), b.max_coord(2) - b.min_coord(2)});
   };
@@ -236,7 +323,7 @@ Pairs grid_self_pairs(const std::vector<const Box*>& boxes, const std::vector<Po
   std::vector<Pairs> hits(static_cast<std::size_t>(n_threads));
   auto test = [&](std::vector<Pairs>& out, int t, std::int64_t f, std::int64_t g) {
     const std::int64_t lo = std::min(f, g), hi = std::max(f, g);
-    if (faces_cross(P.data(), tris.data + 3 * lo, tris.data + 3 * hi)) {
+    if (faces_cross(P.data(), fan_ok.data(), tris.data + 3 * lo, tris.data + 3 * hi)) {
       out[static_cast<std::size_t>(t)].emplace_back(lo, hi);
       signal_found(found);
     }
@@ -279,7 +366,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
                                                                            std::uint8_t* found_flag) {
   if (!tested.empty() && static_cast<std::int64_t>(tested.size()) != tris.n)
     throw std::invalid_argument("the tested mask must have one entry per face");
-  check_polygon_mesh(pts.n, tris);
+  const VertexStars stars = check_polygon_mesh(pts.n, tris);
   std::vector<Point> P;
   P.reserve(static_cast<std::size_t>(pts.n));
   for (std::int64_t i = 0; i < pts.n; ++i) {
@@ -288,6 +375,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
       throw std::invalid_argument("vertex " + std::to_string(i) + " is not finite");
     P.emplace_back(p[0], p[1], p[2]);
   }
+  const std::vector<std::uint8_t> fan_ok = embedded_fans(P, tris, stars, tested, threads);
   Pairs degenerate;
   std::vector<Box> marked, others;
   for (std::int64_t f = 0; f < tris.n; ++f) {
@@ -312,7 +400,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
   const std::ptrdiff_t cutoff = 2000;  // PMP's
   // The box pairs one intersection reports, tested by a PairTester of their own.
   auto tested_pairs = [&](int test_threads, auto intersect) {
-    PairTester tester(P, tris, limit, test_threads, found_flag);
+    PairTester tester(P, fan_ok, tris, limit, test_threads, found_flag);
     try {
       intersect([&](const Box* x, const Box* y) { tester.add(x->info(), y->info()); });
       tester.flush();
@@ -352,7 +440,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
     for (std::size_t i = 0; i < a.size(); ++i) (centre[i] < median ? lo : hi).push_back(a[i]);
   }
   if (self_grid) {
-    found.push_back(grid_self_pairs(a, P, tris, threads, pairs_within, found_flag));
+    found.push_back(grid_self_pairs(a, P, fan_ok, tris, threads, pairs_within, found_flag));
   } else if (!lo.empty() && !hi.empty()) {
     double hi_min = std::numeric_limits<double>::infinity(), lo_max = -hi_min;
     for (const Box* x : hi) hi_min = std::min(hi_min, x->min_coord(0));
@@ -399,7 +487,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
       });
       bool stopped = false;
       Pairs part = [&] {
-        PairTester tester(P, tris, limit, threads, found_flag);
+        PairTester tester(P, fan_ok, tris, limit, threads, found_flag);
         try {
           for (const auto& c : candidates)
             for (const auto& pr : c) tester.add(pr.first, pr.second);

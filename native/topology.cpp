@@ -1,6 +1,7 @@
 #include "topology.h"
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <cmath>
 #include <thread>
@@ -221,6 +222,84 @@ void canonical_order(PointsView pts, TrianglesView tris, int threads, std::vecto
     faces[static_cast<std::size_t>(3 * i + 1)] = r.b;
     faces[static_cast<std::size_t>(3 * i + 2)] = r.c;
   }
+}
+
+namespace {
+
+// Morton code of a point quantized to 21 bits per axis within [lo, lo + size].
+std::uint64_t morton_code(const double* p, const double* lo, double scale) {
+  auto spread = [](std::uint64_t x) {
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffULL;
+    x = (x | x << 16) & 0x1f0000ff0000ffULL;
+    x = (x | x << 8) & 0x100f00f00f00f00fULL;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+    x = (x | x << 2) & 0x1249249249249249ULL;
+    return x;
+  };
+  std::uint64_t code = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double q = std::min(std::max((p[a] - lo[a]) * scale, 0.0), 2097151.0);
+    code |= spread(static_cast<std::uint64_t>(q)) << a;
+  }
+  return code;
+}
+
+}  // namespace
+
+void spatial_order(PointsView pts, TrianglesView tris, int threads, std::vector<std::int64_t>& vertex_order,
+                   std::vector<std::int64_t>& faces) {
+  const std::int64_t V = pts.n, F = tris.n;
+  for (std::int64_t i = 0; i < 3 * F; ++i)
+    if (tris.data[i] < 0 || tris.data[i] >= V) throw std::invalid_argument("triangle references a vertex out of range");
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::numeric_limits<double>::infinity();
+    hi[a] = -lo[a];
+  }
+  for (std::int64_t i = 0; i < V; ++i)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], pts.data[3 * i + a]);
+      hi[a] = std::max(hi[a], pts.data[3 * i + a]);
+    }
+  const double size = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  const double scale = size > 0 ? 2097151.0 / size : 0.0;
+  struct Keyed {
+    std::uint64_t code;
+    std::int64_t index;
+  };
+  // Faces by the Morton code of their centroid, ties by index (distinct keys: the order does not
+  // depend on the thread count).
+  std::vector<Keyed> rows(static_cast<std::size_t>(F));
+  parallel_for(F, threads, 1 << 16, [&](std::int64_t f0, std::int64_t f1) {
+    for (std::int64_t f = f0; f < f1; ++f) {
+      double c[3] = {0, 0, 0};
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a) c[a] += pts.data[3 * tris.data[3 * f + k] + a] / 3.0;
+      rows[static_cast<std::size_t>(f)] = {morton_code(c, lo, scale), f};
+    }
+  });
+  sort_in_halves(rows, threads, [](const Keyed& p, const Keyed& q) {
+    return p.code != q.code ? p.code < q.code : p.index < q.index;
+  });
+  // Vertices in the order the sorted faces first use them; unused ones after, as they were.
+  std::vector<std::int64_t> rank(static_cast<std::size_t>(V), -1);
+  vertex_order.clear();
+  vertex_order.reserve(static_cast<std::size_t>(V));
+  faces.resize(static_cast<std::size_t>(3 * F));
+  for (std::int64_t i = 0; i < F; ++i) {
+    const std::int64_t* t = tris.data + 3 * rows[static_cast<std::size_t>(i)].index;
+    for (int k = 0; k < 3; ++k) {
+      std::int64_t& r = rank[static_cast<std::size_t>(t[k])];
+      if (r < 0) {
+        r = static_cast<std::int64_t>(vertex_order.size());
+        vertex_order.push_back(t[k]);
+      }
+      faces[static_cast<std::size_t>(3 * i + k)] = r;
+    }
+  }
+  for (std::int64_t v = 0; v < V; ++v)
+    if (rank[static_cast<std::size_t>(v)] < 0) vertex_order.push_back(v);
 }
 
 }  // namespace vessel

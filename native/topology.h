@@ -36,4 +36,12 @@ std::vector<bool> first_unique_faces(TrianglesView tris);
 void canonical_order(PointsView pts, TrianglesView tris, int threads, std::vector<std::int64_t>& vertex_order,
                      std::vector<std::int64_t>& faces);
 
+// A spatially coherent order of a mesh: faces by the Morton code of their centroid (ties by
+// index), `faces` renumbered to `vertex_order`, the vertices in the order those faces first use
+// them (unused ones last, in their order). A file's order is whatever its writer left (a
+// shuffled 1.9 M-face vessel took 41 s against 18 s in order): manifold3d's conversions, the
+// trees and the crossing tests walk memory in face order.
+void spatial_order(PointsView pts, TrianglesView tris, int threads, std::vector<std::int64_t>& vertex_order,
+                   std::vector<std::int64_t>& faces);
+
 }  // namespace vessel

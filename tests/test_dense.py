@@ -47,6 +47,35 @@ def test_split_inputs_give_the_light_vessel(light_and_dense):
     assert kept.mean() > 0.99
 
 
+def test_a_shuffled_dense_vessel_gives_the_vessel_in_order(light_and_dense):
+    """The same dense S, I, E with vertices and faces shuffled (as 3 of the 7 bundled scans come):
+    put in a spatial order on loading (vesselcgal.io.in_spatial_order), the same vessel. Not the
+    same bits: manifold3d simplifies the field proxies in another order (k 1.3e-5 apart at r = 120)."""
+    import trimesh
+
+    v = build_vessel("mug_handle")
+    rng = np.random.default_rng(11)
+
+    def shuffled(mesh):
+        perm = rng.permutation(len(mesh.vertices))
+        faces = np.argsort(perm)[np.asarray(mesh.faces)][rng.permutation(len(mesh.faces))]
+        return trimesh.Trimesh(np.asarray(mesh.vertices)[perm], faces, process=False)
+
+    s, i, e = (shuffled(split_faces(m, 1)) for m in (v.shell, v.inner, v.exterior))
+    assert len(s.faces) > 100_000
+    res = vesselcgal.reconstruct(s, i, e, target_volume_cm3=v.info["material_volume_cm3"], resolution=120)
+    ordered = light_and_dense[1].report
+    assert res.report["valid"] and res.report["converged"]
+    assert res.report["k_mm"] == pytest.approx(ordered["k_mm"], rel=1e-4)
+    assert res.report["capacity_ml"] == pytest.approx(ordered["capacity_ml"], rel=1e-4)
+    # The output keeps the dense S's triangles (all but those cut at the mouth), wherever the file had them.
+    from vesselcgal._native_loader import load_native
+
+    kept = load_native().triangles_also_in(np.asarray(s.vertices, float), np.asarray(s.faces, np.int64),
+                                           np.asarray(res.mesh.vertices, float), np.asarray(res.mesh.faces, np.int64))
+    assert kept.mean() > 0.99
+
+
 def test_output_check_skipping_known_clean_triangles_finds_what_a_full_check_finds():
     """Pairs of two triangles of a crossing-free S are skipped; every other pair is still tested."""
     import trimesh

@@ -242,3 +242,48 @@ def test_self_intersections_of_a_dense_mesh_by_grid_are_the_box_intersections():
     assert grid.tolist() == boxes.tolist()
     assert native.self_intersections(v, f, 0, 1).tolist() == grid.tolist()
     assert np.isin(len(f) - 2, grid) and np.isin(len(f) - 1, grid)  # the huge triangles cross the sphere
+
+
+def test_self_intersections_of_a_fan_winding_twice_around_its_vertex():
+    """A flat fan whose ring goes twice around its centre: every face is counter-clockwise, the
+    edges close up, yet the faces overlap (PMP: a shared vertex, the opposite side meets the other
+    face). The embedded-fan shortcut must not take it; one winding is a clean fan."""
+    def fan(angles, radii):
+        ring = np.c_[radii * np.cos(angles), radii * np.sin(angles), np.zeros(len(angles))]
+        v = np.vstack([[0.0, 0.0, 0.0], ring])
+        n = len(angles)
+        f = np.array([[0, 1 + i, 1 + (i + 1) % n] for i in range(n)], dtype=np.int64)
+        return v, f
+
+    once = fan(np.arange(6) * (2 * np.pi / 6), np.ones(6))
+    assert len(native.self_intersections(*once)) == 0
+    twice = fan(np.arange(10) * (4 * np.pi / 10) + 0.1, np.r_[np.ones(5), 2 * np.ones(5)])
+    pairs = native.self_intersections(*twice)
+    assert len(pairs) > 0 and np.all(np.diff(np.sort(pairs, axis=1), axis=1) > 1)  # non-neighbours cross
+
+
+def test_spatial_order_renumbers_the_same_triangles_coherently():
+    import trimesh
+
+    from vesselcgal.io import in_spatial_order, order_is_coherent
+
+    s = trimesh.creation.icosphere(7, 10.0)  # 327 k faces, in trimesh's coherent order
+    assert order_is_coherent(s.vertices, s.faces) and in_spatial_order(s) is s
+    rng = np.random.default_rng(3)
+    perm = rng.permutation(len(s.vertices))
+    shuffled = trimesh.Trimesh(np.asarray(s.vertices)[perm], np.argsort(perm)[s.faces][rng.permutation(len(s.faces))],
+                               process=False)
+    assert not order_is_coherent(shuffled.vertices, shuffled.faces)
+    ordered = in_spatial_order(shuffled)
+    assert order_is_coherent(ordered.vertices, ordered.faces)
+    assert len(ordered.vertices) == len(s.vertices) and len(ordered.faces) == len(s.faces)
+
+    # The same triangles, each with its orientation: the same written (canonical) form.
+    from vesselcgal.io import canonical_order_arrays
+
+    (o1, f1), (o2, f2) = canonical_order_arrays(shuffled.vertices, shuffled.faces), canonical_order_arrays(ordered.vertices, ordered.faces)
+    assert np.array_equal(np.asarray(shuffled.vertices)[o1], np.asarray(ordered.vertices)[o2]) and np.array_equal(f1, f2)
+    # A light mesh is kept as it is, whatever its order.
+    light = trimesh.creation.icosphere(3, 10.0)
+    light_shuffled = trimesh.Trimesh(light.vertices, np.asarray(light.faces)[rng.permutation(len(light.faces))], process=False)
+    assert in_spatial_order(light_shuffled) is light_shuffled

@@ -18,7 +18,7 @@ import trimesh
 
 from .engines import CAP_METHODS, ENGINES, EngineName, make_engine
 from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
-from .io import canonical_order_arrays, drop_stray_pieces, keep_written_order, load_mesh, units_scale
+from .io import canonical_order_arrays, drop_stray_pieces, in_spatial_order, keep_written_order, load_mesh, units_scale
 from .sanity import input_warnings, longest_side_mm, units_hint
 from .solver import Iteration, first_guess, solve_for_target
 
@@ -260,7 +260,8 @@ def read_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     def to_internal(source: Any, what: str, notes: list[str]) -> trimesh.Trimesh | None:
         if source is None:
             return None
-        m = load_mesh(source, what=what, cleaning=notes)
+        # A dense scan in a coherent order (see in_spatial_order): every later stage walks its faces.
+        m = in_spatial_order(load_mesh(source, what=what, cleaning=notes))
         m.vertices = (np.asarray(m.vertices) * scale) @ rotation.T
         return m
 

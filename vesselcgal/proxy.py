@@ -70,9 +70,12 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     verts = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
     tris = np.ascontiguousarray(mesh.faces, dtype=np.uint64)
     # manifold3d keeps faces of different face ids apart (it treats each id as one
-    # polygon of the solid) and reports the id of every output triangle.
+    # polygon of the solid) and reports the id of every output triangle. The solid is made
+    # with the tolerance it is simplified to: simplify() then keeps its faces as made instead
+    # of regrouping them for a new tolerance (a 1.6 M-face hull: 1.3 -> 1.0 s, the same proxy).
     solid = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=verts, tri_verts=tris,
-                                                  face_id=np.ascontiguousarray(groups, dtype=np.uint64)))
+                                                  face_id=np.ascontiguousarray(groups, dtype=np.uint64),
+                                                  tolerance=float(tolerance)))
     if solid.status() != manifold3d.Error.NoError:
         return None
     out = solid.simplify(float(tolerance)).to_mesh64()
