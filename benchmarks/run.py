@@ -35,22 +35,33 @@ SCALING = (100, 200, 300, 450, 600)
 #: in four L times (flat midpoint subdivision: the same surfaces, 4^L times the faces).
 #: ``name@L~A``: then moved by scanner-like noise of up to A mm per axis (vesselcgal.data.scan_noise),
 #: as a real scan's surface is rough at the scale of its triangles and a split one is flat.
+#: ``...+shuffled``: the files' vertices and faces in a random order (seeded), as some scans come.
 DENSE = ("mug_handle", "mug_handle@1", "mug_handle@2", "mug_handle@3",
          "coffeemug_closed_scan.ply", "coffeemug_closed_scan.ply@2", "coffeemug_closed_scan.ply@3",
-         "mug_handle@2~0.01", "mug_handle@3~0.01")
+         "mug_handle@2~0.01", "mug_handle@3~0.01", "mug_handle@3+shuffled")
 
 
 def _scans_dir() -> Path:
     return Path(__file__).resolve().parents[1] / "data" / "scans"
 
 
-def densify(mesh, levels: int, noise_mm: float = 0.0):
-    """``mesh`` with every triangle split in four ``levels`` times (edge midpoints shared), then ``noise_mm`` of noise."""
+def densify(mesh, levels: int, noise_mm: float = 0.0, shuffled: bool = False):
+    """``mesh`` with every triangle split in four ``levels`` times (edge midpoints shared), then ``noise_mm``
+    of noise; ``shuffled``: its vertices and faces then in a random (seeded) order."""
+    import numpy as np
+    import trimesh
+
     from vesselcgal.data import scan_noise
 
     for _ in range(levels):
         mesh = mesh.subdivide()
-    return scan_noise(mesh, noise_mm) if noise_mm else mesh
+    mesh = scan_noise(mesh, noise_mm) if noise_mm else mesh
+    if shuffled:
+        rng = np.random.default_rng(len(mesh.faces))
+        perm = rng.permutation(len(mesh.vertices))
+        faces = np.argsort(perm)[np.asarray(mesh.faces)][rng.permutation(len(mesh.faces))]
+        mesh = trimesh.Trimesh(np.asarray(mesh.vertices)[perm], faces, process=False)
+    return mesh
 
 
 def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
@@ -58,9 +69,13 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
     import trimesh
 
     name, _, level = name.partition("@")
+    level, plus, flag = level.partition("+")
+    if plus and flag != "shuffled":
+        raise ValueError(f"unknown dense variant +{flag} (only +shuffled)")
+    shuffled = bool(plus)
     level, _, noise = level.partition("~")
     levels, noise_mm = int(level or 0), float(noise or 0.0)
-    tag = f"{name}@{levels}" + (f"~{noise_mm:g}" if noise_mm else "")
+    tag = f"{name}@{levels}" + (f"~{noise_mm:g}" if noise_mm else "") + ("+shuffled" if shuffled else "")
     if name.endswith(".ply"):
         from vesselcgal.prepare import cut_interior
 
@@ -68,8 +83,8 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
         mesh.merge_vertices()
         split = cut_interior(mesh, band_mm=15.0)
         s, i = workdir / f"{tag}.S.ply", workdir / f"{tag}.I.ply"
-        densify(split.shell, levels, noise_mm).export(s)
-        densify(split.inner, levels, noise_mm).export(i)
+        densify(split.shell, levels, noise_mm, shuffled).export(s)
+        densify(split.inner, levels, noise_mm, shuffled).export(i)
         return [str(s), str(i)], float(mesh.volume / 1000.0)
     from vesselcgal.data import build_vessel
 
@@ -79,7 +94,7 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
         m = getattr(v, part)
         p = workdir / f"{tag}.{part}.ply"
         if m is not None:
-            densify(m, levels, noise_mm).export(p)
+            densify(m, levels, noise_mm, shuffled).export(p)
         paths.append(str(p) if m is not None else "")
     return paths, float(v.info["material_volume_cm3"])
 

@@ -37,21 +37,41 @@ struct VertexStars {
   std::vector<std::int64_t> start, target, face_of;
 };
 
+// Chunks a parallel pass over n items is cut into (fixed: what each chunk finds does not
+// depend on the thread count).
+constexpr std::int64_t kChunks = 64;
+std::int64_t chunk_begin(std::int64_t c, std::int64_t n) { return n * c / kChunks; }
+
 // The checks building a Surface_mesh makes: indices in range, three distinct
-// corners, no directed edge twice (vertex-bucketed, linear time). Returns the buckets.
-VertexStars check_polygon_mesh(std::int64_t n_pts, TrianglesView tris) {
+// corners, no directed edge twice (vertex-bucketed, linear time, in parallel; the
+// first fault in face order is reported, as a sequential pass would). Returns the buckets,
+// each in face order.
+VertexStars check_polygon_mesh(std::int64_t n_pts, TrianglesView tris, int threads) {
   VertexStars s;
   std::vector<std::int64_t>& start = s.start;
   start.assign(static_cast<std::size_t>(n_pts) + 1, 0);
-  for (std::int64_t f = 0; f < tris.n; ++f) {
-    const std::int64_t* t = tris.data + 3 * f;
+  std::vector<std::int64_t> first_bad(kChunks, tris.n);
+  parallel_for(kChunks, threads, 1, [&](std::int64_t c0, std::int64_t c1) {
+    for (std::int64_t c = c0; c < c1; ++c)
+      for (std::int64_t f = chunk_begin(c, tris.n); f < chunk_begin(c + 1, tris.n); ++f) {
+        const std::int64_t* t = tris.data + 3 * f;
+        bool bad = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+        for (int k = 0; k < 3; ++k) bad = bad || t[k] < 0 || t[k] >= n_pts;
+        if (bad) {
+          first_bad[static_cast<std::size_t>(c)] = f;
+          break;
+        }
+        for (int k = 0; k < 3; ++k) __atomic_fetch_add(&start[static_cast<std::size_t>(t[k]) + 1], 1, __ATOMIC_RELAXED);
+      }
+  });
+  const std::int64_t bad = *std::min_element(first_bad.begin(), first_bad.end());
+  if (bad < tris.n) {
+    const std::int64_t* t = tris.data + 3 * bad;
     for (int c = 0; c < 3; ++c)
       if (t[c] < 0 || t[c] >= n_pts)
-        throw std::invalid_argument("triangle " + std::to_string(f) + " references vertex " + std::to_string(t[c]) +
+        throw std::invalid_argument("triangle " + std::to_string(bad) + " references vertex " + std::to_string(t[c]) +
                                     " out of range");
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-      throw std::invalid_argument("triangle " + std::to_string(f) + " repeats a vertex");
-    for (int c = 0; c < 3; ++c) ++start[static_cast<std::size_t>(t[c]) + 1];
+    throw std::invalid_argument("triangle " + std::to_string(bad) + " repeats a vertex");
   }
   for (std::size_t v = 0; v < static_cast<std::size_t>(n_pts); ++v) start[v + 1] += start[v];
   std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
@@ -59,17 +79,41 @@ VertexStars check_polygon_mesh(std::int64_t n_pts, TrianglesView tris) {
   std::vector<std::int64_t>& face_of = s.face_of;
   target.resize(static_cast<std::size_t>(3 * tris.n));
   face_of.resize(target.size());
-  for (std::int64_t f = 0; f < tris.n; ++f) {
-    const std::int64_t* t = tris.data + 3 * f;
-    for (int c = 0; c < 3; ++c) {
-      const std::size_t slot = static_cast<std::size_t>(fill[static_cast<std::size_t>(t[c])]++);
-      target[slot] = t[(c + 1) % 3];
-      face_of[slot] = f;
+  parallel_for(tris.n, threads, 1 << 16, [&](std::int64_t f0, std::int64_t f1) {
+    for (std::int64_t f = f0; f < f1; ++f) {
+      const std::int64_t* t = tris.data + 3 * f;
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t slot = static_cast<std::size_t>(
+            __atomic_fetch_add(&fill[static_cast<std::size_t>(t[c])], 1, __ATOMIC_RELAXED));
+        target[slot] = t[(c + 1) % 3];
+        face_of[slot] = f;
+      }
     }
-  }
-  for (std::size_t v = 0; v < static_cast<std::size_t>(n_pts); ++v)
-    for (std::int64_t a = start[v]; a < start[v + 1]; ++a)
-      for (std::int64_t b = a + 1; b < start[v + 1]; ++b)
+  });
+  // Each bucket in face order (the threads filled it in any order), then its directed edges compared.
+  std::vector<std::int64_t> first_fault(kChunks, n_pts);
+  parallel_for(kChunks, threads, 1, [&](std::int64_t c0, std::int64_t c1) {
+    std::vector<std::pair<std::int64_t, std::int64_t>> bucket;
+    for (std::int64_t c = c0; c < c1; ++c)
+      for (std::int64_t v = chunk_begin(c, n_pts); v < chunk_begin(c + 1, n_pts); ++v) {
+        const std::int64_t b0 = start[static_cast<std::size_t>(v)], b1 = start[static_cast<std::size_t>(v) + 1];
+        bucket.clear();
+        for (std::int64_t i = b0; i < b1; ++i)
+          bucket.emplace_back(face_of[static_cast<std::size_t>(i)], target[static_cast<std::size_t>(i)]);
+        std::sort(bucket.begin(), bucket.end());
+        bool fault = false;
+        for (std::int64_t i = b0; i < b1; ++i) {
+          face_of[static_cast<std::size_t>(i)] = bucket[static_cast<std::size_t>(i - b0)].first;
+          target[static_cast<std::size_t>(i)] = bucket[static_cast<std::size_t>(i - b0)].second;
+          for (std::int64_t j = b0; j < i && !fault; ++j) fault = target[static_cast<std::size_t>(j)] == target[static_cast<std::size_t>(i)];
+        }
+        if (fault && first_fault[static_cast<std::size_t>(c)] == n_pts) first_fault[static_cast<std::size_t>(c)] = v;
+      }
+  });
+  const std::int64_t v = *std::min_element(first_fault.begin(), first_fault.end());
+  if (v < n_pts)
+    for (std::int64_t a = start[static_cast<std::size_t>(v)]; a < start[static_cast<std::size_t>(v) + 1]; ++a)
+      for (std::int64_t b = a + 1; b < start[static_cast<std::size_t>(v) + 1]; ++b)
         if (target[static_cast<std::size_t>(a)] == target[static_cast<std::size_t>(b)])
           throw std::invalid_argument(
               "triangle " + std::to_string(std::max(face_of[static_cast<std::size_t>(a)], face_of[static_cast<std::size_t>(b)])) +
@@ -366,7 +410,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
                                                                            std::uint8_t* found_flag) {
   if (!tested.empty() && static_cast<std::int64_t>(tested.size()) != tris.n)
     throw std::invalid_argument("the tested mask must have one entry per face");
-  const VertexStars stars = check_polygon_mesh(pts.n, tris);
+  const VertexStars stars = check_polygon_mesh(pts.n, tris, threads);
   std::vector<Point> P;
   P.reserve(static_cast<std::size_t>(pts.n));
   for (std::int64_t i = 0; i < pts.n; ++i) {
@@ -376,21 +420,51 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
     P.emplace_back(p[0], p[1], p[2]);
   }
   const std::vector<std::uint8_t> fan_ok = embedded_fans(P, tris, stars, tested, threads);
-  Pairs degenerate;
-  std::vector<Box> marked, others;
-  for (std::int64_t f = 0; f < tris.n; ++f) {
-    const std::int64_t* t = tris.data + 3 * f;
-    const Point &p = P[t[0]], &q = P[t[1]], &r = P[t[2]];
-    const bool is_tested = tested.empty() || tested[static_cast<std::size_t>(f)];
-    if (CGAL::collinear(p, q, r)) {
-      if (is_tested) {
-        degenerate.emplace_back(f, f);  // as PMP: a degenerate face gets no box
-        signal_found(found_flag);
+  // Each face's box among the marked (tested) ones or the others, in face order, in two parallel
+  // passes: what each chunk holds, then the boxes written where the counts place them.
+  enum : std::uint8_t { kNoBox, kDegenerate, kMarked, kOther };
+  std::vector<std::uint8_t> kind(static_cast<std::size_t>(tris.n));
+  std::vector<std::int64_t> n_marked(kChunks + 1, 0), n_other(kChunks + 1, 0);
+  parallel_for(kChunks, threads, 1, [&](std::int64_t c0, std::int64_t c1) {
+    for (std::int64_t c = c0; c < c1; ++c)
+      for (std::int64_t f = chunk_begin(c, tris.n); f < chunk_begin(c + 1, tris.n); ++f) {
+        const std::int64_t* t = tris.data + 3 * f;
+        const bool is_tested = tested.empty() || tested[static_cast<std::size_t>(f)];
+        std::uint8_t& k = kind[static_cast<std::size_t>(f)];
+        if (CGAL::collinear(P[t[0]], P[t[1]], P[t[2]])) {
+          k = is_tested ? kDegenerate : kNoBox;  // as PMP: a degenerate face gets no box
+        } else {
+          k = is_tested ? kMarked : kOther;
+          ++(is_tested ? n_marked : n_other)[static_cast<std::size_t>(c) + 1];
+        }
       }
-      continue;
-    }
-    (is_tested ? marked : others).emplace_back(p.bbox() + q.bbox() + r.bbox(), f);
+  });
+  for (std::int64_t c = 0; c < kChunks; ++c) {
+    n_marked[static_cast<std::size_t>(c) + 1] += n_marked[static_cast<std::size_t>(c)];
+    n_other[static_cast<std::size_t>(c) + 1] += n_other[static_cast<std::size_t>(c)];
   }
+  std::vector<Box> marked(static_cast<std::size_t>(n_marked[kChunks])), others(static_cast<std::size_t>(n_other[kChunks]));
+  parallel_for(kChunks, threads, 1, [&](std::int64_t c0, std::int64_t c1) {
+    for (std::int64_t c = c0; c < c1; ++c) {
+      std::int64_t im = n_marked[static_cast<std::size_t>(c)], io = n_other[static_cast<std::size_t>(c)];
+      for (std::int64_t f = chunk_begin(c, tris.n); f < chunk_begin(c + 1, tris.n); ++f) {
+        const std::uint8_t k = kind[static_cast<std::size_t>(f)];
+        if (k != kMarked && k != kOther) continue;
+        const std::int64_t* t = tris.data + 3 * f;
+        const Box box(P[t[0]].bbox() + P[t[1]].bbox() + P[t[2]].bbox(), f);
+        if (k == kMarked)
+          marked[static_cast<std::size_t>(im++)] = box;
+        else
+          others[static_cast<std::size_t>(io++)] = box;
+      }
+    }
+  });
+  Pairs degenerate;
+  for (std::int64_t f = 0; f < tris.n; ++f)
+    if (kind[static_cast<std::size_t>(f)] == kDegenerate) {
+      degenerate.emplace_back(f, f);
+      signal_found(found_flag);
+    }
   std::vector<const Box*> a, b;
   a.reserve(marked.size());
   b.reserve(others.size());

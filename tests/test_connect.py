@@ -132,3 +132,29 @@ def test_solver_keeps_the_mesh_of_the_build_it_can_still_output():
     assert len(builds) >= 2
     assert not builds[solve.k_mm].released
     assert all(b.released for k, b in builds.items() if k != solve.k_mm)
+
+
+@pytest.mark.parametrize("depth", [0.0, 1.8])
+def test_caps_tested_near_the_shell_agree_with_the_whole_hull(depth):
+    """A sphere opened at its top and fanned shut: the fan's centre at the hole (clean) or pushed
+    through the far side (crossing). The local test finds what the whole masked test finds."""
+    import trimesh
+
+    from vesselcgal._native_loader import load_native
+    from vesselcgal.stages.connect import caps_clean_near_shell
+    from vesselcgal.topology import boundary_loops
+
+    s = trimesh.creation.icosphere(4, 10.0)
+    keep = s.triangles_center[:, 2] < 8.0
+    shell = trimesh.Trimesh(s.vertices, s.faces[keep], process=False)
+    shell.remove_unreferenced_vertices()
+    (loop,) = boundary_loops(shell)
+    centre = shell.vertices[loop].mean(axis=0) - [0.0, 0.0, depth * 10.0]
+    v = np.vstack([shell.vertices, centre])
+    c = len(v) - 1
+    fan = np.array([[loop[(i + 1) % len(loop)], loop[i], c] for i in range(len(loop))])
+    f = np.vstack([shell.faces, fan]).astype(np.int64)
+    tested = np.arange(len(f)) >= len(shell.faces)
+    whole = len(load_native().self_intersections(v, f, 1, 0, tested)) == 0
+    assert whole == (depth == 0.0)
+    assert caps_clean_near_shell(v, f, len(shell.faces)) == whole

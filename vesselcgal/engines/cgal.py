@@ -28,13 +28,18 @@ from ..blocks import BlockCentreDistance, BlockLattice
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
 from ..surface import Surface, build_concurrently, default_threads, mesh_arrays, native
-from ..stages.connect import Connected, CorefinedVessel, corefine
+from ..stages.connect import Connected, CorefinedVessel, caps_clean_near_shell, corefine
 from ..stages.constraints import BandConstraints
 from ..stages.distance import EXACT_BAND_CELLS, BandDistance
 from ..stages.inside import BandInside
 from ..stages.isosurface import BandIsosurface
 from ..stages.mouth import PAD_CELLS, BandMouth, mouth_parts
 from ..stages.surrogate import cavity_volume
+
+
+#: From this many faces of S the hull's caps are tested near S only before the first corefinement
+#: (see caps_clean_near_shell); a light hull is tested whole by the corefinement, as before.
+LOCAL_CAP_TEST_FROM_FACES = 100_000
 
 
 class CgalEngine:
@@ -236,6 +241,10 @@ class CgalEngine:
             starts_with_shell = (np.array_equal(hv[:len(shell.vertices)], shell.vertices)
                                  and np.array_equal(hf[:len(shell.faces)], shell.faces))
             self._corefine_args = caps_only, shell if starts_with_shell else None
+            # The caps tested against the S faces near them: the corefinement need not scan the whole
+            # dense hull for the same pairs (0.25 s at 1.6 M faces).
+            if caps_only is not None and len(shell.faces) >= LOCAL_CAP_TEST_FROM_FACES:
+                self._hull_corefined = caps_clean_near_shell(hv, hf, len(shell.faces))
         caps_only, shell = self._corefine_args
         hv, hf = self._hull_arrays
         result = corefine(hv, hf, lambda: self.hull.shell_solid, cavity, caps_only, shell,
