@@ -410,16 +410,20 @@ std::vector<std::pair<std::int64_t, std::int64_t>> self_intersecting_pairs(Point
                                                                            std::uint8_t* found_flag) {
   if (!tested.empty() && static_cast<std::int64_t>(tested.size()) != tris.n)
     throw std::invalid_argument("the tested mask must have one entry per face");
-  const VertexStars stars = check_polygon_mesh(pts.n, tris, threads);
   std::vector<Point> P;
-  P.reserve(static_cast<std::size_t>(pts.n));
-  for (std::int64_t i = 0; i < pts.n; ++i) {
-    const double* p = pts.data + 3 * i;
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw std::invalid_argument("vertex " + std::to_string(i) + " is not finite");
-    P.emplace_back(p[0], p[1], p[2]);
+  std::vector<std::uint8_t> fan_ok;
+  {
+    // The vertex buckets serve the check and the fans only (100 MB at 1.9 M faces): freed here.
+    const VertexStars stars = check_polygon_mesh(pts.n, tris, threads);
+    P.reserve(static_cast<std::size_t>(pts.n));
+    for (std::int64_t i = 0; i < pts.n; ++i) {
+      const double* p = pts.data + 3 * i;
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+        throw std::invalid_argument("vertex " + std::to_string(i) + " is not finite");
+      P.emplace_back(p[0], p[1], p[2]);
+    }
+    fan_ok = embedded_fans(P, tris, stars, tested, threads);
   }
-  const std::vector<std::uint8_t> fan_ok = embedded_fans(P, tris, stars, tested, threads);
   // Each face's box among the marked (tested) ones or the others, in face order, in two parallel
   // passes: what each chunk holds, then the boxes written where the counts place them.
   enum : std::uint8_t { kNoBox, kDegenerate, kMarked, kOther };
