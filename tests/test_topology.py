@@ -122,18 +122,32 @@ def test_halfedge_vertices_are_the_face_corners(cup):
     assert topo.winding_consistent == cup["shell"].is_winding_consistent
 
 
-def test_rows_among_is_exact(cup):
-    from vesselcgal.inputs import _rows_among
+def test_rows_found_is_exact(cup):
+    from vesselcgal.inputs import _rows_found
 
     v = np.asarray(cup["shell"].vertices)
     part = v[::7][::-1].copy()
-    assert _rows_among(part, v)
-    assert _rows_among(np.zeros((0, 3)), v)
+    assert _rows_found(part, v).all()
+    assert len(_rows_found(np.zeros((0, 3)), v)) == 0
     moved = part.copy()
     moved[3, 1] = np.nextafter(moved[3, 1], np.inf)
-    assert not _rows_among(moved, v)
+    assert _rows_found(moved, v).tolist() == [i != 3 for i in range(len(part))]
     signed_zero = np.array([[0.0, -0.0, 1.0]])
-    assert _rows_among(signed_zero, np.array([[0.0, 0.0, 1.0], [2.0, 2.0, 2.0]]))
+    assert _rows_found(signed_zero, np.array([[0.0, 0.0, 1.0], [2.0, 2.0, 2.0]])).all()
+
+
+def test_farthest_from_points_is_the_whole_pools(cup):
+    """Measured on the pool near the points, the farthest distance is the whole pool's, near or far."""
+    from scipy.spatial import cKDTree
+
+    from vesselcgal.inputs import _farthest_from_points
+
+    pool = np.asarray(cup["shell"].vertices)
+    rng = np.random.default_rng(2)
+    for spread in (0.01, 0.5, 40.0):
+        points = pool[rng.choice(len(pool), 30)] + rng.normal(scale=spread, size=(30, 3))
+        want = float(np.max(cKDTree(pool).query(points)[0]))
+        assert _farthest_from_points(points, pool, 0.1) == want
 
 
 @pytest.mark.parametrize("method", ["fan", "cgal"])
@@ -214,7 +228,7 @@ def test_exterior_found_among_the_shell_by_its_triangles(monkeypatch):
     def no_search(*_):
         raise AssertionError("E's vertices were searched among S's again")
 
-    monkeypatch.setattr(inputs_mod, "_rows_among", no_search)
+    monkeypatch.setattr(inputs_mod, "_rows_found", no_search)
     v = build_vessel("mug_handle")
     inputs, _ = load_inputs(v.shell, v.inner, v.exterior)
     assert inputs.exterior is not inputs.shell and inputs_mod._triangles_of(inputs.exterior, inputs.shell)

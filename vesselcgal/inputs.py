@@ -302,8 +302,8 @@ def _named_loops(mesh: trimesh.Trimesh, what: str) -> list:
         raise BadInputError(f"{what}: {exc}") from None
 
 
-def _rows_among(points: np.ndarray, pool: np.ndarray) -> bool:
-    """Whether every row of ``points`` (n, 3) is exactly a row of ``pool`` (m, 3), by hashing the coordinates.
+def _rows_found(points: np.ndarray, pool: np.ndarray) -> np.ndarray:
+    """(n,) bool: which rows of ``points`` (n, 3) are exactly rows of ``pool`` (m, 3), by hashing the coordinates.
 
     True is certain (each match is checked coordinate by coordinate); False
     may also mean two rows of ``pool`` share a hash, which only costs the
@@ -318,13 +318,31 @@ def _rows_among(points: np.ndarray, pool: np.ndarray) -> bool:
             h ^= h >> np.uint64(31)
         return h
 
+    points = np.asarray(points, dtype=np.float64)
     pool = np.asarray(pool, dtype=np.float64)
     if len(pool) == 0:
-        return len(points) == 0
+        return np.zeros(len(points), dtype=bool)
     pool_hash = hashes(pool)
     order = np.argsort(pool_hash)
     at = np.minimum(np.searchsorted(pool_hash[order], hashes(points)), len(pool) - 1)
-    return bool(np.array_equal(pool[order[at]], np.asarray(points, dtype=np.float64)))
+    return np.all(pool[order[at]] == points, axis=1)
+
+
+def _farthest_from_points(points: np.ndarray, pool: np.ndarray, limit: float) -> float:
+    """The largest distance from a row of ``points`` to its nearest row of ``pool``, exact when above ``limit``.
+
+    The tree holds only the rows of ``pool`` within ``limit`` of the points' bounding box: every
+    distance up to ``limit`` is the same as to all of ``pool``, and a larger one is measured again
+    on all of it (a dense S: a million vertices in a tree, for the few of E that are not S's).
+    """
+    from scipy.spatial import cKDTree
+
+    lo, hi = points.min(axis=0) - limit, points.max(axis=0) + limit
+    near = pool[np.all((pool >= lo) & (pool <= hi), axis=1)]
+    d = cKDTree(near).query(points)[0] if len(near) else np.full(len(points), np.inf)
+    if np.max(d) > limit:
+        d = cKDTree(pool).query(points)[0]
+    return float(np.max(d))
 
 
 def _triangles_of(mesh: trimesh.Trimesh, other: trimesh.Trimesh) -> bool:
@@ -374,17 +392,18 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
         exterior = shell
     ext_loops = _named_loops(exterior, "exterior E")
     tol = 1e-6 * float(np.linalg.norm(shell.extents))
-    on_shell = exterior is shell or _triangles_of(exterior, shell) or _rows_among(exterior.vertices, shell.vertices)
-    if not on_shell:
-        # Some vertex of E is not one of S's (else every distance below is 0).
-        from scipy.spatial import cKDTree
-
-        d, _ = cKDTree(shell.vertices).query(exterior.vertices)
-        if np.max(d) > 1e-3 * float(np.linalg.norm(shell.extents)):
-            raise BadInputError(
-                f"exterior E does not lie on shell S (a vertex of E is {np.max(d):.3g} mm from S's vertices); "
-                "E must be S with solid parts removed"
-            )
+    if not (exterior is shell or _triangles_of(exterior, shell)):
+        # The vertices of E that are not S's (after separate repairs of a crossing scan, a few) must lie
+        # near S's: only they are measured (the others are 0 away).
+        missing = ~_rows_found(exterior.vertices, shell.vertices)
+        if missing.any():
+            limit = 1e-3 * float(np.linalg.norm(shell.extents))
+            far = _farthest_from_points(np.asarray(exterior.vertices)[missing], np.asarray(shell.vertices), limit)
+            if far > limit:
+                raise BadInputError(
+                    f"exterior E does not lie on shell S (a vertex of E is {far:.3g} mm from S's vertices); "
+                    "E must be S with solid parts removed"
+                )
     opening = match_loops(ext_loops, exterior.vertices, shell_loops, shell.vertices, max(tol, 1e-6))
     if not any(opening):
         raise BadInputError("exterior E keeps none of S's openings: E must stay open at the mouth")
