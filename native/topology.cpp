@@ -169,6 +169,12 @@ void sort_in_halves(std::vector<T>& items, int threads, Less less) {
   items.swap(merged);
 }
 
+// Every corner a vertex of the V given (both orders index arrays by them).
+void check_vertex_indices(TrianglesView tris, std::int64_t V) {
+  for (std::int64_t i = 0; i < 3 * tris.n; ++i)
+    if (tris.data[i] < 0 || tris.data[i] >= V) throw std::invalid_argument("triangle references a vertex out of range");
+}
+
 // Rows sorted with their index, contiguously (an index sort reading the rows at random
 // was three times slower on a million vertices).
 struct PointRow {
@@ -184,8 +190,7 @@ struct FaceRow {
 void canonical_order(PointsView pts, TrianglesView tris, int threads, std::vector<std::int64_t>& vertex_order,
                      std::vector<std::int64_t>& faces) {
   const std::int64_t V = pts.n, F = tris.n;
-  for (std::int64_t i = 0; i < 3 * F; ++i)
-    if (tris.data[i] < 0 || tris.data[i] >= V) throw std::invalid_argument("triangle references a vertex out of range");
+  check_vertex_indices(tris, V);
   std::vector<PointRow> points(static_cast<std::size_t>(V));
   for (std::int64_t i = 0; i < V; ++i)
     points[static_cast<std::size_t>(i)] = {pts.data[3 * i], pts.data[3 * i + 1], pts.data[3 * i + 2], i};
@@ -250,8 +255,7 @@ std::uint64_t morton_code(const double* p, const double* lo, double scale) {
 void spatial_order(PointsView pts, TrianglesView tris, int threads, std::vector<std::int64_t>& vertex_order,
                    std::vector<std::int64_t>& faces) {
   const std::int64_t V = pts.n, F = tris.n;
-  for (std::int64_t i = 0; i < 3 * F; ++i)
-    if (tris.data[i] < 0 || tris.data[i] >= V) throw std::invalid_argument("triangle references a vertex out of range");
+  check_vertex_indices(tris, V);
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   for (int a = 0; a < 3; ++a) {
     lo[a] = std::numeric_limits<double>::infinity();
