@@ -94,3 +94,29 @@ def test_bad_input_exits_2(truths, tmp_path, capsys):
     build_vessel("cylinder_cup").shell.export(shell)
     assert main(["capacity", str(shell)]) == 2
     assert "not watertight" in capsys.readouterr().err
+
+
+def test_a_shuffled_dense_vessel_measures_as_in_order(truths, tmp_path):
+    """The cylinder cup's truth split to over 100 k faces and written with vertices and faces shuffled:
+    put in order on loading (vesselcgal.io.in_spatial_order), the same capacity and levels."""
+    import trimesh
+
+    path, info = truths["cylinder_cup"]
+    mesh = trimesh.load(path, process=False)
+    while len(mesh.faces) <= 100_000:
+        mesh = mesh.subdivide()
+    rng = np.random.default_rng(4)
+    perm = rng.permutation(len(mesh.vertices))
+    shuffled = trimesh.Trimesh(np.asarray(mesh.vertices)[perm],
+                               np.argsort(perm)[np.asarray(mesh.faces)][rng.permutation(len(mesh.faces))], process=False)
+    reports = []
+    for name, m in (("ordered", mesh), ("shuffled", shuffled)):
+        p, js = tmp_path / f"{name}.ply", tmp_path / f"{name}.json"
+        m.export(p)
+        assert main(["capacity", str(p), "--json", str(js)]) == 0
+        reports.append(json.loads(js.read_text()))
+    ordered, mixed = reports
+    assert mixed["capacity_ml"] == pytest.approx(ordered["capacity_ml"], rel=1e-9)
+    assert mixed["capacity_ml"] == pytest.approx(info["capacity_ml"], rel=5e-3)
+    for a, b in zip(ordered["levels"], mixed["levels"]):
+        assert b["ml"] == pytest.approx(a["ml"], rel=1e-9)

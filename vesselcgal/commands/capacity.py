@@ -48,7 +48,7 @@ def run(args) -> int:
     from ..density import porosity_corrected_capacity
     import sys
 
-    from ..io import load_mesh, mesh_units, refuse_existing, units_scale, write_json
+    from ..io import in_spatial_order, load_mesh, mesh_units, refuse_existing, units_scale, write_json
 
     levels = _numbers(args.levels, "--levels")
     heights = _numbers(args.heights, "--heights") if args.heights else ()
@@ -64,7 +64,8 @@ def run(args) -> int:
     if note:
         print(f"note: {note}", file=sys.stderr)
     scale = units_scale(units)
-    mesh = load_mesh(args.mesh, what="vessel mesh")
+    # A dense scan in a coherent order (its cuts walk the faces; see io.in_spatial_order): only numbers come out.
+    mesh = in_spatial_order(load_mesh(args.mesh, what="vessel mesh"))
     mesh.vertices = mesh.vertices * scale
     mesh = to_z_up(mesh, args.up)
     vessel = prepare_vessel(mesh, what=f"vessel mesh ({args.mesh})")
