@@ -241,8 +241,8 @@ class CgalEngine:
             starts_with_shell = (np.array_equal(hv[:len(shell.vertices)], shell.vertices)
                                  and np.array_equal(hf[:len(shell.faces)], shell.faces))
             self._corefine_args = caps_only, shell if starts_with_shell else None
-            # The caps tested against the S faces near them: the corefinement need not scan the whole
-            # dense hull for the same pairs (0.25 s at 1.6 M faces).
+            # The caps tested against the S faces near them (0.09 s): the corefinement need not scan the
+            # whole dense hull for the same pairs (the first build's 0.86 -> 0.48 s at 1.6 M faces).
             if caps_only is not None and len(shell.faces) >= LOCAL_CAP_TEST_FROM_FACES:
                 self._hull_corefined = caps_clean_near_shell(hv, hf, len(shell.faces))
         caps_only, shell = self._corefine_args
