@@ -62,6 +62,13 @@ def split_faces(mesh: trimesh.Trimesh, levels: int) -> trimesh.Trimesh:
     return mesh
 
 
+def shuffled(mesh: trimesh.Trimesh, rng: np.random.Generator) -> trimesh.Trimesh:
+    """The same triangles with the vertices and the faces in a random order (as some scan files come)."""
+    perm = rng.permutation(len(mesh.vertices))
+    faces = np.argsort(perm)[np.asarray(mesh.faces)][rng.permutation(len(mesh.faces))]
+    return trimesh.Trimesh(np.asarray(mesh.vertices)[perm], faces, process=False)
+
+
 def jittered(mesh: trimesh.Trimesh, amplitude: float) -> trimesh.Trimesh:
     """``mesh`` with scanner-like noise (see :func:`vesselcgal.data.scan_noise`)."""
     from vesselcgal.data import scan_noise

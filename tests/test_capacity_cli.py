@@ -10,6 +10,7 @@ import pytest
 
 from vesselcgal.cli import main
 from vesselcgal.data import build_vessel
+from shapes import shuffled
 
 VESSELS = ("cylinder_cup", "bowl", "mug_handle", "goblet_stem")
 
@@ -105,12 +106,8 @@ def test_a_shuffled_dense_vessel_measures_as_in_order(truths, tmp_path):
     mesh = trimesh.load(path, process=False)
     while len(mesh.faces) <= 100_000:
         mesh = mesh.subdivide()
-    rng = np.random.default_rng(4)
-    perm = rng.permutation(len(mesh.vertices))
-    shuffled = trimesh.Trimesh(np.asarray(mesh.vertices)[perm],
-                               np.argsort(perm)[np.asarray(mesh.faces)][rng.permutation(len(mesh.faces))], process=False)
     reports = []
-    for name, m in (("ordered", mesh), ("shuffled", shuffled)):
+    for name, m in (("ordered", mesh), ("shuffled", shuffled(mesh, np.random.default_rng(4)))):
         p, js = tmp_path / f"{name}.ply", tmp_path / f"{name}.json"
         m.export(p)
         assert main(["capacity", str(p), "--json", str(js)]) == 0

@@ -11,7 +11,7 @@ import pytest
 import vesselcgal
 from vesselcgal.checks import mesh_checks
 from vesselcgal.data import build_vessel
-from shapes import split_faces
+from shapes import shuffled, split_faces
 
 
 @pytest.fixture(scope="module")
@@ -51,17 +51,9 @@ def test_a_shuffled_dense_vessel_gives_the_vessel_in_order(light_and_dense):
     """The same dense S, I, E with vertices and faces shuffled (as 3 of the 7 bundled scans come):
     put in a spatial order on loading (vesselcgal.io.in_spatial_order), the same vessel. Not the
     same bits: manifold3d simplifies the field proxies in another order (k 1.3e-5 apart at r = 120)."""
-    import trimesh
-
     v = build_vessel("mug_handle")
     rng = np.random.default_rng(11)
-
-    def shuffled(mesh):
-        perm = rng.permutation(len(mesh.vertices))
-        faces = np.argsort(perm)[np.asarray(mesh.faces)][rng.permutation(len(mesh.faces))]
-        return trimesh.Trimesh(np.asarray(mesh.vertices)[perm], faces, process=False)
-
-    s, i, e = (shuffled(split_faces(m, 1)) for m in (v.shell, v.inner, v.exterior))
+    s, i, e = (shuffled(split_faces(m, 1), rng) for m in (v.shell, v.inner, v.exterior))
     assert len(s.faces) > 100_000
     res = vesselcgal.reconstruct(s, i, e, target_volume_cm3=v.info["material_volume_cm3"], resolution=120)
     ordered = light_and_dense[1].report

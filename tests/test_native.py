@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from vesselcgal._native_loader import load_native
-from shapes import sphere
+from shapes import shuffled, sphere
 
 native = load_native()
 
@@ -270,19 +270,17 @@ def test_spatial_order_renumbers_the_same_triangles_coherently():
     s = trimesh.creation.icosphere(7, 10.0)  # 327 k faces, in trimesh's coherent order
     assert order_is_coherent(s.vertices, s.faces) and in_spatial_order(s) is s
     rng = np.random.default_rng(3)
-    perm = rng.permutation(len(s.vertices))
-    shuffled = trimesh.Trimesh(np.asarray(s.vertices)[perm], np.argsort(perm)[s.faces][rng.permutation(len(s.faces))],
-                               process=False)
-    assert not order_is_coherent(shuffled.vertices, shuffled.faces)
-    ordered = in_spatial_order(shuffled)
+    mixed = shuffled(s, rng)
+    assert not order_is_coherent(mixed.vertices, mixed.faces)
+    ordered = in_spatial_order(mixed)
     assert order_is_coherent(ordered.vertices, ordered.faces)
     assert len(ordered.vertices) == len(s.vertices) and len(ordered.faces) == len(s.faces)
 
     # The same triangles, each with its orientation: the same written (canonical) form.
     from vesselcgal.io import canonical_order_arrays
 
-    (o1, f1), (o2, f2) = canonical_order_arrays(shuffled.vertices, shuffled.faces), canonical_order_arrays(ordered.vertices, ordered.faces)
-    assert np.array_equal(np.asarray(shuffled.vertices)[o1], np.asarray(ordered.vertices)[o2]) and np.array_equal(f1, f2)
+    (o1, f1), (o2, f2) = canonical_order_arrays(mixed.vertices, mixed.faces), canonical_order_arrays(ordered.vertices, ordered.faces)
+    assert np.array_equal(np.asarray(mixed.vertices)[o1], np.asarray(ordered.vertices)[o2]) and np.array_equal(f1, f2)
     # A light mesh is kept as it is, whatever its order.
     light = trimesh.creation.icosphere(3, 10.0)
     light_shuffled = trimesh.Trimesh(light.vertices, np.asarray(light.faces)[rng.permutation(len(light.faces))], process=False)

@@ -241,7 +241,7 @@ def test_a_cgal_cap_that_would_cross_a_ragged_rim_is_patched_by_local_fans():
     from vesselcgal.checks import crossing_faces
     from vesselcgal.data import build_vessel
     from vesselcgal.repair import repair_self_intersections
-    from vesselcgal.topology import _cap_crossings, boundary_loops, capped, cgal_cap_loop
+    from vesselcgal.topology import boundary_loops, cap_crossings, capped, cgal_cap_loop
     from shapes import jittered
 
     shell = jittered(build_vessel("bowl").shell.subdivide(), 0.12)
@@ -250,7 +250,7 @@ def test_a_cgal_cap_that_would_cross_a_ragged_rim_is_patched_by_local_fans():
     loops = boundary_loops(shell)
     v = np.asarray(shell.vertices)
     cgal = cgal_cap_loop(v, loops[0])
-    assert len(_cap_crossings(v, np.asarray(shell.faces), cgal)) > 0  # the case is real
+    assert len(cap_crossings(v, np.asarray(shell.faces), cgal)) > 0  # the case is real
     hull, owner = capped(shell, loops, "cgal")
     cap = np.arange(len(hull.faces)) >= len(shell.faces)
     assert len(crossing_faces(hull.vertices, hull.faces, tested=cap)) == 0

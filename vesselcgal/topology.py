@@ -424,7 +424,7 @@ def _uncrossed_cap(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarra
     tris : (T, 3) int or None
     centres : (m, 3) float
     """
-    crossing = _cap_crossings(vertices, mesh_faces, tris)
+    crossing = cap_crossings(vertices, mesh_faces, tris)
     if crossing is None:
         return None, np.zeros((0, 3))
     if len(crossing) == 0:
@@ -448,17 +448,19 @@ def _uncrossed_cap(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarra
         patched = np.concatenate(kept)
         points = np.concatenate([vertices, np.asarray(centres)])
         on_points = np.where(patched < 0, len(vertices) - 1 - patched, patched)
-        left = _cap_crossings(points, mesh_faces, on_points)
+        left = cap_crossings(points, mesh_faces, on_points)
         if left is not None and len(left) == 0:
             return patched, np.asarray(centres)
     return None, np.zeros((0, 3))
 
 
-def _cap_crossings(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarray) -> np.ndarray | None:
+def cap_crossings(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarray, *,
+                  limit: int = 0) -> np.ndarray | None:
     """The cap triangles (indices into ``tris``) that cross the mesh's faces or each other; None: not testable.
 
     Only the mesh faces whose bounding box meets the cap's can cross it: those
     and the cap are tested (CGAL's exact test), not the whole (dense) mesh.
+    ``limit``: stop after this many crossing pairs (0: all).
     """
     from .checks import crossing_faces
 
@@ -466,7 +468,7 @@ def _cap_crossings(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarra
     near = mesh_faces[faces_meeting_box(vertices, mesh_faces, corners.min(axis=0), corners.max(axis=0))]
     tested = np.r_[np.zeros(len(near), dtype=bool), np.ones(len(tris), dtype=bool)]
     try:
-        found = crossing_faces(vertices, np.concatenate([near, tris]), tested=tested)
+        found = crossing_faces(vertices, np.concatenate([near, tris]), limit=limit, tested=tested)
     except ValueError:  # not a polygon mesh together (e.g. a cap edge twice): not a cap to keep
         return None
     return found[found >= len(near)] - len(near)

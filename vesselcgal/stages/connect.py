@@ -148,28 +148,18 @@ def caps_clean_near_shell(hull_vertices: np.ndarray, hull_faces: np.ndarray, n_s
     """Whether the capped hull's caps (its faces from ``n_shell_faces`` on) cross no hull face, S's
     own faces known not to cross one another.
 
-    The test :func:`corefine`'s precondition asks for (``hull_tested``), made on the caps and the S
-    faces whose boxes meet the caps' bounding box only (on a dense S a few per cent of it). False
-    when a pair crosses, the caps reach over most of S, or the faces are not a polygon mesh: the
-    corefinement then tests the whole hull as before.
+    The test :func:`corefine`'s precondition asks for (``hull_tested``), made as the caps are made
+    (:func:`vesselcgal.topology.cap_crossings`): on the caps and the S faces whose boxes meet the
+    caps' bounding box only (on a dense S a few per cent of it). False when a pair crosses or the
+    faces are not a polygon mesh: the corefinement then tests the whole hull as before.
     """
-    from ..checks import crossing_faces
-    from ..topology import faces_meeting_box
+    from ..topology import cap_crossings
 
-    v = np.asarray(hull_vertices, dtype=np.float64)
     f = np.asarray(hull_faces, dtype=np.int64)
-    caps = f[n_shell_faces:]
-    if len(caps) == 0:
+    if len(f) == n_shell_faces:
         return True
-    corners = v[np.unique(caps)]
-    near = np.flatnonzero(faces_meeting_box(v, f[:n_shell_faces], corners.min(axis=0), corners.max(axis=0)))
-    if len(near) > n_shell_faces // 2:
-        return False
-    tested = np.r_[np.zeros(len(near), dtype=bool), np.ones(len(caps), dtype=bool)]
-    try:
-        return len(crossing_faces(v, np.concatenate([f[near], caps]), limit=1, tested=tested)) == 0
-    except ValueError:
-        return False
+    crossing = cap_crossings(np.asarray(hull_vertices, dtype=np.float64), f[:n_shell_faces], f[n_shell_faces:], limit=1)
+    return crossing is not None and len(crossing) == 0
 
 
 def shell_provenance(mesh: trimesh.Trimesh) -> tuple | None:
