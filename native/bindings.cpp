@@ -16,6 +16,7 @@
 #include "distance.h"
 #include "extrude.h"
 #include "field.h"
+#include "flat_vertices.h"
 #include "hole_filling.h"
 #include "inside.h"
 #include "isosurface.h"
@@ -253,6 +254,21 @@ py::tuple plain_to_arrays(const PlainMesh& m) {
   for (std::size_t i = 0; i < m.triangles.size(); ++i)
     for (int c = 0; c < 3; ++c) f(i, c) = m.triangles[i][c];
   return py::make_tuple(V, F);
+}
+
+py::tuple py_remove_flat_vertices(const DoubleArray& V, const IndexArray& F, const IndexArray& G, double tolerance,
+                                  int max_passes, int threads) {
+  auto pv = points_view(V, "vertices");
+  auto tv = triangles_view(F, "faces");
+  if (G.ndim() != 1 || G.shape(0) != tv.n) throw std::invalid_argument("groups must have one entry per face");
+  FlatRemoval r;
+  {
+    py::gil_scoped_release release;
+    r = remove_flat_vertices(pv, tv, G.data(), tolerance, max_passes, threads);
+  }
+  py::tuple arrays = plain_to_arrays(r.mesh);
+  return py::make_tuple(arrays[0], arrays[1], index_array(r.groups), index_array(r.mesh.point_source), r.max_error,
+                        r.passes);
 }
 
 py::array_t<std::int64_t> py_triangulate_loop(const DoubleArray& P) {
@@ -509,6 +525,11 @@ PYBIND11_MODULE(_native, m) {
   m.def("weld_rounded", &py_weld_rounded, py::arg("vertices"), py::arg("referenced"), py::arg("scale"),
         "(group, first) int64: the referenced vertices grouped by round(v * scale) (numpy's rounding),\n"
         "groups numbered by first occurrence (-1: unreferenced), and each group's first vertex.");
+  m.def("remove_flat_vertices", &py_remove_flat_vertices, py::arg("vertices"), py::arg("faces"), py::arg("groups"),
+        py::arg("tolerance"), py::arg("max_passes") = 8, py::arg("threads") = 0,
+        "(vertices, faces, groups, sources, max_error, passes): the mesh less its vertices whose fans lie flat within\n"
+        "`tolerance` (one group, embedded in their plane), holes re-triangulated; `sources`: each kept vertex's index,\n"
+        "`max_error`: a bound on the distance between the two surfaces (vesselcgal.proxy).");
   m.def("triangulate_loop", &py_triangulate_loop, py::arg("loop"),
         "Triangles (m, 3) indexing the (n, 3) closed polyline, by PMP::triangulate_hole_polyline.");
   m.def("points_inside", &py_points_inside, py::arg("vertices"), py::arg("faces"), py::arg("queries"),

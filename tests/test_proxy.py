@@ -134,3 +134,26 @@ def test_flat_edges_tell_a_noisy_scan_from_a_subdivided_one(monkeypatch):
     assert closed_surface_proxy(rough, groups, 0.002) is None and asked == []
     made = closed_surface_proxy(twice, groups, 0.002)
     assert asked == [1] and made is not None and len(made[0].faces) < 0.1 * len(twice.faces)
+
+
+def test_dense_hulls_are_simplified_natively_within_a_strict_bound(dense_hull, monkeypatch):
+    """From FLAT_REMOVAL_MIN_FACES faces the proxy is the native flat-vertex removal's (here forced on the 119 k-face
+    hull): within FLAT_REMOVAL_SHARE of the tolerance both ways, every face on its own group, as few faces."""
+    import vesselcgal.proxy as proxy_mod
+
+    hull, _ = dense_hull
+    tol = PROXY_TOLERANCE_CELLS * 0.4
+    mesh, groups = hull.exterior_hull, hull.exterior_hull_groups
+    by_manifold3d = simplified_groups(mesh, groups, tol)
+    monkeypatch.setattr(proxy_mod, "FLAT_REMOVAL_MIN_FACES", 0)
+    proxy, proxy_groups = simplified_groups(mesh, groups, tol)
+    assert len(proxy.faces) < 1.2 * len(by_manifold3d[0].faces)
+    assert proxy.is_watertight and proxy.is_winding_consistent
+    bound = proxy_mod.FLAT_REMOVAL_SHARE * tol
+    assert exact_distance(mesh.vertices, mesh.faces, proxy.vertices).max() == 0.0
+    assert exact_distance(proxy.vertices, proxy.faces, mesh.vertices).max() <= bound
+    for g in np.unique(groups):
+        part = proxy.faces[proxy_groups == g]
+        centres = proxy.vertices[part].mean(axis=1)
+        assert exact_distance(mesh.vertices, mesh.faces[groups == g], centres).max() <= bound, g
+    assert proxy.volume == pytest.approx(mesh.volume, rel=1e-6)

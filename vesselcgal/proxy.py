@@ -4,8 +4,9 @@ A scanner-density surface (a million triangles or more, each a fraction of a
 cell) costs the fields its full density in every AABB tree and every query,
 and the grid cannot see the difference. The fields (D_E, B_inner, the mouth)
 therefore measure to a proxy of each capped surface: the same surface
-simplified by manifold3d so that no point of it moves by ``tolerance`` or more
-(its vertices are a subset of the original ones; the closed proxies' long edges
+simplified so that no point of it moves by ``tolerance`` or more, by manifold3d,
+or from :data:`FLAT_REMOVAL_MIN_FACES` faces natively (flat vertices removed
+within a strict bound, see :func:`simplified_groups`); its vertices are a subset of the original ones (the closed proxies' long edges
 are then split at their midpoints, see :data:`PROXY_MAX_EDGE_CELLS`). The output keeps S exact:
 the cavity is subtracted from the exact capped shell.
 
@@ -33,6 +34,15 @@ INNER_PROXY_MIN_FACES = 10_000
 PROXY_TOLERANCE_CELLS = 0.005
 #: A proxy is used only if it has at most this fraction of the faces.
 PROXY_MAX_FRACTION = 0.5
+#: Surfaces of at least this many faces are simplified natively (see :func:`simplified_groups`):
+#: manifold3d's construction alone costs about 1.5 us of CPU per triangle (a 1.6 M-face hull:
+#: 1.1 s on two cores, its simplification 0.8 s more). Lighter surfaces go to manifold3d as
+#: before, so their proxies (and the light outputs) stay as they were.
+FLAT_REMOVAL_MIN_FACES = 250_000
+#: The share of the tolerance the native simplification may use. Its bound is strict (manifold3d's
+#: is not: see :data:`PROXY_TOLERANCE_CELLS`), and a larger budget leaves more faces, not fewer:
+#: the 1.6 M-face hull kept 28.5 k, 26.2 k, 26.3 k and 50.1 k faces at 0.1, 0.25, 0.35 and 1.
+FLAT_REMOVAL_SHARE = 0.25
 #: The closed proxies' edges are split to at most this many grid cells for the inside tests:
 #: simplification leaves flat regions (a cylinder's wall, a flat floor) in a few long slivers,
 #: whose boxes made CGAL's inside test (a ray cast) of a split cylinder_cup's hull slow: inside_mask
@@ -68,11 +78,25 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     import manifold3d
 
     verts = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
-    tris = np.ascontiguousarray(mesh.faces, dtype=np.uint64)
+    if len(mesh.faces) >= FLAT_REMOVAL_MIN_FACES:
+        # A dense surface loses the vertices whose fans lie flat within a share of the tolerance
+        # (native: the 1.6 M-face hull in 0.9 s on two cores, to 26 k faces, where manifold3d took
+        # 2.1 s to 24 k). manifold3d only checks the result: its simplification of it gave fewer
+        # faces but long slivers, whose trees answered distance queries 10 % slower.
+        from ._native_loader import load_native
+
+        v, f, g, _, _, _ = load_native().remove_flat_vertices(
+            verts, np.ascontiguousarray(mesh.faces, dtype=np.int64), np.ascontiguousarray(groups, dtype=np.int64),
+            FLAT_REMOVAL_SHARE * float(tolerance))
+        solid = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=v, tri_verts=f.astype(np.uint64)))
+        if solid.status() != manifold3d.Error.NoError:
+            return None
+        return trimesh.Trimesh(v, f, process=False), g
     # manifold3d keeps faces of different face ids apart (it treats each id as one
     # polygon of the solid) and reports the id of every output triangle. The solid is made
     # with the tolerance it is simplified to: simplify() then keeps its faces as made instead
     # of regrouping them for a new tolerance (a 1.6 M-face hull: 1.3 -> 1.0 s, the same proxy).
+    tris = np.ascontiguousarray(mesh.faces, dtype=np.uint64)
     solid = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=verts, tri_verts=tris,
                                                   face_id=np.ascontiguousarray(groups, dtype=np.uint64),
                                                   tolerance=float(tolerance)))
