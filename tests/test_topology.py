@@ -260,3 +260,30 @@ def test_a_cgal_cap_that_would_cross_a_ragged_rim_is_patched_by_local_fans():
     assert sum(tuple(t) in kept for t in np.sort(hull.faces[cap], axis=1)) > 0.9 * len(cgal)
     assert 0 < len(hull.vertices) - len(shell.vertices) < 10
     assert hull.volume == pytest.approx(capped(shell, loops, "fan")[0].volume, rel=1e-3)
+
+
+def test_mesh_part_has_the_arrays_of_trimesh_submesh_and_keeps_s_provenance():
+    from vesselcgal.stages.connect import mesh_part as part_with_provenance
+    from vesselcgal.stages.connect import shell_provenance
+    from vesselcgal.topology import cached_on, mesh_part
+
+    a = trimesh.creation.icosphere(2, 10.0)
+    b = trimesh.creation.icosphere(1, 3.0)
+    b.apply_translation((30.0, 0.0, 0.0))
+    both = trimesh.util.concatenate([b, a])  # the small one first: the kept part's vertices are renumbered
+    keep = np.arange(len(both.faces)) >= len(b.faces)
+    expected = both.submesh([np.flatnonzero(keep)], append=True)
+    part, used = mesh_part(both, keep)
+    np.testing.assert_array_equal(part.vertices, expected.vertices)
+    np.testing.assert_array_equal(part.faces, expected.faces)
+    assert used.sum() == len(a.vertices) and not used[: len(b.vertices)].any()
+    # S's provenance (here: the big sphere's faces with an even index and their vertices) follows the part.
+    face_is = np.arange(len(both.faces)) % 2 == 0
+    vertex_is = np.zeros(len(both.vertices), dtype=bool)
+    vertex_is[both.faces[face_is].ravel()] = True
+    cached_on(both, "shell_provenance", lambda: (a, vertex_is, face_is))
+    kept = part_with_provenance(both, keep)
+    shell, v_is, f_is = shell_provenance(kept)
+    assert shell is a
+    np.testing.assert_array_equal(f_is, face_is[keep])
+    np.testing.assert_array_equal(v_is, vertex_is[used])

@@ -217,7 +217,7 @@ def drop_stray_pieces(mesh: trimesh.Trimesh, *, what: str, cleaning: list[str], 
     BadInputError
         When two or more large pieces remain (the mesh is not one shell).
     """
-    from .topology import mesh_topology
+    from .topology import mesh_part, mesh_topology
 
     n, labels = mesh_topology(mesh).face_components
     if n <= 1:
@@ -230,8 +230,7 @@ def drop_stray_pieces(mesh: trimesh.Trimesh, *, what: str, cleaning: list[str], 
             f"{', '.join(f'{a:.0f}' for a in sorted(areas[big], reverse=True)[:4])} mm²); it must be one shell"
         )
     keep = big[labels]
-    out = mesh.submesh([np.nonzero(keep)[0]], append=True)
-    out.remove_unreferenced_vertices()
+    out = mesh_part(mesh, keep)[0]  # only the vertices its faces use
     cleaning.append(f"{what}: dropped {n - 1} stray pieces ({int((~keep).sum())} triangles, {areas[~big].sum():.1f} mm²)")
     return out
 

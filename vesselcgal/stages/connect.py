@@ -19,6 +19,7 @@ import trimesh
 
 from ..surface import native
 from ..topology import cached_on, mesh_topology
+from ..topology import mesh_part as topology_mesh_part
 from ..volume import from_manifold, mesh_manifold, to_manifold
 
 
@@ -105,8 +106,19 @@ def largest_mesh_part(mesh: trimesh.Trimesh) -> Connected:
         return Connected(float(volumes.sum()), 0, 0.0, mesh)
     sizes = np.abs(volumes)
     best = int(np.argmax(sizes))
-    part = mesh.submesh([np.flatnonzero(labels == best)], append=True)
-    return Connected(float(volumes[best]), n - 1, float(sizes.sum() - sizes[best]), part)
+    return Connected(float(volumes[best]), n - 1, float(sizes.sum() - sizes[best]), mesh_part(mesh, labels == best))
+
+
+def mesh_part(mesh: trimesh.Trimesh, keep: np.ndarray) -> trimesh.Trimesh:
+    """:func:`vesselcgal.topology.mesh_part`, with S's provenance (see :func:`shell_provenance`):
+    the checks then skip S's triangles without a search by coordinates (0.3 s at 0.8 M faces).
+    """
+    part, used = topology_mesh_part(mesh, keep)
+    provenance = shell_provenance(mesh)
+    if provenance is not None:
+        shell, vertex_is_shells, face_is_shells = provenance
+        cached_on(part, "shell_provenance", lambda: (shell, vertex_is_shells[used], face_is_shells[keep]))
+    return part
 
 
 def subtract_cavity(shell_hull, cavity: trimesh.Trimesh) -> Connected:
