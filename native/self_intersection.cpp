@@ -653,16 +653,26 @@ std::vector<std::int64_t> triangles_also_in(PointsView m_pts, TrianglesView m_tr
   in_order_prefetched(0, s_pts.n, points.slots(), points.mask(), s_point, [&](std::int64_t i, const std::array<std::uint64_t, 3>& key) {
     s_id[static_cast<std::size_t>(i)] = points.find_or_insert(hash3(key), i, [&](std::int64_t at) { return same_point(at, key); });
   });
+  // S's faces around each of its positions (compressed rows, in face order): a match is looked
+  // up among the faces at one corner's position, not in a table of all faces (1.9 M random
+  // inserts were half of this function's time).
+  const std::size_t n_s = static_cast<std::size_t>(s_pts.n);
+  std::vector<std::int64_t> start(n_s + 1, 0);
+  for (std::int64_t i = 0; i < 3 * s_tris.n; ++i) ++start[static_cast<std::size_t>(s_id[static_cast<std::size_t>(s_tris.data[i])]) + 1];
+  for (std::size_t i = 0; i < n_s; ++i) start[i + 1] += start[i];
+  std::vector<std::int64_t> around(static_cast<std::size_t>(start[n_s]));
+  {
+    std::vector<std::int64_t> at(start.begin(), start.end() - 1);
+    for (std::int64_t f = 0; f < s_tris.n; ++f)
+      for (int c = 0; c < 3; ++c)
+        around[static_cast<std::size_t>(at[static_cast<std::size_t>(s_id[static_cast<std::size_t>(s_tris.data[3 * f + c])])]++)] = f;
+  }
   auto s_face = [&](std::int64_t f) {
     const std::int64_t* t = s_tris.data + 3 * f;
     return sorted3(s_id[static_cast<std::size_t>(t[0])], s_id[static_cast<std::size_t>(t[1])], s_id[static_cast<std::size_t>(t[2])]);
   };
-  IndexTable faces(static_cast<std::size_t>(s_tris.n));
-  in_order_prefetched(0, s_tris.n, faces.slots(), faces.mask(), s_face, [&](std::int64_t f, const std::array<std::uint64_t, 3>& key) {
-    faces.find_or_insert(hash3(key), f, [&](std::int64_t at) { return s_face(at) == key; });
-  });
-  // The lookups below only read the tables (candidate -1 inserts nothing): they run on
-  // every core, each thread writing its own range of bytes.
+  // The lookups below only read (candidate -1 inserts nothing): they run on every core, each
+  // thread writing its own range of bytes.
   std::vector<std::int64_t> m_id(static_cast<std::size_t>(m_pts.n));
   parallel_for(m_pts.n, 0, 1 << 16, [&](std::int64_t i0, std::int64_t i1) {
     auto m_point = [&](std::int64_t i) { return coordinate_bits(m_pts.data + 3 * i); };
@@ -678,7 +688,12 @@ std::vector<std::int64_t> triangles_also_in(PointsView m_pts, TrianglesView m_tr
                          c = m_id[static_cast<std::size_t>(t[2])];
       if (a < 0 || b < 0 || c < 0 || a == b || b == c || a == c) continue;
       const auto key = sorted3(a, b, c);
-      out[static_cast<std::size_t>(f)] = faces.find_or_insert(hash3(key), -1, [&](std::int64_t at) { return s_face(at) == key; });
+      // The first S face with these corners (the one a table filled in face order keeps).
+      for (std::int64_t k = start[static_cast<std::size_t>(a)]; k < start[static_cast<std::size_t>(a) + 1]; ++k)
+        if (s_face(around[static_cast<std::size_t>(k)]) == key) {
+          out[static_cast<std::size_t>(f)] = around[static_cast<std::size_t>(k)];
+          break;
+        }
     }
   });
   return out;

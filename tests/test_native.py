@@ -156,6 +156,28 @@ def test_triangles_also_in_matches_by_coordinates():
     assert shared[:-1].all() and not shared[-1]
 
 
+def test_triangle_matches_names_the_first_face_with_the_same_corners():
+    """Against a brute-force search by coordinates, with S holding a point twice and a triangle twice."""
+    m = sphere(10.0, 2)
+    v, f = np.asarray(m.vertices), np.asarray(m.faces)
+    # S: a copy of vertex 7 (faces 3 and 11 use the copy), and face 30 again at the end, re-wound.
+    sv = np.vstack([v, v[7]])
+    sf = f.copy()
+    for g in (3, 11):
+        sf[g][sf[g] == 7] = len(v)
+    sf = np.vstack([sf, f[30, ::-1]])
+    rng = np.random.default_rng(2)
+    perm = rng.permutation(len(v))
+    mv, mf = v[perm], np.argsort(perm)[f][rng.permutation(len(f))]
+    mf = np.vstack([mf, [[0, 1, 2]]])  # not a triangle of S
+    got = native.triangle_matches(mv, mf, sv, sf)
+    keys = [frozenset(map(tuple, sv[t])) for t in sf]
+    for face, match in zip(mf, got):
+        key = frozenset(map(tuple, mv[face]))
+        first = next((g for g, k in enumerate(keys) if k == key), -1)
+        assert match == first
+
+
 @pytest.mark.parametrize("offset, pmp_pairs", [((3.3, 1.7, 0.0), 89), ((2.5, 0.0, 0.0), 264), ((2.5, 2.5, 0.0), 240),
                                                ((0.0, 0.0, 0.0), 298)])
 def test_self_intersections_of_coplanar_overlaps_match_pmp(offset, pmp_pairs):
