@@ -296,10 +296,15 @@ bool test_vertex(const Faces& fs, std::int64_t v, double tolerance, Candidate& o
       const double dx = x[j] - x[k], dy = y[j] - y[k];
       for (int m = 0; m < n; ++m) {
         if (m == k || m == j) continue;
-        const double den = cross2(x[m], y[m], dx, dy);
-        if (den == 0.0) continue;
-        const double t = cross2(x[k], y[k], dx, dy) / den, s = cross2(x[k], y[k], x[m], y[m]) / den;
-        if (t <= 0.0 || t >= 1.0 || s <= 0.0 || s >= 1.0) continue;
+        // t = nt / den and s = ns / den, both strictly inside (0, 1), tested before dividing.
+        double den = cross2(x[m], y[m], dx, dy), nt = cross2(x[k], y[k], dx, dy), ns = cross2(x[k], y[k], x[m], y[m]);
+        if (den < 0.0) {
+          den = -den;
+          nt = -nt;
+          ns = -ns;
+        }
+        if (!(nt > 0.0 && nt < den && ns > 0.0 && ns < den)) continue;
+        const double t = nt / den, s = ns / den;
         deviation = std::max(deviation, std::abs(t * h[m] - (h[k] + s * (h[j] - h[k]))));
       }
     }
