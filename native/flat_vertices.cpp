@@ -35,7 +35,6 @@ void plane_axes(const V3& nz, V3& u, V3& w) {
 
 // A vertex that can go, with the triangles that fill its hole (corners: positions in its ring).
 struct Candidate {
-  std::int64_t vertex;
   std::int64_t groups[kMaxRing - 2];  // each new triangle's
   double error;  // the new faces' bound
   std::int32_t n, n_fan;
@@ -165,7 +164,7 @@ bool test_vertex(const Faces& fs, std::int64_t v, double tolerance, Candidate& o
         return true;
       }))
     return false;
-  if (n < 4) return false;  // a valence-3 vertex's hole is one triangle, maybe the face behind it
+  if (n < 3) return false;
   std::int64_t from[kMaxRing], to[kMaxRing];
   double error = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -209,41 +208,63 @@ bool test_vertex(const Faces& fs, std::int64_t v, double tolerance, Candidate& o
       if (changes == 2) return false;
       sides[changes++] = k;
     }
-  if (changes == 1) return false;
   if (!(error < tolerance)) return false;
-  // Heights along the fan's area-weighted normal, positions in its plane (v at the origin).
+  // Heights along a normal of the fan, positions in its plane (v at the origin): the fan's
+  // area-weighted normal, else the mean of its faces' unit normals (where a few large faces, a
+  // cap's fan, outweigh the small ones folded against them at v).
   const double* c = s.pts + 3 * v;
   V3 q[kMaxRing];
   for (int i = 0; i < n; ++i) q[i] = minus(s.pts + 3 * ring[i], c);
-  V3 normal{0.0, 0.0, 0.0};
+  V3 area_normal{0.0, 0.0, 0.0}, unit_normal{0.0, 0.0, 0.0};
   for (int i = 0; i < n; ++i) {
     const V3 a = cross(q[i], q[(i + 1) % n]);
-    normal = {normal.x + a.x, normal.y + a.y, normal.z + a.z};
+    const double l = std::sqrt(dot(a, a));
+    area_normal = {area_normal.x + a.x, area_normal.y + a.y, area_normal.z + a.z};
+    if (l > 0.0) unit_normal = {unit_normal.x + a.x / l, unit_normal.y + a.y / l, unit_normal.z + a.z / l};
   }
-  const double length = std::sqrt(dot(normal, normal));
-  if (!(length > 0.0) || !std::isfinite(length)) return false;
-  const V3 nz{normal.x / length, normal.y / length, normal.z / length};
-  // The plane's axes, and the ring in them.
-  V3 u, w;
-  plane_axes(nz, u, w);
-  double x[kMaxRing], y[kMaxRing], h[kMaxRing], r2 = 0.0;
-  for (int i = 0; i < n; ++i) {
-    x[i] = dot(q[i], u);
-    y[i] = dot(q[i], w);
-    h[i] = dot(q[i], nz);
-    r2 = std::max(r2, x[i] * x[i] + y[i] * y[i]);
+  double x[kMaxRing], y[kMaxRing], h[kMaxRing], eps = 0.0;
+  // Whether the fan is a graph over the plane normal to `normal` (then x, y, h, eps are set):
+  // each old face turns counter-clockwise about v, and the ring winds around it once (it crosses
+  // the ray from v along +u upwards exactly once).
+  auto graph_over = [&](const V3& normal) {
+    const double length = std::sqrt(dot(normal, normal));
+    if (!(length > 0.0) || !std::isfinite(length)) return false;
+    const V3 nz{normal.x / length, normal.y / length, normal.z / length};
+    V3 u, w;
+    plane_axes(nz, u, w);
+    double r2 = 0.0;
+    for (int i = 0; i < n; ++i) {
+      x[i] = dot(q[i], u);
+      y[i] = dot(q[i], w);
+      h[i] = dot(q[i], nz);
+      r2 = std::max(r2, x[i] * x[i] + y[i] * y[i]);
+    }
+    // Twice a triangle's area must exceed this to count as turning (a margin for rounding).
+    eps = 1e-9 * r2;
+    int crossings = 0;
+    for (int i = 0; i < n; ++i) {
+      const int j = (i + 1) % n;
+      if (!(cross2(x[i], y[i], x[j], y[j]) > eps)) return false;
+      if (y[i] < 0.0 && y[j] >= 0.0) ++crossings;
+    }
+    return crossings == 1;
+  };
+  // On a group line the two sides are weighed alike: their normals' bisector is within 90 degrees
+  // of both unless the surface folds flat onto itself there (a flat patch's cap fan, raised off it).
+  V3 sides_normal{0.0, 0.0, 0.0};
+  if (changes == 2) {
+    V3 side[2] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    for (int i = 0; i < n; ++i) {
+      const V3 a = cross(q[i], q[(i + 1) % n]);
+      V3& sum = side[wedge[i] == wedge[sides[0]] ? 0 : 1];
+      sum = {sum.x + a.x, sum.y + a.y, sum.z + a.z};
+    }
+    for (const V3& t : side) {
+      const double l = std::sqrt(dot(t, t));
+      if (l > 0.0) sides_normal = {sides_normal.x + t.x / l, sides_normal.y + t.y / l, sides_normal.z + t.z / l};
+    }
   }
-  // Twice a triangle's area must exceed this to count as turning (a margin for rounding).
-  const double eps = 1e-9 * r2;
-  // The old faces: each turns counter-clockwise about v, and the ring winds around it once
-  // (it crosses the ray from v along +u upwards exactly once): the fan is a graph over the plane.
-  int crossings = 0;
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    if (!(cross2(x[i], y[i], x[j], y[j]) > eps)) return false;
-    if (y[i] < 0.0 && y[j] >= 0.0) ++crossings;
-  }
-  if (crossings != 1) return false;
+  if (!graph_over(area_normal) && !(changes == 2 && graph_over(sides_normal)) && !graph_over(unit_normal)) return false;
   // The hole filled by a fan from one of its corners k (the collapse of v's edge to it), where
   // that fan turns counter-clockwise throughout: its triangles' signed areas count each point of
   // the hole once, so with none negative they tile it, another graph over the same polygon. The
@@ -327,7 +348,6 @@ bool test_vertex(const Faces& fs, std::int64_t v, double tolerance, Candidate& o
     out.groups[t] = wedge[i];  // the side of its old ring edge (i, j)
   }
   const double bound = error + best_error;
-  out.vertex = v;
   out.error = bound;
   out.n = n;
   return true;
@@ -359,7 +379,12 @@ std::int64_t remove_pass(State& s, double tolerance, std::vector<std::uint8_t>& 
         const int n = cand.n, n_tris = n - 2;
         bool inside = true;  // the whole fan in the range (its faces are then the range's alone)
         for (int i = 0; i < n && inside; ++i) inside = s.range_of[static_cast<std::size_t>(cand.ring[i])] == r;
-        bool fresh = inside;  // no filling edge is an edge already (that would join three faces)
+        // No filling edge is an edge already (that would join three faces); a valence-3 vertex's
+        // filling is one triangle, which must not be a face already (the one behind it on a tetrahedron).
+        bool fresh = inside && !(n == 3 && !each_face(fs, cand.ring[0], [&](std::int64_t f) {
+                                   const auto& t = fs.face(f);
+                                   return !(has(t, cand.ring[1]) && has(t, cand.ring[2]));
+                                 }));
         for (int t = 0; t < n_tris && fresh; ++t)
           for (int k = 0; k < 3 && fresh; ++k) {
             const int i = cand.tris[3 * t + k], j = cand.tris[3 * t + (k + 1) % 3];

@@ -13,16 +13,18 @@ struct FlatRemoval {
   std::int64_t passes = 0;
 };
 
-// Removes vertices whose faces all lie within a slab thinner than what is left of `tolerance`
-// (perpendicular to their area-weighted normal), have one group, close into one fan that is
-// embedded in the slab's plane, and whose hole can be re-triangulated in that plane without an
-// edge the mesh already has; passes over the vertices, each tested on its fan as it stands (in
-// ranges of indices on up to `threads` threads), until a pass removes under 1 % of them or
-// `max_passes` ran, first within a quarter of the tolerance, then within all of it. Inside a removed vertex's fan the old and
-// the new triangles are graphs over the same plane polygon, so each point of either lies within
-// the slab's thickness of the other: a face's bound is the bound of the faces it replaced plus
-// that thickness, and none exceeds `tolerance`. Vertices are never moved; boundary and
-// non-manifold vertices are kept.
+// Removes vertices whose fan is a graph over a plane (one face group, or two meeting along a
+// line through the vertex, which then may only slide along it) by collapsing each into one of its
+// ring's corners, where the corner's new fan tiles the same polygon in that plane, no filling edge
+// is an edge already, and the two graphs' height difference (largest at the vertex or where an
+// old edge crosses a new one), plus a group line's move, stays within what is left of
+// `tolerance`: a face's bound is the bound of the faces it replaced plus that difference, so each
+// point of the output lies within `max_error` <= `tolerance` of the input and back. Passes over
+// the vertices, each tested on its fan as it stands, until a pass removes under 1 % of them or
+// `max_passes` ran, first within a quarter of the tolerance, then within all of it; a dense
+// mesh's first passes run in slabs of space on up to `threads` threads (the result does not
+// depend on their number); edge flips improve the shapes after each stage. Vertices are never
+// moved; boundary and non-manifold vertices are kept.
 FlatRemoval remove_flat_vertices(PointsView pts, TrianglesView tris, const std::int64_t* groups, double tolerance,
                                  int max_passes, int threads);
 

@@ -688,8 +688,14 @@ std::vector<std::int64_t> triangles_also_in(PointsView m_pts, TrianglesView m_tr
                          c = m_id[static_cast<std::size_t>(t[2])];
       if (a < 0 || b < 0 || c < 0 || a == b || b == c || a == c) continue;
       const auto key = sorted3(a, b, c);
-      // The first S face with these corners (the one a table filled in face order keeps).
-      for (std::int64_t k = start[static_cast<std::size_t>(a)]; k < start[static_cast<std::size_t>(a) + 1]; ++k)
+      // The first S face with these corners (the one a table filled in face order keeps), among
+      // the faces at the corner with the fewest (a fan's centre can have thousands).
+      std::int64_t at = a;
+      for (const std::int64_t x : {b, c})
+        if (start[static_cast<std::size_t>(x) + 1] - start[static_cast<std::size_t>(x)] <
+            start[static_cast<std::size_t>(at) + 1] - start[static_cast<std::size_t>(at)])
+          at = x;
+      for (std::int64_t k = start[static_cast<std::size_t>(at)]; k < start[static_cast<std::size_t>(at) + 1]; ++k)
         if (s_face(around[static_cast<std::size_t>(k)]) == key) {
           out[static_cast<std::size_t>(f)] = around[static_cast<std::size_t>(k)];
           break;

@@ -85,23 +85,44 @@ def test_groups_stay_apart_and_their_line_moves_within_the_bound():
     assert out.area_faces[out_groups == 1].sum() == pytest.approx(30.0 * 20.0, rel=1e-9)
 
 
-def test_the_result_does_not_depend_on_the_thread_count():
-    mesh = split_faces(sphere(20.0, 3), 3)  # 82 k faces
-    one = remove(mesh, 0.02, threads=1)
-    two = remove(mesh, 0.02, threads=2)
+def test_dense_meshes_in_slabs_give_the_same_result_on_any_thread_count():
+    """From 200 k faces the first passes run in slabs of space, on every core: a curved surface with a curved
+    group line (its top cap), on one thread and on two, gives the same mesh, within the bound, a closed 2-manifold."""
+    ball = split_faces(sphere(20.0, 3), 4)  # 327 k faces
+    groups = (ball.triangles_center[:, 2] > 12.0).astype(np.int64)
+    one = remove(ball, 0.02, groups, threads=1)
+    two = remove(ball, 0.02, groups, threads=2)
     np.testing.assert_array_equal(one[0].faces, two[0].faces)
+    np.testing.assert_array_equal(one[1], two[1])
     np.testing.assert_array_equal(one[2], two[2])
-    assert one[3] == two[3]
-
-
-def test_dense_meshes_are_cut_into_slabs_and_still_lose_what_a_light_one_does():
-    """Above 200 k faces the first passes run in slabs of space (on every core); a fan across a cut waits a pass."""
-    mesh = split_faces(trimesh.creation.box(extents=(30.0, 20.0, 10.0)), 7)  # 196 k faces
-    mesh = split_faces(mesh, 1)  # 786 k
-    out, _, _, bound = remove(mesh, 1e-3)
-    assert len(out.faces) < 0.01 * len(mesh.faces)
+    assert one[3] == two[3] and 0.0 < one[3] <= 0.02
+    out, out_groups, _, bound = one
+    assert len(out.faces) < 0.1 * len(ball.faces)
     assert_closed_manifold(out)
-    assert out.volume == pytest.approx(6000.0, rel=1e-12)
+    assert_within(out, ball, bound)
+    # The group line (a circle) moved along itself within the bound: each group's faces on its own.
+    for g in (0, 1):
+        pts = surface_samples(trimesh.Trimesh(out.vertices, out.faces[out_groups == g], process=False))
+        assert exact_distance(ball.vertices, ball.faces[groups == g], pts).max() <= bound * (1 + 1e-9)
+
+
+def test_a_valence_three_vertex_goes_unless_its_filling_is_a_face_already():
+    """A tetrahedron's vertex has three faces; its filling would be the face behind it: nothing goes. The centre
+    of a split triangle (three faces, flat) goes."""
+    tet = trimesh.Trimesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+                          process=False)
+    out, _, _, _ = remove(tet, 10.0)
+    assert len(out.faces) == 4
+    assert_closed_manifold(out)
+    # A flat-bottomed pyramid whose base is split at its centre into three: the centre vertex goes.
+    base = [[0, 0, 0], [2, 0, 0], [0, 2, 0]]
+    pyramid = trimesh.Trimesh(base + [[0.6, 0.6, 0.0], [0.6, 0.6, 1.0]],
+                              [[0, 3, 1], [1, 3, 2], [2, 3, 0], [0, 1, 4], [1, 2, 4], [2, 0, 4]], process=False)
+    assert pyramid.is_watertight and pyramid.volume > 0
+    out, _, sources, bound = remove(pyramid, 1e-6)
+    assert len(out.faces) == 4 and 3 not in sources
+    assert_closed_manifold(out)
+    assert out.volume == pytest.approx(pyramid.volume, rel=1e-12)
 
 
 def test_open_boundaries_and_bad_indices():

@@ -169,7 +169,8 @@ def test_triangle_matches_names_the_first_face_with_the_same_corners():
     rng = np.random.default_rng(2)
     perm = rng.permutation(len(v))
     mv, mf = v[perm], np.argsort(perm)[f][rng.permutation(len(f))]
-    mf = np.vstack([mf, [[0, 1, 2]]])  # not a triangle of S
+    mv[mv == 0.0] = -0.0  # the same points
+    mf = np.vstack([mf, [[0, 1, 2]], [[0, 0, 1]]])  # not triangles of S
     got = native.triangle_matches(mv, mf, sv, sf)
     keys = [frozenset(map(tuple, sv[t])) for t in sf]
     for face, match in zip(mf, got):

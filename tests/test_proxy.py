@@ -136,18 +136,16 @@ def test_flat_edges_tell_a_noisy_scan_from_a_subdivided_one(monkeypatch):
     assert asked == [1] and made is not None and len(made[0].faces) < 0.1 * len(twice.faces)
 
 
-def test_dense_hulls_are_simplified_natively_within_a_strict_bound(dense_hull, monkeypatch):
-    """From FLAT_REMOVAL_MIN_FACES faces the proxy is the native flat-vertex removal's (here forced on the 119 k-face
-    hull): within FLAT_REMOVAL_SHARE of the tolerance both ways, every face on its own group, as few faces."""
+def test_proxies_are_within_a_strict_bound_with_every_face_on_its_own_group(dense_hull):
+    """The simplification's bound is strict (FLAT_REMOVAL_SHARE of the tolerance, both ways), every proxy face
+    lies on faces of its own group, and the proxy is a closed 2-manifold of a fraction of the faces."""
     import vesselcgal.proxy as proxy_mod
 
     hull, _ = dense_hull
     tol = PROXY_TOLERANCE_CELLS * 0.4
     mesh, groups = hull.exterior_hull, hull.exterior_hull_groups
-    by_manifold3d = simplified_groups(mesh, groups, tol)
-    monkeypatch.setattr(proxy_mod, "FLAT_REMOVAL_MIN_FACES", 0)
     proxy, proxy_groups = simplified_groups(mesh, groups, tol)
-    assert len(proxy.faces) < 1.2 * len(by_manifold3d[0].faces)
+    assert len(proxy.faces) < 0.25 * len(mesh.faces)  # the light hull it was split from has 25 k
     assert proxy.is_watertight and proxy.is_winding_consistent
     bound = proxy_mod.FLAT_REMOVAL_SHARE * tol
     assert exact_distance(mesh.vertices, mesh.faces, proxy.vertices).max() == 0.0

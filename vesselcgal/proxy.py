@@ -4,17 +4,17 @@ A scanner-density surface (a million triangles or more, each a fraction of a
 cell) costs the fields its full density in every AABB tree and every query,
 and the grid cannot see the difference. The fields (D_E, B_inner, the mouth)
 therefore measure to a proxy of each capped surface: the same surface
-simplified so that no point of it moves by ``tolerance`` or more, by manifold3d,
-or from :data:`FLAT_REMOVAL_MIN_FACES` faces natively (flat vertices removed
-within a strict bound, see :func:`simplified_groups`); its vertices are a subset of the original ones (the closed proxies' long edges
+simplified so that no point of it moves by ``tolerance`` or more (natively: its
+flat vertices removed within a strict bound, see :func:`simplified_groups`;
+manifold3d checks the result). Its vertices are a subset of the original ones (the closed proxies' long edges
 are then split at their midpoints, see :data:`PROXY_MAX_EDGE_CELLS`). The output keeps S exact:
 the cavity is subtracted from the exact capped shell.
 
 A surface is proxied only when it has more than :data:`PROXY_MIN_FACES`
 faces (I: :data:`INNER_PROXY_MIN_FACES`) and the proxy has at most half as many; lighter inputs are measured
 exactly, as before. A real scan's noise is far above the tolerance, so it
-hardly simplifies: :func:`flat_edge_fraction` tells so before manifold3d is
-asked (on a 1.9 M-face noisy scan, three such attempts cost 9 s for nothing).
+hardly simplifies: :func:`flat_edge_fraction` tells so before the simplification is
+tried (on a 1.9 M-face noisy scan, three such attempts cost 9 s for nothing).
 """
 
 from __future__ import annotations
@@ -28,20 +28,14 @@ PROXY_MIN_FACES = 60_000
 #: region they cover: at 15.9 k faces its proxy (6.7 k) took 0.4 s off a 6 s reconstruction. Light
 #: inputs' I (4 k faces at most in the catalogue) stay exact.
 INNER_PROXY_MIN_FACES = 10_000
-#: The proxy's tolerance in grid cells, far below what the grid resolves. manifold3d's bound is
-#: approximate: on a 1.6 M-face hull the farthest original vertex lay 2.1 tolerances off the
-#: proxy (99 % within one), so the proxy stays within about 0.01 cell.
+#: The proxy's tolerance in grid cells, far below what the grid resolves.
 PROXY_TOLERANCE_CELLS = 0.005
 #: A proxy is used only if it has at most this fraction of the faces.
 PROXY_MAX_FRACTION = 0.5
-#: Surfaces of at least this many faces are simplified natively (see :func:`simplified_groups`):
-#: manifold3d's construction alone costs about 1.5 us of CPU per triangle (a 1.6 M-face hull:
-#: 1.1 s on two cores, its simplification 0.8 s more). Lighter surfaces go to manifold3d as
-#: before, so their proxies (and the light outputs) stay as they were.
-FLAT_REMOVAL_MIN_FACES = 250_000
-#: The share of the tolerance the native simplification may use. Its bound is strict (manifold3d's
-#: is not: see :data:`PROXY_TOLERANCE_CELLS`), and a larger budget leaves more faces, not fewer:
-#: the 1.6 M-face hull kept 28.5 k, 26.2 k, 26.3 k and 50.1 k faces at 0.1, 0.25, 0.35 and 1.
+#: The share of the tolerance the simplification uses. Its bound is strict (manifold3d's
+#: simplification, used before, has an approximate one: on a 1.6 M-face hull an original vertex lay
+#: 2.1 tolerances off its proxy), and a larger budget leaves more faces, not fewer: the 1.6 M-face
+#: hull kept 28.5 k, 26.2 k, 26.3 k and 50.1 k faces at 0.1, 0.25, 0.35 and 1.
 FLAT_REMOVAL_SHARE = 0.25
 #: The closed proxies' edges are split to at most this many grid cells for the inside tests:
 #: simplification leaves flat regions (a cylinder's wall, a flat floor) in a few long slivers,
@@ -77,35 +71,19 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     """
     import manifold3d
 
-    verts = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
-    if len(mesh.faces) >= FLAT_REMOVAL_MIN_FACES:
-        # A dense surface loses the vertices whose fans lie flat within a share of the tolerance
-        # (native: the 1.6 M-face hull in 0.9 s on two cores, to 26 k faces, where manifold3d took
-        # 2.1 s to 24 k). manifold3d only checks the result: its simplification of it gave fewer
-        # faces but long slivers, whose trees answered distance queries 10 % slower.
-        from ._native_loader import load_native
+    from ._native_loader import load_native
 
-        v, f, g, _, _, _ = load_native().remove_flat_vertices(
-            verts, np.ascontiguousarray(mesh.faces, dtype=np.int64), np.ascontiguousarray(groups, dtype=np.int64),
-            FLAT_REMOVAL_SHARE * float(tolerance))
-        solid = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=v, tri_verts=f.astype(np.uint64)))
-        if solid.status() != manifold3d.Error.NoError:
-            return None
-        return trimesh.Trimesh(v, f, process=False), g
-    # manifold3d keeps faces of different face ids apart (it treats each id as one
-    # polygon of the solid) and reports the id of every output triangle. The solid is made
-    # with the tolerance it is simplified to: simplify() then keeps its faces as made instead
-    # of regrouping them for a new tolerance (a 1.6 M-face hull: 1.3 -> 1.0 s, the same proxy).
-    tris = np.ascontiguousarray(mesh.faces, dtype=np.uint64)
-    solid = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=verts, tri_verts=tris,
-                                                  face_id=np.ascontiguousarray(groups, dtype=np.uint64),
-                                                  tolerance=float(tolerance)))
+    # The vertices whose fans lie flat within a share of the tolerance are removed natively (the
+    # 1.6 M-face hull in 0.9 s on two cores, to 21 k faces; manifold3d's simplification took 2.1 s,
+    # to 24 k, with long slivers whose trees answered distance queries 10 % slower, and placed the
+    # proxy up to twice its tolerance off). manifold3d checks the result is a closed 2-manifold.
+    verts, faces, proxy_groups, _, _, _ = load_native().remove_flat_vertices(
+        np.ascontiguousarray(mesh.vertices, dtype=np.float64), np.ascontiguousarray(mesh.faces, dtype=np.int64),
+        np.ascontiguousarray(groups, dtype=np.int64), FLAT_REMOVAL_SHARE * float(tolerance))
+    solid = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=verts, tri_verts=faces.astype(np.uint64)))
     if solid.status() != manifold3d.Error.NoError:
         return None
-    out = solid.simplify(float(tolerance)).to_mesh64()
-    proxy = trimesh.Trimesh(np.array(out.vert_properties[:, :3], dtype=np.float64),
-                            np.array(out.tri_verts, dtype=np.int64), process=False)
-    return proxy, np.asarray(out.face_id, dtype=np.int64)
+    return trimesh.Trimesh(verts, faces, process=False), proxy_groups
 
 
 def closed_surface_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: float):
@@ -124,7 +102,7 @@ def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trime
     """The proxy of an open surface (I, above :data:`INNER_PROXY_MIN_FACES` faces): its boundary loops capped
     by fans, simplified, the caps dropped.
 
-    The caps only make the surface closed for manifold3d; they are a group of
+    The caps only make the surface closed for the simplification; they are a group of
     their own, so the proxy's faces lie on the surface and its boundary on the
     surface's boundary. Its orientation is the surface's. None, as for
     :func:`closed_surface_proxy`, where it would not pay, and when the capped
@@ -159,11 +137,13 @@ def _with_raised_fans(closed: trimesh.Trimesh, mesh: trimesh.Trimesh, loops: lis
     """``closed`` (``mesh`` with one fan per loop, centres last) with each fan's centre raised off the loop.
 
     A flat patch's loop is planar and its fan lies on the patch itself, face
-    against face: manifold3d then keeps nearly every triangle of the patch (a
-    split cavity floor kept 57 k of its 64 k faces; I's proxy had 60.8 k faces
-    instead of 3.9 k). Raised along the loop's normal by :data:`FAN_RAISE_RADII`
+    against face, the surface folded back at every loop vertex: no loop vertex
+    can then go (manifold3d's simplification, used before, kept nearly every
+    triangle of such a patch: a split cavity floor 57 k of its 64 k faces).
+    Raised along the loop's normal by :data:`FAN_RAISE_RADII`
     of its radius, away from the faces next to the loop, the fan is a cone that
-    meets the patch at the loop only. The caps are dropped from the proxy, so
+    meets the patch at the loop only, and the loop's vertices may slide along it
+    where it runs straight. The caps are dropped from the proxy, so
     where they lie does not matter otherwise. A loop without a normal (no area)
     keeps its centre.
     """
