@@ -74,7 +74,7 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     from ._native_loader import load_native
 
     # The vertices whose fans lie flat within a share of the tolerance are removed natively (the
-    # 1.6 M-face hull in 0.9 s on two cores, to 21 k faces; manifold3d's simplification took 2.1 s,
+    # 1.6 M-face hull in 0.9 s on two cores, to 19.9 k faces; manifold3d's simplification took 2.1 s,
     # to 24 k, with long slivers whose trees answered distance queries 10 % slower, and placed the
     # proxy up to twice its tolerance off). manifold3d checks the result is a closed 2-manifold.
     verts, faces, proxy_groups, _, _, _ = load_native().remove_flat_vertices(
