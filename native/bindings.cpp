@@ -527,9 +527,9 @@ PYBIND11_MODULE(_native, m) {
         "groups numbered by first occurrence (-1: unreferenced), and each group's first vertex.");
   m.def("remove_flat_vertices", &py_remove_flat_vertices, py::arg("vertices"), py::arg("faces"), py::arg("groups"),
         py::arg("tolerance"), py::arg("max_passes") = 8, py::arg("threads") = 0,
-        "(vertices, faces, groups, sources, max_error, passes): the mesh less its vertices whose fans lie flat within\n"
-        "`tolerance` (one group, embedded in their plane), holes re-triangulated; `sources`: each kept vertex's index,\n"
-        "`max_error`: a bound on the distance between the two surfaces (vesselcgal.proxy).");
+        "(vertices, faces, groups, sources, max_error, passes): the mesh less the vertices it can lose within\n"
+        "`tolerance` (each collapsed into a corner of its fan, see flat_vertices.h); `sources`: each kept vertex's\n"
+        "index, `max_error`: a bound on the distance between the two surfaces both ways (vesselcgal.proxy).");
   m.def("triangulate_loop", &py_triangulate_loop, py::arg("loop"),
         "Triangles (m, 3) indexing the (n, 3) closed polyline, by PMP::triangulate_hole_polyline.");
   m.def("points_inside", &py_points_inside, py::arg("vertices"), py::arg("faces"), py::arg("queries"),

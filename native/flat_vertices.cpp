@@ -22,6 +22,8 @@ inline V3 minus(const double* a, const double* b) { return {a[0] - b[0], a[1] - 
 inline V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline double cross2(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+// Whether vertex x is a corner of triangle t.
+inline bool has(const std::array<std::int64_t, 3>& t, std::int64_t x) { return t[0] == x || t[1] == x || t[2] == x; }
 
 // Unit axes u, w of the plane normal to unit nz, with u x w = nz.
 void plane_axes(const V3& nz, V3& u, V3& w) {
@@ -366,7 +368,6 @@ std::int64_t remove_pass(State& s, double tolerance, std::vector<std::uint8_t>& 
     for (std::int64_t r = r0; r < r1; ++r) {
       Range& range = ranges[static_cast<std::size_t>(r)];
       const Faces fs{s, range, start};
-      auto has = [](const std::array<std::int64_t, 3>& t, std::int64_t x) { return t[0] == x || t[1] == x || t[2] == x; };
       // Whether the mesh as it stands has the edge (a, b); a is the range's.
       auto adjacent = [&](std::int64_t a, std::int64_t b) {
         return !each_face(fs, a, [&](std::int64_t f) { return !has(fs.face(f), b); });
@@ -461,7 +462,6 @@ void flip_edges(State& s, double tolerance, int sweeps) {
       const std::size_t v = static_cast<std::size_t>(s.faces[f][c]);
       around[static_cast<std::size_t>(start[v] + count[v]++)] = static_cast<std::int64_t>(f);
     }
-  auto has = [](const std::array<std::int64_t, 3>& t, std::int64_t x) { return t[0] == x || t[1] == x || t[2] == x; };
   auto drop = [&](std::int64_t v, std::int64_t f) {
     const std::size_t i = static_cast<std::size_t>(v);
     for (std::int64_t k = start[i]; k < start[i] + count[i]; ++k)
@@ -551,8 +551,7 @@ void flip_edges(State& s, double tolerance, int sweeps) {
 
 FlatRemoval remove_flat_vertices(PointsView pts, TrianglesView tris, const std::int64_t* groups, double tolerance,
                                  int max_passes, int threads) {
-  for (std::int64_t i = 0; i < 3 * tris.n; ++i)
-    if (tris.data[i] < 0 || tris.data[i] >= pts.n) throw std::invalid_argument("triangle references a vertex out of range");
+  check_vertex_indices(tris, pts.n);
   State s;
   s.pts = pts.data;
   s.n_points = pts.n;

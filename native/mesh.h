@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -75,6 +76,13 @@ void parallel_for(std::int64_t n, int threads, std::int64_t grain, Body body) {
   for (auto& th : pool) th.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+// Throws std::invalid_argument unless every corner of `tris` is a vertex index in [0, n_vertices).
+inline void check_vertex_indices(TrianglesView tris, std::int64_t n_vertices) {
+  for (std::int64_t i = 0; i < 3 * tris.n; ++i)
+    if (tris.data[i] < 0 || tris.data[i] >= n_vertices)
+      throw std::invalid_argument("triangle references a vertex out of range");
 }
 
 // Exact-coordinate keys, for welding and matching points by position.

@@ -631,16 +631,11 @@ std::array<std::uint64_t, 3> sorted3(std::int64_t a, std::int64_t b, std::int64_
   return t;
 }
 
-void check_indices(TrianglesView tris, std::int64_t n_pts) {
-  for (std::int64_t i = 0; i < 3 * tris.n; ++i)
-    if (tris.data[i] < 0 || tris.data[i] >= n_pts) throw std::invalid_argument("triangle references a vertex out of range");
-}
-
 }  // namespace
 
 std::vector<std::int64_t> triangles_also_in(PointsView m_pts, TrianglesView m_tris, PointsView s_pts, TrianglesView s_tris) {
-  check_indices(m_tris, m_pts.n);
-  check_indices(s_tris, s_pts.n);
+  check_vertex_indices(m_tris, m_pts.n);
+  check_vertex_indices(s_tris, s_pts.n);
   // Keys are recomputed from the arrays rather than copied: on a dense scan the copies
   // were ~200 MB of fresh memory, most of this function's time.
   auto same_point = [&](std::int64_t at, const std::array<std::uint64_t, 3>& key) {

@@ -169,12 +169,6 @@ void sort_in_halves(std::vector<T>& items, int threads, Less less) {
   items.swap(merged);
 }
 
-// Every corner a vertex of the V given (both orders index arrays by them).
-void check_vertex_indices(TrianglesView tris, std::int64_t V) {
-  for (std::int64_t i = 0; i < 3 * tris.n; ++i)
-    if (tris.data[i] < 0 || tris.data[i] >= V) throw std::invalid_argument("triangle references a vertex out of range");
-}
-
 // Rows sorted with their index, contiguously (an index sort reading the rows at random
 // was three times slower on a million vertices).
 struct PointRow {
