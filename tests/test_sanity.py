@@ -39,8 +39,13 @@ def test_implausible_sizes_suggest_units():
 
 @pytest.mark.slow
 def test_wrong_up_axis_is_reported(mug):
+    # A mug lying on its side holds no meaningful capacity: refused before any work, naming the axis...
+    with pytest.raises(BadInputError, match=r"Give --up \+z .*--trust-up"):
+        vesselcgal.reconstruct(mug.shell, mug.inner, mug.exterior, target_volume_cm3=mug.info["material_volume_cm3"],
+                               resolution=40, epsilon=1e-3, up="-y")
+    # ... unless the user insists; then it is a warning in the report.
     res = vesselcgal.reconstruct(mug.shell, mug.inner, mug.exterior, target_volume_cm3=mug.info["material_volume_cm3"],
-                                 resolution=40, epsilon=1e-3, up="-y")
+                                 resolution=40, epsilon=1e-3, up="-y", trust_up=True)
     warnings = res.report["warnings"]
     assert any("did you mean --up +z" in w for w in warnings), warnings
     right = vesselcgal.reconstruct(mug.shell, mug.inner, mug.exterior, target_volume_cm3=mug.info["material_volume_cm3"],

@@ -150,7 +150,7 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
         out.update(closed=False, open_edges=0, manifold=False, self_intersecting_faces=0, components=0, volume_mm3=0.0,
                    valid=False)
         return out
-    from .surface import in_background
+    from .surface import in_background, wait_for_background
 
     # The exact crossing test (native, off the GIL) runs on a second thread while manifold3d
     # converts the mesh (the two took 0.25 s and 1.2 s one after the other at 2 M faces).
@@ -158,7 +158,11 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
     tested = untested_faces(mesh, known_clean)
     crossing_test = in_background(lambda: self_intersecting_faces(verts, faces, limit=self_intersection_limit,
                                                                   tested=tested))
-    topo = mesh_topology(mesh)
+    try:
+        topo = mesh_topology(mesh)
+    except BaseException:
+        wait_for_background(crossing_test)  # no native work outlives the error
+        raise
     counts = topo.counts
     out["closed"] = bool(np.all(counts == 2))
     out["open_edges"] = int(np.sum(counts == 1))

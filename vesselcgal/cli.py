@@ -16,6 +16,9 @@ from typing import Sequence
 from .commands.common import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_NOT_CONVERGED
 from .errors import BadInputError, VesselError
 
+#: Exit status after the reader of stdout closed the pipe: 128 + SIGPIPE, as a shell reports for Unix tools.
+EXIT_BROKEN_PIPE = 141
+
 #: Subcommand modules in ``vesselcgal.commands``, in the order ``--help`` lists them.
 COMMANDS = (
     "reconstruct",
@@ -73,6 +76,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except VesselError as exc:
         print(f"vesselcgal: error: {exc}", file=sys.stderr)
         return EXIT_NOT_CONVERGED
+    except BrokenPipeError:
+        # The reader went away (`vesselcgal compare ... | head -1`): stop quietly, as Unix tools do.
+        # stdout is pointed at /dev/null so that the interpreter's last flush does not complain.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+        return EXIT_BROKEN_PIPE
     except KeyboardInterrupt:
         print("vesselcgal: interrupted; outputs are written whole or not at all", file=sys.stderr)
         return 130

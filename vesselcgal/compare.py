@@ -87,6 +87,10 @@ class Comparison:
     a_to_b, b_to_a, symmetric : SurfaceDistances
         Distances from A's samples to B, from B's to A, and both pooled
         (the symmetric maximum is the Hausdorff distance).
+    warnings : tuple of str
+        Doubts about the units and the frames (a mesh of no vessel's size, a
+        mouth facing away from ``up``, A and B of very different sizes or
+        facing different ways): their differences are then no measurement.
     """
 
     name_a: str
@@ -101,6 +105,7 @@ class Comparison:
     a_to_b: SurfaceDistances
     b_to_a: SurfaceDistances
     symmetric: SurfaceDistances
+    warnings: tuple = ()
 
     def to_dict(self) -> dict:
         """JSON-ready summary (the filling curves are included)."""
@@ -123,6 +128,7 @@ class Comparison:
                 "b_to_a": self.b_to_a.to_dict(),
                 "symmetric": self.symmetric.to_dict(),
             },
+            "warnings": list(self.warnings),
         }
 
 
@@ -255,7 +261,12 @@ def compare_vessels(
         volumes.append(closed_volume_cm3(m, units="mm", what=f"vessel {name}"))
         if signed_volume(m) < 0:
             m.invert()
-        caps.append(cap.measure_capacity(cap.prepare_vessel(m, what=f"vessel {name}"), levels=levels, n_curve=n_curve))
+        try:
+            caps.append(cap.measure_capacity(cap.prepare_vessel(m, what=f"vessel {name}"), levels=levels, n_curve=n_curve))
+        except BadInputError as exc:  # holds nothing standing so: say which way its mouth faces, when not up
+            from .sanity import up_axis_hint
+
+            raise BadInputError(f"{exc}{up_axis_hint(m, rotation, up)}") from None
         meshes.append(m)
     ca, cb = caps
     lo = min(ca.floor_height_mm, cb.floor_height_mm)
@@ -275,6 +286,7 @@ def compare_vessels(
             "ml_b_at_height_a": float(_curve_at(cb, np.array([ha]))[0]),
         })
     ab, ba, sym = surface_distances(meshes[0], meshes[1], count=n_samples, seed=seed)
+    warnings = _frame_warnings(meshes, names, caps, rotation, scale, up, units)
     return Comparison(
         name_a=names[0],
         name_b=names[1],
@@ -288,4 +300,29 @@ def compare_vessels(
         a_to_b=ab,
         b_to_a=ba,
         symmetric=sym,
+        warnings=tuple(warnings),
     )
+
+
+def _frame_warnings(meshes, names, caps, rotation: np.ndarray, scale: float, up: str, units: str) -> list[str]:
+    """The doubts of :func:`vesselcgal.sanity.closed_mesh_warnings` for each mesh, and between the two."""
+    from . import capacity as cap
+    from .sanity import closed_mesh_warnings, closed_opening_direction, longest_side_mm, nearest_axis, \
+        scale_mismatch_warning
+
+    out = []
+    for m, name, c in zip(meshes, names, caps):
+        as_given = m.copy()
+        as_given.vertices = np.asarray(m.vertices) @ rotation  # back to the input's frame (in mm)
+        out += [f"{name}: {w}" for w in closed_mesh_warnings(
+            m, rotation, up, units, capacity_ml=c.capacity_ml,
+            capacity_with_up=lambda axis, g=as_given: cap.measure_capacity(cap.to_z_up(g, axis), n_curve=50).capacity_ml)]
+    w = scale_mismatch_warning(longest_side_mm(meshes[0]), longest_side_mm(meshes[1]))
+    if w:
+        out.append(w)
+    da, db = (closed_opening_direction(m) for m in meshes)
+    if np.any(da) and np.any(db) and float(np.dot(da, db)) < np.cos(np.radians(45.0)):
+        fa, fb = (nearest_axis(rotation.T @ d) for d in (da, db))
+        out.append(f"A's mouth faces {fa} and B's {fb} in the input's coordinates, "
+                   f"{np.degrees(np.arccos(np.clip(np.dot(da, db), -1, 1))):.0f}° apart: are they in the same frame?")
+    return out

@@ -43,6 +43,8 @@ class VesselInputs:
     cleaning: tuple = ()
     #: S was tested by CGAL's exact test (and repaired): no two of its faces cross.
     shell_crossing_free: bool = False
+    #: Each local repair of crossing faces: (mesh name, crossing faces, largest displacement in mm).
+    repairs: tuple = ()
 
     @property
     def opening_min_height(self) -> float:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import json
 import os
 import tempfile
@@ -263,8 +265,67 @@ def _publish_new(tmp: str, path: Path) -> None:
         os.replace(tmp, path)
 
 
+class _StagedOutputs:
+    """Files written inside :func:`all_or_none`: finished as temporary files, named at the end."""
+
+    def __init__(self) -> None:
+        self.pending: list[tuple[str, Path, bool]] = []  # (temporary file, final path, overwrite)
+
+
+#: The :class:`_StagedOutputs` of the innermost :func:`all_or_none` of this thread / task, if any.
+_STAGED: contextvars.ContextVar[_StagedOutputs | None] = contextvars.ContextVar("vesselcgal_staged", default=None)
+
+
+@contextlib.contextmanager
+def all_or_none():
+    """Every file written in this block appears together at its end, or none does.
+
+    Inside the block :func:`atomic_write_bytes` (so every writer of this module)
+    writes each file whole under a temporary name beside its target; when the
+    block ends without an exception the files get their names, else the
+    temporary files are removed and no output appears. Should naming one fail
+    (another run created it meanwhile), the ones named before are removed
+    again, so a run never leaves some of its outputs without the others.
+    """
+    if _STAGED.get() is not None:  # nested: the outer block decides
+        yield
+        return
+    staged = _StagedOutputs()
+    token = _STAGED.set(staged)
+    published: list[Path] = []
+    try:
+        yield
+        _STAGED.reset(token)
+        token = None
+        for tmp, path, overwrite in staged.pending:
+            _publish(tmp, path, overwrite)
+            published.append(path)
+    except BaseException:
+        for path in published:
+            with contextlib.suppress(OSError):
+                os.unlink(path)
+        raise
+    finally:
+        if token is not None:
+            _STAGED.reset(token)
+        for tmp, _path, _overwrite in staged.pending:
+            if os.path.lexists(tmp):
+                with contextlib.suppress(OSError):
+                    os.unlink(tmp)
+
+
+def _publish(tmp: str, path: Path, overwrite: bool) -> None:
+    if overwrite:
+        os.replace(tmp, path)
+    else:
+        _publish_new(tmp, path)
+
+
 def atomic_write_bytes(path: Path, data: bytes, *, overwrite: bool = True) -> None:
     """Write ``data`` to ``path`` atomically: readers see the old file or the whole new one.
+
+    Inside :func:`all_or_none` the file is only finished under a temporary name
+    and gets its own at the block's end, with the block's other files.
 
     Parameters
     ----------
@@ -278,18 +339,96 @@ def atomic_write_bytes(path: Path, data: bytes, *, overwrite: bool = True) -> No
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    staged = _STAGED.get()
     try:
         # mkstemp makes files private (0600); outputs get the usual permissions.
         os.chmod(tmp, 0o666 & ~_UMASK)
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
-        if overwrite:
-            os.replace(tmp, path)
+        if staged is not None:
+            if not overwrite and os.path.lexists(path):  # fail early; naming it at the end checks again
+                raise OutputExistsError(f"{path} exists; pass --force to overwrite it")
+            staged.pending.append((tmp, path, overwrite))
+            tmp = None
         else:
-            _publish_new(tmp, path)
+            _publish(tmp, path, overwrite)
     finally:
-        if os.path.lexists(tmp):
+        if tmp is not None and os.path.lexists(tmp):
             os.unlink(tmp)
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    """``a`` and ``b`` name one file: the same path, a symbolic link to it or a hard link of it."""
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return a.resolve() == b.resolve()
+
+
+def refuse_inputs_as_outputs(outputs: Iterable[str | os.PathLike], inputs: Iterable[str | os.PathLike | None],
+                             *, option_of: dict | None = None) -> None:
+    """Before any work: fail if an output names an input (also through a link), ``--force`` or not.
+
+    Raises
+    ------
+    BadInputError
+        Naming the output and the input it would replace.
+    """
+    ins = [Path(p) for p in inputs if isinstance(p, (str, os.PathLike))]
+    for out in outputs:
+        out = Path(out)
+        for src in ins:
+            if _same_file(out, src):
+                what = (option_of or {}).get(str(out), "an output")
+                raise BadInputError(f"{what} {out} is the input {src}; an input is never overwritten, "
+                                    "give the output another name")
+
+
+def check_writable(paths: Iterable[str | os.PathLike]) -> None:
+    """Before any work: every output's folder exists (made if need be) and takes a new file.
+
+    A temporary file is created and removed in each folder, so a read-only
+    folder, a path under a file (``S.ply/v.ply``) or a pseudo file system is
+    found before the run instead of after it. An output that is a folder is
+    refused too.
+
+    Raises
+    ------
+    BadInputError
+        Naming the output and its folder and why it cannot be written.
+    """
+    checked: set[Path] = set()
+    for out in paths:
+        out = Path(out)
+        if out.is_dir():
+            raise BadInputError(f"output {out} is a folder; give a file name")
+        if out.exists() and not os.access(out, os.W_OK) and os.geteuid() != 0:
+            raise BadInputError(f"output {out} exists and cannot be replaced: it is read-only")
+        folder = out.parent
+        if folder in checked:
+            continue
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            fd, probe = tempfile.mkstemp(prefix=".vesselcgal-write-test.", dir=folder)
+            os.close(fd)
+            os.unlink(probe)
+        except OSError as exc:
+            reason = exc.strerror or type(exc).__name__
+            raise BadInputError(f"cannot write {out}: the folder {folder} cannot take new files ({reason}); "
+                                "nothing was written") from None
+        checked.add(folder)
+
+
+def prepare_outputs(outputs: Iterable[str | os.PathLike], *, force: bool,
+                    inputs: Iterable[str | os.PathLike | None] = (), option_of: dict | None = None) -> None:
+    """Every check of a command's outputs before any work: not an input, not existing (unless
+    ``force``), writable. See :func:`refuse_inputs_as_outputs`, :func:`refuse_existing`,
+    :func:`check_writable`.
+    """
+    outputs = [Path(p) for p in outputs]
+    refuse_inputs_as_outputs(outputs, inputs, option_of=option_of)
+    refuse_existing(outputs, force=force)
+    check_writable(outputs)
 
 
 def refuse_existing(paths: Iterable[str | os.PathLike], *, force: bool) -> None:

@@ -19,7 +19,7 @@ import trimesh
 from .engines import CAP_METHODS, ENGINES, EngineName, make_engine
 from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
 from .io import canonical_order_arrays, drop_stray_pieces, in_spatial_order, keep_written_order, load_mesh, units_scale
-from .sanity import input_warnings, longest_side_mm, units_hint
+from .sanity import check_up_axis, input_warnings, longest_side_mm, units_hint
 from .solver import Iteration, first_guess, solve_for_target
 
 __all__ = ["Result", "reconstruct", "check_inputs", "check_options", "option_problems", "make_engine", "ENGINES",
@@ -154,17 +154,21 @@ def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) ->
 
 def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[str],
                                known_clean: trimesh.Trimesh | None = None,
-                               crossing: np.ndarray | None = None) -> trimesh.Trimesh:
+                               crossing: np.ndarray | None = None, repairs: list | None = None) -> trimesh.Trimesh:
     """The mesh with its crossing faces repaired locally (S's crossings would pass into the output).
 
     ``known_clean``: a mesh already free of crossings whose triangles need no new test.
     ``crossing``: the mesh's crossing faces, when they were found already.
+    ``repairs``: gets ``(what, crossing faces, largest displacement mm)`` of a repair (see
+    :func:`vesselcgal.sanity.repair_warnings`).
     """
     from .repair import repair_self_intersections
 
     fix = repair_self_intersections(mesh, what=what, known_clean=known_clean, crossing=crossing)
     if fix is None:
         return mesh
+    if repairs is not None:
+        repairs.append((what, fix.intersecting_faces, fix.max_displacement_mm))
     cleaning.append(
         f"{what}: crossed itself at {fix.intersecting_faces} faces; removed {fix.removed_faces} faces around "
         f"the crossings and refilled the holes with {fix.filled_faces} (largest displacement "
@@ -229,15 +233,18 @@ class ReadInputs:
         from .inputs import prepare_inputs
 
         cleaning = list(self.cleaning)
+        repairs: list = []
         s_mesh, e_mesh = self.shell, self.exterior
         if self.repair:
-            s_mesh = without_self_intersections(s_mesh, "shell S", cleaning, crossing=crossing)
+            s_mesh = without_self_intersections(s_mesh, "shell S", cleaning, crossing=crossing, repairs=repairs)
             proceed()
             if e_mesh is not None:
                 # E is mostly S's triangles, tested with S just above.
-                e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh)
+                e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh,
+                                                    repairs=repairs)
             proceed()
-        inputs = replace(prepare_inputs(s_mesh, self.inner, e_mesh, orient=orient), shell_crossing_free=self.repair)
+        inputs = replace(prepare_inputs(s_mesh, self.inner, e_mesh, orient=orient), shell_crossing_free=self.repair,
+                         repairs=tuple(repairs))
         cleaning.extend(inputs.cleaning)
         return inputs, cleaning
 
@@ -251,7 +258,7 @@ def read_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     """S, I, E read, cleaned and brought to millimetres with +z up; S's crossing test started (see :class:`ReadInputs`)."""
     from .capacity import up_axis_rotation
     from .checks import crossing_faces
-    from .surface import in_background
+    from .surface import in_background, wait_for_background
 
     scale = units_scale(units)
     rotation = up_axis_rotation(up)
@@ -276,13 +283,19 @@ def read_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up:
     i_notes: list[str] = []
     e_notes: list[str] = []
     others = in_background(lambda: (to_internal(inner, "inner I", i_notes), cleaned(exterior, "exterior E", e_notes)))
-    s_mesh = cleaned(shell, "shell S", cleaning)
-    # S's exact crossing test (native, off the GIL) runs on a second thread while the rest goes on;
-    # it raises a flag at its first crossing.
-    seen = np.zeros(1, dtype=np.uint8)
-    s_test = in_background(lambda: crossing_faces(np.asarray(s_mesh.vertices, dtype=np.float64),
-                                                  np.asarray(s_mesh.faces, dtype=np.int64), found=seen)) if repair else None
-    i_mesh, e_mesh = others.result()
+    s_test = None
+    try:
+        s_mesh = cleaned(shell, "shell S", cleaning)
+        # S's exact crossing test (native, off the GIL) runs on a second thread while the rest goes on;
+        # it raises a flag at its first crossing.
+        seen = np.zeros(1, dtype=np.uint8)
+        s_test = in_background(lambda: crossing_faces(np.asarray(s_mesh.vertices, dtype=np.float64),
+                                                      np.asarray(s_mesh.faces, dtype=np.int64), found=seen)) if repair else None
+        i_mesh, e_mesh = others.result()
+    except BaseException:
+        # A bad S, I or E: no native work may go on after the error (see surface.in_background).
+        wait_for_background(others, s_test)
+        raise
     cleaning.extend(i_notes + e_notes)
     return ReadInputs(s_mesh, i_mesh, e_mesh, cleaning, repair, s_test, seen if repair else None)
 
@@ -331,6 +344,7 @@ def check_inputs(
     memory_bytes: int | None = None,
     repair: bool = True,
     max_iterations: int = 30,
+    trust_up: bool = False,
 ) -> CheckedInputs:
     """Every check :func:`reconstruct` makes before any work (no field, no mesh is built).
 
@@ -348,6 +362,8 @@ def check_inputs(
         Whether self-crossing faces of S and E are repaired (see :func:`reconstruct`).
     max_iterations : int
         As for :func:`reconstruct` (validated only).
+    trust_up : bool
+        As for :func:`reconstruct`.
 
     Returns
     -------
@@ -364,6 +380,7 @@ def check_inputs(
     from .grid import Grid
     from .inputs import capped_surfaces, orient_inner
     from .stages.mouth import PAD_CELLS
+    from .surface import wait_for_background
 
     read = read_inputs(shell, inner, exterior, units=units, up=up, repair=repair)
 
@@ -395,11 +412,17 @@ def check_inputs(
             failed = None
         except (BadInputError, InvalidOutputError, _InVain) as exc:
             failed = exc
+        except BaseException:
+            wait_for_background(read.shell_test)  # no native work outlives the error
+            raise
         crossing = read.shell_crossing()
         if crossing is None or len(crossing):
             inputs, cleaning, hull = finish(crossing)
         elif failed is not None:
             raise failed
+    from .capacity import up_axis_rotation
+
+    check_up_axis(inputs, up_axis_rotation(up), up, trust_up=trust_up)
     hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if vt >= hull_cm3:
         raise InfeasibleTargetError(
@@ -496,6 +519,7 @@ def reconstruct(
     on_iteration: Callable[[Iteration], None] | None = None,
     check: bool = False,
     repair: bool = True,
+    trust_up: bool = False,
 ) -> Result:
     """Reconstruct the inner surface of a vessel so that its material volume is V_t.
 
@@ -535,6 +559,10 @@ def reconstruct(
         a few rings around them and the holes refilled (CGAL hole filling) before
         the build; every other vertex stays exact and ``cleaning`` says what
         changed. False: S is kept as scanned and its crossings pass into the output.
+    trust_up : bool
+        False (default): a main opening facing more than 75° away from ``up``
+        (a vessel lying on its side or upside down) is a :class:`BadInputError`,
+        since no capacity would be meaningful; True goes on (with a warning).
 
     Returns
     -------
@@ -551,7 +579,6 @@ def reconstruct(
         manifold, one piece, no self-intersections); the message names it.
     """
     from . import capacity as capacity_mod
-    from .checks import mesh_checks, self_intersecting_faces
 
     t_start = time.perf_counter()
     scale = units_scale(units)
@@ -562,14 +589,17 @@ def reconstruct(
     checked = check_inputs(
         shell, inner, exterior, target_volume_cm3=target_volume_cm3, weight_g=weight_g, density_g_cm3=density_g_cm3,
         resolution=resolution, epsilon=epsilon, engine=engine, units=units, up=up, repair=repair,
-        max_iterations=max_iterations,
+        max_iterations=max_iterations, trust_up=trust_up,
     )
-    inputs, cleaning, vt, hull_cm3 = checked.inputs, checked.cleaning, checked.target_cm3, checked.hull_cm3
+    inputs, vt, hull_cm3 = checked.inputs, checked.target_cm3, checked.hull_cm3
     warnings = input_warnings(inputs, rotation, up, units)
     timings["load"] = time.perf_counter() - t
 
     eng = make_engine(engine, inputs, int(resolution), checked.hull)
     h = eng.grid.spacing
+    from .sanity import repair_warnings
+
+    warnings += repair_warnings(inputs.repairs, h)  # a repair that moved S by more than a few cells
     # Steiner's parallel-body formula for the first k and dV/dk (the solid parts outside E's enclosure are fixed).
     k_start, slope = first_guess(checked.hull, inputs.exterior, vt, h, eng.k_max)
     try:
@@ -582,13 +612,14 @@ def reconstruct(
     mesh = best.mesh(keep=False)  # the CGAL engine's corefinement runs here, for this build only
     timings.update(eng.timings)
     built = {"volume_mm3": best.volume_mm3, "dropped_components": best.dropped_components,
-             "connect_method": eng.connect_method(), "counters": eng.counters(), "grid_shape": list(eng.grid.shape)}
+             "connect_method": eng.connect_method(), "counters": eng.counters(), "grid_shape": list(eng.grid.shape),
+             "spacing_mm": h}
     # The engine's fields, trees and builds are done with: free them before the checks
     # (on a dense scan they are most of the peak memory).
     del eng, builds, best
     gc.collect()
 
-    from .surface import in_background
+    from .surface import in_background, wait_for_background
 
     # The output in the caller's frame and units, and its written order (native, off the GIL) on a
     # second thread while the checks and the capacity run; so are the areas and wall thickness.
@@ -599,6 +630,23 @@ def reconstruct(
         out.vertices = (np.asarray(out.vertices) @ rotation) / scale
     written_order = in_background(canonical_order_arrays, np.asarray(out.vertices), np.asarray(out.faces))
     geometry_future = result_geometry_in_background(mesh, inputs, checked.hull)
+    try:
+        return _checked_result(mesh, out, inputs, checked, solve, built, written_order, geometry_future, timings,
+                               t_start=t_start, engine=engine, resolution=resolution, epsilon=epsilon, units=units,
+                               up=up, warnings=warnings, check=check)
+    except BaseException:
+        wait_for_background(written_order, geometry_future)  # no native work outlives the error
+        raise
+
+
+def _checked_result(mesh, out, inputs, checked, solve, built, written_order, geometry_future, timings, *, t_start,
+                    engine, resolution, epsilon, units, up, warnings, check) -> "Result":
+    """The output's checks, capacity and report: the end of :func:`reconstruct`."""
+    from . import capacity as capacity_mod
+    from .checks import mesh_checks, self_intersecting_faces
+
+    vt, cleaning = checked.target_cm3, checked.cleaning
+    h = built["spacing_mm"]
     t = time.perf_counter()
     # The output keeps S's triangles: when S was tested, only the others are.
     checks = mesh_checks(mesh, known_clean=inputs.shell if inputs.shell_crossing_free else None)
@@ -608,8 +656,10 @@ def reconstruct(
         checks["input_shell_self_intersecting_faces"] = 0
     else:
         checks["input_shell_self_intersecting_faces"] = self_intersecting_faces(inputs.shell.vertices, inputs.shell.faces)[0]
-    if checks.get("self_intersecting_faces", 0) > 0:
-        checks["self_intersecting_faces_from_shell"] = intersecting_faces_from_shell(mesh, inputs.shell)
+    n_crossing = checks.get("self_intersecting_faces", 0)
+    # Always present (0 when none cross; -1 like its total when CGAL could not test the mesh).
+    checks["self_intersecting_faces_from_shell"] = (intersecting_faces_from_shell(mesh, inputs.shell)
+                                                    if n_crossing > 0 else int(n_crossing))
     timings["checks"] = time.perf_counter() - t
     t = time.perf_counter()
     capacity = None
@@ -647,7 +697,13 @@ def reconstruct(
         geometry=geometry,
         grid={"spacing_mm": h, "shape": built["grid_shape"]},
     )
-    report["warnings"] = warnings
+    from .sanity import enclosed_volume_warning
+
+    # The capacity and the material lie in the volume the feasibility check used.
+    enclosed = enclosed_volume_warning(report["capacity_ml"], report["material_volume_cm3"], checked.hull_cm3)
+    report["warnings"] = warnings + ([enclosed] if enclosed else [])
+    if capacity is None:  # a missing capacity always says why
+        report["capacity_missing_reason"] = checks.get("capacity_error") or "the capacity could not be measured"
     report.update({key: int(n) for key, n in built["counters"].items()})
     proxies = checked.hull.proxy_report()
     if proxies:  # dense inputs only: the fields measured simplified surfaces (see vesselcgal.proxy)

@@ -315,6 +315,7 @@ def density_sensitivity(
     max_iterations: int = 30,
     on_iteration: Callable[[Iteration], None] | None = None,
     on_row: Callable[[SensitivityRow], None] | None = None,
+    trust_up: bool = False,
 ) -> SensitivityResult:
     """Reconstruct a vessel for several densities and measure each capacity.
 
@@ -343,6 +344,8 @@ def density_sensitivity(
         Called with each solver iteration.
     on_row : callable, optional
         Called with each finished row.
+    trust_up : bool
+        As for :func:`vesselcgal.reconstruct`.
 
     Returns
     -------
@@ -360,6 +363,7 @@ def density_sensitivity(
     from .engines import CAP_METHODS, make_engine
     from .inputs import capped_surfaces
     from .pipeline import check_memory_budget, check_options, load_inputs, target_volume
+    from .sanity import check_up_axis
 
     t_start = time.perf_counter()
     check_options(engine, resolution, epsilon, max_iterations)
@@ -370,6 +374,7 @@ def density_sensitivity(
     if porosity is not None and not (0.0 <= float(porosity) < 1.0):
         raise BadInputError(f"porosity must be a volume fraction in [0, 1) (e.g. 0.05 for 5 %), got {porosity!r}")
     inputs, _ = load_inputs(shell, inner, exterior, units=units, up=up)
+    check_up_axis(inputs, cap.up_axis_rotation(up), up, trust_up=trust_up)
     hull = capped_surfaces(inputs, CAP_METHODS[engine])
     hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if all(vt >= hull_cm3 for vt in targets):

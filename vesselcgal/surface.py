@@ -8,12 +8,16 @@ depend on them).
 
 from __future__ import annotations
 
+import atexit
+import threading
+
 import numpy as np
 import trimesh
 
 from ._native_loader import default_threads, load_native
 
-__all__ = ["Surface", "build_concurrently", "default_threads", "exact_distance", "in_background", "mesh_arrays", "native"]
+__all__ = ["Surface", "build_concurrently", "default_threads", "exact_distance", "in_background", "mesh_arrays", "native",
+           "wait_for_background"]
 
 
 def native():
@@ -108,7 +112,6 @@ def in_background(native_call, *args):
     does not need its result (reading and cleaning the other inputs). The result
     does not depend on the overlap.
     """
-    import threading
     from concurrent.futures import Future
 
     future: Future = Future()
@@ -118,11 +121,43 @@ def in_background(native_call, *args):
             future.set_result(native_call(*args))
         except BaseException as exc:  # handed to whoever asks for the result
             future.set_exception(exc)
+        finally:
+            with _RUNNING_LOCK:
+                _RUNNING.discard(future)
 
+    with _RUNNING_LOCK:
+        if not _RUNNING and not _AT_EXIT_REGISTERED:
+            atexit.register(wait_for_background)
+            _AT_EXIT_REGISTERED.append(True)
+        _RUNNING.add(future)
     # A daemon thread, not an executor's: an interrupted process (a batch worker on SIGINT)
-    # exits at once instead of joining the test at exit, while its cluster shuts down.
+    # is not held by it. Still, a native call must never outlive the interpreter: a thread
+    # that comes back from C++ into a finalising interpreter is unwound from under its
+    # std::threads (std::terminate, "terminate called without an active exception"), so
+    # the process waits for it at exit (wait_for_background) and error paths wait for it.
     threading.Thread(target=run, name="vesselcgal-background", daemon=True).start()
     return future
+
+
+_RUNNING: set = set()
+_RUNNING_LOCK = threading.Lock()
+_AT_EXIT_REGISTERED: list = []
+
+
+def wait_for_background(*futures) -> None:
+    """Wait until the given :func:`in_background` calls (default: all still running) have ended.
+
+    Their results and exceptions are left in their futures. Called on error paths,
+    so that no native work goes on after the error is raised, and at exit.
+    """
+    import concurrent.futures
+
+    if not futures:
+        with _RUNNING_LOCK:
+            futures = tuple(_RUNNING)
+    pending = [f for f in futures if f is not None]
+    if pending:
+        concurrent.futures.wait(pending)
 
 
 def exact_distance(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, *, threads: int | None = None) -> np.ndarray:

@@ -44,11 +44,12 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..capacity import DEFAULT_REL_TOL, capacity_at, measure_capacity, prepare_vessel, to_z_up
+    from ..capacity import DEFAULT_REL_TOL, capacity_at, measure_capacity, prepare_vessel, to_z_up, up_axis_rotation
+    from ..sanity import closed_mesh_warnings, up_axis_hint
     from ..density import porosity_corrected_capacity
     import sys
 
-    from ..io import in_spatial_order, load_mesh, mesh_units, refuse_existing, units_scale, write_json
+    from ..io import all_or_none, in_spatial_order, load_mesh, mesh_units, prepare_outputs, units_scale, write_json
 
     levels = _numbers(args.levels, "--levels")
     heights = _numbers(args.heights, "--heights") if args.heights else ()
@@ -59,7 +60,7 @@ def run(args) -> int:
     outputs = [p for p in (args.json, args.curve) if p]
     if args.json and args.curve and Path(args.json).resolve() == Path(args.curve).resolve():
         raise BadInputError(f"--json and --curve name the same file {args.json}")
-    refuse_existing(outputs, force=args.force)
+    prepare_outputs(outputs, force=args.force, inputs=[args.mesh])
     units, note = mesh_units(args.mesh, args.units)
     if note:
         print(f"note: {note}", file=sys.stderr)
@@ -67,10 +68,21 @@ def run(args) -> int:
     # A dense scan in a coherent order (its cuts walk the faces; see io.in_spatial_order): only numbers come out.
     mesh = in_spatial_order(load_mesh(args.mesh, what="vessel mesh"))
     mesh.vertices = mesh.vertices * scale
+    mesh_as_given = mesh
     mesh = to_z_up(mesh, args.up)
-    vessel = prepare_vessel(mesh, what=f"vessel mesh ({args.mesh})")
-    res = measure_capacity(vessel, levels=levels, n_curve=args.curve_points)
+    try:
+        vessel = prepare_vessel(mesh, what=f"vessel mesh ({args.mesh})")
+        res = measure_capacity(vessel, levels=levels, n_curve=args.curve_points)
+    except BadInputError as exc:
+        # Holds nothing standing so: say which way its mouth faces, when not up.
+        raise BadInputError(f"{exc}{up_axis_hint(mesh, up_axis_rotation(args.up), args.up)}") from None
     material_cm3 = float(abs(mesh.volume)) / 1000.0
+    # The doubts reconstruct raises about --units and --up, for a mesh measured as it is.
+    warnings = closed_mesh_warnings(
+        mesh, up_axis_rotation(args.up), args.up, units, capacity_ml=res.capacity_ml,
+        capacity_with_up=lambda axis: measure_capacity(to_z_up(mesh_as_given, axis), n_curve=MIN_CURVE_POINTS).capacity_ml)
+    for w in warnings:
+        print(f"warning: {w}", file=sys.stderr)
 
     # Absolute heights: above the brim-full plane the liquid spills (no level is held there).
     slack = DEFAULT_REL_TOL * vessel.height
@@ -93,15 +105,17 @@ def run(args) -> int:
         print(f"  fill height {r['height_mm']:8.2f} mm: {r['ml']:10.3f} ml")
 
     out = res.to_dict()
-    out.update(mesh=str(args.mesh), units=units, up=args.up, material_volume_cm3=material_cm3, heights=rows)
+    out.update(mesh=str(args.mesh), units=units, up=args.up, material_volume_cm3=material_cm3, heights=rows,
+               warnings=warnings)
     if args.porosity is not None:
         corrected = porosity_corrected_capacity(res.capacity_ml, material_cm3, args.porosity)
         print(f"porosity φ = {args.porosity:g}: corrected capacity {corrected:.3f} ml "
               f"(raw {res.capacity_ml:.3f} ml − {res.capacity_ml - corrected:.3f} ml of pores)")
         out.update(porosity=float(args.porosity), capacity_raw_ml=float(res.capacity_ml),
                    capacity_porosity_corrected_ml=float(corrected))
-    if args.json:
-        write_json(out, args.json, overwrite=args.force)
-    if args.curve:
-        res.write_curve_csv(args.curve, overwrite=args.force)
+    with all_or_none():
+        if args.json:
+            write_json(out, args.json, overwrite=args.force)
+        if args.curve:
+            res.write_curve_csv(args.curve, overwrite=args.force)
     return EXIT_OK

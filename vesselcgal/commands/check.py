@@ -29,11 +29,16 @@ def register(sub) -> None:
                    help="the mesh is an open shell S (before reconstructing): pass when it is one piece without "
                    "self-intersections; closed, manifold and volume are not asked for")
     k.add_argument("--units", help="units of the mesh (default: the units a vesselcgal PLY records, else mm)")
+    k.add_argument("--up", default="+z", help="up axis of the mesh, for the warning on a mouth facing away from it "
+                   "(default +z)")
     k.set_defaults(run=run)
 
 
 def _note(key: str, checks: dict, open_shell: bool) -> str:
     """Why a value is what it is, for the values that need it."""
+    if key == "closed" and checks["closed"] and open_shell:
+        return "no boundary: a shell S must be open at the mouth (reconstruct refuses a closed mesh; measure a " \
+               "complete vessel with `vesselcgal capacity`)"
     if key == "closed" and not checks["closed"]:
         return f"{checks['open_edges']} edges have one face" + (" (expected of a shell S)" if open_shell else "")
     if key == "manifold" and not checks["manifold"]:
@@ -50,6 +55,28 @@ def _note(key: str, checks: dict, open_shell: bool) -> str:
     return ""
 
 
+def _warnings(mesh, checks: dict, up: str, units: str, open_shell: bool) -> list[str]:
+    """The doubts reconstruct raises about --units and --up, for this mesh as it is given."""
+    from ..capacity import measure_capacity, to_z_up, up_axis_rotation
+    from ..sanity import closed_mesh_warnings, open_shell_warnings
+
+    rotation = up_axis_rotation(up)
+    internal = to_z_up(mesh, up)
+    if not checks["closed"]:
+        return open_shell_warnings(internal, rotation, up, units)
+    if not checks["valid"]:
+        from ..sanity import longest_side_mm, size_warning
+
+        w = size_warning(longest_side_mm(internal), units, what="the mesh")
+        return [w] if w else []
+
+    def capacity_with(axis: str) -> float:
+        return measure_capacity(to_z_up(mesh, axis), n_curve=50).capacity_ml
+
+    return closed_mesh_warnings(internal, rotation, up, units, capacity_ml=lambda: capacity_with(up),
+                                capacity_with_up=capacity_with)
+
+
 def run(args) -> int:
     from ..checks import mesh_checks
     from ..io import load_mesh, mesh_units, units_scale
@@ -60,12 +87,16 @@ def run(args) -> int:
     mesh = load_mesh(args.mesh, what="mesh")
     mesh.vertices = mesh.vertices * units_scale(units)
     checks = mesh_checks(mesh)
+    for w in _warnings(mesh, checks, args.up, units, args.open):
+        print(f"warning: {w}", file=sys.stderr)
     failed = []
     if args.open:
         if checks["self_intersecting_faces"] != 0:
             failed.append("self_intersecting_faces")
         if checks["components"] != 1:
             failed.append("components")
+        if checks["closed"]:
+            failed.append("closed")  # a shell S is open at the mouth: reconstruct refuses a closed one
         checks["valid"] = not failed
     else:
         failed = [k for k in ("closed", "manifold") if not checks[k]]

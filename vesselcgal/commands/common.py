@@ -30,6 +30,10 @@ def add_reconstruction_options(p: argparse.ArgumentParser, resolution: int = 300
     p.add_argument("--up", default="+z", help="up axis of the inputs (default +z)")
     p.add_argument("--engine", default="cgal", choices=["cgal", "voxel"], help="reconstruction engine (default cgal)")
     p.add_argument("--quiet", action="store_true", help="no progress output")
+    p.add_argument("--max-iterations", type=int, default=30, help="most full builds the solver may make (default 30; "
+                   "the cgal engine needs 2-3, at most 5)")
+    p.add_argument("--trust-up", action="store_true", help="go on although the main opening faces more than 75° away "
+                   "from --up (by default that stops with exit 2: no capacity would be meaningful)")
 
 
 def iteration_printer(quiet: bool):

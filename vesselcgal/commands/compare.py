@@ -28,7 +28,7 @@ def run(args) -> int:
     from ..compare import compare_vessels
     import sys
 
-    from ..io import load_mesh, mesh_units, refuse_existing, units_scale, write_json
+    from ..io import load_mesh, mesh_units, prepare_outputs, units_scale, write_json
 
     try:
         levels = tuple(float(x) for x in args.levels.split(",") if x.strip())
@@ -36,7 +36,7 @@ def run(args) -> int:
         raise BadInputError(f"--levels must be comma-separated fractions, got {args.levels!r}") from None
     if args.samples < 100:
         raise BadInputError(f"--samples must be at least 100, got {args.samples}")
-    refuse_existing([args.json] if args.json else [], force=args.force)
+    prepare_outputs([args.json] if args.json else [], force=args.force, inputs=[args.a, args.b])
     (units_a, note_a), (units_b, note_b) = mesh_units(args.a, args.units), mesh_units(args.b, args.units)
     for note in (note_a, note_b):
         if note:
@@ -49,6 +49,8 @@ def run(args) -> int:
     res = compare_vessels(a, b, units=units, up=args.up, levels=levels, n_samples=args.samples,
                           names=(str(args.a), str(args.b)))
     ca, cb = res.capacity_a, res.capacity_b
+    for w in res.warnings:
+        print(f"warning: {w}", file=sys.stderr)
 
     def row(name: str, a: float, b: float, unit: str, fmt: str = ".3f") -> None:
         print(f"{name:30s} {a:12{fmt}} {b:12{fmt}} {b - a:+12{fmt}}  {unit}")

@@ -30,9 +30,9 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..data import build_vessel, write_vessel
+    from ..data import build_vessel
     from ..errors import OutputExistsError
-    from ..io import refuse_existing
+    from ..io import prepare_outputs, refuse_existing
 
     out_dir = Path(args.out_dir)
     mesh, report = out_dir / "reconstruction.ply", out_dir / "report.json"
@@ -47,7 +47,21 @@ def run(args) -> int:
             f"{out_dir} holds an earlier demo ({', '.join(found[:4])}{', ...' if len(found) > 4 else ''}); "
             f"pass --force to replace it, or --out-dir DIR to write a new one (nothing was written)"
         ) from None
+    prepare_outputs(outputs, force=True)  # existing ones were refused above: the folders must take files
     vessel = build_vessel(args.vessel)
+    written = [p for p in outputs[:len(INPUT_FILES)] if not p.exists()]
+    try:
+        return _reconstruct_demo(args, vessel, out_dir, mesh, report)
+    except BaseException:
+        # All or none: a demo that stops leaves no inputs without their reconstruction.
+        for p in written:
+            p.unlink(missing_ok=True)
+        raise
+
+
+def _reconstruct_demo(args, vessel, out_dir: Path, mesh: Path, report: Path) -> int:
+    from ..data import write_vessel
+
     paths = write_vessel(vessel, out_dir / "input")
     args.shell = str(paths["S"])
     args.inner = str(paths["I"]) if "I" in paths else None

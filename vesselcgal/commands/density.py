@@ -22,12 +22,13 @@ def run(args) -> int:
     from ..density import density_from_scan, parse_scan_weight, summarize_densities
     import sys
 
-    from ..io import mesh_units, refuse_existing, units_scale, write_json
+    from ..io import mesh_units, prepare_outputs, units_scale, write_json
+    from ..sanity import density_warning
 
     if args.units is not None:
         units_scale(args.units)  # fail on bad units before reading any mesh
-    refuse_existing([args.json] if args.json else [], force=args.force)
     pairs = [parse_scan_weight(text) for text in args.scans]
+    prepare_outputs([args.json] if args.json else [], force=args.force, inputs=[path for path, _ in pairs])
     units = {}
     for path, _ in pairs:
         units[path], note = mesh_units(path, args.units)
@@ -38,6 +39,10 @@ def run(args) -> int:
     print(f"{'scan':<{width}s} {'weight g':>10s} {'volume cm³':>11s} {'ρ g/cm³':>9s}")
     for m in summary.measurements:
         print(f"{m.name:<{width}s} {m.weight_g:10.3f} {m.volume_cm3:11.3f} {m.density_g_cm3:9.4f}")
+    warnings = [w for (path, _), m in zip(pairs, summary.measurements)
+                if (w := density_warning(m.name, m.density_g_cm3, units[path]))]
+    for w in warnings:
+        print(f"warning: {w}", file=sys.stderr)
     if summary.std_g_cm3 is None:
         print(f"density: {summary.mean_g_cm3:.4f} g/cm³ (one scan: no standard deviation)")
     else:
@@ -45,5 +50,6 @@ def run(args) -> int:
     if args.json:
         out = summary.to_dict()
         out["units"] = sorted(set(units.values()))[0] if len(set(units.values())) == 1 else units
+        out["warnings"] = warnings
         write_json(out, args.json, overwrite=args.force)
     return EXIT_OK

@@ -130,7 +130,7 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     ``force`` (race-free: of two runs with the same outputs only one writes).
     Meshes are written in millimetres.
     """
-    from ..io import refuse_existing, units_scale, write_json, write_mesh
+    from ..io import all_or_none, prepare_outputs, units_scale
     from ..pipeline import reconstruct
     from ..report import failed_checks
 
@@ -138,7 +138,12 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     if porosity is not None and not 0 <= porosity < 1:
         raise BadInputError(f"--porosity must be a fraction in [0, 1), got {porosity}")
     scale = units_scale(args.units)
-    refuse_existing(planned_outputs(args, out, report_path), force=force)
+    outputs = planned_outputs(args, out, report_path)
+    option_of = {str(out): "--out", str(report_path): "--report"}
+    if getattr(args, "coloured", None):
+        option_of[str(Path(args.coloured))] = "--coloured"
+    # Inputs are never outputs, existing outputs only with --force, and every folder must take files: all before any work.
+    prepare_outputs(outputs, force=force, inputs=[args.shell, args.inner, args.exterior], option_of=option_of)
     if not args.quiet:
         print(f"reconstructing {args.shell} (engine {args.engine}, r = {args.resolution})", file=sys.stderr)
     result = reconstruct(
@@ -155,6 +160,8 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
         up=args.up,
         on_iteration=iteration_printer(args.quiet),
         repair=not getattr(args, "no_repair", False),
+        max_iterations=getattr(args, "max_iterations", 30),
+        trust_up=getattr(args, "trust_up", False),
     )
     for note in result.report.get("cleaning", []):
         print(f"repaired: {note}", file=sys.stderr)
@@ -170,7 +177,31 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     mesh_mm = result.mesh.copy()
     mesh_mm.vertices = mesh_mm.vertices * scale
     rep["output_units"] = "mm"
-    # The mesh first: if another run wrote the same --out meanwhile, stop before writing anything else.
+    # Every output appears at the end, together, or none does (a failed figure leaves no mesh without its report).
+    with all_or_none():
+        _write_outputs(args, rep, mesh_mm, out, report_path, scale, force)
+    cap = rep.get("capacity_ml")
+    cap_text = (f"capacity {cap:.2f} ml" if cap is not None else
+                f"capacity n/a ({rep.get('capacity_missing_reason', 'not measured')})")
+    print(
+        f"material {rep['material_volume_cm3']:.3f} cm³ (target {rep['target_volume_cm3']:.3f}, "
+        f"δ = {rep['relative_error']:+.1e}), k = {rep['k_mm']:.3f} mm, {cap_text}"
+    )
+    print(f"wrote {out} and {report_path}")
+    if "capacity_porosity_corrected_ml" in rep:
+        print(f"capacity corrected for porosity {porosity:.3f}: {rep['capacity_porosity_corrected_ml']:.2f} ml")
+    if not rep["converged"] or not rep["valid"]:
+        print("WARNING: " + "; ".join(failed_checks(rep)) + f" (the mesh and the report are written: {out}, {report_path})",
+              file=sys.stderr)
+        return EXIT_NOT_CONVERGED
+    return EXIT_OK
+
+
+def _write_outputs(args, rep: dict, mesh_mm, out: Path, report_path: Path, scale: float, force: bool) -> None:
+    """The mesh, the coloured mesh, the figures, the filling curve and the report (last)."""
+    from ..io import write_json, write_mesh
+
+    # The mesh first: if another run wrote the same --out meanwhile, stop before the rest is made.
     write_mesh(mesh_mm, out, overwrite=force, units="mm")
     shell_mm = inner_mm = None
     if getattr(args, "coloured", None) or getattr(args, "figures", None):
@@ -190,17 +221,3 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
         write_curve(rep["capacity"]["filling_curve"], curve_path, overwrite=force)
         rep["filling_curve_csv"] = str(curve_path)
     write_json(rep, report_path, overwrite=force)
-    cap = rep.get("capacity_ml")
-    cap_text = f"capacity {cap:.2f} ml" if cap is not None else "capacity n/a"
-    print(
-        f"material {rep['material_volume_cm3']:.3f} cm³ (target {rep['target_volume_cm3']:.3f}, "
-        f"δ = {rep['relative_error']:+.1e}), k = {rep['k_mm']:.3f} mm, {cap_text}"
-    )
-    print(f"wrote {out} and {report_path}")
-    if "capacity_porosity_corrected_ml" in rep:
-        print(f"capacity corrected for porosity {porosity:.3f}: {rep['capacity_porosity_corrected_ml']:.2f} ml")
-    if not rep["converged"] or not rep["valid"]:
-        print("WARNING: " + "; ".join(failed_checks(rep)) + f" (the mesh and the report are written: {out}, {report_path})",
-              file=sys.stderr)
-        return EXIT_NOT_CONVERGED
-    return EXIT_OK

@@ -33,7 +33,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from ..io import refuse_existing, write_json
+    from ..io import all_or_none, prepare_outputs, write_json
     from ..sensitivity import density_sensitivity, parse_density_range, plot_sensitivity
 
     densities = parse_density_range(args.density_range)
@@ -42,7 +42,8 @@ def run(args) -> int:
     out_dir = Path(args.out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise BadInputError(f"--out-dir {out_dir} exists and is not a directory")
-    refuse_existing([out_dir / name for name in OUTPUTS], force=args.force)
+    prepare_outputs([out_dir / name for name in OUTPUTS], force=args.force,
+                    inputs=[args.shell, args.inner, args.exterior])
     if not args.quiet:
         print(f"sensitivity of {args.shell}: {len(densities)} densities {densities[0]:g}–{densities[-1]:g} g/cm³ "
               f"(engine {args.engine}, r = {args.resolution})", file=sys.stderr)
@@ -66,11 +67,14 @@ def run(args) -> int:
         porosity=args.porosity,
         on_iteration=iteration_printer(args.quiet),
         on_row=show_row,
+        max_iterations=args.max_iterations,
+        trust_up=args.trust_up,
     )
     out_dir.mkdir(parents=True, exist_ok=True)
-    res.write_csv(out_dir / "sensitivity.csv", overwrite=args.force)
-    plot_sensitivity(res, out_dir / "sensitivity.png", overwrite=args.force)
-    write_json(res.to_dict(), out_dir / "sensitivity.json", overwrite=args.force)
+    with all_or_none():
+        res.write_csv(out_dir / "sensitivity.csv", overwrite=args.force)
+        plot_sensitivity(res, out_dir / "sensitivity.png", overwrite=args.force)
+        write_json(res.to_dict(), out_dir / "sensitivity.json", overwrite=args.force)
 
     corr = args.porosity is not None
     head = f"{'ρ g/cm³':>9s} {'V_t cm³':>10s} {'k mm':>8s} {'capacity ml':>12s}"
