@@ -6,7 +6,7 @@ import pytest
 import vesselcgal
 from vesselcgal.capacity import up_axis_rotation
 from vesselcgal.data import build_vessel
-from vesselcgal.errors import InfeasibleTargetError
+from vesselcgal.errors import BadInputError, InfeasibleTargetError
 from vesselcgal.sanity import nearest_axis, size_warning, units_hint, up_axis_warning
 
 

@@ -385,9 +385,10 @@ def refuse_inputs_as_outputs(outputs: Iterable[str | os.PathLike], inputs: Itera
 
 
 def check_writable(paths: Iterable[str | os.PathLike]) -> None:
-    """Before any work: every output's folder exists (made if need be) and takes a new file.
+    """Before any work: every output's folder can be made and takes a new file.
 
-    A temporary file is created and removed in each folder, so a read-only
+    Missing folders are made for the test and removed again; a temporary file
+    is created and removed in each folder, so a read-only
     folder, a path under a file (``S.ply/v.ply``) or a pseudo file system is
     found before the run instead of after it. An output that is a folder is
     refused too.
@@ -407,8 +408,12 @@ def check_writable(paths: Iterable[str | os.PathLike]) -> None:
         folder = out.parent
         if folder in checked:
             continue
+        made: list[Path] = []  # the folders made for the test, removed again: nothing is left before the run
         try:
-            folder.mkdir(parents=True, exist_ok=True)
+            missing = [p for p in (folder, *folder.parents) if not p.exists()]
+            for p in reversed(missing):
+                p.mkdir()
+                made.append(p)
             fd, probe = tempfile.mkstemp(prefix=".vesselcgal-write-test.", dir=folder)
             os.close(fd)
             os.unlink(probe)
@@ -416,6 +421,10 @@ def check_writable(paths: Iterable[str | os.PathLike]) -> None:
             reason = exc.strerror or type(exc).__name__
             raise BadInputError(f"cannot write {out}: the folder {folder} cannot take new files ({reason}); "
                                 "nothing was written") from None
+        finally:
+            for p in reversed(made):
+                with contextlib.suppress(OSError):
+                    p.rmdir()
         checked.add(folder)
 
 
