@@ -326,3 +326,130 @@ def test_signal_shuts_the_cluster_down_cleanly(collection, tmp_path, signum):
         assert f"{n}: skipped, done before (ok; k = " in rerun.stderr
     for n in set(names) - set(done):
         assert f"{n}: ok (k = " in rerun.stderr
+
+
+#: Small and quick for the CLI runs below (~2-5 s a vessel).
+FAST_CLI = ["--engine", "cgal", "--resolution", "32", "--epsilon", "1e-3", "--quiet"]
+
+
+def run_cli(*args, timeout=300) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.run([sys.executable, "-m", "vesselcgal", *args], capture_output=True, text=True, env=env,
+                          timeout=timeout)
+
+
+def test_a_memory_limit_no_worker_fits_in_is_refused_up_front(collection, tmp_path):
+    """`--memory-limit 50MB` hung (workers killed before any vessel ran, forever): now exit 2 at once, naming it."""
+    d, rows = collection
+    manifest = write_manifest(d / "mem50.csv", [rows[n] for n in ("bowl", "cylinder_cup", "oval_jar")])
+    out = tmp_path / "out"
+    t = time.monotonic()
+    res = run_cli("batch", str(manifest), "--out", str(out), "--workers", "1", "--memory-limit", "50MB", *FAST_CLI,
+                  timeout=120)
+    assert res.returncode == 2, res.stderr
+    assert "memory limit of 50MB per worker (--memory-limit)" in res.stderr and "Traceback" not in res.stderr
+    assert time.monotonic() - t < 60 and not out.exists()
+
+
+@pytest.mark.slow
+def test_a_vessel_killed_for_memory_fails_alone_naming_the_limit(collection, tmp_path):
+    """Three vessels, one of which (a dense mesh: 300 k faces, ~550 MB at r = 32) exceeds the limit: it fails
+    with the limit in its message, the two others are computed, and the batch ends (it hung, blaming the
+    vessels queued on the killed worker too)."""
+    import trimesh
+
+    d, rows = collection
+    dense = tmp_path / "dense"
+    dense.mkdir()
+    for part in ("S", "I", "E"):
+        m = trimesh.load(d / "scans" / "bowl" / f"{part}.ply", process=False)
+        m.subdivide().subdivide().export(dense / f"{part}.ply")
+    dense_row = ["dense", str(dense / "S.ply"), str(dense / "I.ply"), str(dense / "E.ply"), "", "", rows["oval_jar"][-1]]
+    manifest = write_manifest(d / "memkill.csv", [rows["bowl"], dense_row, rows["cylinder_cup"]])
+    out = tmp_path / "out"
+    res = run_cli("batch", str(manifest), "--out", str(out), "--workers", "1", "--memory-limit", "400MB", *FAST_CLI)
+    assert res.returncode == 3, res.stdout + res.stderr
+    summary = read_summary(out)
+    assert summary["bowl"]["status"] == "ok" and summary["cylinder_cup"]["status"] == "ok", summary
+    assert summary["dense"]["status"] == "error"
+    why = summary["dense"]["error"]
+    assert why.startswith("killed for memory: its worker was killed twice") and "memory limit of 400MB" in why, why
+    assert json.loads((out / "dense" / "error.json").read_text())["error"] == why
+    assert "WARNING: not ok: dense" in res.stderr
+
+
+def test_vessel_folders_hold_what_reconstruct_writes(collection, tmp_path):
+    """Each vessel's folder: the mesh, the report, the filling curve (report_filling_curve.csv) and, with
+    --figures, reconstruct's figures; summary.png draws the capacities, timings.png the seconds."""
+    d, rows = collection
+    manifest = write_manifest(d / "figures.csv", [rows["cylinder_cup"]])
+    out = tmp_path / "out"
+    res = run_cli("batch", str(manifest), "--out", str(out), "--workers", "1", "--figures", *FAST_CLI)
+    assert res.returncode == 0, res.stderr
+    vdir = out / "cylinder_cup"
+    rep = json.loads((vdir / "report.json").read_text())
+    curve = vdir / "report_filling_curve.csv"
+    assert rep["filling_curve_csv"] == str(curve)
+    lines = curve.read_text().splitlines()
+    assert lines[0] == "height_mm,volume_ml" and len(lines) - 1 == len(rep["capacity"]["filling_curve"]) >= 50
+    assert float(lines[-1].split(",")[1]) == pytest.approx(rep["capacity"]["filling_curve"][-1][1], abs=1e-6)
+    assert sorted(p.name for p in (vdir / "figures").iterdir()) == [
+        "coloured.ply", "convergence.png", "cross_section.png", "filling_curve.png"]
+    assert sorted(Path(p).name for p in rep["figures"]) == sorted(p.name for p in (vdir / "figures").iterdir())
+    summary_png, timings_png = (out / "summary.png").read_bytes(), (out / "timings.png").read_bytes()
+    assert summary_png[:8] == timings_png[:8] == b"\x89PNG\r\n\x1a\n" and summary_png != timings_png
+    assert "summary.png and " in res.stdout and "timings.png" in res.stdout
+
+
+def test_capacity_plot_and_timings_plot(tmp_path, monkeypatch):
+    """summary.png: a bar per vessel (its capacity) and a filling curve per vessel; timings.png the stages."""
+    from matplotlib.figure import Figure
+
+    from vesselcgal import batch
+
+    drawn = {}
+    monkeypatch.setattr(batch, "_save_png", lambda fig, path: drawn.setdefault(Path(path).name, fig) and Path(path))
+    curve = [[10.0 + h, 2.0 * h] for h in range(60)]
+    reports = {i: {"status": "ok", "capacity": {"filling_curve": curve, "floor_height_mm": 10.0},
+                   "timings_s": {"distance": 1.0, "isosurface": 2.0}} for i in ("a", "b")}
+    rows = [{"id": i, "status": "ok", "capacity_ml": 118.0, "iterations": 2} for i in ("a", "b")]
+    rows.append({"id": "c", "status": "error", "capacity_ml": None, "iterations": None})
+    batch.write_summary_png(rows, reports, tmp_path / "summary.png")
+    batch.write_timings_png(rows, reports, tmp_path / "timings.png")
+    caps, curves = drawn["summary.png"].axes
+    assert isinstance(drawn["summary.png"], Figure)
+    assert [round(p.get_width(), 6) for p in caps.patches] == [118.0, 118.0, 0.0]  # c has no capacity: n/a
+    top_down = sorted(zip(caps.get_yticks(), (t.get_text() for t in caps.get_yticklabels())), reverse=True)
+    assert [label for _, label in top_down] == ["a", "b", "c (error)"]  # the first id on top
+    assert len(curves.lines) == 2 and list(curves.lines[0].get_xdata())[:2] == [0.0, 1.0]  # above the floor
+    stages, _ = drawn["timings.png"].axes
+    assert stages.get_title() == "time per stage" and len(stages.patches) == 4  # 2 stages × 2 vessels
+
+
+@pytest.mark.slow
+def test_not_converged_vessels_are_retried_and_done_ones_get_figures(collection, tmp_path):
+    """A re-run skips ok vessels but computes one that did not converge again (it was skipped);
+    with --figures the skipped one gets its figures from its files."""
+    d, rows = collection
+    manifest = write_manifest(d / "retry.csv", [rows["bowl"], rows["cylinder_cup"]])
+    out = tmp_path / "out"
+    first = run_cli("batch", str(manifest), "--out", str(out), "--workers", "1", *FAST_CLI)
+    assert first.returncode == 0, first.stderr
+    assert (out / "bowl" / "report_filling_curve.csv").is_file() and not (out / "bowl" / "figures").exists()
+    path = out / "cylinder_cup" / "report.json"
+    rep = json.loads(path.read_text())
+    rep.update(converged=False, status="not_converged")  # as a run that ran out of iterations leaves it
+    path.write_text(json.dumps(rep))
+    bowl_mtime = (out / "bowl" / "report.json").stat().st_mtime_ns
+    again = run_cli("batch", str(manifest), "--out", str(out), "--workers", "1", "--figures",
+                    *[a for a in FAST_CLI if a != "--quiet"])
+    assert again.returncode == 0, again.stderr
+    assert "1 vessel(s) did not converge before, computed again: cylinder_cup" in again.stderr
+    assert "cylinder_cup: ok (k = " in again.stderr and "bowl: skipped, done before (ok;" in again.stderr
+    summary = read_summary(out)
+    assert summary["cylinder_cup"]["status"] == "ok" and summary["bowl"]["status"] == "skipped"
+    assert json.loads(path.read_text())["status"] == "ok"
+    assert (out / "bowl" / "report.json").stat().st_mtime_ns == bowl_mtime
+    for n in ("bowl", "cylinder_cup"):
+        assert (out / n / "figures" / "cross_section.png").is_file(), n
+    assert "bowl: figures drawn for the vessel done before" in again.stderr

@@ -252,3 +252,31 @@ def test_python_result_keeps_the_doubts(files):
     mesh = trimesh.load(files / "S.ply", process=False)
     with pytest.raises(vesselcgal.BadInputError, match="--trust-up"):
         vesselcgal.reconstruct(mesh, target_volume_cm3=CUP["material_cm3"], resolution=32, up="+x")
+
+
+def test_validate_checks_the_scans_first_and_names_the_file(tmp_path):
+    """A missing or open --scans file stops validate before any vessel is reconstructed, naming the file."""
+    missing = tmp_path / "missing.ply"
+    r = cli("validate", "--vessels", "cylinder_cup", "--scans", str(missing))
+    assert r.returncode == 2 and str(missing) in r.stderr, r.stderr
+    assert "validated cylinder_cup" not in r.stderr and "|" not in r.stdout  # nothing was run
+    opened = trimesh.creation.icosphere(subdivisions=2, radius=30.0)
+    opened.update_faces(np.arange(len(opened.faces)) > 0)  # one face short of closed
+    path = tmp_path / "open.ply"
+    opened.export(path)
+    r = cli("validate", "--vessels", "cylinder_cup", "--scans", str(path))
+    assert r.returncode == 2 and f"closed scan {path}" in r.stderr and "not watertight" in r.stderr, r.stderr
+    assert "validated cylinder_cup" not in r.stderr
+
+
+def test_validate_runs_both_engines_on_a_closed_scan(scans_dir):
+    """As the README says: the closed scans are cut open and reconstructed with both engines, each against
+    the capacity the closed scan holds."""
+    from vesselcgal.validate import validate_closed_scan
+
+    row = validate_closed_scan(scans_dir / "coffeemug_closed_scan.ply", resolution=64)
+    for engine in ("cgal", "voxel"):
+        r = row[engine]
+        assert r["converged"] and r["valid"], (engine, r)
+        # At r = 64 (cells of ~2 mm on a ~120 mm mug) the capacity is within 10 % of the truth.
+        assert abs(r["capacity_error"]) < 0.10, (engine, r)

@@ -10,17 +10,24 @@ A manifest is a CSV file with a header row and one row per vessel::
 ``weight`` (g) and ``density`` (g/cm³); the other cells may be empty (the batch
 defaults apply).  Relative paths resolve against the manifest's folder.
 
-Each vessel is one Dask task.  Its outputs ``OUT/<id>/vessel.ply`` and
-``OUT/<id>/report.json`` are written atomically by the submitting process, the
-report last: a vessel counts as done once its report exists and records the
-same ``input_sha256`` (SHA-256 over the input files' bytes and the row's
-effective parameters).  A re-run skips done vessels and computes the others
-(those not done, failed, or made from other inputs or parameters, which are
-replaced), so a batch may be killed at any moment and re-run; SIGINT and
-SIGTERM shut the local cluster down first.  Before anything runs, every
-vessel to compute is checked as ``vesselcgal reconstruct`` checks its inputs.  A vessel that fails records
+Each vessel is one Dask task.  Its outputs ``OUT/<id>/vessel.ply``,
+``OUT/<id>/report_filling_curve.csv`` (named as ``vesselcgal reconstruct``
+names the curve beside ``report.json``), ``OUT/<id>/figures/`` (with
+``figures=True``) and ``OUT/<id>/report.json`` are written atomically by the
+submitting process, the report last: a vessel counts as done once its report
+exists and records the same ``input_sha256`` (SHA-256 over the input files'
+bytes and the row's effective parameters).  A re-run skips done vessels and
+computes the others (those not done, failed, not converged, or made from other
+inputs or parameters, which are replaced), so a batch may be killed at any
+moment and re-run; SIGINT and SIGTERM shut the local cluster down first.
+Before anything runs, every vessel to compute is checked as ``vesselcgal
+reconstruct`` checks its inputs, and a memory limit below what a worker holds
+before any vessel is refused.  A vessel that fails (also one whose worker is
+killed for memory twice: the message names the limit) records
 ``OUT/<id>/error.json`` and is retried on the next run.  At the end,
-``OUT/summary.csv`` and ``OUT/summary.png`` describe the whole collection.
+``OUT/summary.csv``, ``OUT/summary.png`` (capacity per vessel and every filling
+curve) and ``OUT/timings.png`` (seconds per stage, iterations) describe the
+whole collection.
 
 Workers read the input files by (absolute) path: on a remote cluster
 (``scheduler=``) the inputs must be visible to the workers at the same paths;
@@ -47,7 +54,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
 from .errors import BadInputError, VesselError
-from .io import UNITS_TO_MM, atomic_write_bytes, write_json, write_mesh
+from .io import UNITS_TO_MM, atomic_write_bytes, check_writable, write_json, write_mesh
 
 __all__ = [
     "MANIFEST_COLUMNS",
@@ -96,8 +103,13 @@ STATUSES: tuple[str, ...] = ("ok", "not_converged", "invalid", "error", "skipped
 
 MESH_NAME = "vessel.ply"
 REPORT_NAME = "report.json"
+#: The filling curve beside the report, named as ``vesselcgal reconstruct`` names it (report minus .json).
+CURVE_NAME = "report_filling_curve.csv"
 ERROR_NAME = "error.json"
-_RESERVED_IDS = {"summary.csv", "summary.png"}
+#: Folder of a vessel's figures with ``figures=True`` (as ``vesselcgal demo`` writes them).
+FIGURES_DIR = "figures"
+SUMMARY_CSV, SUMMARY_PNG, TIMINGS_PNG = "summary.csv", "summary.png", "timings.png"
+_RESERVED_IDS = {SUMMARY_CSV, SUMMARY_PNG, TIMINGS_PNG}
 _ID_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,99}$")
 _UP_VALUES = {f"{s}{a}" for s in ("+", "-", "") for a in "xyz"}
 
@@ -133,14 +145,15 @@ class BatchItem:
     units: str | None = None
     line: int = 0
 
-    def parameters(self, *, engine: str, resolution: int, epsilon: float, up: str = "+z", units: str = "mm") -> dict:
+    def parameters(self, *, engine: str, resolution: int, epsilon: float, up: str = "+z", units: str = "mm",
+                   max_iterations: int = 30, trust_up: bool = False) -> dict:
         """The effective reconstruction parameters of this vessel (row values over the defaults).
 
         Returns
         -------
         dict
             Keys ``target_volume_cm3``, ``weight_g``, ``density_g_cm3``, ``resolution``,
-            ``epsilon``, ``engine``, ``up``, ``units`` (JSON-ready).
+            ``epsilon``, ``engine``, ``up``, ``units``, ``max_iterations``, ``trust_up`` (JSON-ready).
         """
         return {
             "target_volume_cm3": self.target_volume_cm3,
@@ -151,6 +164,8 @@ class BatchItem:
             "engine": engine,
             "up": self.up if self.up is not None else up,
             "units": self.units if self.units is not None else units,
+            "max_iterations": int(max_iterations),
+            "trust_up": bool(trust_up),
         }
 
 
@@ -163,8 +178,9 @@ class BatchSummary:
     rows : list of dict
         One per vessel, sorted by id, keys :data:`SUMMARY_COLUMNS` (None for n/a).
     out_dir : Path
-    csv_path, png_path : Path or None
-        ``summary.csv`` and ``summary.png`` (None if the figure could not be drawn).
+    csv_path, png_path, timings_path : Path or None
+        ``summary.csv``, ``summary.png`` (capacities and filling curves) and ``timings.png``
+        (seconds per stage, iterations).
     wall_s : float
         Wall time of the run.
     computed : list of str
@@ -179,6 +195,7 @@ class BatchSummary:
     csv_path: Path
     png_path: Path | None
     wall_s: float
+    timings_path: Path | None = None
     computed: list[str] = field(default_factory=list)
     changed: list[str] = field(default_factory=list)
     _not_ok: set[str] = field(default_factory=set, repr=False)
@@ -456,6 +473,8 @@ def reconstruct_item(item: BatchItem, parameters: dict) -> dict:
             engine=parameters["engine"],
             units=parameters["units"],
             up=parameters["up"],
+            max_iterations=parameters["max_iterations"],
+            trust_up=parameters["trust_up"],
         )
     except Exception as exc:  # one vessel's failure must not stop the batch
         return {"status": "error", "error": f"{type(exc).__name__}: {exc}", "seconds": time.perf_counter() - t}
@@ -499,9 +518,83 @@ def _remove_temp_files(vdir: Path) -> None:
     """Leftovers of atomic writes interrupted by a kill (``.vessel.ply.XXXX`` etc.)."""
     if not vdir.is_dir():
         return
-    for name in (MESH_NAME, REPORT_NAME, ERROR_NAME):
+    for name in (MESH_NAME, REPORT_NAME, CURVE_NAME, ERROR_NAME):
         for tmp in vdir.glob(f".{name}.*"):
             tmp.unlink(missing_ok=True)
+    if (vdir / FIGURES_DIR).is_dir():
+        for tmp in (vdir / FIGURES_DIR).glob(".*"):
+            tmp.unlink(missing_ok=True)
+
+
+def _write_extras(item: BatchItem, parameters: dict, mesh_mm, report: dict, vdir: Path, *, figures: bool,
+                  say: Callable[[str], None]) -> None:
+    """What ``vesselcgal reconstruct`` writes besides the mesh and the report: the filling curve and, with
+    ``figures``, the figures; recorded in ``report`` (which the caller writes last).
+
+    Leftovers of an earlier computation of this vessel that this one does not make are removed, so the
+    folder never mixes two computations.  A figure that cannot be drawn does not fail the vessel: the
+    report says why (``figures_error``) and a line is printed.
+    """
+    from .commands.reconstruct import write_curve
+    from .figures import figure_paths
+
+    curve = vdir / CURVE_NAME
+    if report.get("capacity") is not None:
+        write_curve(report["capacity"]["filling_curve"], curve)
+        report["filling_curve_csv"] = str(curve)
+    else:
+        curve.unlink(missing_ok=True)
+    if not figures:
+        for p in figure_paths(vdir / FIGURES_DIR):
+            p.unlink(missing_ok=True)
+        return
+    try:
+        report["figures"] = _draw_figures(item, parameters, mesh_mm, report, vdir)
+    except VesselError as exc:
+        report["figures_error"] = str(exc)
+        say(f"{item.id}: no figures: {exc}")
+
+
+def _draw_figures(item: BatchItem, parameters: dict, mesh_mm, report: dict, vdir: Path) -> list[str]:
+    """Write ``vdir/figures/`` as ``vesselcgal reconstruct --figures`` does; the paths written."""
+    from .figures import figure_paths, write_figures
+    from .io import load_mesh
+
+    scale = UNITS_TO_MM[parameters["units"]]
+
+    def in_mm(path: Path | None, what: str):
+        if path is None:
+            return None
+        m = load_mesh(path, what=what)
+        m.vertices = m.vertices * scale
+        return m
+
+    written = write_figures(mesh_mm, report, in_mm(item.shell, "shell S"), in_mm(item.inner, "inner I"),
+                            vdir / FIGURES_DIR, units="mm", overwrite=True)
+    for p in set(figure_paths(vdir / FIGURES_DIR)) - set(written.values()):
+        p.unlink(missing_ok=True)  # e.g. a filling curve of an earlier computation that had a capacity
+    return [str(p) for p in written.values()]
+
+
+def _has_figures(vdir: Path, report: dict) -> bool:
+    """Whether a done vessel's folder holds every figure its report allows (as :func:`write_figures` draws them)."""
+    names = ["coloured.ply", "cross_section.png"]
+    names += ["convergence.png"] if report.get("iterations") else []
+    names += ["filling_curve.png"] if report.get("capacity") else []
+    return all((vdir / FIGURES_DIR / n).is_file() for n in names)
+
+
+def _draw_done_figures(item: BatchItem, parameters: dict, report: dict, vdir: Path,
+                       say: Callable[[str], None]) -> None:
+    """Figures for a vessel done before without them, from its mesh and report (the report is left as it is)."""
+    from .io import load_mesh
+
+    try:
+        _draw_figures(item, parameters, load_mesh(vdir / MESH_NAME, what="vessel"), report, vdir)
+    except VesselError as exc:
+        say(f"{item.id}: no figures: {exc}")
+        return
+    say(f"{item.id}: figures drawn for the vessel done before")
 
 
 # ----------------------------------------------------------------------------- outputs
@@ -527,8 +620,83 @@ def write_summary_csv(rows: Sequence[dict], path: str | os.PathLike) -> Path:
     return path
 
 
+def _status_counts(rows: Sequence[dict]) -> str:
+    counts: dict[str, int] = {}
+    for r in rows:
+        counts[r["status"]] = counts.get(r["status"], 0) + 1
+    return f"{len(rows)} vessels: " + ", ".join(f"{n} {s}" for s, n in sorted(counts.items()))
+
+
+def _save_png(fig: Any, path: str | os.PathLike) -> Path:
+    buf = _stdio.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    path = Path(path)
+    atomic_write_bytes(path, buf.getvalue())
+    return path
+
+
 def write_summary_png(rows: Sequence[dict], reports: dict[str, dict], path: str | os.PathLike) -> Path:
-    """Draw the batch figure (time per stage, iterations, capacities) as a PNG, atomically.
+    """Draw the batch's capacities as a PNG, atomically: brim-full capacity per vessel and every filling curve.
+
+    Parameters
+    ----------
+    rows : sequence of dict
+        Summary rows (the capacities; vessels without one are named "n/a").
+    reports : dict of str to dict
+        Per-vessel reports by id, for the filling curves (vessels without a report are left out).
+    path : path-like
+    """
+    from matplotlib import colormaps
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    ordered = sorted(rows, key=lambda r: r["id"])
+    fig = Figure(figsize=(14, max(4.8, 1.2 + 0.22 * len(ordered))), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax_c, ax_f = fig.subplots(1, 2, width_ratios=[1, 1.4])
+    colours = colormaps["tab10" if len(ordered) <= 10 else "tab20"]
+    status_colour = {"ok": "tab:blue", "skipped": "tab:blue", "not_converged": "tab:orange", "invalid": "tab:red"}
+    ys = list(range(len(ordered)))[::-1]  # the first id on top
+    # A skipped vessel is shown with the outcome it had when it was done.
+    was = [(reports.get(r["id"]) or {}).get("status") if r["status"] == "skipped" else r["status"] for r in ordered]
+    was = [w or r["status"] for w, r in zip(was, ordered)]
+    caps = [r["capacity_ml"] for r in ordered]
+    ax_c.barh(ys, [0.0 if c is None else float(c) for c in caps], height=0.7,
+              color=[status_colour.get(w, "0.6") for w in was])
+    for y, r, c in zip(ys, ordered, caps):
+        ax_c.annotate("n/a" if c is None else f"{float(c):.1f}", (0.0 if c is None else float(c), y),
+                      xytext=(3, 0), textcoords="offset points", va="center", fontsize=7)
+    ax_c.set_yticks(ys, [r["id"] + ("" if w in ("ok", "skipped") else f" ({w})") for r, w in zip(ordered, was)],
+                    fontsize=7)
+    ax_c.set_xlim(0, 1.15 * max([float(c) for c in caps if c is not None], default=1.0))
+    ax_c.set_xlabel("brim-full capacity (ml)")
+    ax_c.set_title("capacity per vessel")
+    ax_c.grid(True, axis="x", alpha=0.3)
+    drawn = 0
+    for n, r in enumerate(ordered):
+        cap = (reports.get(r["id"]) or {}).get("capacity") or {}
+        curve = cap.get("filling_curve") or []
+        if len(curve) < 2:
+            continue
+        floor = float(cap.get("floor_height_mm", curve[0][0]))
+        ax_f.plot([h - floor for h, _ in curve], [v for _, v in curve], "-", lw=1.4, color=colours(n % colours.N),
+                  label=r["id"])
+        drawn += 1
+    if drawn:
+        if drawn <= 30:
+            ax_f.legend(fontsize=6, loc="upper left", ncols=1 + drawn // 16)
+    else:
+        ax_f.text(0.5, 0.5, "no filling curve", ha="center", va="center", transform=ax_f.transAxes)
+    ax_f.set_xlabel("fill height above the cavity floor (mm)")
+    ax_f.set_ylabel("volume (ml)")
+    ax_f.set_title("filling curves")
+    ax_f.grid(True, alpha=0.3)
+    fig.suptitle(_status_counts(rows), fontsize=10)
+    return _save_png(fig, path)
+
+
+def write_timings_png(rows: Sequence[dict], reports: dict[str, dict], path: str | os.PathLike) -> Path:
+    """Draw the batch's timings as a PNG, atomically: seconds per stage per vessel and the iterations.
 
     Parameters
     ----------
@@ -545,9 +713,9 @@ def write_summary_png(rows: Sequence[dict], reports: dict[str, dict], path: str 
 
     ids = sorted(reports)
     stages = sorted({s for i in ids for s in reports[i].get("timings_s", {})})
-    fig = Figure(figsize=(14, 4.8), layout="constrained")
+    fig = Figure(figsize=(12, 4.8), layout="constrained")
     FigureCanvasAgg(fig)
-    ax_t, ax_i, ax_c = fig.subplots(1, 3, width_ratios=[2.2, 1, 1])
+    ax_t, ax_i = fig.subplots(1, 2, width_ratios=[2.2, 1])
     if ids:
         bottom = [0.0] * len(ids)
         colours = colormaps["tab20"]
@@ -570,22 +738,8 @@ def write_summary_png(rows: Sequence[dict], reports: dict[str, dict], path: str 
     ax_i.set_xlabel("full solver iterations")
     ax_i.set_ylabel("vessels")
     ax_i.set_title("iterations")
-    caps = [float(r["capacity_ml"]) for r in rows if r["capacity_ml"] is not None]
-    if caps:
-        ax_c.hist(caps, bins=min(20, max(5, len(caps))), edgecolor="black")
-    ax_c.yaxis.set_major_locator(MaxNLocator(integer=True))
-    ax_c.set_xlabel("capacity (ml)")
-    ax_c.set_ylabel("vessels")
-    ax_c.set_title("brim-full capacity")
-    counts: dict[str, int] = {}
-    for r in rows:
-        counts[r["status"]] = counts.get(r["status"], 0) + 1
-    fig.suptitle(f"{len(rows)} vessels: " + ", ".join(f"{n} {s}" for s, n in sorted(counts.items())), fontsize=10)
-    buf = _stdio.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
-    path = Path(path)
-    atomic_write_bytes(path, buf.getvalue())
-    return path
+    fig.suptitle(_status_counts(rows), fontsize=10)
+    return _save_png(fig, path)
 
 
 # ----------------------------------------------------------------------------- running
@@ -732,6 +886,9 @@ def run_batch(
     up: str = "+z",
     force: bool = False,
     progress: bool = True,
+    figures: bool = False,
+    max_iterations: int = 30,
+    trust_up: bool = False,
 ) -> BatchSummary:
     """Reconstruct every vessel of a batch on Dask, skipping those already done.
 
@@ -740,16 +897,19 @@ def run_batch(
     items : sequence of BatchItem
         From :func:`load_manifest` (ids must be unique).
     out_dir : path-like
-        Output folder: ``<id>/vessel.ply``, ``<id>/report.json`` (or ``<id>/error.json``),
-        ``summary.csv``, ``summary.png``.
+        Output folder: ``<id>/vessel.ply``, ``<id>/report.json`` and ``<id>/report_filling_curve.csv``
+        (what ``vesselcgal reconstruct`` writes; or ``<id>/error.json``), ``summary.csv``,
+        ``summary.png`` (capacities, filling curves) and ``timings.png``.
     workers : int, optional
         Worker processes of the local cluster (default: the number of cores, at most
         the number of vessels to compute); ignored with ``scheduler``.
     scheduler : str, optional
         Address of an existing Dask scheduler (``tcp://host:port``) instead of a local cluster.
     memory_limit : str or int or None
-        Memory limit per local worker (``"4GB"``, bytes, ``"auto"`` = RAM / workers, None = none).
-        A worker exceeding it is restarted and its vessel recorded as an error.
+        Memory limit per local worker (``"4GB"``, bytes, ``"auto"`` = RAM / workers, None or 0 = none).
+        A limit below what a worker holds before any vessel (:data:`WORKER_BASE_BYTES`) is refused,
+        and the grid check counts only the rest of it.  A worker exceeding it is restarted and its
+        vessel tried once more, then recorded as an error naming the limit; the other vessels go on.
     engine : {"cgal", "voxel"}
     resolution, epsilon, units, up
         Defaults for rows that leave these cells empty.
@@ -760,6 +920,11 @@ def run_batch(
     progress : bool
         Show a progress bar on stderr (vessels done, running, failed, elapsed, estimate)
         and a line per vessel, skipped ones included.
+    figures : bool
+        Also write each vessel's figures into ``<id>/figures/`` (those of ``vesselcgal
+        reconstruct --figures``); done vessels that lack them get them too.
+    max_iterations, trust_up
+        As :func:`vesselcgal.reconstruct` (for every vessel).
 
     Returns
     -------
@@ -783,6 +948,12 @@ def run_batch(
     if workers is not None and (not isinstance(workers, int) or workers < 1):
         raise BadInputError(f"workers must be a positive integer, got {workers!r}")
     mem = _parse_memory_limit(memory_limit)
+    if not scheduler and isinstance(mem, int) and 0 < mem < WORKER_BASE_BYTES:
+        raise BadInputError(
+            f"the memory limit of {_memory_text(memory_limit)} per worker (--memory-limit) is less than a worker "
+            f"holds before any vessel (about {WORKER_BASE_BYTES / 1e6:.0f} MB: Python, numpy, trimesh, the CGAL "
+            "core and Dask), so no vessel could run; give a larger limit (e.g. 2GB) or 'auto'"
+        )
     ids = [it.id for it in items]
     dup = sorted({i for i in ids if ids.count(i) > 1})
     if dup:
@@ -790,20 +961,25 @@ def run_batch(
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise BadInputError(f"output {out} exists and is not a folder")
+    check_writable([out / SUMMARY_CSV])  # before any work: the folder can be made and takes files
 
-    params = {it.id: it.parameters(engine=engine, resolution=resolution, epsilon=epsilon, up=up, units=units)
+    params = {it.id: it.parameters(engine=engine, resolution=resolution, epsilon=epsilon, up=up, units=units,
+                                   max_iterations=max_iterations, trust_up=trust_up)
               for it in items}
     digests = {it.id: input_sha256(it, params[it.id]) for it in items}
     rows: dict[str, dict] = {}
     reports: dict[str, dict] = {}
     pending: list[BatchItem] = []
     changed: list[str] = []
+    retried: list[str] = []
     for it in items:
         rep, is_stale = _load_done_report(out / it.id, digests[it.id])
-        if rep is not None and not force:
+        if rep is not None and not force and _status_of(rep) != "not_converged":
             rows[it.id] = _summary_row(it.id, "skipped", rep, rep.get("seconds"), None)
             reports[it.id] = rep
             continue
+        if rep is not None and not force:
+            retried.append(it.id)  # did not converge: tried again, like a failed one (its outputs are kept till then)
         if is_stale:
             changed.append(it.id)  # made from other inputs or parameters: computed again, its outputs replaced
         pending.append(it)
@@ -812,6 +988,8 @@ def run_batch(
     for rid in sorted(rows):
         was = reports[rid].get("status") or _status_of(reports[rid])
         ui.line(f"{rid}: skipped, done before ({was}; {_row_text(rows[rid])})")
+    if retried:
+        ui.line(f"{len(retried)} vessel(s) did not converge before, computed again: {_shown(retried)}")
     if changed and not force:
         ui.line(f"{len(changed)} vessel(s) changed inputs or parameters since their outputs were made, "
                 f"computed again: {_shown(changed)}")
@@ -843,6 +1021,7 @@ def run_batch(
             mesh_mm = res["mesh"].copy()
             mesh_mm.vertices = mesh_mm.vertices * UNITS_TO_MM[params[it.id]["units"]]
             write_mesh(mesh_mm, vdir / MESH_NAME, units="mm")
+            _write_extras(it, params[it.id], mesh_mm, rep, vdir, figures=figures, say=ui.line)
             write_json(rep, vdir / REPORT_NAME)  # last: the report marks the vessel done
             (vdir / ERROR_NAME).unlink(missing_ok=True)
             reports[it.id] = rep
@@ -857,11 +1036,14 @@ def run_batch(
         try:
             if pending:
                 ui.stage(f"checking the inputs of {len(pending)} vessel(s)")
-                check_items(pending, params, memory_bytes=mem if isinstance(mem, int) and mem > 0 else None)
+                # A local worker's grid must fit in its limit less what the worker holds before any vessel.
+                budget = mem - WORKER_BASE_BYTES if not scheduler and isinstance(mem, int) and mem > 0 else None
+                check_items(pending, params, memory_bytes=budget)
                 for it in pending:
                     _remove_temp_files(out / it.id)
                 tasks = [(it, params[it.id], f"vessel-{it.id}-{digests[it.id][:16]}") for it in pending]
                 _run_on_dask(tasks, finish, workers=workers, scheduler=scheduler, memory_limit=mem,
+                             limit_text=_memory_text(memory_limit) if mem else None,
                              on_stage=ui.stage, on_running=ui.set_running)
         except KeyboardInterrupt:
             if not received:
@@ -871,10 +1053,16 @@ def run_batch(
         finally:
             ui.close()
 
+    if figures:
+        # Done vessels of an earlier run without figures get theirs now, from their files.
+        for it in items:
+            if rows[it.id]["status"] == "skipped" and not _has_figures(out / it.id, reports[it.id]):
+                _draw_done_figures(it, params[it.id], reports[it.id], out / it.id, say=ui.line)
     ordered = [rows[i] for i in sorted(rows)]
-    csv_path = write_summary_csv(ordered, out / "summary.csv")
-    png_path = write_summary_png(ordered, reports, out / "summary.png")
-    return BatchSummary(rows=ordered, out_dir=out, csv_path=csv_path, png_path=png_path,
+    csv_path = write_summary_csv(ordered, out / SUMMARY_CSV)
+    png_path = write_summary_png(ordered, reports, out / SUMMARY_PNG)
+    timings_path = write_timings_png(ordered, reports, out / TIMINGS_PNG)
+    return BatchSummary(rows=ordered, out_dir=out, csv_path=csv_path, png_path=png_path, timings_path=timings_path,
                         wall_s=time.perf_counter() - t0, computed=computed, changed=sorted(changed), _not_ok=not_ok)
 
 
@@ -911,7 +1099,7 @@ def check_items(items: Sequence[BatchItem], parameters: dict[str, dict], *, memo
             check_inputs(it.shell, it.inner, it.exterior, target_volume_cm3=prm["target_volume_cm3"],
                          weight_g=prm["weight_g"], density_g_cm3=prm["density_g_cm3"], resolution=prm["resolution"],
                          epsilon=prm["epsilon"], engine=prm["engine"], units=prm["units"], up=prm["up"],
-                         memory_bytes=memory_bytes)
+                         trust_up=prm["trust_up"], memory_bytes=memory_bytes)
         except BadInputError as exc:
             where = f"line {it.line} ({it.id})" if it.line else it.id
             problems.append(f"{where}: {exc}")
@@ -927,20 +1115,30 @@ def _run_on_dask(
     workers: int | None,
     scheduler: str | None,
     memory_limit: str | int | None,
+    limit_text: str | None = None,
     on_stage: Callable[[str], None] = lambda text: None,
     on_running: Callable[[int], None] = lambda n: None,
 ) -> None:
     """Submit one task per (item, parameters, key) and call ``finish(item, result)`` as each completes.
 
     The key holds the input hash, so the same computation submitted twice to a
-    shared scheduler runs once, and different inputs never collide.
+    shared scheduler runs once, and different inputs never collide.  No more
+    tasks are submitted than the cluster has threads: a task queued on a
+    worker would be blamed for that worker's death too (Dask counts every task
+    assigned to a dying worker), so a vessel that kills its worker fails alone.
+    A worker killed for its memory fails the vessel it ran with the limit in
+    the message; workers killed again and again while running none of the
+    vessels (a limit below what an idle worker uses) fail the vessels left,
+    so the batch ends instead of waiting for a worker that never lives.
     ``on_running(n)`` is told, about once a second, how many of the tasks are
     being computed.  Leaving the function by an exception (KeyboardInterrupt
     on a signal) closes the client and the local cluster.
     """
     import dask
-    from distributed import Client, LocalCluster, as_completed
+    from distributed import Client, KilledWorker, LocalCluster
 
+    # The limit as the user gave it, for the messages (none on a shared cluster: its workers have their own).
+    limit_text = None if scheduler else (limit_text or _memory_text(memory_limit))
     with contextlib.ExitStack() as stack:
         if scheduler:
             on_stage(f"connecting to {scheduler}")
@@ -952,55 +1150,168 @@ def _run_on_dask(
             n = min(workers or default_workers(), len(tasks))
             on_stage(f"starting a local cluster of {n} worker(s)")
             # A vessel that kills its worker (memory limit) is tried once more, then reported.
-            with dask.config.set({"distributed.scheduler.allowed-failures": 1}), _children_ignore_sigint():
-                cluster = stack.enter_context(
-                    LocalCluster(
-                        n_workers=n,
-                        threads_per_worker=1,
-                        processes=True,
-                        memory_limit=memory_limit,
-                        dashboard_address=None,
-                        # The workers' own logs are no news to the user: every failure that matters
-                        # reaches the batch as a task's exception and is reported per vessel.  At ERROR a
-                        # shutdown on a signal could print a heartbeat's traceback (the scheduler closed
-                        # first), so only CRITICAL passes.
-                        silence_logs=logging.CRITICAL,
-                        host="127.0.0.1",
-                        # Share the cores between the workers' native threads (results do not
-                        # depend on the thread count, only the CPU contention does).
-                        env={"VESSELCGAL_THREADS": str(max(1, (os.cpu_count() or 1) // n))},
-                    )
-                )
-            client = stack.enter_context(Client(cluster, set_as_default=False))
-        futures = {}
-        for it, prm, key in tasks:
-            f = client.submit(reconstruct_item, it, prm, key=key, retries=0)
-            futures[f.key] = (f, it)
-        ours = set(futures)
-        pending = as_completed([f for f, _ in futures.values()], loop=client.loop)
-        next_count = 0.0
-        while not pending.is_empty():
-            if time.monotonic() >= next_count:
+            with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}), \
+                    _children_ignore_sigint():
                 try:
-                    # Tasks assigned to a worker beyond its threads are queued there, not running.
+                    cluster = stack.enter_context(
+                        LocalCluster(
+                            n_workers=n,
+                            threads_per_worker=1,
+                            processes=True,
+                            memory_limit=memory_limit,
+                            dashboard_address=None,
+                            # The workers' own logs are no news to the user: every failure that matters
+                            # reaches the batch as a task's exception and is reported per vessel.  At ERROR a
+                            # shutdown on a signal could print a heartbeat's traceback (the scheduler closed
+                            # first), so only CRITICAL passes.
+                            silence_logs=logging.CRITICAL,
+                            host="127.0.0.1",
+                            # Share the cores between the workers' native threads (results do not
+                            # depend on the thread count, only the CPU contention does).
+                            env={"VESSELCGAL_THREADS": str(max(1, (os.cpu_count() or 1) // n))},
+                        )
+                    )
+                except (RuntimeError, OSError, TimeoutError) as exc:
+                    if limit_text is None:
+                        raise
+                    # A worker killed while it starts (its nanny kills it above the limit) fails the start.
+                    raise BadInputError(f"the local Dask workers could not start within the memory limit of "
+                                        f"{limit_text} per worker (--memory-limit): {exc}; give a larger limit") from exc
+            client = stack.enter_context(Client(cluster, set_as_default=False))
+        submitted: set = set()  # keys of our tasks
+        killed = _WorkerDeaths(client, submitted)
+        waiting = list(tasks)
+        futures: dict = {}  # key -> (future, item)
+        next_poll = 0.0
+        slots = 1
+        idle_since = None
+        while waiting or futures:
+            if time.monotonic() >= next_poll:
+                try:
                     threads = client.nthreads()
-                    on_running(sum(min(threads.get(w, 1), sum(k in ours for k in keys))
+                    slots = max(1, sum(threads.values()))
+                    # Tasks assigned to a worker beyond its threads are queued there, not running.
+                    on_running(sum(min(threads.get(w, 1), sum(k in futures for k in keys))
                                    for w, keys in client.processing().items()))
+                    killed.update()
                 except (OSError, TimeoutError):
                     pass  # a count missed is no reason to stop
-                next_count = time.monotonic() + 1.0
-            if not pending.has_ready():
+                next_poll = time.monotonic() + 1.0
+                # Only on our own cluster (a shared one's workers also run others' tasks), and only when it
+                # lasts: the removal of a worker that ran a vessel may be logged a moment after its kill.
+                if scheduler or killed.idle < IDLE_KILLS_TO_GIVE_UP:
+                    idle_since = None
+                elif idle_since is None:
+                    idle_since = time.monotonic()
+                if idle_since is not None and time.monotonic() - idle_since >= 3.0:
+                    # No vessel can run where even an idle worker is killed: fail the rest, end the batch.
+                    why = killed.idle_message(limit_text)
+                    for f, it in list(futures.values()):
+                        f.cancel()
+                        finish(it, {"status": "error", "error": why, "seconds": float("nan")})
+                    for it, _, _ in waiting:
+                        finish(it, {"status": "error", "error": why, "seconds": float("nan")})
+                    return
+            while waiting and len(futures) < slots:
+                it, prm, key = waiting.pop(0)
+                f = client.submit(reconstruct_item, it, prm, key=key, retries=0)
+                futures[f.key] = (f, it)
+                submitted.add(f.key)
+            done = [f for f, _ in futures.values() if f.done()]
+            if not done:
                 time.sleep(0.1)
                 continue
-            for fut in pending.next_batch(block=False):
-                it = futures[fut.key][1]
+            for fut in done:
+                it = futures.pop(fut.key)[1]
                 try:
                     res = fut.result()
-                except Exception as exc:  # the worker died (e.g. memory limit) or the task could not run
+                except KilledWorker as exc:
+                    with contextlib.suppress(OSError, TimeoutError):
+                        killed.update()
+                    res = {"status": "error", "error": killed.task_message(exc, limit_text), "seconds": float("nan")}
+                except Exception as exc:  # the task could not run
                     res = {"status": "error", "error": f"{type(exc).__name__}: {exc}", "seconds": float("nan")}
-                ours.discard(fut.key)
                 finish(it, res)
                 fut.release()
+
+
+#: Times a vessel may kill its worker (memory limit) before it is reported: it is tried once more.
+ALLOWED_FAILURES = 1
+#: Workers killed for memory while running no vessel, after which the vessels left are failed.
+IDLE_KILLS_TO_GIVE_UP = 3
+#: What a Dask worker holds before any vessel: Python, numpy, trimesh, manifold3d, the CGAL core and
+#: distributed (148 MB measured with this package loaded; 71 MB without it).  A smaller memory
+#: limit cannot run a single vessel; the grid check counts the rest of the limit as the vessel's.
+WORKER_BASE_BYTES = 160 * 10**6
+
+
+def _memory_text(memory_limit: str | int | None) -> str | None:
+    """The limit as the user wrote it ('50MB'), or in MB; None when there is none."""
+    if memory_limit is None or memory_limit == 0:
+        return None
+    if memory_limit == "auto":
+        return "auto (RAM / workers)"
+    return f"{memory_limit / 1e6:.0f} MB" if isinstance(memory_limit, int) else str(memory_limit)
+
+
+class _WorkerDeaths:
+    """The workers' deaths the scheduler logged: which were for memory, and which ran none of our tasks.
+
+    The nanny logs each kill for memory (topic ``worker-restart-memory``: worker, pid, rss); the
+    scheduler each unexpected removal of a worker with the tasks it was processing (topic ``all``).
+    """
+
+    def __init__(self, client, ours: set) -> None:
+        self.client = client
+        self.ours = ours  # keys of our tasks (the caller adds to it)
+        self.memory: list[dict] = []  # nanny events, oldest first
+        self.with_task = 0  # unexpected removals of workers that were processing one of ours
+        self._seen_removals = 0
+
+    def update(self) -> None:
+        """Read the events logged so far."""
+        self.memory = [e for _, e in self.client.get_events("worker-restart-memory")]
+        removals = [e for _, e in self.client.get_events("all") if e.get("action") == "remove-worker"]
+        for e in removals[self._seen_removals:]:
+            if not e.get("expected") and set(e.get("processing-tasks", ())) & self.ours:
+                self.with_task += 1
+        self._seen_removals = len(removals)
+
+    @property
+    def idle(self) -> int:
+        """Kills for memory of workers that were running none of our tasks."""
+        return max(0, len(self.memory) - self.with_task)
+
+    def _terminate_percent(self) -> str:
+        import dask
+
+        fraction = dask.config.get("distributed.worker.memory.terminate", 0.95)
+        return f"{100 * float(fraction):.0f} %" if fraction else "all"
+
+    def task_message(self, exc: Exception, limit_text: str | None) -> str:
+        """Why a task failed with KilledWorker, naming the memory limit when it was the memory."""
+        address = getattr(getattr(exc, "last_worker", None), "address", None)
+        tries = {1: "once", 2: "twice"}.get(ALLOWED_FAILURES + 1, f"{ALLOWED_FAILURES + 1} times")
+        for attempt in range(2):  # the nanny's event may reach the scheduler just after the removal
+            hits = [e for e in self.memory if e.get("worker") == address]
+            if hits or attempt:
+                break
+            time.sleep(0.5)
+            with contextlib.suppress(OSError, TimeoutError):
+                self.update()
+        if hits:
+            return (f"killed for memory: its worker was killed {tries} while reconstructing it, at "
+                    f"{hits[-1]['rss'] / 1e6:.0f} MB, above {self._terminate_percent()} of the memory limit of "
+                    f"{limit_text or 'the workers'} per worker (--memory-limit); give a larger --memory-limit, "
+                    "fewer --workers or a lower resolution")
+        limit = f"; the memory limit is {limit_text} per worker (--memory-limit)" if limit_text else ""
+        return f"its worker died {tries} while reconstructing it (KilledWorker){limit}"
+
+    def idle_message(self, limit_text: str | None) -> str:
+        rss = max(e["rss"] for e in self.memory)
+        return (f"not run: the workers were killed for memory {self.idle} times before any vessel ran on them, "
+                f"at up to {rss / 1e6:.0f} MB, above {self._terminate_percent()} of the memory limit of "
+                f"{limit_text or 'the workers'} per worker (--memory-limit); give a larger --memory-limit")
 
 
 @contextlib.contextmanager

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import trimesh
 
-from .capacity import capacity_at, measure_capacity
+from .capacity import CapacityResult, capacity_at, measure_capacity
 
 
 @dataclass
@@ -100,29 +100,66 @@ def validate_generated(name: str, resolution: int = 150, engines: tuple[str, ...
     return row
 
 
-def validate_closed_scan(path, resolution: int = 150, engine: str = "cgal", band_mm: float = 15.0) -> dict:
-    """A closed scan with its interior cut away, reconstructed to its own material volume."""
+def load_closed_scan(path) -> tuple[trimesh.Trimesh, CapacityResult]:
+    """A closed scan and its measured capacity (the truth of :func:`validate_closed_scan`), checked.
+
+    Raises
+    ------
+    BadInputError
+        Naming the file, when it cannot be read or is not a closed solid.
+    """
+    from .errors import BadInputError
     from .io import load_mesh
+
+    closed = load_mesh(path, what=f"closed scan {path}")
+    try:
+        return closed, measure_capacity(closed)
+    except BadInputError as exc:
+        raise BadInputError(f"closed scan {path}: {exc}") from None
+
+
+def validate_closed_scan(path, resolution: int = 150, engines: tuple[str, ...] = ("cgal", "voxel"),
+                         band_mm: float = 15.0, checked: tuple | None = None) -> dict:
+    """A closed scan with its interior cut away, reconstructed to its own material volume by each engine.
+
+    Parameters
+    ----------
+    path : path-like
+        The closed scan (millimetres, +z up).
+    resolution : int
+    engines : tuple of str
+        Engines to run (default both).
+    band_mm : float
+        Height of the band under the rim kept as the known inside I (:func:`vesselcgal.prepare.cut_interior`).
+    checked : tuple, optional
+        ``load_closed_scan(path)`` if it was called already (the scans are checked before any work).
+
+    Returns
+    -------
+    dict
+        ``scan``, ``resolution``, ``true_capacity_ml`` and per engine ``converged``, ``valid``,
+        ``capacity_ml``, ``capacity_error`` (relative to the truth) and ``seconds``.
+    """
+    from .pipeline import reconstruct
     from .prepare import cut_interior
 
-    closed = load_mesh(path, what="closed scan")
-    truth = measure_capacity(closed)
+    closed, truth = checked or load_closed_scan(path)
     split = cut_interior(closed, band_mm=band_mm)
-    t = time.perf_counter()
-    from .pipeline import reconstruct
-
-    res = reconstruct(split.shell, split.inner, target_volume_cm3=closed.volume / 1000.0, resolution=resolution, engine=engine)
-    return {
-        "scan": str(getattr(path, "name", path)),
-        "engine": engine,
-        "resolution": resolution,
-        "seconds": time.perf_counter() - t,
-        "converged": res.report["converged"],
-        "valid": res.report["valid"],
-        "capacity_ml": res.report["capacity_ml"],
-        "true_capacity_ml": truth.capacity_ml,
-        "capacity_error": (res.report["capacity_ml"] - truth.capacity_ml) / truth.capacity_ml,
-    }
+    row: dict = {"scan": str(getattr(path, "name", path)), "resolution": resolution,
+                 "true_capacity_ml": truth.capacity_ml}
+    for engine in engines:
+        t = time.perf_counter()
+        res = reconstruct(split.shell, split.inner, target_volume_cm3=closed.volume / 1000.0, resolution=resolution,
+                          engine=engine)
+        cap = res.report["capacity_ml"]
+        row[engine] = {
+            "seconds": time.perf_counter() - t,
+            "converged": res.report["converged"],
+            "valid": res.report["valid"],
+            "capacity_ml": cap,
+            "capacity_error": None if cap is None else (cap - truth.capacity_ml) / truth.capacity_ml,
+        }
+    return row
 
 
 def markdown_table(rows: list[dict]) -> str:

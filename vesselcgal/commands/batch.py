@@ -26,9 +26,10 @@ def register(sub) -> None:
             "One manifest row per vessel: id, shell, inner, exterior, weight and density or target_volume, "
             "optional resolution, epsilon, up, units (empty cells take the options below). Relative paths "
             "resolve against the manifest's folder. Writes OUT/<id>/vessel.ply, OUT/<id>/report.json, "
-            "OUT/summary.csv and OUT/summary.png; a re-run skips vessels already done with the same inputs and "
-            "parameters and computes the others again (it says which changed). Every vessel's inputs are checked "
-            "first. Exit status: 0 all ok, 3 any vessel not ok, 2 bad manifest, options or inputs (nothing "
+            "OUT/<id>/report_filling_curve.csv (and OUT/<id>/figures/ with --figures), OUT/summary.csv, "
+            "OUT/summary.png (capacities and filling curves) and OUT/timings.png; a re-run skips vessels already "
+            "done with the same inputs and parameters, retries those that failed or did not converge and computes "
+            "the changed ones again (it says which). Every vessel's inputs are checked first. Exit status: 0 all ok, 3 any vessel not ok, 2 bad manifest, options or inputs (nothing "
             "started), 130 / 143 stopped by SIGINT / SIGTERM (finished vessels kept; re-run to resume)."
         ),
     )
@@ -38,7 +39,10 @@ def register(sub) -> None:
     b.add_argument("--scheduler", help="address of an existing Dask scheduler, e.g. tcp://host:8786 "
                                        "(workers must see the input files at the same paths)")
     b.add_argument("--memory-limit", default="auto",
-                   help="memory limit per local worker, e.g. 4GB (default auto: RAM / workers; 0: none)")
+                   help="memory limit per local worker, e.g. 4GB (default auto: RAM / workers; 0: none); a vessel "
+                        "that exceeds it fails, naming it")
+    b.add_argument("--figures", action="store_true",
+                   help="also write each vessel's figures (as reconstruct --figures) into OUT/<id>/figures/")
     add_reconstruction_options(b)
     b.add_argument("--force", action="store_true",
                    help="recompute every vessel, also those already done with the same inputs and parameters")
@@ -63,7 +67,10 @@ def run(args) -> int:
             up=args.up,
             force=args.force,
             progress=not args.quiet,
-            )
+            figures=args.figures,
+            max_iterations=args.max_iterations,
+            trust_up=args.trust_up,
+        )
     except BatchInterrupted as exc:
         print(f"vesselcgal: {exc}", file=sys.stderr)
         return 128 + exc.signum  # the shell's convention for "stopped by a signal"
@@ -71,8 +78,9 @@ def run(args) -> int:
     if summary.changed:
         print(f"computed again because their inputs or parameters changed: {', '.join(summary.changed)}; "
               f"{summary.counts['skipped']} done vessel(s) kept")
+    plots = [str(p) for p in (summary.png_path, summary.timings_path) if p]
     print(f"{len(summary.rows)} vessels ({counts}) in {summary.wall_s:.1f} s; wrote {summary.csv_path}"
-          + (f" and {summary.png_path}" if summary.png_path else ""))
+          + (f", {' and '.join(plots)}" if plots else ""))
     if not summary.ok:
         print(f"WARNING: not ok: {', '.join(summary.not_ok)}", file=sys.stderr)
         return EXIT_NOT_CONVERGED

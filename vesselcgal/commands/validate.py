@@ -20,24 +20,31 @@ def register(sub) -> None:
 def run(args) -> int:
     from ..data import catalogue_names
     from ..errors import BadInputError
-    from ..io import refuse_existing, write_json
-    from ..validate import markdown_table, validate_closed_scan, validate_generated
+    from ..io import prepare_outputs, write_json
+    from ..validate import load_closed_scan, markdown_table, validate_closed_scan, validate_generated
 
-    refuse_existing([args.json] if args.json else [], force=args.force)
+    prepare_outputs([args.json] if args.json else [], force=args.force, inputs=args.scans,
+                    option_of={args.json: "--json"} if args.json else {})
     names = [n.strip() for n in args.vessels.split(",") if n.strip()] if args.vessels else catalogue_names()
     unknown = [n for n in names if n not in catalogue_names()]
     if unknown:
         raise BadInputError(f"--vessels: unknown vessel(s) {', '.join(unknown)}; known: {', '.join(catalogue_names())}")
+    scans = {p: load_closed_scan(p) for p in args.scans}  # every scan checked before any work
     rows = []
     for name in names:
         rows.append(validate_generated(name, args.resolution))
         print(f"validated {name}", file=sys.stderr, flush=True)
     print(markdown_table(rows))
-    scan_rows = [validate_closed_scan(p, args.resolution) for p in args.scans]
-    for s in scan_rows:
-        print(f"{s['scan']}: capacity {s['capacity_ml']:.2f} ml vs closed scan {s['true_capacity_ml']:.2f} ml "
-              f"({100 * s['capacity_error']:+.2f}%), {s['seconds']:.1f} s")
+    scan_rows = []
+    for p, checked in scans.items():
+        s = validate_closed_scan(p, args.resolution, checked=checked)
+        scan_rows.append(s)
+        for e in ("cgal", "voxel"):
+            r = s[e]
+            got = "n/a" if r["capacity_ml"] is None else f"{r['capacity_ml']:.2f} ml ({100 * r['capacity_error']:+.2f}%)"
+            print(f"{s['scan']} ({e}): capacity {got} vs closed scan {s['true_capacity_ml']:.2f} ml, "
+                  f"{r['seconds']:.1f} s" + ("" if r["converged"] and r["valid"] else " NOT OK"))
     if args.json:
         write_json({"generated": rows, "scans": scan_rows}, args.json, overwrite=args.force)
-    ok = all(r[e]["converged"] and r[e]["valid"] for r in rows for e in ("cgal", "voxel"))
+    ok = all(r[e]["converged"] and r[e]["valid"] for r in rows + scan_rows for e in ("cgal", "voxel"))
     return EXIT_OK if ok else EXIT_NOT_CONVERGED
