@@ -19,6 +19,15 @@ include(CGAL_Eigen3_support)
 # (each pulls in heavy headers: ~35-66 s and up to ~3.5 GB per file).
 pybind11_add_module(_native MODULE
   native/bindings.cpp
+  native/bind_distance.cpp
+  native/bind_self_intersection.cpp
+  native/bind_mesh.cpp
+  native/bind_flat_vertices.cpp
+  native/bind_hole_filling.cpp
+  native/bind_inside.cpp
+  native/bind_extrude.cpp
+  native/bind_isosurface.cpp
+  native/bind_boolean.cpp
   native/mesh.cpp
   native/distance.cpp
   native/band.cpp

@@ -358,7 +358,7 @@ def test_search_from_a_low_hint_on_the_surface_guess_is_the_search_by_cuts(monke
 
 def test_inverted_mesh_with_its_manifold_cached_is_fixed(cup, cup_result):
     """The orientation is read off the Manifold the checks kept on the mesh: inside-out is still fixed."""
-    from vesselcgal.topology import cached_value
+    from vesselcgal.memo import cached_value
     from vesselcgal.volume import mesh_manifold
 
     inv = cup.copy()

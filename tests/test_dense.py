@@ -120,7 +120,7 @@ def test_local_corefinement_gives_the_triangles_of_whole_corefinement():
     assert kept.sum() > 0.9 * len(lf) and np.array_equal(v_src[lf[kept]], hf[f_src[kept]])
     assert [len(a) for a in native().difference(hv, hf, cv, cf, None, False, True)[2:]] == [0, 0]
     # The S triangles recorded on a corefined result are a subset of those found by coordinates.
-    from vesselcgal.checks import untested_faces
+    from vesselcgal.checks import faces_to_test
     from vesselcgal.stages.connect import corefine, shell_provenance
 
     shell = c.inputs.shell
@@ -129,7 +129,7 @@ def test_local_corefinement_gives_the_triangles_of_whole_corefinement():
     provenance = shell_provenance(mesh)
     assert method == "cgal-corefinement" and provenance is not None and provenance[0] is shell
     by_coordinates = ~native().triangles_also_in(mesh.vertices, mesh.faces, shell.vertices, shell.faces)
-    marked = untested_faces(mesh, shell)
+    marked = faces_to_test(mesh, shell)
     assert np.all(marked | ~by_coordinates) and marked.sum() < 1.5 * by_coordinates.sum()
 
 

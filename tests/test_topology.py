@@ -265,7 +265,8 @@ def test_a_cgal_cap_that_would_cross_a_ragged_rim_is_patched_by_local_fans():
 def test_mesh_part_has_the_arrays_of_trimesh_submesh_and_keeps_s_provenance():
     from vesselcgal.stages.connect import mesh_part as part_with_provenance
     from vesselcgal.stages.connect import shell_provenance
-    from vesselcgal.topology import cached_on, mesh_part
+    from vesselcgal.memo import cached_on
+    from vesselcgal.topology import mesh_part
 
     a = trimesh.creation.icosphere(2, 10.0)
     b = trimesh.creation.icosphere(1, 3.0)

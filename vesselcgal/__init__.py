@@ -7,7 +7,7 @@ Reconstruction of 3D Scanned Vessels".
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
+from ._version import __version__
 
 from .errors import (
     BadInputError,

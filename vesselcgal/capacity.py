@@ -37,7 +37,8 @@ import numpy as np
 import trimesh
 
 from .errors import BadInputError, InvalidOutputError
-from .topology import cached_value, label_members, mesh_topology
+from .memo import cached_value
+from .topology import label_members, mesh_topology
 from .volume import mesh_manifold, signed_volume
 
 __all__ = [

@@ -5,7 +5,12 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
+from .crossings import crossing_faces
+from .memo import cached_value, keep_on
 from .topology import edge_topology, mesh_topology
+
+__all__ = ["crossing_faces", "edge_use_counts", "faces_to_test", "has_coincident_vertices", "mesh_checks",
+           "self_intersecting_faces"]
 
 
 def edge_use_counts(faces: np.ndarray) -> np.ndarray:
@@ -23,47 +28,19 @@ def has_coincident_vertices(vertices: np.ndarray) -> bool:
     return bool(np.any(np.all(s[1:] == s[:-1], axis=1)))
 
 
-def crossing_faces(vertices: np.ndarray, faces: np.ndarray, *, limit: int = 0,
-                   tested: np.ndarray | None = None, found: np.ndarray | None = None) -> np.ndarray:
-    """Indices of the faces in CGAL's self-intersecting pairs (of at most ``limit`` pairs; 0: all).
-
-    ``tested``: a bool per face; pairs of two unmarked faces are not tested (they
-    are known not to cross, e.g. triangles of an already tested S), which makes
-    a check of a dense mesh cost its marked faces only.
-    ``found``: a (1,) uint8 array set to 1 as soon as a first crossing is found,
-    while the test goes on (another thread may read it).
-
-    Raises
-    ------
-    NativeInputError
-        When the faces are not a polygon mesh (an index out of range, a repeated
-        vertex, an edge used twice in one direction).
-    """
-    from ._native_loader import load_native
-    from .surface import default_threads
-
-    mask = None if tested is None else np.ascontiguousarray(tested, dtype=bool)
-    pairs = load_native().self_intersections(np.asarray(vertices, dtype=np.float64),
-                                             np.asarray(faces, dtype=np.int64), limit, default_threads(), mask, found)
-    return np.unique(pairs) if len(pairs) else np.zeros(0, dtype=np.int64)
-
-
-def untested_faces(mesh: trimesh.Trimesh, known_clean: trimesh.Trimesh | None) -> np.ndarray | None:
+def faces_to_test(mesh: trimesh.Trimesh, known_clean: trimesh.Trimesh | None) -> np.ndarray | None:
     """The ``tested`` mask for :func:`crossing_faces`: every face that is not a triangle of ``known_clean``.
 
     ``known_clean`` is a mesh already found free of crossings (None: test every face).
     """
     if known_clean is None:
         return None
-    from .stages.connect import shell_provenance
-
-    provenance = shell_provenance(mesh)
+    # (S, vertex is S's, face is S's), recorded by the corefinement (vesselcgal.stages.connect.corefine).
+    provenance = cached_value(mesh, "shell_provenance")
     if provenance is not None and provenance[0] is known_clean:
         # S's triangles as the corefinement copied them: no search by coordinates.
         return ~provenance[2]
     from ._native_loader import load_native
-
-    from .topology import cached_value, keep_on
 
     # Kept on the mesh: when every triangle is one of known_clean's, its vertices are too
     # (vesselcgal.inputs.prepare_inputs then needs no search of E's vertices among S's).
@@ -155,7 +132,7 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
     # The exact crossing test (native, off the GIL) runs on a second thread while manifold3d
     # converts the mesh (the two took 0.25 s and 1.2 s one after the other at 2 M faces).
     # Only arrays cross to the thread (trimesh's caches are not for two threads at once).
-    tested = untested_faces(mesh, known_clean)
+    tested = faces_to_test(mesh, known_clean)
     crossing_test = in_background(lambda: self_intersecting_faces(verts, faces, limit=self_intersection_limit,
                                                                   tested=tested))
     try:

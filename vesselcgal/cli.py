@@ -34,7 +34,7 @@ COMMANDS = (
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from . import __version__
+    from ._version import __version__
 
     p = argparse.ArgumentParser(prog="vesselcgal", description="Reconstruct the inner surface of 3D-scanned vessels.")
     p.add_argument("--version", action="version", version=f"vesselcgal {__version__}")

@@ -350,7 +350,7 @@ def _farthest_from_points(points: np.ndarray, pool: np.ndarray, limit: float) ->
 def _triangles_of(mesh: trimesh.Trimesh, other: trimesh.Trimesh) -> bool:
     """Whether every triangle of ``mesh`` was found to be one of ``other``'s (so every vertex, all
     being used, is one of its vertices), as the self-intersection check recorded; False if unknown."""
-    from .topology import cached_value
+    from .memo import cached_value
 
     found = cached_value(mesh, "triangles_also_in")
     return found is not None and found[0] is other and bool(np.all(found[1]))

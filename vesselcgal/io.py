@@ -15,6 +15,7 @@ import trimesh
 
 from .errors import BadInputError, OutputExistsError
 from .formats import COLOURED_FORMATS, MESH_FORMATS  # noqa: F401  (re-exported)
+from .memo import trimesh_cached
 
 #: Millimetres per unit of each accepted ``--units`` value.
 UNITS_TO_MM = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}
@@ -96,7 +97,7 @@ def merge_vertices(mesh: trimesh.Trimesh, *, digits: int) -> None:
     Meshes with vertex normals or texture coordinates (which trimesh's merge
     also compares) are left to trimesh.
     """
-    if (mesh.visual.kind is not None or mesh._cache["vertex_normals"] is not None
+    if (mesh.visual.kind is not None or trimesh_cached(mesh, "vertex_normals") is not None
             or len(mesh.vertices) == 0 or len(mesh.faces) == 0):
         mesh.merge_vertices(digits_vertex=digits)
         return
@@ -531,7 +532,7 @@ def canonical_order(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     depends on memory addresses (e.g. with the thread count); sorting makes the
     written file depend on the geometry alone.
     """
-    from .topology import cached_value
+    from .memo import cached_value
 
     v = np.asarray(mesh.vertices, dtype=np.float64)
     # vesselcgal.reconstruct sorts its output while it checks it (see keep_written_order).
@@ -606,7 +607,7 @@ def in_spatial_order(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
 
 def keep_written_order(mesh: trimesh.Trimesh, order: tuple[np.ndarray, np.ndarray]) -> None:
     """Keep ``canonical_order_arrays(mesh)`` on the mesh for :func:`write_mesh` (until the mesh changes)."""
-    from .topology import keep_on
+    from .memo import keep_on
 
     keep_on(mesh, "written_order", order)
 

@@ -19,6 +19,7 @@ import trimesh
 from .engines import CAP_METHODS, ENGINES, EngineName, make_engine
 from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
 from .io import canonical_order_arrays, drop_stray_pieces, in_spatial_order, keep_written_order, load_mesh, units_scale
+from .memo import forget
 from .sanity import check_up_axis, input_warnings, longest_side_mm, units_hint
 from .solver import Iteration, first_guess, solve_for_target
 
@@ -709,7 +710,7 @@ def _checked_result(mesh, out, inputs, checked, solve, built, written_order, geo
     if proxies:  # dense inputs only: the fields measured simplified surfaces (see vesselcgal.proxy)
         report["field_proxies"] = proxies
     if out is mesh:
-        out._cache.clear()  # the output's edge topology and Manifold were for the checks
+        forget(out)  # the output's edge topology and Manifold were for the checks
     keep_written_order(out, written_order.result())
     result = Result(out, report)
     if check:

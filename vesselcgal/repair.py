@@ -16,7 +16,7 @@ import trimesh
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from .checks import crossing_faces, edge_use_counts, untested_faces
+from .checks import crossing_faces, edge_use_counts, faces_to_test
 from .errors import BadInputError
 from .io import without_unreferenced_vertices
 from .topology import (boundary_loops, cgal_cap_loop, edge_topology, face_edges, faces_meeting_box, grown_by_a_ring,
@@ -196,7 +196,7 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     faces = np.asarray(mesh.faces, dtype=np.int64)
     try:
         if crossing is None:
-            crossing = crossing_faces(vertices, faces, tested=untested_faces(mesh, known_clean))
+            crossing = crossing_faces(vertices, faces, tested=faces_to_test(mesh, known_clean))
     except ValueError as exc:  # CGAL's test refuses a mesh that is not edge-manifold
         raise BadInputError(f"{what}: {exc}; repair the mesh (it must be a 2-manifold with boundary)") from None
     if len(crossing) == 0:

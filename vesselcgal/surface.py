@@ -16,13 +16,8 @@ import trimesh
 
 from ._native_loader import default_threads, load_native
 
-__all__ = ["Surface", "build_concurrently", "default_threads", "exact_distance", "in_background", "mesh_arrays", "native",
+__all__ = ["Surface", "build_concurrently", "default_threads", "exact_distance", "in_background", "mesh_arrays",
            "wait_for_background"]
-
-
-def native():
-    """The compiled CGAL core (``vesselcgal._native``)."""
-    return load_native()
 
 
 def mesh_arrays(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
@@ -54,14 +49,14 @@ class Surface:
     def tree(self):
         """The native ``DistanceTree`` (AABB tree of the faces), built on first use."""
         if self._tree is None:
-            self._tree = native().DistanceTree(*mesh_arrays(self.mesh))
+            self._tree = load_native().DistanceTree(*mesh_arrays(self.mesh))
         return self._tree
 
     @property
     def side(self):
         """The native ``InsideTest`` (``Side_of_triangle_mesh``), built on first use; None if not closed."""
         if self._side is None and self.closed:
-            self._side = native().InsideTest(*mesh_arrays(self.mesh))
+            self._side = load_native().InsideTest(*mesh_arrays(self.mesh))
         return self._side
 
     def distances(self, points: np.ndarray) -> np.ndarray:
@@ -166,7 +161,7 @@ def exact_distance(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, 
     ``threads`` defaults to :func:`vesselcgal.surface.default_threads`.
     """
     threads = default_threads() if threads is None else threads
-    d, _ = native().unsigned_distance(
+    d, _ = load_native().unsigned_distance(
         np.ascontiguousarray(vertices, dtype=np.float64),
         np.ascontiguousarray(faces, dtype=np.int64),
         np.ascontiguousarray(points, dtype=np.float64),

@@ -13,7 +13,10 @@ from typing import Any, Callable
 import numpy as np
 import trimesh
 
+from .crossings import crossing_faces
 from .errors import BadInputError
+from .memo import cached_on, cached_value, keep_on, prime_trimesh, trimesh_cached  # noqa: F401  (cached_value, keep_on: re-exported)
+from .volume import signed_volume
 
 
 def face_edges(faces: np.ndarray, n_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -207,32 +210,6 @@ def mesh_part(mesh: trimesh.Trimesh, keep: np.ndarray) -> tuple[trimesh.Trimesh,
     return trimesh.Trimesh(np.asarray(mesh.vertices)[used], index[faces], process=False), used
 
 
-def cached_on(mesh: trimesh.Trimesh, name: str, compute: Callable[[], Any]) -> Any:
-    """``compute()``, once per state of ``mesh``.
-
-    Kept in the mesh's own cache, which trimesh empties whenever its vertices
-    or faces change, so the steps that read the same mesh (cleaning, checks,
-    capping) share one computation. ``compute`` must depend on the mesh only.
-    """
-    key = "vesselcgal_" + name
-    value = mesh._cache[key]
-    if value is None:
-        value = compute()
-        mesh._cache[key] = value
-    return value
-
-
-def keep_on(mesh: trimesh.Trimesh, name: str, value: Any) -> Any:
-    """Keep ``value`` for ``mesh`` under ``name`` in its current state (replacing what :func:`cached_on` kept)."""
-    mesh._cache["vesselcgal_" + name] = value
-    return value
-
-
-def cached_value(mesh: trimesh.Trimesh, name: str) -> Any:
-    """What :func:`cached_on` keeps for ``mesh`` under ``name`` in its current state, or None (nothing computed)."""
-    return mesh._cache["vesselcgal_" + name]
-
-
 def mesh_topology(mesh: trimesh.Trimesh) -> EdgeTopology:
     """The :class:`EdgeTopology` of a mesh's faces, computed once per state of the mesh."""
     def compute() -> EdgeTopology:
@@ -250,8 +227,7 @@ def prime_face_adjacency(mesh: trimesh.Trimesh) -> None:
     row hashing and second sort; its properties built on them
     (``face_adjacency_angles``, ``..._convex``) then read these.
     """
-    mesh._cache.verify()  # drops what trimesh kept for an earlier state of the mesh
-    if "face_adjacency" in mesh._cache.cache and "face_adjacency_edges" in mesh._cache.cache:
+    if trimesh_cached(mesh, "face_adjacency") is not None and trimesh_cached(mesh, "face_adjacency_edges") is not None:
         return
     topo = mesh_topology(mesh)
     n = topo.n_faces
@@ -261,8 +237,8 @@ def prime_face_adjacency(mesh: trimesh.Trimesh) -> None:
     f1, f2, lo, hi = h1[order] % n, h2[order] % n, lo[order], hi[order]
     keep = f1 != f2
     f1, f2 = f1[keep], f2[keep]
-    mesh._cache["face_adjacency"] = np.stack([np.minimum(f1, f2), np.maximum(f1, f2)], axis=1)
-    mesh._cache["face_adjacency_edges"] = np.stack([lo[keep], hi[keep]], axis=1)
+    prime_trimesh(mesh, face_adjacency=np.stack([np.minimum(f1, f2), np.maximum(f1, f2)], axis=1),
+                  face_adjacency_edges=np.stack([lo[keep], hi[keep]], axis=1))
 
 
 def boundary_edges(faces: np.ndarray) -> np.ndarray:
@@ -474,8 +450,6 @@ def cap_crossings(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarray
     and the cap are tested (CGAL's exact test), not the whole (dense) mesh.
     ``limit``: stop after this many crossing pairs (0: all).
     """
-    from .checks import crossing_faces
-
     corners = vertices[np.unique(tris)]
     near = mesh_faces[faces_meeting_box(vertices, mesh_faces, corners.min(axis=0), corners.max(axis=0))]
     tested = np.r_[np.zeros(len(near), dtype=bool), np.ones(len(tris), dtype=bool)]
@@ -566,8 +540,6 @@ def fan_hull_volume(mesh: trimesh.Trimesh) -> float:
     BadInputError
         As :func:`boundary_loops`.
     """
-    from .volume import signed_volume
-
     return cached_on(mesh, "fan_hull_volume", lambda: float(signed_volume(capped(mesh, boundary_loops(mesh))[0])))
 
 

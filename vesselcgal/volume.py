@@ -42,11 +42,11 @@ def mesh_manifold(mesh: trimesh.Trimesh, *, what: str = "mesh"):
     """:func:`to_manifold`, once per state of the mesh.
 
     The Manifold is kept in the mesh's cache (see
-    :func:`vesselcgal.topology.cached_on`): the output mesh is converted once
+    :func:`vesselcgal.memo.cached_on`): the output mesh is converted once
     for its component count, its checks and its capacity. A rejection is not
     kept; it raises again.
     """
-    from .topology import cached_on
+    from .memo import cached_on
 
     return cached_on(mesh, "manifold", lambda: to_manifold(mesh, what=what))
 

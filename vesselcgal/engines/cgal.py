@@ -27,7 +27,8 @@ import trimesh
 from ..blocks import BlockCentreDistance, BlockLattice
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
-from ..surface import Surface, build_concurrently, default_threads, mesh_arrays, native
+from .._native_loader import load_native
+from ..surface import Surface, build_concurrently, default_threads, mesh_arrays
 from ..stages.connect import Connected, CorefinedVessel, caps_clean_near_shell, corefine
 from ..stages.constraints import BandConstraints
 from ..stages.distance import EXACT_BAND_CELLS, BandDistance
@@ -184,7 +185,7 @@ class CgalEngine:
         t = time.perf_counter()
         # Straight from the slot-stored D_E and B_inner. One thread: writing a fresh
         # array is bound by page faults, which a second thread only contends for.
-        g = native().offset_values(self.band.values, self.inside.node, slots, k, -h, 1)
+        g = load_native().offset_values(self.band.values, self.inside.node, slots, k, -h, 1)
         self._tick("offset", t)
         t = time.perf_counter()
         row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)

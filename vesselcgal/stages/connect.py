@@ -17,8 +17,10 @@ from typing import Callable
 import numpy as np
 import trimesh
 
-from ..surface import native
-from ..topology import cached_on, mesh_topology
+from .._native_loader import load_native
+
+from ..memo import cached_on, cached_value
+from ..topology import mesh_topology
 from ..topology import mesh_part as topology_mesh_part
 from ..volume import from_manifold, mesh_manifold, to_manifold
 
@@ -88,7 +90,7 @@ def component_volumes(vertices: np.ndarray, faces: np.ndarray, labels: np.ndarra
         deterministic (numpy's version spent ~0.9 s per build on fresh
         temporaries for the 1.9 M-face mug_handle@3).
     """
-    return native().component_volumes(np.ascontiguousarray(vertices, dtype=np.float64),
+    return load_native().component_volumes(np.ascontiguousarray(vertices, dtype=np.float64),
                                       np.ascontiguousarray(faces, dtype=np.int64),
                                       np.ascontiguousarray(labels, dtype=np.int32), int(count))
 
@@ -144,7 +146,7 @@ def corefine(hull_vertices: np.ndarray, hull_faces: np.ndarray, shell_solid: Cal
     test scans every face of a dense hull, 0.1 s at 2 M faces, at every build).
     """
     try:
-        v, f, v_src, f_src = native().difference(hull_vertices, hull_faces, cavity.vertices, cavity.faces, hull_tested,
+        v, f, v_src, f_src = load_native().difference(hull_vertices, hull_faces, cavity.vertices, cavity.faces, hull_tested,
                                                  sources=True, a_clean=hull_clean)
     except ValueError:
         return subtract_cavity(shell_solid(), cavity), "manifold3d-boolean"
@@ -182,7 +184,7 @@ def shell_provenance(mesh: trimesh.Trimesh) -> tuple | None:
     coordinates finds: a patch face left whole by the corefinement is not
     marked). None when the mesh changed since, or whole meshes were corefined.
     """
-    return mesh._cache["vesselcgal_shell_provenance"]
+    return cached_value(mesh, "shell_provenance")
 
 
 class CorefinedVessel:

@@ -22,7 +22,8 @@ import trimesh
 
 from ..blocks import BLOCK, EVEN_MASK, NEAREST_EVEN, NEAREST_EVEN_CELLS, NODES, BlockCentreDistance, BlockLattice, grown
 from ..grid import Grid
-from ..surface import Surface, default_threads, mesh_arrays, native
+from .._native_loader import load_native
+from ..surface import Surface, default_threads, mesh_arrays
 from ..topology import boundary_edges
 from ..volume import signed_volume
 from .distance import BandDistance, voxel_distance
@@ -308,7 +309,7 @@ class BandConstraints:
         v, f = self._arrays
         solids = []
         for offsets in (self.normals * k, self.normals * -self.out_depth(k)[:, None]):
-            sv, sf = native().extrude(v, f, np.ascontiguousarray(offsets, dtype=np.float64))
+            sv, sf = load_native().extrude(v, f, np.ascontiguousarray(offsets, dtype=np.float64))
             solids.append(Surface(trimesh.Trimesh(sv, sf, process=False), closed=True))
         return solids[0], solids[1]
 

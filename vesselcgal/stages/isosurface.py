@@ -16,7 +16,8 @@ import trimesh
 
 from ..blocks import BLOCK, NODES, BlockLattice
 from ..grid import Grid
-from ..surface import default_threads, native
+from .._native_loader import load_native
+from ..surface import default_threads
 from ..volume import to_manifold
 
 #: Mesh_3 facet criteria, in cells: size bound (at r = 100; it grows with r, see
@@ -141,7 +142,7 @@ class BandIsosurface:
         return cavity
 
     def _sample(self, field: BlockField, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return native().sample_blocks(*field, np.asarray(self.grid.origin), self.h,
+        return load_native().sample_blocks(*field, np.asarray(self.grid.origin), self.h,
                                       np.ascontiguousarray(points, dtype=np.float64), default_threads())
 
     def project(self, k: float) -> trimesh.Trimesh | None:
@@ -174,7 +175,7 @@ class BandIsosurface:
         moved = trimesh.Trimesh(p, cavity.faces, process=False)
         # Where the field has kinks (constraint edges, the mouth) the moved
         # triangles could cross: then mesh again rather than return a bad mesh.
-        if len(native().self_intersections(p, np.asarray(cavity.faces, dtype=np.int64), 1)):
+        if len(load_native().self_intersections(p, np.asarray(cavity.faces, dtype=np.int64), 1)):
             return None
         self.projections += 1
         return moved
@@ -194,10 +195,10 @@ class BandIsosurface:
         # Mesh_3's manifold() criterion costs ~40 % of its time and, on every
         # generated vessel, changes nothing: mesh without it, and again with it
         # only when the result is not a closed 2-manifold.
-        v, f = native().isosurface_blocks(*field, *args, False)
+        v, f = load_native().isosurface_blocks(*field, *args, False)
         cavity = trimesh.Trimesh(v, f, process=False)
         if not closed_manifold(cavity):
             self.manifold_reruns += 1
-            v, f = native().isosurface_blocks(*field, *args, True)
+            v, f = load_native().isosurface_blocks(*field, *args, True)
             cavity = trimesh.Trimesh(v, f, process=False)
         return self._keep_parts(cavity)

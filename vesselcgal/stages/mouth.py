@@ -23,7 +23,8 @@ from ..blocks import BLOCK, LOCAL, LOCAL_CENTRE_CELLS, BlockCentreDistance, Bloc
 from ..errors import BadInputError
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
-from ..surface import Surface, default_threads, mesh_arrays, native
+from .._native_loader import load_native
+from ..surface import Surface, default_threads, mesh_arrays
 from .distance import EXACT_BAND_CELLS, voxel_distance
 from .inside import BandInside, parity_inside
 from .offset import offset_field
@@ -122,7 +123,7 @@ def exterior_proxy(inputs: VesselInputs, hull: CappedSurfaces, h: float) -> tupl
     matched against this S (by the self-intersection test of E).
     """
     from ..proxy import PROXY_TOLERANCE_CELLS
-    from ..topology import cached_value
+    from ..memo import cached_value
 
     proxy = hull.field_proxy("exterior", h, make=False)
     found = cached_value(inputs.exterior, "triangles_also_in") if inputs.exterior is not None else None
@@ -286,7 +287,7 @@ class BandMouth:
             pts = sub.all_points()
             rows = np.arange(len(pts))
             in_hull = shell_hull.inside(pts)
-        d_cap, near_cap = native().unsigned_distance(cv, cf, pts, default_threads(), True)
+        d_cap, near_cap = load_native().unsigned_distance(cv, cf, pts, default_threads(), True)
         near = d_cap <= reach
         rows, pts, d_cap, near_cap = rows[near], pts[near], d_cap[near], near_cap[near]
         if shell_hull is not None:

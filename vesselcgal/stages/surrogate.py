@@ -14,7 +14,8 @@ import math
 import numpy as np
 
 from ..blocks import BLOCK, OWN
-from ..surface import default_threads, native
+from .._native_loader import load_native
+from ..surface import default_threads
 
 
 def cavity_volume(g: np.ndarray, inside: np.ndarray, slots: np.ndarray, blocks: np.ndarray, constant: np.ndarray,
@@ -35,7 +36,7 @@ def cavity_volume(g: np.ndarray, inside: np.ndarray, slots: np.ndarray, blocks: 
     """
     # Inside B_inner only: the chimney above the mouth is not part of the vessel. (Nodes
     # tested later can only turn inside where g was set as outside, -h: fraction 0 either way.)
-    frac = native().cavity_fractions(g, inside, slots, OWN, h, default_threads())
+    frac = load_native().cavity_fractions(g, inside, slots, OWN, h, default_threads())
     deep = constant > 0
     deep[blocks] = False
     return h**3 * (math.fsum(frac) + BLOCK**3 * int(deep.sum()))
