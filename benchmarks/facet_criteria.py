@@ -31,7 +31,7 @@ def main() -> None:
     from vesselcgal.engines import make_engine
     from vesselcgal.pipeline import load_inputs
     from vesselcgal.stages.isosurface import block_field
-    from vesselcgal.surface import native
+    from vesselcgal._native_loader import load_native as native
 
     v = build_vessel(args.vessel)
     inputs, _ = load_inputs(v.shell, v.inner, v.exterior)

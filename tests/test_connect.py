@@ -64,12 +64,12 @@ def test_manifold3d_boolean_when_the_native_difference_refuses(monkeypatch):
     from vesselcgal.errors import NativeInputError
 
     hull, eng = _engine(0, resolution=60)
-    real = connect.native()
+    real = connect.load_native()
 
     def refusing_difference(*args, **kwargs):
         raise NativeInputError("first operand of the difference self-intersects")
 
-    monkeypatch.setattr(connect, "native", lambda: types.SimpleNamespace(difference=refusing_difference))
+    monkeypatch.setattr(connect, "load_native", lambda: types.SimpleNamespace(difference=refusing_difference))
     build = eng.build(4.5)
     assert build.connect_method == "manifold3d-boolean"
     assert "shell" in hull._solid  # made for the fallback, on first use
@@ -78,7 +78,7 @@ def test_manifold3d_boolean_when_the_native_difference_refuses(monkeypatch):
     mesh = build.mesh()
     assert eng.connect_method() == "manifold3d-boolean"
     assert float(to_manifold(mesh).volume()) == pytest.approx(build.volume_mm3, rel=1e-9)
-    monkeypatch.setattr(connect, "native", lambda: real)
+    monkeypatch.setattr(connect, "load_native", lambda: real)
     exact = eng.build(4.5 + 1e-3)
     assert exact.connect_method == "cgal-corefinement"
     assert exact.volume_mm3 == pytest.approx(expected.volume_mm3, rel=1e-3)

@@ -98,7 +98,7 @@ def test_local_corefinement_gives_the_triangles_of_whole_corefinement():
     """On a dense hull the difference is corefined near the cavity only; the result is the same triangle set."""
     from vesselcgal.engines import make_engine
     from vesselcgal.pipeline import check_inputs
-    from vesselcgal.surface import native
+    from vesselcgal._native_loader import load_native as native
 
     v = build_vessel("mug_handle")
     s, i, e = (split_faces(m, 2) for m in (v.shell, v.inner, v.exterior))

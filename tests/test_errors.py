@@ -78,10 +78,10 @@ def test_engine_refuses_surfaces_capped_for_the_other_engine():
 
 
 def test_every_option_problem_is_named_at_once():
-    from vesselcgal.pipeline import check_options
+    from vesselcgal.options import ReconstructOptions
 
     with pytest.raises(BadInputError) as info:
-        check_options("marching", 8, 0.7, 0)
+        ReconstructOptions(engine="marching", resolution=8, epsilon=0.7, max_iterations=0)
     message = str(info.value)
     for option in ("engine", "resolution", "epsilon", "max_iterations"):
         assert option in message

@@ -137,14 +137,14 @@ def test_output_made_by_another_run_meanwhile_is_kept(cup, tmp_path, monkeypatch
     """Both runs pass the check before the work; only the first to finish writes."""
     d, c = cup
     out = tmp_path / "v.ply"
-    real = pipeline.reconstruct
+    real = pipeline.reconstruct_with
 
     def other_run_finishes_first(*a, **k):
         res = real(*a, **k)
         out.write_bytes(b"the other run's mesh")
         return res
 
-    monkeypatch.setattr(pipeline, "reconstruct", other_run_finishes_first)
+    monkeypatch.setattr(pipeline, "reconstruct_with", other_run_finishes_first)
     assert main(reconstruct_args(d, c, out)) == 2
     assert "exists; pass --force" in capsys.readouterr().err
     assert out.read_bytes() == b"the other run's mesh"
@@ -225,7 +225,7 @@ def test_not_converged_message_names_the_reason(cup, tmp_path, capsys):
 ])
 def test_unsupported_formats_are_refused_before_any_work(cup, tmp_path, capsys, monkeypatch, option, path, needle):
     d, c = cup
-    monkeypatch.setattr(pipeline, "reconstruct", lambda *a, **k: pytest.fail("reconstructed despite a bad format"))
+    monkeypatch.setattr(pipeline, "reconstruct_with", lambda *a, **k: pytest.fail("reconstructed despite a bad format"))
     target = tmp_path / path
     out = target if option == "--out" else tmp_path / "v.ply"
     more = [] if option == "--out" else [option, str(target)]

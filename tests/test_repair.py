@@ -102,6 +102,7 @@ def test_shell_tested_alongside_the_load_gives_the_plain_load(scans_dir, source,
     with the test run first, for a crossing S (the coffee mug's scan, repaired) and a clean one."""
     from concurrent.futures import Future
 
+    import vesselcgal.pipeline as pipeline_module
     import vesselcgal.surface as surface_module
     from vesselcgal.pipeline import load_inputs
 
@@ -114,6 +115,7 @@ def test_shell_tested_alongside_the_load_gives_the_plain_load(scans_dir, source,
         return done
 
     monkeypatch.setattr(surface_module, "in_background", at_once)
+    monkeypatch.setattr(pipeline_module, "in_background", at_once)  # read_inputs starts S's test with it
     plain, plain_cleaning = load_inputs(*parts)
     assert np.array_equal(threaded.shell.vertices, plain.shell.vertices)
     assert np.array_equal(threaded.shell.faces, plain.shell.faces)
@@ -178,6 +180,7 @@ def test_a_shell_cgal_cannot_test_is_named_when_tested_alongside(monkeypatch):
         raise ValueError("an edge is used twice in one direction")
 
     monkeypatch.setattr("vesselcgal.checks.crossing_faces", refuses)
+    monkeypatch.setattr("vesselcgal.pipeline.crossing_faces", refuses)  # S's test, on the second thread
     monkeypatch.setattr(repair_module, "crossing_faces", refuses)
     v = build_vessel("mug_handle")
     with pytest.raises(BadInputError, match="shell S: an edge is used twice"):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from .errors import BadInputError
+
 
 def load_native():
     """Return the ``vesselcgal._native`` extension module.
@@ -31,8 +33,6 @@ def default_threads() -> int:
     it exists to bound CPU use, e.g. one thread per Dask worker.
     """
     import os
-
-    from .errors import BadInputError
 
     value = os.environ.get("VESSELCGAL_THREADS", "").strip()
     if not value:

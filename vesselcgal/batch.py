@@ -53,8 +53,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
+from .commands.reconstruct import write_curve
 from .errors import BadInputError, VesselError
-from .io import UNITS_TO_MM, atomic_write_bytes, check_writable, write_json, write_mesh
+from .figures import figure_paths, write_figures
+from .io import atomic_write_bytes, check_writable, load_mesh, UNITS_TO_MM, write_json, write_mesh
+from .options import TARGET_FIELDS, ReconstructOptions, option_fields
+from .pipeline import check_inputs, reconstruct_with
 
 __all__ = [
     "MANIFEST_COLUMNS",
@@ -69,20 +73,9 @@ __all__ = [
     "BatchInterrupted",
 ]
 
-#: Columns a manifest may have (case-insensitive); ``id`` and ``shell`` are required.
-MANIFEST_COLUMNS: tuple[str, ...] = (
-    "id",
-    "shell",
-    "inner",
-    "exterior",
-    "weight",
-    "density",
-    "target_volume",
-    "resolution",
-    "epsilon",
-    "up",
-    "units",
-)
+#: Columns a manifest may have (case-insensitive); ``id`` and ``shell`` are required. The files, then the
+#: options a row may set (declared in :class:`vesselcgal.options.ReconstructOptions`).
+MANIFEST_COLUMNS: tuple[str, ...] = ("id", "shell", "inner", "exterior", *option_fields("manifest").values())
 
 #: Columns of ``summary.csv``, in order.
 SUMMARY_COLUMNS: tuple[str, ...] = (
@@ -145,28 +138,22 @@ class BatchItem:
     units: str | None = None
     line: int = 0
 
-    def parameters(self, *, engine: str, resolution: int, epsilon: float, up: str = "+z", units: str = "mm",
-                   max_iterations: int = 30, trust_up: bool = False) -> dict:
-        """The effective reconstruction parameters of this vessel (row values over the defaults).
+    def parameters(self, defaults: ReconstructOptions | None = None, **option_values: Any) -> dict:
+        """The effective reconstruction options of this vessel: the row's cells over ``defaults``.
+
+        Parameters
+        ----------
+        defaults : ReconstructOptions, optional
+            The batch's options (default: the defaults, with ``option_values``).
 
         Returns
         -------
         dict
-            Keys ``target_volume_cm3``, ``weight_g``, ``density_g_cm3``, ``resolution``,
-            ``epsilon``, ``engine``, ``up``, ``units``, ``max_iterations``, ``trust_up`` (JSON-ready).
+            ``ReconstructOptions.as_dict()`` (JSON-ready; ``ReconstructOptions(**it)`` gives them back).
         """
-        return {
-            "target_volume_cm3": self.target_volume_cm3,
-            "weight_g": self.weight_g,
-            "density_g_cm3": self.density_g_cm3,
-            "resolution": int(self.resolution if self.resolution is not None else resolution),
-            "epsilon": float(self.epsilon if self.epsilon is not None else epsilon),
-            "engine": engine,
-            "up": self.up if self.up is not None else up,
-            "units": self.units if self.units is not None else units,
-            "max_iterations": int(max_iterations),
-            "trust_up": bool(trust_up),
-        }
+        defaults = (defaults or ReconstructOptions()).replace(**option_values)
+        row = {name: getattr(self, name) for name in option_fields("manifest") if getattr(self, name) is not None}
+        return defaults.replace(**{**dict.fromkeys(TARGET_FIELDS), **row}).as_dict()
 
 
 @dataclass
@@ -284,19 +271,17 @@ def _parse_row(row: dict[str, str], base: Path) -> tuple[dict[str, Any], list[st
         errs.append("no target: give target_volume (cm³) or weight (g) and density (g/cm³)")
     elif not have_v and have_w != have_d:
         errs.append("weight and density must be given together" + (" (density missing)" if have_w else " (weight missing)"))
-    # Resolution and epsilon by the same rules as every reconstruction (pipeline.option_problems).
-    from .pipeline import option_problems
-
+    # Resolution and epsilon by the same rules as every reconstruction (vesselcgal.options).
     for col, number in (("resolution", _integer_text), ("epsilon", _float_text)):
         text = row.get(col, "")
         vals[col] = None
         if text:
             value = number(text)
-            problems = option_problems(**{col: value})
-            if problems:
-                errs.append(f"{problems[0].split(', got ')[0]}, got {text!r}")
-            else:
+            try:
+                ReconstructOptions(**{col: value})
                 vals[col] = value
+            except BadInputError as exc:
+                errs.append(f"{str(exc).split(', got ')[0].replace(f' (--{col})', '')}, got {text!r}")
     text = row.get("up", "")
     vals["up"] = None
     if text:
@@ -457,25 +442,9 @@ def reconstruct_item(item: BatchItem, parameters: dict) -> dict:
         ``status`` (ok / not_converged / invalid / error), ``seconds``, and either
         ``mesh`` (trimesh.Trimesh) and ``report`` (dict), or ``error`` ("Type: message").
     """
-    from .pipeline import reconstruct
-
     t = time.perf_counter()
     try:
-        res = reconstruct(
-            item.shell,
-            item.inner,
-            item.exterior,
-            target_volume_cm3=parameters["target_volume_cm3"],
-            weight_g=parameters["weight_g"],
-            density_g_cm3=parameters["density_g_cm3"],
-            resolution=parameters["resolution"],
-            epsilon=parameters["epsilon"],
-            engine=parameters["engine"],
-            units=parameters["units"],
-            up=parameters["up"],
-            max_iterations=parameters["max_iterations"],
-            trust_up=parameters["trust_up"],
-        )
+        res = reconstruct_with(item.shell, item.inner, item.exterior, ReconstructOptions(**parameters))
     except Exception as exc:  # one vessel's failure must not stop the batch
         return {"status": "error", "error": f"{type(exc).__name__}: {exc}", "seconds": time.perf_counter() - t}
     return {"status": _status_of(res.report), "mesh": res.mesh, "report": res.report,
@@ -535,8 +504,6 @@ def _write_extras(item: BatchItem, parameters: dict, mesh_mm, report: dict, vdir
     folder never mixes two computations.  A figure that cannot be drawn does not fail the vessel: the
     report says why (``figures_error``) and a line is printed.
     """
-    from .commands.reconstruct import write_curve
-    from .figures import figure_paths
 
     curve = vdir / CURVE_NAME
     if report.get("capacity") is not None:
@@ -557,8 +524,6 @@ def _write_extras(item: BatchItem, parameters: dict, mesh_mm, report: dict, vdir
 
 def _draw_figures(item: BatchItem, parameters: dict, mesh_mm, report: dict, vdir: Path) -> list[str]:
     """Write ``vdir/figures/`` as ``vesselcgal reconstruct --figures`` does; the paths written."""
-    from .figures import figure_paths, write_figures
-    from .io import load_mesh
 
     scale = UNITS_TO_MM[parameters["units"]]
 
@@ -587,7 +552,6 @@ def _has_figures(vdir: Path, report: dict) -> bool:
 def _draw_done_figures(item: BatchItem, parameters: dict, report: dict, vdir: Path,
                        say: Callable[[str], None]) -> None:
     """Figures for a vessel done before without them, from its mesh and report (the report is left as it is)."""
-    from .io import load_mesh
 
     try:
         _draw_figures(item, parameters, load_mesh(vdir / MESH_NAME, what="vessel"), report, vdir)
@@ -872,79 +836,8 @@ def _parse_memory_limit(memory_limit: str | int | float | None) -> str | int | N
     return n
 
 
-def run_batch(
-    items: Sequence[BatchItem],
-    out_dir: str | os.PathLike,
-    *,
-    workers: int | None = None,
-    scheduler: str | None = None,
-    memory_limit: str | int | None = "auto",
-    engine: str = "cgal",
-    resolution: int = 300,
-    epsilon: float = 1e-4,
-    units: str = "mm",
-    up: str = "+z",
-    force: bool = False,
-    progress: bool = True,
-    figures: bool = False,
-    max_iterations: int = 30,
-    trust_up: bool = False,
-) -> BatchSummary:
-    """Reconstruct every vessel of a batch on Dask, skipping those already done.
-
-    Parameters
-    ----------
-    items : sequence of BatchItem
-        From :func:`load_manifest` (ids must be unique).
-    out_dir : path-like
-        Output folder: ``<id>/vessel.ply``, ``<id>/report.json`` and ``<id>/report_filling_curve.csv``
-        (what ``vesselcgal reconstruct`` writes; or ``<id>/error.json``), ``summary.csv``,
-        ``summary.png`` (capacities, filling curves) and ``timings.png``.
-    workers : int, optional
-        Worker processes of the local cluster (default: the number of cores, at most
-        the number of vessels to compute); ignored with ``scheduler``.
-    scheduler : str, optional
-        Address of an existing Dask scheduler (``tcp://host:port``) instead of a local cluster.
-    memory_limit : str or int or None
-        Memory limit per local worker (``"4GB"``, bytes, ``"auto"`` = RAM / workers, None or 0 = none).
-        A limit below what a worker holds before any vessel (:data:`WORKER_BASE_BYTES`) is refused,
-        and the grid check counts only the rest of it.  A worker exceeding it is restarted and its
-        vessel tried once more, then recorded as an error naming the limit; the other vessels go on.
-    engine : {"cgal", "voxel"}
-    resolution, epsilon, units, up
-        Defaults for rows that leave these cells empty.
-    force : bool
-        Recompute every vessel, even those done with the same inputs and parameters.
-        (Without it, done vessels are kept and those whose inputs or parameters
-        changed are computed again; :attr:`BatchSummary.changed` lists them.)
-    progress : bool
-        Show a progress bar on stderr (vessels done, running, failed, elapsed, estimate)
-        and a line per vessel, skipped ones included.
-    figures : bool
-        Also write each vessel's figures into ``<id>/figures/`` (those of ``vesselcgal
-        reconstruct --figures``); done vessels that lack them get them too.
-    max_iterations, trust_up
-        As :func:`vesselcgal.reconstruct` (for every vessel).
-
-    Returns
-    -------
-    BatchSummary
-
-    Raises
-    ------
-    BadInputError
-        Bad options, duplicate ids, a vessel whose inputs a reconstruction would
-        refuse (every such vessel listed, see :func:`check_items`), or an
-        unreachable scheduler; nothing is computed then.
-    BatchInterrupted
-        SIGINT or SIGTERM arrived (in the main thread): the cluster was shut
-        down, the vessels finished so far are kept; a re-run resumes.
-    """
-    from .pipeline import ENGINES
-
-    t0 = time.perf_counter()
-    if engine not in ENGINES:
-        raise BadInputError(f"engine must be one of {ENGINES}, got {engine!r}")
+def _checked_run(items: Sequence[BatchItem], out_dir, workers, scheduler, memory_limit) -> tuple[Path, Any]:
+    """The batch's own arguments checked before any work: ``(output folder, parsed memory limit)``."""
     if workers is not None and (not isinstance(workers, int) or workers < 1):
         raise BadInputError(f"workers must be a positive integer, got {workers!r}")
     mem = _parse_memory_limit(memory_limit)
@@ -962,11 +855,13 @@ def run_batch(
     if out.exists() and not out.is_dir():
         raise BadInputError(f"output {out} exists and is not a folder")
     check_writable([out / SUMMARY_CSV])  # before any work: the folder can be made and takes files
+    return out, mem
 
-    params = {it.id: it.parameters(engine=engine, resolution=resolution, epsilon=epsilon, up=up, units=units,
-                                   max_iterations=max_iterations, trust_up=trust_up)
-              for it in items}
-    digests = {it.id: input_sha256(it, params[it.id]) for it in items}
+
+def _done_and_pending(items: Sequence[BatchItem], out: Path, digests: dict[str, str], force: bool):
+    """``(rows, reports, pending, changed, retried)``: the vessels done before with the same inputs and
+    parameters (their summary rows and reports) and those to compute (changed: made from other inputs or
+    parameters; retried: did not converge)."""
     rows: dict[str, dict] = {}
     reports: dict[str, dict] = {}
     pending: list[BatchItem] = []
@@ -983,20 +878,13 @@ def run_batch(
         if is_stale:
             changed.append(it.id)  # made from other inputs or parameters: computed again, its outputs replaced
         pending.append(it)
+    return rows, reports, pending, changed, retried
 
-    ui = _Progress(len(pending), progress)  # closed by the `finally` below
-    for rid in sorted(rows):
-        was = reports[rid].get("status") or _status_of(reports[rid])
-        ui.line(f"{rid}: skipped, done before ({was}; {_row_text(rows[rid])})")
-    if retried:
-        ui.line(f"{len(retried)} vessel(s) did not converge before, computed again: {_shown(retried)}")
-    if changed and not force:
-        ui.line(f"{len(changed)} vessel(s) changed inputs or parameters since their outputs were made, "
-                f"computed again: {_shown(changed)}")
 
-    # OUT is created by the first write (after the cluster is reached), so a failed start leaves nothing.
-    not_ok = {i for i, r in rows.items() if not (reports[i].get("converged") and reports[i].get("valid"))}
-    computed: list[str] = []
+def _finisher(out: Path, digests: dict, params: dict, rows: dict, reports: dict, not_ok: set, computed: list, *,
+              figures: bool, ui: "_Progress") -> Callable[[BatchItem, dict], None]:
+    """What is done as each vessel's task completes: its files written (the report last, it marks the
+    vessel done; an error.json for a failure), its summary row recorded in ``rows``."""
 
     def finish(it: BatchItem, res: dict) -> None:
         vdir = out / it.id
@@ -1031,6 +919,97 @@ def run_batch(
         rows[it.id] = row
         computed.append(it.id)
         ui.done(row)
+
+    return finish
+
+
+def run_batch(
+    items: Sequence[BatchItem],
+    out_dir: str | os.PathLike,
+    *,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    memory_limit: str | int | None = "auto",
+    options: ReconstructOptions | None = None,
+    force: bool = False,
+    progress: bool = True,
+    figures: bool = False,
+    **option_values: Any,
+) -> BatchSummary:
+    """Reconstruct every vessel of a batch on Dask, skipping those already done.
+
+    Parameters
+    ----------
+    items : sequence of BatchItem
+        From :func:`load_manifest` (ids must be unique).
+    out_dir : path-like
+        Output folder: ``<id>/vessel.ply``, ``<id>/report.json`` and ``<id>/report_filling_curve.csv``
+        (what ``vesselcgal reconstruct`` writes; or ``<id>/error.json``), ``summary.csv``,
+        ``summary.png`` (capacities, filling curves) and ``timings.png``.
+    workers : int, optional
+        Worker processes of the local cluster (default: the number of cores, at most
+        the number of vessels to compute); ignored with ``scheduler``.
+    scheduler : str, optional
+        Address of an existing Dask scheduler (``tcp://host:port``) instead of a local cluster.
+    memory_limit : str or int or None
+        Memory limit per local worker (``"4GB"``, bytes, ``"auto"`` = RAM / workers, None or 0 = none).
+        A limit below what a worker holds before any vessel (:data:`WORKER_BASE_BYTES`) is refused,
+        and the grid check counts only the rest of it.  A worker exceeding it is restarted and its
+        vessel tried once more, then recorded as an error naming the limit; the other vessels go on.
+    options : ReconstructOptions, optional
+        Every vessel's options; a row's cells (resolution, epsilon, up, units and its target)
+        replace theirs.
+    force : bool
+        Recompute every vessel, even those done with the same inputs and parameters.
+        (Without it, done vessels are kept and those whose inputs or parameters
+        changed are computed again; :attr:`BatchSummary.changed` lists them.)
+    progress : bool
+        Show a progress bar on stderr (vessels done, running, failed, elapsed, estimate)
+        and a line per vessel, skipped ones included.
+    figures : bool
+        Also write each vessel's figures into ``<id>/figures/`` (those of ``vesselcgal
+        reconstruct --figures``); done vessels that lack them get them too.
+    **option_values
+        Fields of :class:`~vesselcgal.options.ReconstructOptions` (``engine=``, ``resolution=``...)
+        over ``options``.
+
+    Returns
+    -------
+    BatchSummary
+
+    Raises
+    ------
+    BadInputError
+        Bad options, duplicate ids, a vessel whose inputs a reconstruction would
+        refuse (every such vessel listed, see :func:`check_items`), or an
+        unreachable scheduler; nothing is computed then.
+    BatchInterrupted
+        SIGINT or SIGTERM arrived (in the main thread): the cluster was shut
+        down, the vessels finished so far are kept; a re-run resumes.
+    """
+    t0 = time.perf_counter()
+    options = (options or ReconstructOptions()).replace(**option_values)
+    out, mem = _checked_run(items, out_dir, workers, scheduler, memory_limit)
+
+    params = {it.id: it.parameters(options) for it in items}
+    digests = {it.id: input_sha256(it, params[it.id]) for it in items}
+    rows, reports, pending, changed, retried = _done_and_pending(items, out, digests, force)
+
+    ui = _Progress(len(pending), progress)  # closed by the `finally` below
+    for rid in sorted(rows):
+        was = reports[rid].get("status") or _status_of(reports[rid])
+        ui.line(f"{rid}: skipped, done before ({was}; {_row_text(rows[rid])})")
+    if retried:
+        ui.line(f"{len(retried)} vessel(s) did not converge before, computed again: {_shown(retried)}")
+    if changed and not force:
+        ui.line(f"{len(changed)} vessel(s) changed inputs or parameters since their outputs were made, "
+                f"computed again: {_shown(changed)}")
+
+    # OUT is created by the first write (after the cluster is reached), so a failed start leaves nothing.
+    not_ok = {i for i, r in rows.items() if not (reports[i].get("converged") and reports[i].get("valid"))}
+    computed: list[str] = []
+
+    finish = _finisher(out, digests, params, rows, reports, not_ok, computed, figures=figures, ui=ui)
 
     with _signals_interrupt() as received:
         try:
@@ -1090,16 +1069,11 @@ def check_items(items: Sequence[BatchItem], parameters: dict[str, dict], *, memo
     BadInputError
         Listing each bad vessel with its manifest line and the reason.
     """
-    from .pipeline import check_inputs
-
     problems = []
     for it in items:
         prm = parameters[it.id]
         try:
-            check_inputs(it.shell, it.inner, it.exterior, target_volume_cm3=prm["target_volume_cm3"],
-                         weight_g=prm["weight_g"], density_g_cm3=prm["density_g_cm3"], resolution=prm["resolution"],
-                         epsilon=prm["epsilon"], engine=prm["engine"], units=prm["units"], up=prm["up"],
-                         trust_up=prm["trust_up"], memory_bytes=memory_bytes)
+            check_inputs(it.shell, it.inner, it.exterior, ReconstructOptions(**prm), memory_bytes=memory_bytes)
         except BadInputError as exc:
             where = f"line {it.line} ({it.id})" if it.line else it.id
             problems.append(f"{where}: {exc}")
@@ -1134,8 +1108,7 @@ def _run_on_dask(
     being computed.  Leaving the function by an exception (KeyboardInterrupt
     on a signal) closes the client and the local cluster.
     """
-    import dask
-    from distributed import Client, KilledWorker, LocalCluster
+    from distributed import Client, KilledWorker  # lazy: Dask and distributed only for a batch
 
     # The limit as the user gave it, for the messages (none on a shared cluster: its workers have their own).
     limit_text = None if scheduler else (limit_text or _memory_text(memory_limit))
@@ -1149,34 +1122,7 @@ def _run_on_dask(
         else:
             n = min(workers or default_workers(), len(tasks))
             on_stage(f"starting a local cluster of {n} worker(s)")
-            # A vessel that kills its worker (memory limit) is tried once more, then reported.
-            with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}), \
-                    _children_ignore_sigint():
-                try:
-                    cluster = stack.enter_context(
-                        LocalCluster(
-                            n_workers=n,
-                            threads_per_worker=1,
-                            processes=True,
-                            memory_limit=memory_limit,
-                            dashboard_address=None,
-                            # The workers' own logs are no news to the user: every failure that matters
-                            # reaches the batch as a task's exception and is reported per vessel.  At ERROR a
-                            # shutdown on a signal could print a heartbeat's traceback (the scheduler closed
-                            # first), so only CRITICAL passes.
-                            silence_logs=logging.CRITICAL,
-                            host="127.0.0.1",
-                            # Share the cores between the workers' native threads (results do not
-                            # depend on the thread count, only the CPU contention does).
-                            env={"VESSELCGAL_THREADS": str(max(1, (os.cpu_count() or 1) // n))},
-                        )
-                    )
-                except (RuntimeError, OSError, TimeoutError) as exc:
-                    if limit_text is None:
-                        raise
-                    # A worker killed while it starts (its nanny kills it above the limit) fails the start.
-                    raise BadInputError(f"the local Dask workers could not start within the memory limit of "
-                                        f"{limit_text} per worker (--memory-limit): {exc}; give a larger limit") from exc
+            cluster = stack.enter_context(_local_cluster(n, memory_limit, limit_text))
             client = stack.enter_context(Client(cluster, set_as_default=False))
         submitted: set = set()  # keys of our tasks
         killed = _WorkerDeaths(client, submitted)
@@ -1233,6 +1179,39 @@ def _run_on_dask(
                     res = {"status": "error", "error": f"{type(exc).__name__}: {exc}", "seconds": float("nan")}
                 finish(it, res)
                 fut.release()
+
+
+def _local_cluster(n: int, memory_limit: str | int | None, limit_text: str | None):
+    """A local Dask cluster of ``n`` single-threaded worker processes (loopback only, quiet, the cores shared)."""
+    import dask  # lazy: Dask and distributed only for a batch (seconds of import otherwise)
+    from distributed import LocalCluster
+
+    # A vessel that kills its worker (memory limit) is tried once more, then reported.
+    with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}), \
+            _children_ignore_sigint():
+        try:
+            return LocalCluster(
+                n_workers=n,
+                threads_per_worker=1,
+                processes=True,
+                memory_limit=memory_limit,
+                dashboard_address=None,
+                # The workers' own logs are no news to the user: every failure that matters
+                # reaches the batch as a task's exception and is reported per vessel.  At ERROR a
+                # shutdown on a signal could print a heartbeat's traceback (the scheduler closed
+                # first), so only CRITICAL passes.
+                silence_logs=logging.CRITICAL,
+                host="127.0.0.1",
+                # Share the cores between the workers' native threads (results do not
+                # depend on the thread count, only the CPU contention does).
+                env={"VESSELCGAL_THREADS": str(max(1, (os.cpu_count() or 1) // n))},
+            )
+        except (RuntimeError, OSError, TimeoutError) as exc:
+            if limit_text is None:
+                raise
+            # A worker killed while it starts (its nanny kills it above the limit) fails the start.
+            raise BadInputError(f"the local Dask workers could not start within the memory limit of "
+                                f"{limit_text} per worker (--memory-limit): {exc}; give a larger limit") from exc
 
 
 #: Times a vessel may kill its worker (memory limit) before it is reported: it is tried once more.

@@ -36,8 +36,12 @@ import manifold3d
 import numpy as np
 import trimesh
 
+from ._native_loader import load_native
 from .errors import BadInputError, InvalidOutputError
+from .io import atomic_write_bytes
 from .memo import cached_value
+from .options import normalised_up
+from .stages.connect import component_volumes
 from .topology import label_members, mesh_topology
 from .volume import mesh_manifold, signed_volume
 
@@ -64,7 +68,6 @@ _FINE_SAMPLES = 128
 #: How many vertex heights just below the bisection bracket top are tried for snapping.
 _SNAP_CANDIDATES = 3
 
-_UP_AXES = ("+z", "-z", "+x", "-x", "+y", "-y")
 _UP_ROTATIONS = {
     "+z": ((1, 0, 0), (0, 1, 0), (0, 0, 1)),
     "-z": ((1, 0, 0), (0, -1, 0), (0, 0, -1)),  # 180 deg about x
@@ -289,8 +292,6 @@ def _cut_pieces(cut: manifold3d.Manifold, vessel: PreparedVessel) -> list[manifo
     negative shell, and the positive ones neither tiny nor touching the box
     margin (the outside air).
     """
-    from ._native_loader import load_native
-    from .stages.connect import component_volumes
 
     if _BY_DECOMPOSE:
         return cut.decompose()
@@ -584,7 +585,6 @@ def _surface_guess(vessel: PreparedVessel, ref: manifold3d.Manifold, start: floa
     mesh = vessel.mesh
     if mesh is None:
         return None
-    from ._native_loader import load_native
 
     v = np.asarray(mesh.vertices, dtype=np.float64)
     faces = np.asarray(mesh.faces, dtype=np.int64)
@@ -950,8 +950,6 @@ class CapacityResult:
         """
         import io
 
-        from .io import atomic_write_bytes
-
         path = Path(path)
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
@@ -1052,11 +1050,7 @@ def up_axis_rotation(up: str) -> np.ndarray:
     BadInputError
         When ``up`` is not one of the allowed values.
     """
-    key = up.strip().lower() if isinstance(up, str) else None
-    if key is not None and len(key) == 1:
-        key = "+" + key
-    if key not in _UP_ROTATIONS:
-        raise BadInputError(f"up axis must be one of {', '.join(_UP_AXES)}; got {up!r}")
+    key = normalised_up(up)
     return np.array(_UP_ROTATIONS[key], dtype=np.float64)
 
 

@@ -5,9 +5,12 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
+from ._native_loader import load_native
 from .crossings import crossing_faces
 from .memo import cached_value, keep_on
+from .surface import in_background, wait_for_background
 from .topology import edge_topology, mesh_topology
+from .volume import mesh_manifold
 
 __all__ = ["crossing_faces", "edge_use_counts", "faces_to_test", "has_coincident_vertices", "mesh_checks",
            "self_intersecting_faces"]
@@ -40,7 +43,6 @@ def faces_to_test(mesh: trimesh.Trimesh, known_clean: trimesh.Trimesh | None) ->
     if provenance is not None and provenance[0] is known_clean:
         # S's triangles as the corefinement copied them: no search by coordinates.
         return ~provenance[2]
-    from ._native_loader import load_native
 
     # Kept on the mesh: when every triangle is one of known_clean's, its vertices are too
     # (vesselcgal.inputs.prepare_inputs then needs no search of E's vertices among S's).
@@ -118,8 +120,6 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
     """
     import manifold3d
 
-    from .volume import mesh_manifold
-
     faces = np.asarray(mesh.faces, dtype=np.int64)
     verts = np.asarray(mesh.vertices, dtype=np.float64)
     out: dict = {"faces": int(len(faces)), "vertices": int(len(verts))}
@@ -127,7 +127,6 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
         out.update(closed=False, open_edges=0, manifold=False, self_intersecting_faces=0, components=0, volume_mm3=0.0,
                    valid=False)
         return out
-    from .surface import in_background, wait_for_background
 
     # The exact crossing test (native, off the GIL) runs on a second thread while manifold3d
     # converts the mesh (the two took 0.25 s and 1.2 s one after the other at 2 M faces).

@@ -21,9 +21,20 @@ from typing import Any, Sequence
 import numpy as np
 import trimesh
 
-from .volume import signed_volume
+from . import capacity as cap
+from .density import closed_volume_cm3
 from .errors import BadInputError
 from .io import load_mesh, units_scale
+from .sanity import (
+    closed_mesh_warnings,
+    closed_opening_direction,
+    longest_side_mm,
+    nearest_axis,
+    scale_mismatch_warning,
+    up_axis_hint,
+)
+from .surface import exact_distance
+from .volume import signed_volume
 
 __all__ = [
     "SurfaceDistances",
@@ -184,7 +195,6 @@ def surface_distances(
     (SurfaceDistances, SurfaceDistances, SurfaceDistances)
         A → B, B → A, and both pooled.
     """
-    from .surface import exact_distance
 
     def dist(src: trimesh.Trimesh, dst: trimesh.Trimesh, s: int) -> tuple[np.ndarray, np.ndarray]:
         pts = surface_samples(src, count, s)
@@ -245,8 +255,6 @@ def compare_vessels(
     BadInputError
         An unreadable or open mesh, one that holds no liquid, or bad parameters.
     """
-    from . import capacity as cap
-    from .density import closed_volume_cm3
 
     scale = units_scale(units)
     rotation = cap.up_axis_rotation(up)
@@ -264,8 +272,6 @@ def compare_vessels(
         try:
             caps.append(cap.measure_capacity(cap.prepare_vessel(m, what=f"vessel {name}"), levels=levels, n_curve=n_curve))
         except BadInputError as exc:  # holds nothing standing so: say which way its mouth faces, when not up
-            from .sanity import up_axis_hint
-
             raise BadInputError(f"{exc}{up_axis_hint(m, rotation, up)}") from None
         meshes.append(m)
     ca, cb = caps
@@ -306,9 +312,6 @@ def compare_vessels(
 
 def _frame_warnings(meshes, names, caps, rotation: np.ndarray, scale: float, up: str, units: str) -> list[str]:
     """The doubts of :func:`vesselcgal.sanity.closed_mesh_warnings` for each mesh, and between the two."""
-    from . import capacity as cap
-    from .sanity import closed_mesh_warnings, closed_opening_direction, longest_side_mm, nearest_axis, \
-        scale_mismatch_warning
 
     out = []
     for m, name, c in zip(meshes, names, caps):

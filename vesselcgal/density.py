@@ -21,10 +21,10 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 import trimesh
 
-from .volume import signed_volume
 from .checks import edge_use_counts
 from .errors import BadInputError, InvalidOutputError
 from .io import load_mesh, units_scale
+from .volume import signed_volume
 from .volume import to_manifold
 
 __all__ = [

@@ -22,9 +22,13 @@ from typing import Any
 
 import numpy as np
 import trimesh
+from scipy.spatial import cKDTree
 
+from .capacity import up_axis_rotation
 from .errors import BadInputError
-from .io import atomic_write_bytes, load_mesh, units_scale, write_mesh
+from .io import atomic_write_bytes, check_output_format, COLOURED_FORMATS, load_mesh, units_scale, write_mesh
+from .surface import exact_distance
+from .topology import boundary_loops
 
 __all__ = [
     "RECONSTRUCTED",
@@ -98,9 +102,6 @@ def face_origin(
     BadInputError
         Unreadable or empty meshes.
     """
-    from scipy.spatial import cKDTree
-
-    from .surface import exact_distance
 
     mesh = result_mesh if isinstance(result_mesh, trimesh.Trimesh) else load_mesh(result_mesh, what="result mesh")
     s = _mesh(shell, "shell S")
@@ -182,7 +183,6 @@ def write_coloured_mesh(mesh: trimesh.Trimesh, path: str | Path, *, overwrite: b
     -------
     pathlib.Path
     """
-    from .io import COLOURED_FORMATS, check_output_format
 
     path = Path(path)
     check_output_format(path, option="coloured mesh", formats=COLOURED_FORMATS, why=" keeps no colours")
@@ -201,7 +201,6 @@ def write_coloured_mesh(mesh: trimesh.Trimesh, path: str | Path, *, overwrite: b
 # --------------------------------------------------------------------------- #
 def _frame(report: dict | None, units: str | None, up: str | None) -> tuple[float, np.ndarray]:
     """Scale to mm and rotation to +z up, from the arguments or the report."""
-    from .capacity import up_axis_rotation
 
     rep = report or {}
     return units_scale(units or rep.get("units") or "mm"), up_axis_rotation(up or rep.get("up") or "+z")
@@ -216,7 +215,6 @@ def _internal(mesh: trimesh.Trimesh | None, scale: float, rot: np.ndarray) -> tr
 
 def _mouth_centroid(shell: trimesh.Trimesh) -> np.ndarray:
     """Centroid of S's opening (the highest boundary loop), or of S's bounds without one."""
-    from .topology import boundary_loops
 
     try:
         loops = boundary_loops(shell)

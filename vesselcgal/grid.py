@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import BadInputError
+from .options import RESOLUTION_MIN
 
 
 _NODE_SHIFT = np.array([0.1234567, 0.2345678, 0.3456789])
@@ -28,11 +29,14 @@ class Grid:
         Cell edge length in millimetres (the paper's voxel size).
     shape : (3,) int
         Number of nodes along x, y, z.
+    resolution : int, optional
+        The paper's r it was made for (cells along the longest side), when made by :meth:`around`.
     """
 
     origin: tuple[float, float, float]
     spacing: float
     shape: tuple[int, int, int]
+    resolution: int | None = None
 
     @classmethod
     def around(cls, lo: np.ndarray, hi: np.ndarray, resolution: int, pad_cells: int) -> "Grid":
@@ -41,10 +45,11 @@ class Grid:
         Raises
         ------
         BadInputError
-            When ``resolution`` is below 16 or the box is degenerate.
+            When ``resolution`` is below :data:`vesselcgal.options.RESOLUTION_MIN` or the box is degenerate
+            (the options refuse the rest, with the flag to change).
         """
-        if int(resolution) != resolution or resolution < 16:
-            raise BadInputError(f"resolution must be an integer >= 16, got {resolution!r}")
+        if int(resolution) != resolution or resolution < RESOLUTION_MIN:
+            raise BadInputError(f"resolution must be a whole number of cells from {RESOLUTION_MIN}, got {resolution!r}")
         lo = np.asarray(lo, dtype=np.float64)
         hi = np.asarray(hi, dtype=np.float64)
         extent = hi - lo
@@ -56,7 +61,7 @@ class Grid:
         # Shifted off-centre by a fraction of a cell so that nodes never sit
         # exactly on the axis-aligned planes of CAD or generated geometry.
         origin = lo - pad_cells * h - 0.5 * (cells * h - extent) - _NODE_SHIFT * h
-        return cls(tuple(float(v) for v in origin), h, shape)  # type: ignore[arg-type]
+        return cls(tuple(float(v) for v in origin), h, shape, int(resolution))  # type: ignore[arg-type]
 
     @property
     def n_nodes(self) -> int:

@@ -8,13 +8,37 @@ solid parts), defaulting to S.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from dataclasses import replace
 
 import numpy as np
 import trimesh
+from scipy.spatial import cKDTree
 
 from .errors import BadInputError
-from .topology import (boundary_loops, capped, caps_close_manifold, fan_hull_manifold, fan_hull_volume,
-                       match_loops)
+from .io import without_unreferenced_vertices
+from .memo import cached_value
+from .proxy import (
+    closed_surface_proxy,
+    open_surface_proxy,
+    PROXY_MAX_EDGE_CELLS,
+    PROXY_TOLERANCE_CELLS,
+    sub_mesh,
+    without_long_edges,
+    worth_a_proxy,
+)
+from .repair import clean_inner_patches
+from .surface import Surface
+from .topology import (
+    boundary_loops,
+    capped,
+    caps_close_manifold,
+    edge_topology,
+    fan_hull_manifold,
+    fan_hull_volume,
+    label_members,
+    match_loops,
+    mesh_topology,
+)
 from .volume import signed_volume, to_manifold
 
 
@@ -122,7 +146,6 @@ class CappedSurfaces:
         first use, however many stages query it.
         """
         if name not in self._surfaces:
-            from .surface import Surface
 
             if name not in _SURFACE_CLOSED:
                 raise KeyError(f"no capped surface named {name!r}; one of {sorted(_SURFACE_CLOSED)}")
@@ -149,9 +172,6 @@ class CappedSurfaces:
         fields asked for last (None if they did not). ``make=False``: only a
         proxy whose capped surface was simplified already (else None).
         """
-        from .proxy import (PROXY_MAX_EDGE_CELLS, PROXY_TOLERANCE_CELLS, closed_surface_proxy, sub_mesh,
-                            without_long_edges, worth_a_proxy)
-        from .surface import Surface
 
         if name not in _PROXY_SOURCE:
             raise KeyError(f"no field surface named {name!r}; one of {sorted(_PROXY_SOURCE)}")
@@ -187,8 +207,6 @@ class CappedSurfaces:
 
         Made once per spacing; None where I is light or hardly simplifies.
         """
-        from .proxy import PROXY_TOLERANCE_CELLS, open_surface_proxy
-        from .surface import Surface
 
         tolerance = PROXY_TOLERANCE_CELLS * float(spacing)
         key = ("surface", "inner", tolerance)
@@ -282,7 +300,6 @@ def capped_surfaces(inputs: VesselInputs, cap_method: str = "fan") -> CappedSurf
 
 def _cap_faces(hull: trimesh.Trimesh, n_mesh_faces: int) -> trimesh.Trimesh:
     """``cap_faces_mesh`` of the mesh whose ``capped`` hull this is: the faces after the mesh's own, on the vertices they use."""
-    from .io import without_unreferenced_vertices
 
     return trimesh.Trimesh(*without_unreferenced_vertices(np.asarray(hull.vertices), np.asarray(hull.faces)[n_mesh_faces:]),
                            process=False)
@@ -337,7 +354,6 @@ def _farthest_from_points(points: np.ndarray, pool: np.ndarray, limit: float) ->
     distance up to ``limit`` is the same as to all of ``pool``, and a larger one is measured again
     on all of it (a dense S: a million vertices in a tree, for the few of E that are not S's).
     """
-    from scipy.spatial import cKDTree
 
     lo, hi = points.min(axis=0) - limit, points.max(axis=0) + limit
     near = pool[np.all((pool >= lo) & (pool <= hi), axis=1)]
@@ -350,7 +366,6 @@ def _farthest_from_points(points: np.ndarray, pool: np.ndarray, limit: float) ->
 def _triangles_of(mesh: trimesh.Trimesh, other: trimesh.Trimesh) -> bool:
     """Whether every triangle of ``mesh`` was found to be one of ``other``'s (so every vertex, all
     being used, is one of its vertices), as the self-intersection check recorded; False if unknown."""
-    from .memo import cached_value
 
     found = cached_value(mesh, "triangles_also_in")
     return found is not None and found[0] is other and bool(np.all(found[1]))
@@ -414,13 +429,11 @@ def prepare_inputs(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exteri
     if inner is not None and len(inner.faces) == 0:
         inner = None
     if inner is not None:
-        from .repair import clean_inner_patches
 
         inner = clean_inner_patches(inner, cleaning)
         if orient:
             # The vote measures to the wall surface D_E uses: E and the caps of its
             # non-opening holes, never the mouth caps (I lies right below them).
-            from .surface import Surface
 
             holes = [l for l, is_open in zip(ext_loops, opening) if not is_open]
             inner = orient_inner_patches(inner, Surface(capped(exterior, holes)[0], closed=False),
@@ -456,7 +469,6 @@ def orient_inner(inputs: VesselInputs, hull: CappedSurfaces, spacing: float | No
     BadInputError
         When I lies outside the shell.
     """
-    from dataclasses import replace
 
     if inputs.inner is None:
         return inputs, []
@@ -490,7 +502,6 @@ def orient_inner_patches(inner: trimesh.Trimesh, wall, shell_hull, step: float, 
     BadInputError
         When I lies outside the shell (e.g. wrong units or a misplaced file).
     """
-    from .topology import edge_topology, label_members, mesh_topology
 
     # Evenly spread samples decide both tests as well as every vertex and face would,
     # at a fixed cost on a dense scan's I (light inputs are sampled whole).

@@ -12,13 +12,17 @@ from typing import Any, Iterable, Sequence
 
 import numpy as np
 import trimesh
+from trimesh.constants import tol
+from trimesh.triangles import nondegenerate
 
+from ._native_loader import default_threads, load_native
 from .errors import BadInputError, OutputExistsError
 from .formats import COLOURED_FORMATS, MESH_FORMATS  # noqa: F401  (re-exported)
-from .memo import trimesh_cached
+from .memo import cached_value, keep_on, trimesh_cached
+from .options import UNITS_TO_MM  # noqa: F401  (re-exported)
+from .topology import mesh_part, mesh_topology, stable_argsort
 
 #: Millimetres per unit of each accepted ``--units`` value.
-UNITS_TO_MM = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}
 
 
 
@@ -121,7 +125,6 @@ def merged_vertices(vertices: np.ndarray, faces: np.ndarray, *, digits: int) -> 
         New index of every old vertex (0 for unreferenced ones): the merged
         faces are ``inverse[faces]``.
     """
-    from ._native_loader import load_native
 
     vertices = np.asarray(vertices, dtype=np.float64)
     faces = np.asarray(faces)
@@ -170,10 +173,6 @@ def nondegenerate_faces(vertices: np.ndarray, faces: np.ndarray, *, height: floa
     others (degenerate or nearly so) get trimesh's own per-face computation,
     so the mask is trimesh's exactly.
     """
-    from trimesh.constants import tol
-    from trimesh.triangles import nondegenerate
-
-    from ._native_loader import load_native
 
     v = np.asarray(vertices, dtype=np.float64)
     f = np.asarray(faces, dtype=np.int64)
@@ -189,7 +188,6 @@ def nondegenerate_faces(vertices: np.ndarray, faces: np.ndarray, *, height: floa
 
 def unique_faces(faces: np.ndarray) -> np.ndarray:
     """``trimesh.Trimesh.unique_faces()``: (F,) bool, the first face of each set of faces on the same vertices."""
-    from ._native_loader import load_native
 
     # A hash of each face's sorted corners, natively: the first of each set in one pass.
     return load_native().first_unique_faces(np.ascontiguousarray(faces, dtype=np.int64))
@@ -197,7 +195,6 @@ def unique_faces(faces: np.ndarray) -> np.ndarray:
 
 def _unique_faces_by_sort(faces: np.ndarray) -> np.ndarray:
     """:func:`unique_faces` by sorting the faces' keys (what the native hash replaces; the tests compare)."""
-    from .topology import stable_argsort
 
     f = np.sort(np.asarray(faces, dtype=np.int64), axis=1)
     mask = np.zeros(len(f), dtype=bool)
@@ -220,7 +217,6 @@ def drop_stray_pieces(mesh: trimesh.Trimesh, *, what: str, cleaning: list[str], 
     BadInputError
         When two or more large pieces remain (the mesh is not one shell).
     """
-    from .topology import mesh_part, mesh_topology
 
     n, labels = mesh_topology(mesh).face_components
     if n <= 1:
@@ -532,7 +528,6 @@ def canonical_order(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     depends on memory addresses (e.g. with the thread count); sorting makes the
     written file depend on the geometry alone.
     """
-    from .memo import cached_value
 
     v = np.asarray(mesh.vertices, dtype=np.float64)
     # vesselcgal.reconstruct sorts its output while it checks it (see keep_written_order).
@@ -546,7 +541,6 @@ def canonical_order_arrays(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.
     numpy's stable lexsorts of the vertices and of the rotated faces, natively
     (a 2 M-face output: 0.66 -> 0.2 s), off the GIL.
     """
-    from ._native_loader import default_threads, load_native
 
     v = np.ascontiguousarray(vertices, dtype=np.float64)
     f = np.ascontiguousarray(faces, dtype=np.int64)
@@ -595,7 +589,6 @@ def in_spatial_order(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     1.9 M-face vessel took 41 s against 18 s in order). The output is written in
     its own canonical order either way (:func:`canonical_order`).
     """
-    from ._native_loader import default_threads, load_native
 
     v = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
     f = np.ascontiguousarray(mesh.faces, dtype=np.int64)
@@ -607,7 +600,6 @@ def in_spatial_order(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
 
 def keep_written_order(mesh: trimesh.Trimesh, order: tuple[np.ndarray, np.ndarray]) -> None:
     """Keep ``canonical_order_arrays(mesh)`` on the mesh for :func:`write_mesh` (until the mesh changes)."""
-    from .memo import keep_on
 
     keep_on(mesh, "written_order", order)
 

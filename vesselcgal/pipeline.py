@@ -1,9 +1,10 @@
 """Composition of the stages: inputs → engine → solver → checks → capacity → report.
 
-The one orchestration of a reconstruction: :func:`check_options` (every
-option, for reconstruct, sensitivity and batch), :func:`check_inputs` (the
-inputs, their capped surfaces built once, the feasibility of the target),
-then :func:`vesselcgal.solver.solve_for_target` on the engine.
+The one orchestration of a reconstruction: its options as one value
+(:class:`vesselcgal.options.ReconstructOptions`, checked when made),
+:func:`check_inputs` (the inputs, their capped surfaces and the grid built
+once, the feasibility of the target; also for sensitivity and batch), then
+:func:`vesselcgal.solver.solve_for_target` on the engine.
 """
 
 from __future__ import annotations
@@ -15,15 +16,29 @@ from typing import Any, Callable
 
 import numpy as np
 import trimesh
+from scipy.spatial import cKDTree
 
+from . import capacity as capacity_mod
+from .capacity import up_axis_rotation
+from .checks import crossing_faces, mesh_checks, self_intersecting_faces
 from .engines import CAP_METHODS, ENGINES, EngineName, make_engine
 from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
+from .grid import Grid
+from .inputs import capped_surfaces, orient_inner, prepare_inputs
 from .io import canonical_order_arrays, drop_stray_pieces, in_spatial_order, keep_written_order, load_mesh, units_scale
 from .memo import forget
-from .sanity import check_up_axis, input_warnings, longest_side_mm, units_hint
+from .options import ReconstructOptions
+from .repair import repair_self_intersections
+from .report import build_report, failed_checks
+from .sanity import check_up_axis, enclosed_volume_warning, input_warnings, longest_side_mm, repair_warnings, units_hint
 from .solver import Iteration, first_guess, solve_for_target
+from .stages.connect import shell_provenance
+from .stages.mouth import PAD_CELLS
+from .surface import default_threads, in_background, wait_for_background
+from .topology import fan_hull_closed, fan_hull_volume, mesh_topology
+from .volume import face_areas
 
-__all__ = ["Result", "reconstruct", "check_inputs", "check_options", "option_problems", "make_engine", "ENGINES",
+__all__ = ["Result", "reconstruct", "reconstruct_with", "check_inputs", "ReconstructOptions", "make_engine", "ENGINES",
            "EngineName"]
 
 
@@ -51,26 +66,6 @@ class Result:
         return bool(self.report["valid"])
 
 
-def target_volume(target_volume_cm3: float | None, weight_g: float | None, density_g_cm3: float | None) -> float:
-    """V_t = w / ρ (Eq. 1), or the given volume; validated."""
-    if target_volume_cm3 is not None:
-        if weight_g is not None or density_g_cm3 is not None:
-            raise BadInputError("give either a target volume or weight and density, not both")
-        v = float(target_volume_cm3)
-    else:
-        if weight_g is None or density_g_cm3 is None:
-            raise BadInputError("give a target volume (cm³) or both weight (g) and density (g/cm³)")
-        w, rho = float(weight_g), float(density_g_cm3)
-        if not (np.isfinite(w) and w > 0):
-            raise BadInputError(f"weight must be a positive number of grams, got {weight_g!r}")
-        if not (np.isfinite(rho) and rho > 0):
-            raise BadInputError(f"density must be a positive number of g/cm³, got {density_g_cm3!r}")
-        v = w / rho
-    if not (np.isfinite(v) and v > 0):
-        raise BadInputError(f"target volume must be a positive number of cm³, got {v!r}")
-    return v
-
-
 #: Peak bytes per grid node, on the safe side of what was measured: the voxel engine
 #: holds dense r³ arrays (~60-100 B a node); the CGAL engine only its band of blocks
 #: (~750 MB at r = 300, see benchmarks).
@@ -89,16 +84,12 @@ def available_memory_bytes() -> int:
     return 16 * 1024**3
 
 
-def check_memory_budget(bounds: np.ndarray, resolution: int, engine: str = "voxel", *,
-                        memory_bytes: int | None = None) -> None:
+def check_memory_budget(grid: Grid, engine: str = "cgal", *, memory_bytes: int | None = None) -> None:
     """Refuse, before any work, a resolution whose grid would not fit in memory.
 
     ``memory_bytes``: the memory the reconstruction may use (default: what the machine has available).
     """
-    from .grid import Grid
-    from .stages.mouth import PAD_CELLS
-
-    grid = Grid.around(bounds[0], bounds[1], resolution, PAD_CELLS)
+    resolution = grid.resolution
     need = grid.n_nodes * BYTES_PER_NODE[engine]
     have = available_memory_bytes() if memory_bytes is None else int(memory_bytes)
     if need > 0.8 * have:
@@ -108,35 +99,8 @@ def check_memory_budget(bounds: np.ndarray, resolution: int, engine: str = "voxe
         )
 
 
-def option_problems(*, engine: Any = "cgal", resolution: Any = 300, epsilon: Any = 1e-4,
-                    max_iterations: Any = 30) -> list[str]:
-    """What is wrong with the options shared by every reconstruction, one sentence each (empty: nothing)."""
-    problems = []
-    if engine not in ENGINES:
-        problems.append(f"engine must be one of {ENGINES}, got {engine!r}")
-    if not (isinstance(resolution, (int, np.integer)) and not isinstance(resolution, bool) and 16 <= resolution <= 1200):
-        problems.append(f"resolution must be an integer between 16 and 1200, got {resolution!r}")
-    try:
-        ok = 0 < float(epsilon) < 0.5
-    except (TypeError, ValueError):
-        ok = False
-    if not ok:
-        problems.append(f"epsilon must be in (0, 0.5), got {epsilon!r}")
-    if not (isinstance(max_iterations, (int, np.integer)) and max_iterations >= 1):
-        problems.append(f"max_iterations must be at least 1, got {max_iterations!r}")
-    return problems
-
-
-def check_options(engine: Any, resolution: Any, epsilon: Any, max_iterations: Any = 30) -> None:
-    """Validate the options shared by every reconstruction; raises BadInputError naming the bad ones."""
-    problems = option_problems(engine=engine, resolution=resolution, epsilon=epsilon, max_iterations=max_iterations)
-    if problems:
-        raise BadInputError("; ".join(problems))
-
-
 def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) -> trimesh.Trimesh:
     """The mesh with consistently wound faces, outward when it can be capped into a solid."""
-    from .topology import fan_hull_closed, fan_hull_volume, mesh_topology
 
     # The edge topology and the capped hull's volume are kept on the mesh for the later steps.
     if not mesh_topology(mesh).winding_consistent:
@@ -163,7 +127,6 @@ def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[
     ``repairs``: gets ``(what, crossing faces, largest displacement mm)`` of a repair (see
     :func:`vesselcgal.sanity.repair_warnings`).
     """
-    from .repair import repair_self_intersections
 
     fix = repair_self_intersections(mesh, what=what, known_clean=known_clean, crossing=crossing)
     if fix is None:
@@ -231,7 +194,6 @@ class ReadInputs:
 
         ``proceed()`` is called between steps (it may raise to stop a finish that is in vain).
         """
-        from .inputs import prepare_inputs
 
         cleaning = list(self.cleaning)
         repairs: list = []
@@ -257,9 +219,6 @@ class _InVain(Exception):
 def read_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up: str = "+z",
                 repair: bool = True) -> ReadInputs:
     """S, I, E read, cleaned and brought to millimetres with +z up; S's crossing test started (see :class:`ReadInputs`)."""
-    from .capacity import up_axis_rotation
-    from .checks import crossing_faces
-    from .surface import in_background, wait_for_background
 
     scale = units_scale(units)
     rotation = up_axis_rotation(up)
@@ -316,12 +275,19 @@ class CheckedInputs:
     hull : CappedSurfaces
         S and E capped the way the engine caps them, built once: the
         feasibility check, the first guess of k and the engine use these.
+    grid : Grid
+        The run's grid (r cells along S's longest side), made once: the memory
+        check, I's orientation and the engine use it.
+    options : ReconstructOptions
+        What was checked.
     """
 
     inputs: Any
     cleaning: list
     target_cm3: float
     hull: Any
+    grid: Grid
+    options: ReconstructOptions
 
     @property
     def hull_cm3(self) -> float:
@@ -333,38 +299,29 @@ def check_inputs(
     shell: Any,
     inner: Any = None,
     exterior: Any = None,
+    options: ReconstructOptions | None = None,
     *,
-    target_volume_cm3: float | None = None,
-    weight_g: float | None = None,
-    density_g_cm3: float | None = None,
-    resolution: int = 300,
-    epsilon: float = 1e-4,
-    engine: str = "cgal",
-    units: str = "mm",
-    up: str = "+z",
     memory_bytes: int | None = None,
-    repair: bool = True,
-    max_iterations: int = 30,
-    trust_up: bool = False,
+    **option_values: Any,
 ) -> CheckedInputs:
     """Every check :func:`reconstruct` makes before any work (no field, no mesh is built).
 
-    Options, the target, the meshes (read, cleaned, analysed), the target
-    against the volume the shell encloses and the grid against the memory.
-    ``vesselcgal batch`` runs it on every row before it starts.
+    The options, the meshes (read, cleaned, analysed), the mouth against the up
+    axis, the target against the volume the shell encloses and the grid against
+    the memory. ``vesselcgal batch`` runs it on every row before it starts,
+    the density sensitivity once for all its densities.
 
     Parameters
     ----------
-    shell, inner, exterior, target_volume_cm3, weight_g, density_g_cm3, resolution, epsilon, engine, units, up
+    shell, inner, exterior
         As for :func:`reconstruct`.
+    options : ReconstructOptions, optional
+        What the reconstruction is asked (default: the defaults, with ``option_values``).
     memory_bytes : int, optional
         Memory the reconstruction may use (default: what the machine has available).
-    repair : bool
-        Whether self-crossing faces of S and E are repaired (see :func:`reconstruct`).
-    max_iterations : int
-        As for :func:`reconstruct` (validated only).
-    trust_up : bool
-        As for :func:`reconstruct`.
+    **option_values
+        Fields of :class:`~vesselcgal.options.ReconstructOptions` (``target_volume_cm3=``,
+        ``resolution=``...), over ``options``.
 
     Returns
     -------
@@ -373,15 +330,12 @@ def check_inputs(
     Raises
     ------
     BadInputError, InfeasibleTargetError
-        Naming the input at fault.
+        Naming the input or the option at fault.
     """
-    check_options(engine, resolution, epsilon, max_iterations)
-    vt = target_volume(target_volume_cm3, weight_g, density_g_cm3)
-    units_scale(units)
-    from .grid import Grid
-    from .inputs import capped_surfaces, orient_inner
-    from .stages.mouth import PAD_CELLS
-    from .surface import wait_for_background
+    options = (options or ReconstructOptions()).replace(**option_values) if option_values else (
+        options or ReconstructOptions())
+    vt = options.target_cm3
+    engine, resolution, units, up, repair = options.engine, options.resolution, options.units, options.up, options.repair
 
     read = read_inputs(shell, inner, exterior, units=units, up=up, repair=repair)
 
@@ -390,13 +344,14 @@ def check_inputs(
         proceed()
         hull = capped_surfaces(inputs, CAP_METHODS[engine])
         proceed()
-        # I is oriented on the surfaces the engine measures (on its grid's proxies where dense): their trees serve both.
-        spacing = Grid.around(*inputs.shell.bounds, resolution, PAD_CELLS).spacing if engine == "cgal" else None
-        inputs, flips = orient_inner(inputs, hull, spacing)
-        return inputs, cleaning + flips, hull
+        # The run's one grid, on S as repaired; I is oriented on the surfaces the engine measures
+        # (on this grid's proxies where dense): their trees serve both.
+        grid = Grid.around(*inputs.shell.bounds, resolution, PAD_CELLS)
+        inputs, flips = orient_inner(inputs, hull, grid.spacing if engine == "cgal" else None)
+        return inputs, cleaning + flips, hull, grid
 
     if read.shell_test is None:
-        inputs, cleaning, hull = finish(None)
+        inputs, cleaning, hull, grid = finish(None)
     else:
         # While S's crossing test runs (1.5 s on both cores for 1.9 M faces), the rest goes on as if it
         # finds nothing, which it does for most inputs: E's test, the caps, E's proxy and I's
@@ -409,7 +364,7 @@ def check_inputs(
                 raise _InVain
 
         try:
-            inputs, cleaning, hull = finish(np.zeros(0, dtype=np.int64), proceed)
+            inputs, cleaning, hull, grid = finish(np.zeros(0, dtype=np.int64), proceed)
             failed = None
         except (BadInputError, InvalidOutputError, _InVain) as exc:
             failed = exc
@@ -418,20 +373,19 @@ def check_inputs(
             raise
         crossing = read.shell_crossing()
         if crossing is None or len(crossing):
-            inputs, cleaning, hull = finish(crossing)
+            inputs, cleaning, hull, grid = finish(crossing)
         elif failed is not None:
             raise failed
-    from .capacity import up_axis_rotation
 
-    check_up_axis(inputs, up_axis_rotation(up), up, trust_up=trust_up)
+    check_up_axis(inputs, up_axis_rotation(up), up, trust_up=options.trust_up)
     hull_cm3 = hull.shell_hull_mm3 / 1000.0
     if vt >= hull_cm3:
         raise InfeasibleTargetError(
             f"target {vt:.4g} cm³ exceeds the volume enclosed by the shell, {hull_cm3:.4g} cm³ "
             f"(by {vt - hull_cm3:.4g} cm³).{units_hint(longest_side_mm(inputs.shell), units, vt, hull_cm3)}"
         )
-    check_memory_budget(inputs.shell.bounds, int(resolution), engine, memory_bytes=memory_bytes)
-    return CheckedInputs(inputs, cleaning, vt, hull)
+    check_memory_budget(grid, engine, memory_bytes=memory_bytes)
+    return CheckedInputs(inputs, cleaning, vt, hull, grid, options)
 
 
 def result_geometry_in_background(mesh: trimesh.Trimesh, inputs, hull):
@@ -443,8 +397,6 @@ def result_geometry_in_background(mesh: trimesh.Trimesh, inputs, hull):
     reads the mesh's cache is read here; the thread gets arrays and the distance
     surface (whose tree no other stage builds meanwhile).
     """
-    from .stages.connect import shell_provenance
-    from .surface import in_background
 
     provenance = shell_provenance(mesh)
     # The corefinement copied S's vertices and marked them; every other vertex is new (it
@@ -459,10 +411,6 @@ def result_geometry_in_background(mesh: trimesh.Trimesh, inputs, hull):
 
 def _geometry(v: np.ndarray, f: np.ndarray, sv: np.ndarray, sf: np.ndarray, new_vertex: np.ndarray | None,
               wall_surface) -> dict:
-    from scipy.spatial import cKDTree
-
-    from .surface import default_threads
-    from .volume import face_areas
 
     if new_vertex is None:
         # Only whether a vertex lies within 1e-9 of S's matters: a bounded search (exact
@@ -491,9 +439,6 @@ def intersecting_faces_from_shell(mesh: trimesh.Trimesh, shell: trimesh.Trimesh,
 
     The output keeps S's triangles unchanged, so these are S's own defects, not the reconstruction's.
     """
-    from scipy.spatial import cKDTree
-
-    from .checks import crossing_faces
 
     faces = crossing_faces(mesh.vertices, mesh.faces, limit=limit)
     if len(faces) == 0:
@@ -579,33 +524,38 @@ def reconstruct(
         Only with ``check=True``: the mesh failed a validity check (closed,
         manifold, one piece, no self-intersections); the message names it.
     """
-    from . import capacity as capacity_mod
+    options = ReconstructOptions(
+        target_volume_cm3=target_volume_cm3, weight_g=weight_g, density_g_cm3=density_g_cm3, resolution=resolution,
+        epsilon=epsilon, engine=engine, units=units, up=up, repair=repair, max_iterations=max_iterations,
+        trust_up=trust_up)
+    return reconstruct_with(shell, inner, exterior, options, on_iteration=on_iteration, check=check)
+
+
+def reconstruct_with(shell: Any, inner: Any, exterior: Any, options: ReconstructOptions, *,
+                     on_iteration: Callable[[Iteration], None] | None = None, check: bool = False) -> Result:
+    """:func:`reconstruct` with its options as one value (what the command line and the batch pass)."""
 
     t_start = time.perf_counter()
-    scale = units_scale(units)
+    engine, resolution, epsilon, units, up = options.engine, options.resolution, options.epsilon, options.units, options.up
+    scale = options.mm_per_unit
     rotation = capacity_mod.up_axis_rotation(up)
 
     timings: dict[str, float] = {}
     t = time.perf_counter()
-    checked = check_inputs(
-        shell, inner, exterior, target_volume_cm3=target_volume_cm3, weight_g=weight_g, density_g_cm3=density_g_cm3,
-        resolution=resolution, epsilon=epsilon, engine=engine, units=units, up=up, repair=repair,
-        max_iterations=max_iterations, trust_up=trust_up,
-    )
+    checked = check_inputs(shell, inner, exterior, options)
     inputs, vt, hull_cm3 = checked.inputs, checked.target_cm3, checked.hull_cm3
     warnings = input_warnings(inputs, rotation, up, units)
     timings["load"] = time.perf_counter() - t
 
-    eng = make_engine(engine, inputs, int(resolution), checked.hull)
+    eng = make_engine(engine, inputs, resolution, checked.hull, grid=checked.grid)
     h = eng.grid.spacing
-    from .sanity import repair_warnings
 
     warnings += repair_warnings(inputs.repairs, h)  # a repair that moved S by more than a few cells
     # Steiner's parallel-body formula for the first k and dV/dk (the solid parts outside E's enclosure are fixed).
     k_start, slope = first_guess(checked.hull, inputs.exterior, vt, h, eng.k_max)
     try:
         solve, builds, _ = solve_for_target(eng, vt, epsilon=epsilon, k_start=k_start, slope=slope,
-                                            max_iterations=max_iterations, on_iteration=on_iteration)
+                                            max_iterations=options.max_iterations, on_iteration=on_iteration)
     except InfeasibleTargetError as exc:
         hint = units_hint(longest_side_mm(inputs.shell), units, vt, hull_cm3)
         raise InfeasibleTargetError(f"{exc}.{hint}".replace("..", ".")) from None
@@ -619,8 +569,6 @@ def reconstruct(
     # (on a dense scan they are most of the peak memory).
     del eng, builds, best
     gc.collect()
-
-    from .surface import in_background, wait_for_background
 
     # The output in the caller's frame and units, and its written order (native, off the GIL) on a
     # second thread while the checks and the capacity run; so are the areas and wall thickness.
@@ -643,8 +591,6 @@ def reconstruct(
 def _checked_result(mesh, out, inputs, checked, solve, built, written_order, geometry_future, timings, *, t_start,
                     engine, resolution, epsilon, units, up, warnings, check) -> "Result":
     """The output's checks, capacity and report: the end of :func:`reconstruct`."""
-    from . import capacity as capacity_mod
-    from .checks import mesh_checks, self_intersecting_faces
 
     vt, cleaning = checked.target_cm3, checked.cleaning
     h = built["spacing_mm"]
@@ -674,7 +620,6 @@ def _checked_result(mesh, out, inputs, checked, solve, built, written_order, geo
     t = time.perf_counter()
     geometry = geometry_future.result()
     timings["geometry"] = time.perf_counter() - t
-    from .report import build_report
 
     report = build_report(
         engine=engine,
@@ -698,7 +643,6 @@ def _checked_result(mesh, out, inputs, checked, solve, built, written_order, geo
         geometry=geometry,
         grid={"spacing_mm": h, "shape": built["grid_shape"]},
     )
-    from .sanity import enclosed_volume_warning
 
     # The capacity and the material lie in the volume the feasibility check used.
     enclosed = enclosed_volume_warning(report["capacity_ml"], report["material_volume_cm3"], checked.hull_cm3)
@@ -714,7 +658,6 @@ def _checked_result(mesh, out, inputs, checked, solve, built, written_order, geo
     keep_written_order(out, written_order.result())
     result = Result(out, report)
     if check:
-        from .report import failed_checks
 
         failed = failed_checks(report)
         if not report["converged"]:

@@ -11,8 +11,17 @@ from dataclasses import dataclass
 
 import numpy as np
 import trimesh
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import breadth_first_order, minimum_spanning_tree
+from scipy.spatial import cKDTree
 
+from . import capacity
+from .checks import crossing_faces
 from .errors import BadInputError
+from .io import drop_stray_pieces
+from .surface import exact_distance
+from .topology import boundary_edges, boundary_loops, capped, loop_length, mesh_part
+from .volume import to_manifold
 
 
 @dataclass(frozen=True)
@@ -48,8 +57,6 @@ def cut_interior(closed: trimesh.Trimesh, *, band_mm: float = 15.0) -> ScanSplit
     BadInputError
         When the mesh is not closed or holds no liquid.
     """
-    from . import capacity
-    from .surface import exact_distance
 
     if band_mm < 0:
         raise BadInputError(f"band_mm must be >= 0, got {band_mm}")
@@ -92,7 +99,6 @@ class OpenScanSplit:
 
 
 def _pinched_vertices(mesh: trimesh.Trimesh) -> np.ndarray:
-    from .topology import boundary_edges
 
     edges = boundary_edges(mesh.faces)
     counts = np.bincount(edges[:, 0], minlength=len(mesh.vertices))
@@ -121,8 +127,6 @@ def pass_heights(vertices: np.ndarray, faces: np.ndarray, source: int) -> np.nda
     (V,) float
         At least each vertex's own z; +inf for a vertex ``source`` does not reach.
     """
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import breadth_first_order, minimum_spanning_tree
 
     z = np.asarray(vertices, dtype=np.float64)[:, 2]
     f = np.asarray(faces, dtype=np.int64)
@@ -188,7 +192,6 @@ def _split_at_rim(mesh: trimesh.Trimesh, loops: list[np.ndarray], large: np.ndar
 
 def _outside_and_inside(mesh: trimesh.Trimesh, inner_faces: np.ndarray, notes: list[str]) -> np.ndarray:
     """``inner_faces`` grown until the rest (the outside S) is one piece with simple boundary loops."""
-    from .topology import mesh_part
 
     inner = inner_faces.copy()
     f = np.asarray(mesh.faces, dtype=np.int64)
@@ -245,7 +248,6 @@ def prepare_open_scan(scan: trimesh.Trimesh, *, min_mouth_fraction: float = 0.2)
     BadInputError
         When no usable shell remains.
     """
-    from .topology import boundary_loops, loop_length, mesh_part
 
     notes: list[str] = []
     mesh = scan.copy()
@@ -306,9 +308,6 @@ def _closed_but_mouth(mesh: trimesh.Trimesh, loops: list[np.ndarray], mouth: int
     with the pieces they cut off, and the holes filled again, until no fill
     crosses the scan: the curl goes, the wall above it stays.
     """
-    from .checks import crossing_faces
-    from .io import drop_stray_pieces
-    from .topology import boundary_loops, capped, mesh_part
 
     at_mouth = np.zeros(len(mesh.vertices), dtype=bool)
     at_mouth[loops[mouth]] = True
@@ -346,7 +345,6 @@ def _closed_but_mouth(mesh: trimesh.Trimesh, loops: list[np.ndarray], mouth: int
         rounds += 1
         loops = boundary_loops(mesh)
     if dropped:
-        from .surface import exact_distance
 
         points = np.concatenate(removed)
         shift = float(exact_distance(np.asarray(shell.vertices, dtype=np.float64),
@@ -364,8 +362,6 @@ def _closed_but_mouth(mesh: trimesh.Trimesh, loops: list[np.ndarray], mouth: int
 def _split_at_highest_loop(mesh: trimesh.Trimesh, loops: list[np.ndarray], large: np.ndarray,
                            notes: list[str]) -> OpenScanSplit:
     """S and I of a scan with no scanned inside below the rim: the highest large loop is the mouth."""
-    from .topology import boundary_loops, capped
-    from .volume import to_manifold
 
     mouth = int(large[np.argmax([mesh.vertices[loops[i]][:, 2].mean() for i in large])])
     mouth_pts = mesh.vertices[loops[mouth]]
@@ -386,7 +382,6 @@ def _split_at_highest_loop(mesh: trimesh.Trimesh, loops: list[np.ndarray], large
         candidate = np.nonzero(sees_vessel)[0]
         sub = shell.submesh([candidate], append=False, only_watertight=False)[0]
         lab = trimesh.graph.connected_component_labels(sub.face_adjacency, node_count=len(sub.faces))
-        from scipy.spatial import cKDTree
 
         near_mouth = cKDTree(mouth_pts).query(sub.vertices)[0] < 1e-9
         touching = np.unique(lab[near_mouth[sub.faces].any(axis=1)])

@@ -22,6 +22,10 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
+from ._native_loader import load_native
+from .errors import BadInputError
+from .topology import boundary_loops, capped
+
 #: Surfaces with fewer faces are measured exactly: a proxy would not pay for its simplification.
 PROXY_MIN_FACES = 60_000
 #: The same for I, whose extrusions the constraint fields measure at every iteration over the whole
@@ -71,8 +75,6 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     """
     import manifold3d
 
-    from ._native_loader import load_native
-
     # The vertices whose fans lie flat within a share of the tolerance are removed natively (the
     # 1.6 M-face hull in 0.9 s on two cores, to 19.9 k faces; manifold3d's simplification took 2.1 s,
     # to 24 k, with long slivers whose trees answered distance queries 10 % slower, and placed the
@@ -108,8 +110,6 @@ def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trime
     :func:`closed_surface_proxy`, where it would not pay, and when the capped
     surface is not a closed 2-manifold (then it is measured exactly).
     """
-    from .errors import BadInputError
-    from .topology import boundary_loops, capped
 
     if len(mesh.faces) <= INNER_PROXY_MIN_FACES or flat_edge_fraction(mesh, tolerance) < PROXY_MIN_FLAT_EDGES:
         return None

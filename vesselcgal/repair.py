@@ -19,6 +19,7 @@ from scipy.sparse.csgraph import connected_components
 from .checks import crossing_faces, edge_use_counts, faces_to_test
 from .errors import BadInputError
 from .io import without_unreferenced_vertices
+from .surface import exact_distance
 from .topology import (boundary_loops, cgal_cap_loop, edge_topology, face_edges, faces_meeting_box, grown_by_a_ring,
                        hole_loops)
 
@@ -267,7 +268,6 @@ def _largest_shift(vertices: np.ndarray, faces: np.ndarray, fills: np.ndarray, r
     stays farther from the piece than that bound cannot be nearer (no tree of
     the whole dense mesh). With many pieces, the whole surface is measured.
     """
-    from .surface import exact_distance
 
     if len(removed) == 0:
         return 0.0

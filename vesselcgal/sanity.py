@@ -10,7 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from .errors import BadInputError
 from .io import UNITS_TO_MM
+from .surface import exact_distance
+from .topology import boundary_loops
 
 #: The mouth may tilt this far from the up axis (a jug's spout, an askos) before it is questioned.
 MAX_MOUTH_TILT_DEG = 45.0
@@ -195,7 +198,6 @@ def check_up_axis(inputs, rotation: np.ndarray, up: str, *, trust_up: bool = Fal
     tilt = tilt_deg(direction)
     if tilt > MAX_MOUTH_TILT_REFUSED_DEG:
         faces = nearest_axis(rotation.T @ direction)
-        from .errors import BadInputError
 
         raise BadInputError(
             f"the main opening faces {faces} in the input's coordinates, {tilt:.0f}° away from the up axis {up}: "
@@ -233,7 +235,6 @@ def closed_opening_direction(mesh) -> np.ndarray:
     the sum of their outward normals weighted by area and by the depth of air
     below them (the distance of each face's centroid from the mesh).
     """
-    from .surface import exact_distance
 
     v = np.asarray(mesh.vertices, dtype=np.float64)
     if len(v) < 4 or len(mesh.faces) == 0:
@@ -323,7 +324,6 @@ def up_axis_hint(mesh_internal, rotation: np.ndarray, up: str) -> str:
 
 def open_shell_warnings(shell_internal, rotation: np.ndarray, up: str, units: str) -> list[str]:
     """Warnings about ``--units`` and ``--up`` for an open shell S (in mm, internal frame)."""
-    from .topology import boundary_loops
 
     out = []
     v = np.asarray(shell_internal.vertices, dtype=np.float64)

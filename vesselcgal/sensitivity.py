@@ -30,8 +30,13 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
+from . import capacity as cap
+from .density import porosity_corrected_capacity
+from .engines import make_engine
 from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError
 from .io import atomic_write_bytes
+from .options import ReconstructOptions
+from .pipeline import check_inputs
 from .solver import Iteration, first_guess, solve_for_target
 
 __all__ = [
@@ -285,7 +290,6 @@ def _brim_full(vessel: Any, previous: tuple[float, float] | None) -> tuple[float
     same liquid and a plane one bisection tolerance higher spills it: then the
     spill height lies within the tolerance of :func:`capacity.spill_height`.
     """
-    from . import capacity as cap
 
     if previous is not None:
         h, c_prev = previous
@@ -299,6 +303,103 @@ def _brim_full(vessel: Any, previous: tuple[float, float] | None) -> tuple[float
     return h, cap.capacity_at(vessel, h), False
 
 
+class _DensitySweep:
+    """One engine, one density after the other: what each solve learns speeds up the next.
+
+    The full builds of earlier densities give the next one its first k (``history``) and
+    the surrogate's bias V(k) − S(k) (``biases``); the previous brim-full level its
+    fill plane (:func:`_brim_full`).
+    """
+
+    def __init__(self, eng, checked, options: ReconstructOptions, porosity: float | None,
+                 on_iteration: Callable[[Iteration], None] | None):
+        self.eng, self.checked, self.options = eng, checked, options
+        self.porosity, self.on_iteration = porosity, on_iteration
+        self.h = eng.grid.spacing
+        self.history: list[tuple[float, float]] = []
+        self.biases: dict[float, float] = {}  # V(k) − S(k) at the full builds of earlier densities
+        self.previous_fill: tuple[float, float] | None = None
+        self.timings = {"solve": 0.0, "capacity": 0.0}
+        self.spill_searches = 0
+
+    def bias_at(self, k: float) -> float:
+        """The surrogate's bias measured at the full build nearest k (it is not smooth in k)."""
+        if not self.biases:
+            return 0.0
+        return min(self.biases.items(), key=lambda kb: abs(kb[0] - k))[1]
+
+    def row(self, rho: float, vt: float) -> SensitivityRow:
+        """Solve for V_t = w / ρ and measure the capacity: one row (a failed solve is a row with its reason)."""
+        t_row = time.perf_counter()
+        nan = float("nan")
+        hull_cm3 = self.checked.hull_cm3
+        if vt >= hull_cm3:
+            return SensitivityRow(rho, vt, nan, nan, False, nan, nan, nan, 0, 0.0,
+                                  f"target exceeds the shell's enclosed volume {hull_cm3:.4g} cm³")
+        eng, options = self.eng, self.options
+        cold, slope = first_guess(self.checked.hull, self.checked.inputs.exterior, vt, self.h, eng.k_max)
+        k_start = min(max(_k_guess(self.history, vt, cold), 0.5 * self.h), eng.k_max)
+        try:
+            # The surrogate shifted by the bias V(k) − S(k) measured at the previous
+            # densities: the first full build then lands near V_t.
+            solve, builds, raw = solve_for_target(eng, vt, epsilon=options.epsilon, k_start=k_start, slope=slope,
+                                                  max_iterations=options.max_iterations,
+                                                  on_iteration=self.on_iteration, bias=self.bias_at)
+        except InfeasibleTargetError as exc:
+            self.timings["solve"] += time.perf_counter() - t_row
+            return SensitivityRow(rho, vt, nan, nan, False, nan, nan, nan, 0, time.perf_counter() - t_row,
+                                  f"infeasible: {exc}")
+        for k, built in builds.items():
+            self.history.append((k, built.volume_mm3 / 1000.0))
+            if k in raw:
+                self.biases[k] = built.volume_mm3 / 1000.0 - raw[k]
+        best = builds[solve.k_mm]
+        builds.clear()
+        t_cap = time.perf_counter()
+        self.timings["solve"] += t_cap - t_row
+        vol, fill_h, capacity, reason = self._measured(best, rho, vt, solve.reason)
+        self.timings["capacity"] += time.perf_counter() - t_cap
+        rel = (vol - vt) / vt
+        return SensitivityRow(
+            density_g_cm3=rho,
+            target_volume_cm3=vt,
+            k_mm=float(solve.k_mm),
+            capacity_ml=float(capacity),
+            converged=bool(solve.converged and abs(rel) <= float(options.epsilon)),
+            material_volume_cm3=vol,
+            relative_error=rel,
+            fill_plane_height_mm=float(fill_h),
+            full_builds=len(solve.iterations),
+            seconds=time.perf_counter() - t_row,
+            reason=reason,
+            capacity_porosity_corrected_ml=self._corrected(capacity, vol),
+        )
+
+    def _measured(self, best, rho: float, vt: float, reason: str) -> tuple[float, float, float, str]:
+        """(material cm³, fill plane mm, capacity ml, reason) of the chosen build."""
+        nan = float("nan")
+        vol = best.volume_mm3 / 1000.0
+        try:
+            solid = best.manifold
+            # manifold3d's volume of the output, as reconstruct reports it (the build's agrees to rounding).
+            vol = float(solid.volume()) / 1000.0
+            vessel = cap.prepare_vessel(solid, what=f"reconstruction at ρ = {rho:g}")
+            fill_h, capacity, reused = _brim_full(vessel, self.previous_fill)
+            self.spill_searches += not reused
+            self.previous_fill = (fill_h, capacity)
+        except (BadInputError, InvalidOutputError) as exc:
+            fill_h, capacity, reason = nan, nan, f"{reason}; capacity: {exc}"
+        return vol, fill_h, capacity, reason
+
+    def _corrected(self, capacity: float, vol: float) -> float | None:
+        if self.porosity is None or not math.isfinite(capacity):
+            return None
+        try:
+            return porosity_corrected_capacity(capacity, vol, self.porosity)
+        except BadInputError:
+            return float("nan")
+
+
 def density_sensitivity(
     shell: Any,
     inner: Any = None,
@@ -306,16 +407,11 @@ def density_sensitivity(
     *,
     weight_g: float,
     densities: Sequence[float],
-    resolution: int = 300,
-    epsilon: float = 1e-4,
-    engine: str = "cgal",
-    units: str = "mm",
-    up: str = "+z",
+    options: ReconstructOptions | None = None,
     porosity: float | None = None,
-    max_iterations: int = 30,
     on_iteration: Callable[[Iteration], None] | None = None,
     on_row: Callable[[SensitivityRow], None] | None = None,
-    trust_up: bool = False,
+    **option_values: Any,
 ) -> SensitivityResult:
     """Reconstruct a vessel for several densities and measure each capacity.
 
@@ -327,25 +423,17 @@ def density_sensitivity(
         Weight of the vessel, g.
     densities : sequence of float
         Densities to try, g/cm³ (any order; solved and returned in increasing order).
-    resolution : int
-        r, cells along the longest side of S's bounding box.
-    epsilon : float
-        Relative volume tolerance ε.
-    engine : {"voxel", "cgal"}
-    units : {"mm", "cm", "m", "in"}
-        Units of the input meshes (results are in cm³, ml and mm).
-    up : str
-        Up axis of the inputs, e.g. "+z" or "-y".
+    options : ReconstructOptions, optional
+        Resolution, ε, engine, units, up, repair, ``max_iterations`` (per density), ``trust_up``;
+        its target fields are set here, one density after the other.
     porosity : float, optional
         Pore fraction φ; adds ``capacity_porosity_corrected_ml`` to each row.
-    max_iterations : int
-        Most full builds per density (see :func:`vesselcgal.reconstruct`).
     on_iteration : callable, optional
         Called with each solver iteration.
     on_row : callable, optional
         Called with each finished row.
-    trust_up : bool
-        As for :func:`vesselcgal.reconstruct`.
+    **option_values
+        Fields of :class:`~vesselcgal.options.ReconstructOptions` (``resolution=``...), over ``options``.
 
     Returns
     -------
@@ -358,119 +446,37 @@ def density_sensitivity(
     InfeasibleTargetError
         When no density gives a reachable target volume.
     """
-    from . import capacity as cap
-    from .density import porosity_corrected_capacity
-    from .engines import CAP_METHODS, make_engine
-    from .inputs import capped_surfaces
-    from .pipeline import check_memory_budget, check_options, load_inputs, target_volume
-    from .sanity import check_up_axis
-
     t_start = time.perf_counter()
-    check_options(engine, resolution, epsilon, max_iterations)
     rhos = sorted(float(d) for d in densities)
     if not rhos:
         raise BadInputError("give at least one density")
-    targets = [target_volume(None, weight_g, rho) for rho in rhos]  # validates weight and densities
+    options = (options or ReconstructOptions()).replace(**option_values)
+    # Every density checked (the weight and each density by the options' rules); the inputs once, as
+    # reconstruct checks them, for the smallest target: the feasibility of the others is per row.
+    per_density = [options.replace(target_volume_cm3=None, weight_g=weight_g, density_g_cm3=rho) for rho in rhos]
+    targets = [o.target_cm3 for o in per_density]
     if porosity is not None and not (0.0 <= float(porosity) < 1.0):
         raise BadInputError(f"porosity must be a volume fraction in [0, 1) (e.g. 0.05 for 5 %), got {porosity!r}")
-    inputs, _ = load_inputs(shell, inner, exterior, units=units, up=up)
-    check_up_axis(inputs, cap.up_axis_rotation(up), up, trust_up=trust_up)
-    hull = capped_surfaces(inputs, CAP_METHODS[engine])
-    hull_cm3 = hull.shell_hull_mm3 / 1000.0
-    if all(vt >= hull_cm3 for vt in targets):
+    try:
+        checked = check_inputs(shell, inner, exterior, per_density[-1])
+    except InfeasibleTargetError as exc:
         raise InfeasibleTargetError(
-            f"every target volume ({min(targets):.4g} to {max(targets):.4g} cm³) exceeds the volume enclosed "
-            f"by the shell, {hull_cm3:.4g} cm³: are the units {units}, the weight and the densities right?"
-        )
-    check_memory_budget(inputs.shell.bounds, int(resolution), engine)
-    eng = make_engine(engine, inputs, int(resolution), hull)
+            f"every target volume ({min(targets):.4g} to {max(targets):.4g} cm³) is too large: {exc}; are the "
+            f"units {options.units}, the weight and the densities right?") from None
+    inputs, hull, hull_cm3 = checked.inputs, checked.hull, checked.hull_cm3
+    engine, epsilon, max_iterations = options.engine, options.epsilon, options.max_iterations
+    eng = make_engine(engine, inputs, options.resolution, hull, grid=checked.grid)
     h = eng.grid.spacing
     setup_s = time.perf_counter() - t_start
 
-    history: list[tuple[float, float]] = []
+    sweep = _DensitySweep(eng, checked, options, porosity, on_iteration)
     rows: list[SensitivityRow] = []
-    previous_fill: tuple[float, float] | None = None
-    timings = {"setup": setup_s, "solve": 0.0, "capacity": 0.0}
-    spill_searches = 0
-    biases: dict[float, float] = {}  # V(k) − S(k) at the full builds of earlier densities
-
-    def bias_at(k: float) -> float:
-        """The surrogate's bias measured at the full build nearest k (it is not smooth in k)."""
-        if not biases:
-            return 0.0
-        return min(biases.items(), key=lambda kb: abs(kb[0] - k))[1]
-
     for rho, vt in zip(rhos, targets):
-        t_row = time.perf_counter()
-        nan = float("nan")
-        if vt >= hull_cm3:
-            rows.append(SensitivityRow(rho, vt, nan, nan, False, nan, nan, nan, 0, 0.0,
-                                       f"target exceeds the shell's enclosed volume {hull_cm3:.4g} cm³"))
-            if on_row is not None:
-                on_row(rows[-1])
-            continue
-        cold, slope = first_guess(hull, inputs.exterior, vt, h, eng.k_max)
-        k_start = min(max(_k_guess(history, vt, cold), 0.5 * h), eng.k_max)
-        try:
-            # The surrogate shifted by the bias V(k) − S(k) measured at the previous
-            # densities: the first full build then lands near V_t.
-            solve, builds, raw = solve_for_target(eng, vt, epsilon=epsilon, k_start=k_start, slope=slope,
-                                                  max_iterations=max_iterations, on_iteration=on_iteration,
-                                                  bias=bias_at)
-        except InfeasibleTargetError as exc:
-            timings["solve"] += time.perf_counter() - t_row
-            rows.append(SensitivityRow(rho, vt, nan, nan, False, nan, nan, nan, 0,
-                                       time.perf_counter() - t_row, f"infeasible: {exc}"))
-            if on_row is not None:
-                on_row(rows[-1])
-            continue
-        for k, built in builds.items():
-            history.append((k, built.volume_mm3 / 1000.0))
-            if k in raw:
-                biases[k] = built.volume_mm3 / 1000.0 - raw[k]
-        best = builds[solve.k_mm]
-        builds.clear()
-        vol = best.volume_mm3 / 1000.0
-        rel = (vol - vt) / vt
-        t_cap = time.perf_counter()
-        timings["solve"] += t_cap - t_row
-        reason = solve.reason
-        try:
-            solid = best.manifold
-            # manifold3d's volume of the output, as reconstruct reports it (the build's agrees to rounding).
-            vol = float(solid.volume()) / 1000.0
-            rel = (vol - vt) / vt
-            vessel = cap.prepare_vessel(solid, what=f"reconstruction at ρ = {rho:g}")
-            fill_h, capacity, reused = _brim_full(vessel, previous_fill)
-            spill_searches += not reused
-            previous_fill = (fill_h, capacity)
-        except (BadInputError, InvalidOutputError) as exc:
-            fill_h, capacity, reason = nan, nan, f"{reason}; capacity: {exc}"
-        timings["capacity"] += time.perf_counter() - t_cap
-        corrected = None
-        if porosity is not None and math.isfinite(capacity):
-            try:
-                corrected = porosity_corrected_capacity(capacity, vol, porosity)
-            except BadInputError:
-                corrected = float("nan")
-        rows.append(
-            SensitivityRow(
-                density_g_cm3=rho,
-                target_volume_cm3=vt,
-                k_mm=float(solve.k_mm),
-                capacity_ml=float(capacity),
-                converged=bool(solve.converged and abs(rel) <= float(epsilon)),
-                material_volume_cm3=vol,
-                relative_error=rel,
-                fill_plane_height_mm=float(fill_h),
-                full_builds=len(solve.iterations),
-                seconds=time.perf_counter() - t_row,
-                reason=reason,
-                capacity_porosity_corrected_ml=corrected,
-            )
-        )
+        rows.append(sweep.row(rho, vt))
         if on_row is not None:
             on_row(rows[-1])
+    timings = {"setup": setup_s, **sweep.timings}
+    spill_searches = sweep.spill_searches
     timings["spill_searches"] = float(spill_searches)
     for k, v in eng.timings.items():
         timings[f"engine.{k}"] = v
@@ -478,7 +484,7 @@ def density_sensitivity(
         weight_g=float(weight_g),
         rows=tuple(rows),
         engine=engine,
-        resolution=int(resolution),
+        resolution=options.resolution,
         epsilon=float(epsilon),
         porosity=None if porosity is None else float(porosity),
         engine_builds=1,

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Callable, NamedTuple
 
 from .errors import InfeasibleTargetError
+from .stages.offset import steiner_offset
 
 if TYPE_CHECKING:
     from .engines.base import Build, Engine
@@ -397,7 +398,6 @@ def first_guess(hull: "CappedSurfaces", exterior, target_cm3: float, h: float, k
     0.005 cell) when the engine made one: measured on every edge of the scan
     they cost more than a second, for a guess the solver refines anyway.
     """
-    from .stages.offset import steiner_offset
 
     proxy = hull.field_proxy("exterior", h, make=False)
     if proxy is not None:

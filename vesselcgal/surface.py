@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import atexit
 import threading
+from concurrent.futures import Future, ThreadPoolExecutor
 
 import numpy as np
 import trimesh
@@ -84,7 +85,6 @@ def build_concurrently(parts) -> None:
     raised the peak memory of a 475k-face run by ~180 MB).
     """
     import os
-    from concurrent.futures import ThreadPoolExecutor
 
     parts = [(s, what) for s, what in parts if getattr(s, "_" + what) is None and (what == "tree" or s.closed)]
     workers = min(len(parts), default_threads() or os.cpu_count() or 1)
@@ -107,7 +107,6 @@ def in_background(native_call, *args):
     does not need its result (reading and cleaning the other inputs). The result
     does not depend on the overlap.
     """
-    from concurrent.futures import Future
 
     future: Future = Future()
 

@@ -1,7 +1,11 @@
-"""Boundary loops of open meshes and their closing caps.
+"""A mesh's edges, its boundary loops and their closing caps.
 
 The shell S is open at the mouth; the exterior E has extra holes where solid
-parts were cut away. Both need their loops found, matched and capped.
+parts were cut away. Both need their loops found, matched and capped, which
+starts from the edge topology: each undirected edge with the faces that use it
+(:class:`EdgeTopology`, one linear-time sort, kept per state of the mesh by
+:mod:`vesselcgal.memo`). The sorts it is built on (:func:`stable_argsort`,
+:func:`contains_sorted`) are here because nothing else uses them.
 """
 
 from __future__ import annotations
@@ -12,7 +16,9 @@ from typing import Any, Callable
 
 import numpy as np
 import trimesh
+from scipy.spatial import cKDTree
 
+from ._native_loader import load_native
 from .crossings import crossing_faces
 from .errors import BadInputError
 from .memo import cached_on, cached_value, keep_on, prime_trimesh, trimesh_cached  # noqa: F401  (cached_value, keep_on: re-exported)
@@ -164,7 +170,6 @@ class EdgeTopology:
     @cached_property
     def face_components(self) -> tuple[int, np.ndarray]:
         """The number of face-connected components and each face's label (numbered by lowest face)."""
-        from ._native_loader import load_native
 
         # The faces of each edge of two faces joined, as scipy's connected_components on the face
         # adjacency would (the same labels), by a union-find without the sparse graph.
@@ -176,7 +181,6 @@ class EdgeTopology:
 
 def edge_topology(faces: np.ndarray, n_vertices: int | None = None) -> EdgeTopology:
     """The :class:`EdgeTopology` of a face set (``n_vertices``: see :func:`face_edges`)."""
-    from ._native_loader import load_native
 
     faces = np.ascontiguousarray(faces, dtype=np.int64)
     n = n_vertices if n_vertices is not None else (int(faces.max()) + 1 if len(faces) else 1)
@@ -379,7 +383,6 @@ def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
     in Zou et al.) handles non-planar, non-star-shaped loops that fans cannot;
     it adds no vertices, so the cap meets the loop exactly.
     """
-    from ._native_loader import load_native
 
     local = load_native().triangulate_loop(np.ascontiguousarray(vertices[loop], dtype=np.float64))
     tris = loop[local]
@@ -628,7 +631,6 @@ def match_loops(
     """Which loops of E are openings of S (same vertex positions within ``tol``)."""
     if not loops_s:
         return [False] * len(loops_e)
-    from scipy.spatial import cKDTree
 
     s_pts = np.concatenate([vertices_s[l] for l in loops_s])
     tree = cKDTree(s_pts)

@@ -13,8 +13,15 @@ import time
 from dataclasses import dataclass, field
 
 import trimesh
+from scipy.spatial import cKDTree
 
 from .capacity import CapacityResult, capacity_at, measure_capacity
+from .data import build_vessel
+from .errors import BadInputError
+from .io import load_mesh
+from .pipeline import reconstruct
+from .prepare import cut_interior
+from .surface import exact_distance
 
 
 @dataclass
@@ -30,9 +37,6 @@ class EngineRun:
 
 def _kept_distances(result: trimesh.Trimesh, shell: trimesh.Trimesh, inner: trimesh.Trimesh | None) -> tuple[float, float | None]:
     """Largest distance of S's vertices to the output's vertices, and of I's vertices to its surface."""
-    from scipy.spatial import cKDTree
-
-    from .surface import exact_distance
 
     s_dist = float(cKDTree(result.vertices).query(shell.vertices)[0].max())
     i_dist = None
@@ -46,9 +50,6 @@ def inner_surface_distance(result: trimesh.Trimesh, shell: trimesh.Trimesh, inne
 
     The reconstructed inner surface is every output vertex that is not one of S's.
     """
-    from scipy.spatial import cKDTree
-
-    from .surface import exact_distance
 
     d_s, _ = cKDTree(shell.vertices).query(result.vertices)
     pts = result.vertices[d_s > 1e-6]
@@ -56,7 +57,6 @@ def inner_surface_distance(result: trimesh.Trimesh, shell: trimesh.Trimesh, inne
 
 
 def run_engine(engine: str, shell, inner, exterior, target_cm3: float, resolution: int, heights: list[float]) -> EngineRun:
-    from .pipeline import reconstruct
 
     t = time.perf_counter()
     res = reconstruct(shell, inner, exterior, target_volume_cm3=target_cm3, resolution=resolution, engine=engine)
@@ -67,7 +67,6 @@ def run_engine(engine: str, shell, inner, exterior, target_cm3: float, resolutio
 
 def validate_generated(name: str, resolution: int = 150, engines: tuple[str, ...] = ("cgal", "voxel")) -> dict:
     """Both engines on one generated vessel; a JSON-ready row of the validation table."""
-    from .data import build_vessel
 
     v = build_vessel(name)
     heights = [lv["height_mm"] for lv in v.info["levels"]]
@@ -108,8 +107,6 @@ def load_closed_scan(path) -> tuple[trimesh.Trimesh, CapacityResult]:
     BadInputError
         Naming the file, when it cannot be read or is not a closed solid.
     """
-    from .errors import BadInputError
-    from .io import load_mesh
 
     closed = load_mesh(path, what=f"closed scan {path}")
     try:
@@ -140,8 +137,6 @@ def validate_closed_scan(path, resolution: int = 150, engines: tuple[str, ...] =
         ``scan``, ``resolution``, ``true_capacity_ml`` and per engine ``converged``, ``valid``,
         ``capacity_ml``, ``capacity_error`` (relative to the truth) and ``seconds``.
     """
-    from .pipeline import reconstruct
-    from .prepare import cut_interior
 
     closed, truth = checked or load_closed_scan(path)
     split = cut_interior(closed, band_mm=band_mm)

@@ -9,7 +9,9 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
+from ._native_loader import default_threads, load_native
 from .errors import InvalidOutputError
+from .memo import cached_on
 
 
 def to_manifold(mesh: trimesh.Trimesh, *, what: str = "mesh"):
@@ -46,7 +48,6 @@ def mesh_manifold(mesh: trimesh.Trimesh, *, what: str = "mesh"):
     for its component count, its checks and its capacity. A rejection is not
     kept; it raises again.
     """
-    from .memo import cached_on
 
     return cached_on(mesh, "manifold", lambda: to_manifold(mesh, what=what))
 
@@ -80,7 +81,6 @@ def signed_volume_of(vertices: np.ndarray, faces: np.ndarray) -> float:
     cancellation far from the origin) with a compensated sum: no (F, 3, 3)
     temporary, which on a dense scan is most of the cost.
     """
-    from ._native_loader import load_native
 
     f = np.asarray(faces, dtype=np.int64)
     if len(f) == 0:
@@ -96,7 +96,6 @@ def face_areas(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     triangle array and its (F, 2, 3) differences (0.3 s of a 1.9 M-face
     output's report in numpy).
     """
-    from ._native_loader import default_threads, load_native
 
     f = np.asarray(faces, dtype=np.int64)
     if len(f) == 0:

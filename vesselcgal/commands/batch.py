@@ -51,6 +51,7 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from ..batch import BatchInterrupted, load_manifest, run_batch
+    from ..options import options_from_args
 
     items = load_manifest(args.manifest)
     try:
@@ -60,16 +61,10 @@ def run(args) -> int:
             workers=args.workers,
             scheduler=args.scheduler,
             memory_limit=args.memory_limit,
-            engine=args.engine,
-            resolution=args.resolution,
-            epsilon=args.epsilon,
-            units=args.units,
-            up=args.up,
+            options=options_from_args(args),
             force=args.force,
             progress=not args.quiet,
             figures=args.figures,
-            max_iterations=args.max_iterations,
-            trust_up=args.trust_up,
         )
     except BatchInterrupted as exc:
         print(f"vesselcgal: {exc}", file=sys.stderr)

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ..options import TARGET_FIELDS, add_cli_options
+
 EXIT_OK = 0
 EXIT_BAD_INPUT = 2
 EXIT_NOT_CONVERGED = 3
@@ -22,18 +24,13 @@ def positive_float(text: str) -> float:
     return v
 
 
-def add_reconstruction_options(p: argparse.ArgumentParser, resolution: int = 300) -> None:
-    """Options shared by every command that reconstructs."""
-    p.add_argument("--resolution", type=int, default=resolution, help=f"cells along the longest side (default {resolution})")
-    p.add_argument("--epsilon", type=positive_float, default=1e-4, help="relative volume tolerance (default 1e-4)")
-    p.add_argument("--units", default="mm", help="units of the input meshes: mm, cm, m, in (default mm)")
-    p.add_argument("--up", default="+z", help="up axis of the inputs (default +z)")
-    p.add_argument("--engine", default="cgal", choices=["cgal", "voxel"], help="reconstruction engine (default cgal)")
+def add_reconstruction_options(p: argparse.ArgumentParser, resolution: int = 300, *, target: bool = False) -> None:
+    """The options of every command that reconstructs (declared in :mod:`vesselcgal.options`) and ``--quiet``.
+
+    ``target``: also ``--weight``, ``--density`` and ``--target-volume`` (commands whose target is not their own).
+    """
+    add_cli_options(p, exclude=() if target else TARGET_FIELDS, resolution=resolution)
     p.add_argument("--quiet", action="store_true", help="no progress output")
-    p.add_argument("--max-iterations", type=int, default=30, help="most full builds the solver may make (default 30; "
-                   "the cgal engine needs 2-3, at most 5)")
-    p.add_argument("--trust-up", action="store_true", help="go on although the main opening faces more than 75° away "
-                   "from --up (by default that stops with exit 2: no capacity would be meaningful)")
 
 
 def iteration_printer(quiet: bool):

@@ -66,7 +66,8 @@ def _reconstruct_demo(args, vessel, out_dir: Path, mesh: Path, report: Path) -> 
     args.shell = str(paths["S"])
     args.inner = str(paths["I"]) if "I" in paths else None
     args.exterior = str(paths["E"])
-    args.weight = args.density = None
-    args.target_volume = vessel.info["material_volume_cm3"]
-    print(f"demo vessel {vessel.name}: material {args.target_volume:.3f} cm³, true capacity {vessel.info['capacity_ml']:.2f} ml")
+    args.weight_g = args.density_g_cm3 = None
+    args.target_volume_cm3 = vessel.info["material_volume_cm3"]
+    print(f"demo vessel {vessel.name}: material {args.target_volume_cm3:.3f} cm³, true capacity "
+          f"{vessel.info['capacity_ml']:.2f} ml")
     return reconstruct_to_files(args, mesh, report, force=args.force)

@@ -7,7 +7,8 @@ from pathlib import Path
 
 from ..errors import BadInputError
 from ..formats import COLOURED_FORMATS, MESH_FORMATS
-from .common import EXIT_NOT_CONVERGED, EXIT_OK, add_reconstruction_options, iteration_printer, positive_float
+from ..options import options_from_args
+from .common import EXIT_NOT_CONVERGED, EXIT_OK, add_reconstruction_options, iteration_printer
 
 
 def register(sub) -> None:
@@ -22,13 +23,7 @@ def register(sub) -> None:
     r.add_argument("--shell", required=True, help="outer shell S, open at the mouth (any format trimesh reads)")
     r.add_argument("--inner", help="known inner patches I, normals into the cavity")
     r.add_argument("--exterior", help="exterior E: S without solid parts (default: S)")
-    tgt = r.add_argument_group("target (weight and density, or volume)")
-    tgt.add_argument("--weight", type=positive_float, help="weight in g")
-    tgt.add_argument("--density", type=positive_float, help="material density in g/cm³")
-    tgt.add_argument("--target-volume", type=positive_float, help="material volume in cm³")
-    add_reconstruction_options(r)
-    r.add_argument("--no-repair", action="store_true", help="keep S's and E's self-crossing faces as scanned (they "
-                   "pass into the output, which is then invalid) instead of repairing them locally")
+    add_reconstruction_options(r, target=True)
     r.add_argument("--out", required=True, help=f"output mesh, in mm (format by extension: {extensions(MESH_FORMATS)})")
     r.add_argument("--report", help="report JSON (default: OUT.json, e.g. vessel.ply.json)")
     r.add_argument("--force", action="store_true", help="overwrite existing output files")
@@ -130,14 +125,15 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     ``force`` (race-free: of two runs with the same outputs only one writes).
     Meshes are written in millimetres.
     """
-    from ..io import all_or_none, prepare_outputs, units_scale
-    from ..pipeline import reconstruct
+    from ..io import all_or_none, prepare_outputs
+    from ..pipeline import reconstruct_with
     from ..report import failed_checks
 
+    options = options_from_args(args)  # every option checked before any work
     porosity = getattr(args, "porosity", None)
     if porosity is not None and not 0 <= porosity < 1:
         raise BadInputError(f"--porosity must be a fraction in [0, 1), got {porosity}")
-    scale = units_scale(args.units)
+    scale = options.mm_per_unit
     outputs = planned_outputs(args, out, report_path)
     option_of = {str(out): "--out", str(report_path): "--report"}
     if getattr(args, "coloured", None):
@@ -146,23 +142,7 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     prepare_outputs(outputs, force=force, inputs=[args.shell, args.inner, args.exterior], option_of=option_of)
     if not args.quiet:
         print(f"reconstructing {args.shell} (engine {args.engine}, r = {args.resolution})", file=sys.stderr)
-    result = reconstruct(
-        args.shell,
-        args.inner,
-        args.exterior,
-        target_volume_cm3=args.target_volume,
-        weight_g=args.weight,
-        density_g_cm3=args.density,
-        resolution=args.resolution,
-        epsilon=args.epsilon,
-        engine=args.engine,
-        units=args.units,
-        up=args.up,
-        on_iteration=iteration_printer(args.quiet),
-        repair=not getattr(args, "no_repair", False),
-        max_iterations=getattr(args, "max_iterations", 30),
-        trust_up=getattr(args, "trust_up", False),
-    )
+    result = reconstruct_with(args.shell, args.inner, args.exterior, options, on_iteration=iteration_printer(args.quiet))
     for note in result.report.get("cleaning", []):
         print(f"repaired: {note}", file=sys.stderr)
     for note in result.report.get("warnings", []):

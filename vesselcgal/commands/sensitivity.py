@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from ..errors import BadInputError
+from ..options import options_from_args
 from .common import EXIT_NOT_CONVERGED, EXIT_OK, add_reconstruction_options, iteration_printer, positive_float
 
 #: Files written into ``--out-dir``.
@@ -36,6 +37,7 @@ def run(args) -> int:
     from ..io import all_or_none, prepare_outputs, write_json
     from ..sensitivity import density_sensitivity, parse_density_range, plot_sensitivity
 
+    options = options_from_args(args)  # every option checked before any work
     densities = parse_density_range(args.density_range)
     if args.porosity is not None and not (0.0 <= args.porosity < 1.0):
         raise BadInputError(f"--porosity must be a fraction in [0, 1) (e.g. 0.05 for 5 %), got {args.porosity!r}")
@@ -59,16 +61,10 @@ def run(args) -> int:
         args.exterior,
         weight_g=args.weight,
         densities=densities,
-        resolution=args.resolution,
-        epsilon=args.epsilon,
-        engine=args.engine,
-        units=args.units,
-        up=args.up,
+        options=options,
         porosity=args.porosity,
         on_iteration=iteration_printer(args.quiet),
         on_row=show_row,
-        max_iterations=args.max_iterations,
-        trust_up=args.trust_up,
     )
     out_dir.mkdir(parents=True, exist_ok=True)
     with all_or_none():

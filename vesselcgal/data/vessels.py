@@ -56,6 +56,7 @@ import numpy as np
 import trimesh
 from scipy import integrate
 from scipy.interpolate import PchipInterpolator
+from scipy.spatial import cKDTree
 
 from ..errors import BadInputError
 from ..volume import manifold_volume
@@ -597,7 +598,6 @@ class _Profile:
 
     def wall_thickness_range(self) -> tuple[float, float]:
         """Min and max distance from the inner profile to the outer body profile (mm)."""
-        from scipy.spatial import cKDTree
 
         zi = np.linspace(self.z_floor + 1e-9, self.H, 4001)
         inner = np.stack([self.r_inner(zi), zi], axis=1)

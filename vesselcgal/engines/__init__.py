@@ -8,17 +8,21 @@ from __future__ import annotations
 
 from typing import Literal
 
+from ..errors import BadInputError
+from ..grid import Grid
+from ..inputs import capped_surfaces
+from ..options import ENGINES
+from . import cgal, voxel
 from .base import Build, Engine
 
 EngineName = Literal["voxel", "cgal"]
-ENGINES = ("voxel", "cgal")
 #: How each engine closes holes (see vesselcgal.topology.capped).
 CAP_METHODS = {"voxel": "fan", "cgal": "cgal"}
 
 __all__ = ["Build", "Engine", "EngineName", "ENGINES", "CAP_METHODS", "make_engine"]
 
 
-def make_engine(name: str, inputs, resolution: int, hull=None) -> Engine:
+def make_engine(name: str, inputs, resolution: int, hull=None, grid: Grid | None = None) -> Engine:
     """The engine ``name`` with its k-independent work done.
 
     Parameters
@@ -29,20 +33,15 @@ def make_engine(name: str, inputs, resolution: int, hull=None) -> Engine:
         The paper's r.
     hull : CappedSurfaces, optional
         Built with ``CAP_METHODS[name]``; built here when not given.
+    grid : Grid, optional
+        The run's grid (:attr:`vesselcgal.pipeline.CheckedInputs.grid`), made for ``resolution``
+        on S's bounds; made here when not given.
     """
     if hull is None:
-        from ..inputs import capped_surfaces
-
         hull = capped_surfaces(inputs, CAP_METHODS[name])
     elif hull.cap_method != CAP_METHODS[name]:
-        from ..errors import BadInputError
-
         raise BadInputError(f"the {name} engine needs surfaces capped by {CAP_METHODS[name]!r}, got "
                             f"{hull.cap_method!r}: build them with capped_surfaces(inputs, {CAP_METHODS[name]!r})")
     if name == "voxel":
-        from . import voxel
-
-        return voxel.VoxelEngine(inputs, resolution, hull)
-    from . import cgal
-
-    return cgal.CgalEngine(inputs, resolution, hull)
+        return voxel.VoxelEngine(inputs, resolution, hull, grid)
+    return cgal.CgalEngine(inputs, resolution, hull, grid)

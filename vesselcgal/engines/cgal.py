@@ -24,11 +24,10 @@ import time
 import numpy as np
 import trimesh
 
+from .._native_loader import load_native
 from ..blocks import BlockCentreDistance, BlockLattice
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
-from .._native_loader import load_native
-from ..surface import Surface, build_concurrently, default_threads, mesh_arrays
 from ..stages.connect import Connected, CorefinedVessel, caps_clean_near_shell, corefine
 from ..stages.constraints import BandConstraints
 from ..stages.distance import EXACT_BAND_CELLS, BandDistance
@@ -36,6 +35,7 @@ from ..stages.inside import BandInside
 from ..stages.isosurface import BandIsosurface
 from ..stages.mouth import PAD_CELLS, BandMouth, mouth_parts
 from ..stages.surrogate import cavity_volume
+from ..surface import Surface, build_concurrently, default_threads, mesh_arrays
 
 
 #: From this many faces of S the hull's caps are tested near S only before the first corefinement
@@ -59,13 +59,13 @@ class CgalEngine:
     name = "cgal"
     cap_method = "cgal"
 
-    def __init__(self, inputs: VesselInputs, resolution: int, hull: CappedSurfaces):
+    def __init__(self, inputs: VesselInputs, resolution: int, hull: CappedSurfaces, grid: Grid | None = None):
         self.timings: dict[str, float] = {}
         t = time.perf_counter()
         self.inputs, self.hull = inputs, hull
         self.resolution = int(resolution)
         lo, hi = inputs.shell.bounds
-        self.grid = grid = Grid.around(lo, hi, resolution, PAD_CELLS)
+        self.grid = grid = grid or Grid.around(lo, hi, resolution, PAD_CELLS)
         self.lattice = lat = BlockLattice(grid)
         h = self.h = grid.spacing
         self.margin = EXACT_BAND_CELLS * h
@@ -95,9 +95,9 @@ class CgalEngine:
         inner_blocks = self.inside.block_inside | self.inside.block_mixed
         if inner_blocks.any():
             # The deepest centre: only blocks whose bound reaches the best lower bound can hold it.
-            bd = self.block_d
-            bd.exact_where(inner_blocks & (bd.upper >= bd.lower[inner_blocks].max()))
-            self.k_max = float(bd.upper[inner_blocks & bd.exact].max() + lat.radius)
+            block_d = self.block_d
+            block_d.exact_where(inner_blocks & (block_d.upper >= block_d.lower[inner_blocks].max()))
+            self.k_max = float(block_d.upper[inner_blocks & block_d.exact].max() + lat.radius)
         else:
             self.k_max = h
         self._tick("inside_mask", t)
@@ -150,8 +150,8 @@ class CgalEngine:
         """
         lat, m, h = self.lattice, self.margin, self.h
         r = lat.radius
-        bd = self.block_d
-        bd.exact_where((bd.upper >= k - r - m - h) & (bd.lower <= k + r + m + h))
+        block_d = self.block_d
+        block_d.exact_where((block_d.upper >= k - r - m - h) & (block_d.lower <= k + r + m + h))
         if self.constraints is not None:
             self.constraints.exact_bounds(k)
 
@@ -183,25 +183,26 @@ class CgalEngine:
         self.inside.ensure(blocks, slots, floor)
         self._tick("inside_mask", t)
         t = time.perf_counter()
-        # Straight from the slot-stored D_E and B_inner. One thread: writing a fresh
+        # D(k), made D_new by the constraints and the mouth below; straight from the slot-stored D_E
+        # and B_inner. One thread: writing a fresh
         # array is bound by page faults, which a second thread only contends for.
-        g = load_native().offset_values(self.band.values, self.inside.node, slots, k, -h, 1)
+        d_new = load_native().offset_values(self.band.values, self.inside.node, slots, k, -h, 1)
         self._tick("offset", t)
         t = time.perf_counter()
         row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
         row_of_block[blocks] = np.arange(len(blocks))
         proxy = self.mouth.values(k)
         if self.constraints is not None:
-            self.constraints.apply(k, blocks, row_of_block, slots, g, proxy, self.band, self.inside.node, exact)
+            self.constraints.apply(k, blocks, row_of_block, slots, d_new, proxy, self.band, self.inside.node, exact)
         self._tick("constraints", t)
         t = time.perf_counter()
-        self.mouth.apply(g, proxy, row_of_block)
+        self.mouth.apply(d_new, proxy, row_of_block)
         constant = np.full(lat.n_blocks, -h, dtype=np.float32)
         inside = self.inside
         deep = ~inside.block_mixed & inside.block_inside & (self.block_d.lower - lat.radius > k + m)
         constant[deep] = h
         self._tick("cavity_mask", t)
-        out = self._fields[(k, exact)] = (blocks, g, constant, slots)
+        out = self._fields[(k, exact)] = (blocks, d_new, constant, slots)
         # A few fields: the projection of a build reads the last exact one and two surrogate ones.
         for key in list(self._fields)[:-4]:
             del self._fields[key]
@@ -210,9 +211,9 @@ class CgalEngine:
     # --- volumes ------------------------------------------------------------------------------
     def surrogate(self, k: float) -> float:
         """Cheap V(k) in mm³: the shell minus the cell-fraction volume of the cavity field."""
-        blocks, g, constant, slots = self._field(k)
+        blocks, d_new, constant, slots = self._field(k)
         t = time.perf_counter()
-        cavity = cavity_volume(g, self.inside.node, slots, blocks, constant, self.h)
+        cavity = cavity_volume(d_new, self.inside.node, slots, blocks, constant, self.h)
         self._tick("surrogate", t)
         return self.hull_volume - cavity
 

@@ -41,12 +41,12 @@ class VoxelEngine:
     #: No cheap V(k): the solver runs on full builds.
     surrogate = None
 
-    def __init__(self, inputs: VesselInputs, resolution: int, hull: CappedSurfaces):
+    def __init__(self, inputs: VesselInputs, resolution: int, hull: CappedSurfaces, grid: Grid | None = None):
         self.timings: dict[str, float] = {}
         t = time.perf_counter()
         self.inputs = inputs
         lo, hi = inputs.shell.bounds
-        self.grid = grid = Grid.around(lo, hi, resolution, PAD_CELLS)
+        self.grid = grid = grid or Grid.around(lo, hi, resolution, PAD_CELLS)
         self.h = h = grid.spacing
         dist_surface = hull.distance_surface
         self.distance_e = voxel_distance(dist_surface.vertices, dist_surface.faces, grid)

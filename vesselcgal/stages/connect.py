@@ -21,7 +21,7 @@ from .._native_loader import load_native
 
 from ..memo import cached_on, cached_value
 from ..topology import mesh_topology
-from ..topology import mesh_part as topology_mesh_part
+from ..topology import cap_crossings, mesh_part as topology_mesh_part
 from ..volume import from_manifold, mesh_manifold, to_manifold
 
 
@@ -167,7 +167,6 @@ def caps_clean_near_shell(hull_vertices: np.ndarray, hull_faces: np.ndarray, n_s
     caps' bounding box only (on a dense S a few per cent of it). False when a pair crosses or the
     faces are not a polygon mesh: the corefinement then tests the whole hull as before.
     """
-    from ..topology import cap_crossings
 
     f = np.asarray(hull_faces, dtype=np.int64)
     if len(f) == n_shell_faces:

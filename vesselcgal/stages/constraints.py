@@ -19,10 +19,11 @@ from typing import NamedTuple
 
 import numpy as np
 import trimesh
+from scipy.spatial import cKDTree
 
+from .._native_loader import load_native
 from ..blocks import BLOCK, EVEN_MASK, NEAREST_EVEN, NEAREST_EVEN_CELLS, NODES, BlockCentreDistance, BlockLattice, grown
 from ..grid import Grid
-from .._native_loader import load_native
 from ..surface import Surface, default_threads, mesh_arrays
 from ..topology import boundary_edges
 from ..volume import signed_volume
@@ -297,7 +298,6 @@ class BandConstraints:
         floor[near_i] = k - 4 * m
         thin = self.wall < k - 2 * m
         if thin.any() and len(near_i):
-            from scipy.spatial import cKDTree
 
             gap, _ = cKDTree(self.inner.vertices[thin]).query(
                 self.lattice.centres(blocks[near_i]), k=1, distance_upper_bound=reach

@@ -14,9 +14,11 @@ from typing import Callable, NamedTuple
 import numpy as np
 import trimesh
 
-from ..blocks import BLOCK, NODES, BlockLattice
-from ..grid import Grid
 from .._native_loader import load_native
+from ..blocks import BLOCK, NODES, BlockLattice
+from ..checks import edge_use_counts, has_coincident_vertices
+from ..errors import InvalidOutputError
+from ..grid import Grid
 from ..surface import default_threads
 from ..volume import to_manifold
 
@@ -69,8 +71,6 @@ def closed_manifold(mesh: trimesh.Trimesh) -> bool:
     non-manifold vertices and edges into coincident copies: those are what
     the second test finds.
     """
-    from ..checks import edge_use_counts, has_coincident_vertices
-    from ..errors import InvalidOutputError
 
     if len(mesh.faces) == 0 or not np.all(edge_use_counts(mesh.faces) == 2):
         return False

@@ -19,12 +19,15 @@ import numpy as np
 import trimesh
 from scipy import ndimage
 
+from .._native_loader import load_native
 from ..blocks import BLOCK, LOCAL, LOCAL_CENTRE_CELLS, BlockCentreDistance, BlockLattice
 from ..errors import BadInputError
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
-from .._native_loader import load_native
+from ..memo import cached_value
+from ..proxy import PROXY_TOLERANCE_CELLS, worth_a_proxy
 from ..surface import Surface, default_threads, mesh_arrays
+from ..topology import faces_meeting_box
 from .distance import EXACT_BAND_CELLS, voxel_distance
 from .inside import BandInside, parity_inside
 from .offset import offset_field
@@ -98,7 +101,6 @@ def near_shell_faces(shell: trimesh.Trimesh, lo: np.ndarray, hi: np.ndarray,
     S's own faces there that E lacks serve instead (on a 1.9 M-face shell 232 k
     exact faces, whose distances took 0.6 s).
     """
-    from ..topology import faces_meeting_box
 
     v = np.asarray(shell.vertices, dtype=np.float64)
     f = np.asarray(shell.faces, dtype=np.int64)
@@ -122,8 +124,6 @@ def exterior_proxy(inputs: VesselInputs, hull: CappedSurfaces, h: float) -> tupl
     None unless E's proxy was made already (for the fields) and E's faces were
     matched against this S (by the self-intersection test of E).
     """
-    from ..proxy import PROXY_TOLERANCE_CELLS
-    from ..memo import cached_value
 
     proxy = hull.field_proxy("exterior", h, make=False)
     found = cached_value(inputs.exterior, "triangles_also_in") if inputs.exterior is not None else None
@@ -155,7 +155,6 @@ def _cap_faces_up(cap_vertices: np.ndarray, cap_faces: np.ndarray, normal: np.nd
 
 def _dense_own_hull(hull: CappedSurfaces) -> bool:
     """Whether S's hull is dense and not E's: its field proxy would be made for the mouth alone."""
-    from ..proxy import worth_a_proxy
 
     return worth_a_proxy(hull.shell_hull) and not hull.shell_hull_is_exterior_hull
 
@@ -261,32 +260,7 @@ class BandMouth:
             # On their proxies where S is dense (see vesselcgal.proxy).
             shell = hull.field_proxy("shell", h) or Surface(inputs.shell, closed=False)
             shell_hull = hull.field_proxy("shell_hull", h) or Surface(hull.shell_hull, closed=True)
-        if len(centroids) == 1:
-            # One cap lies in a slab about its plane: the distance to the slab bounds
-            # the distance to the cap from below, so far layers need no query; nor do
-            # nodes inside the hull that the slab puts a cell or more off the cap
-            # (a chimney node inside the hull is within a cell of the cap).
-            n0, c0 = normals[0], centroids[0]
-            flat = float(np.abs((cv - c0) @ n0).max())
-            x, y, z = ((axis - c0[a]) * n0[a] for a, axis in enumerate(sub.axes()))
-            along = (x[:, None, None] + y[None, :, None] + z[None, None, :]).ravel()
-            slab = np.abs(along) - flat
-            tol = 1e-9 * h  # the sum's rounding: keep borderline nodes
-            rows = np.flatnonzero(slab <= reach + tol)
-            if shell_hull is not None:
-                pts = sub.node_points(np.stack(np.unravel_index(rows, sub.shape), axis=1))
-                in_hull = shell_hull.inside(pts)
-                keep = ~in_hull | (slab[rows] < h + tol)
-                rows, pts, in_hull = rows[keep], pts[keep], in_hull[keep]
-            else:
-                # A cell or more below the slab: inside by the cap's side (every cap point is less
-                # far along the normal) and a cell or more off the cap, so never chimney.
-                rows = rows[(along[rows] >= 0.0) | (slab[rows] < h + tol)]
-                pts = sub.node_points(np.stack(np.unravel_index(rows, sub.shape), axis=1))
-        else:
-            pts = sub.all_points()
-            rows = np.arange(len(pts))
-            in_hull = shell_hull.inside(pts)
+        rows, pts, in_hull = _nodes_near_the_caps(sub, cv, normals, centroids, reach, h, shell_hull)
         d_cap, near_cap = load_native().unsigned_distance(cv, cf, pts, default_threads(), True)
         near = d_cap <= reach
         rows, pts, d_cap, near_cap = rows[near], pts[near], d_cap[near], near_cap[near]
@@ -316,27 +290,13 @@ class BandMouth:
         # Most proxies lie deep in the cavity (a wide mouth's middle), where the exact
         # distance is the AABB tree's slowest query and its value does not matter (see
         # values()): bound D_E from the proxy's block centre, query it lazily.
-        pb = self.proxy_blocks = lat.blocks_containing(proxy)
-        self._proxy_lower = block_d.lower[pb] - np.linalg.norm(proxy - lat.centres(pb), axis=1)
+        proxy_blocks = self.proxy_blocks = lat.blocks_containing(proxy)
+        self._proxy_lower = block_d.lower[proxy_blocks] - np.linalg.norm(proxy - lat.centres(proxy_blocks), axis=1)
         self._proxy_d = np.full(len(proxy), np.nan)
-        self.proxy_inside = inside.points_inside(proxy, pb)
+        self.proxy_inside = inside.points_inside(proxy, proxy_blocks)
         self.chimney_pairs = lat.blocks_of_nodes(nodes)
 
-        # Guard: nodes of the sub-box within two cells of S (blocks near S first).
-        guard_reach = (SHELL_GUARD_CELLS + 1.0) * h
-        cand = sub_blocks[d_blk[sub_blocks] <= lat.radius + guard_reach]
-        # Only the nodes the block-centre distance does not already put beyond reach.
-        b, c = np.nonzero(d_blk[cand][:, None] - LOCAL_CENTRE_CELLS[None, :] * h < guard_reach + 1e-9 * h)
-        gnodes = lat.corners(cand[b]) + LOCAL[c]
-        inbox = np.all((gnodes >= start) & (gnodes < start + np.asarray(sub.shape)), axis=1)
-        # Unique nodes by flat index (np.unique on rows is slow).
-        big = np.asarray(lat.shape) * BLOCK + 1
-        flat = np.unique(np.ravel_multi_index(tuple(gnodes[inbox].T), tuple(big)))
-        gnodes = np.stack(np.unravel_index(flat, tuple(big)), axis=1)
-        d_guard = shell.distances(grid.node_points(gnodes))
-        keep = d_guard < guard_reach
-        self.guard_values = (d_guard[keep] - SHELL_GUARD_CELLS * h).astype(np.float32)
-        self.guard_pairs = lat.blocks_of_nodes(gnodes[keep])
+        self.guard_values, self.guard_pairs = _guard(grid, lat, sub, start, sub_blocks, d_blk, shell)
         self.forced_blocks = np.unique(np.concatenate([self.chimney_pairs[0], self.guard_pairs[0]]))
 
     def values(self, k: float) -> np.ndarray:
@@ -358,8 +318,66 @@ class BandMouth:
     def apply(self, g: np.ndarray, proxy_values: np.ndarray, row_of_block: np.ndarray) -> None:
         """Write the chimney (wall where its proxy is outside B_inner) and the guard into ``g``, in place."""
         proxy_values = np.where(self.proxy_inside, proxy_values, -self.h)
-        pb, pl, pr = self.chimney_pairs
-        g[row_of_block[pb], pl] = proxy_values[pr]
-        gb, gl, gr = self.guard_pairs
-        rows = row_of_block[gb]
-        g[rows, gl] = np.minimum(g[rows, gl], self.guard_values[gr])
+        blocks, local_nodes, proxy_rows = self.chimney_pairs
+        g[row_of_block[blocks], local_nodes] = proxy_values[proxy_rows]
+        blocks, local_nodes, guard_rows = self.guard_pairs
+        rows = row_of_block[blocks]
+        g[rows, local_nodes] = np.minimum(g[rows, local_nodes], self.guard_values[guard_rows])
+
+
+def _nodes_near_the_caps(sub: Grid, cv: np.ndarray, normals: np.ndarray, centroids: np.ndarray, reach: float, h: float,
+                         shell_hull: Surface | None) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """``(rows, points, inside the hull)`` of the sub-box's nodes that may be within ``reach`` of a cap.
+
+    ``inside the hull`` is None without ``shell_hull`` (S is dense: the caller reads the side of the cap).
+    """
+    in_hull = None
+    if len(centroids) == 1:
+        # One cap lies in a slab about its plane: the distance to the slab bounds
+        # the distance to the cap from below, so far layers need no query; nor do
+        # nodes inside the hull that the slab puts a cell or more off the cap
+        # (a chimney node inside the hull is within a cell of the cap).
+        n0, c0 = normals[0], centroids[0]
+        flat = float(np.abs((cv - c0) @ n0).max())
+        x, y, z = ((axis - c0[a]) * n0[a] for a, axis in enumerate(sub.axes()))
+        along = (x[:, None, None] + y[None, :, None] + z[None, None, :]).ravel()
+        slab = np.abs(along) - flat
+        tol = 1e-9 * h  # the sum's rounding: keep borderline nodes
+        rows = np.flatnonzero(slab <= reach + tol)
+        if shell_hull is not None:
+            pts = sub.node_points(np.stack(np.unravel_index(rows, sub.shape), axis=1))
+            in_hull = shell_hull.inside(pts)
+            keep = ~in_hull | (slab[rows] < h + tol)
+            rows, pts, in_hull = rows[keep], pts[keep], in_hull[keep]
+        else:
+            # A cell or more below the slab: inside by the cap's side (every cap point is less
+            # far along the normal) and a cell or more off the cap, so never chimney.
+            rows = rows[(along[rows] >= 0.0) | (slab[rows] < h + tol)]
+            pts = sub.node_points(np.stack(np.unravel_index(rows, sub.shape), axis=1))
+    else:
+        pts = sub.all_points()
+        rows = np.arange(len(pts))
+        in_hull = shell_hull.inside(pts)
+    return rows, pts, in_hull
+
+
+def _guard(grid: Grid, lat: BlockLattice, sub: Grid, start: np.ndarray, sub_blocks: np.ndarray, d_blk: np.ndarray,
+           shell: Surface) -> tuple[np.ndarray, tuple]:
+    """``(values, pairs)`` of the guard: the sub-box's nodes within two cells of S, kept wall there."""
+    h = grid.spacing
+    # Guard: nodes of the sub-box within two cells of S (blocks near S first).
+    guard_reach = (SHELL_GUARD_CELLS + 1.0) * h
+    cand = sub_blocks[d_blk[sub_blocks] <= lat.radius + guard_reach]
+    # Only the nodes the block-centre distance does not already put beyond reach.
+    b, c = np.nonzero(d_blk[cand][:, None] - LOCAL_CENTRE_CELLS[None, :] * h < guard_reach + 1e-9 * h)
+    gnodes = lat.corners(cand[b]) + LOCAL[c]
+    inbox = np.all((gnodes >= start) & (gnodes < start + np.asarray(sub.shape)), axis=1)
+    # Unique nodes by flat index (np.unique on rows is slow).
+    big = np.asarray(lat.shape) * BLOCK + 1
+    flat = np.unique(np.ravel_multi_index(tuple(gnodes[inbox].T), tuple(big)))
+    gnodes = np.stack(np.unravel_index(flat, tuple(big)), axis=1)
+    d_guard = shell.distances(grid.node_points(gnodes))
+    keep = d_guard < guard_reach
+    guard_values = (d_guard[keep] - SHELL_GUARD_CELLS * h).astype(np.float32)
+    guard_pairs = lat.blocks_of_nodes(gnodes[keep])
+    return guard_values, guard_pairs

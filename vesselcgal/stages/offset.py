@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from ..errors import BadInputError
+from ..topology import prime_face_adjacency
 
 
 def offset_field(distance_e: np.ndarray, k: float) -> np.ndarray:
@@ -49,7 +50,6 @@ def steiner_offset(exterior, target_mm3: float, fixed_mm3: float = 0.0) -> tuple
     k_mm, slope_mm2 : float
         The guess and dV/dk at it (> 0).
     """
-    from ..topology import prime_face_adjacency
 
     area = float(exterior.area)
     wall = max(float(target_mm3) - float(fixed_mm3), 1e-9 * float(target_mm3))

@@ -13,8 +13,8 @@ import math
 
 import numpy as np
 
-from ..blocks import BLOCK, OWN
 from .._native_loader import load_native
+from ..blocks import BLOCK, OWN
 from ..surface import default_threads
 
 
