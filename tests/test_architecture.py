@@ -109,3 +109,46 @@ def test_no_import_cycles():
     cycles = strongly_connected(import_graph())
     assert not cycles, "modules importing each other (directly or round about): " + "; ".join(
         " <-> ".join(sorted(c)) for c in cycles)
+
+
+#: What may be imported inside a function outside the command line: optional, heavy, and needed by a
+#: few functions only (matplotlib for the figures, Dask for a batch), and the compiled core's loader.
+LAZY_MODULES = {"matplotlib", "dask", "distributed"}
+
+
+def test_in_function_imports_keep_a_heavy_dependency_off_start_up_and_say_so():
+    """Outside the start-up path (``commands/``, ``cli.py`` and the package's ``__init__``, which import
+    what they run when they run it, so that parsing and ``--help`` stay fast: see
+    vesselcgal/commands/__init__.py), an import inside a function
+    is of a heavy optional module, and each function that has such imports says why (``# lazy:``)."""
+    bad = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        rel = path.relative_to(PACKAGE).as_posix()
+        if rel.startswith("commands/") or rel in ("cli.py", "__init__.py"):  # the start-up path itself
+            continue
+        lines = path.read_text().splitlines()
+        for fn in ast.walk(ast.parse(path.read_text())):
+            if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                continue
+            imports = [n for n in ast.walk(fn) if isinstance(n, (ast.Import, ast.ImportFrom))]
+            for node in imports:
+                if isinstance(node, ast.ImportFrom) and node.level and [a.name for a in node.names] == ["_native"]:
+                    continue
+                root = (node.module if isinstance(node, ast.ImportFrom) else node.names[0].name) or ""
+                if getattr(node, "level", 0) or root.split(".")[0] not in LAZY_MODULES:
+                    bad.append(f"{rel}:{node.lineno} {lines[node.lineno - 1].strip()} (import it at module level)")
+            if imports and not any("# lazy:" in lines[n.lineno - 1] for n in imports):
+                bad.append(f"{rel}:{fn.lineno} {fn.name}: in-function imports without a '# lazy:' reason")
+    assert not bad, "\n".join(bad)
+
+
+def test_the_command_line_starts_without_the_heavy_modules():
+    """``vesselcgal --help`` parses without numpy, trimesh, matplotlib, Dask or the CGAL core (what the
+    lazy imports of the commands and the package's ``__getattr__`` are for)."""
+    import subprocess
+    import sys
+
+    code = ("import sys; from vesselcgal.cli import build_parser; build_parser(); "
+            "print(sorted(m for m in ('numpy', 'trimesh', 'matplotlib', 'dask', 'vesselcgal._native') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
+    assert out == "[]", out

@@ -19,7 +19,15 @@ from .errors import (
     OutputExistsError,
     VesselError,
 )
-from .pipeline import Result, reconstruct
+
+def __getattr__(name: str):
+    # lazy: `vesselcgal --help`, a bad argument and `import vesselcgal.errors` need neither numpy, trimesh
+    # nor the CGAL core (0.1 s instead of 0.75 s); ``vesselcgal.reconstruct`` loads them on first use.
+    if name in ("reconstruct", "Result"):
+        from . import pipeline  # lazy: see above
+
+        return getattr(pipeline, name)
+    raise AttributeError(f"module 'vesselcgal' has no attribute {name!r}")
 
 __all__ = [
     "__version__",

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 from .errors import BadInputError
 
 
@@ -15,7 +17,7 @@ def load_native():
         or cannot load its shared libraries.
     """
     try:
-        from . import _native
+        from . import _native  # lazy: here the missing module gets its actionable message
     except ImportError as exc:  # pragma: no cover - exercised only on broken installs
         raise ImportError(
             "vesselcgal's compiled CGAL core (vesselcgal._native) could not be imported "
@@ -32,7 +34,6 @@ def default_threads() -> int:
     Results do not depend on it (each query is computed by exactly one thread);
     it exists to bound CPU use, e.g. one thread per Dask worker.
     """
-    import os
 
     value = os.environ.get("VESSELCGAL_THREADS", "").strip()
     if not value:

@@ -53,10 +53,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
-from .commands.reconstruct import write_curve
+from tqdm import tqdm
+
 from .errors import BadInputError, VesselError
 from .figures import figure_paths, write_figures
-from .io import atomic_write_bytes, check_writable, load_mesh, UNITS_TO_MM, write_json, write_mesh
+from .io import (UNITS_TO_MM, atomic_write_bytes, check_writable, load_mesh, write_filling_curve, write_json,
+                 write_mesh)
 from .options import TARGET_FIELDS, ReconstructOptions, option_fields
 from .pipeline import check_inputs, reconstruct_with
 
@@ -507,7 +509,7 @@ def _write_extras(item: BatchItem, parameters: dict, mesh_mm, report: dict, vdir
 
     curve = vdir / CURVE_NAME
     if report.get("capacity") is not None:
-        write_curve(report["capacity"]["filling_curve"], curve)
+        write_filling_curve(report["capacity"]["filling_curve"], curve)
         report["filling_curve_csv"] = str(curve)
     else:
         curve.unlink(missing_ok=True)
@@ -610,7 +612,7 @@ def write_summary_png(rows: Sequence[dict], reports: dict[str, dict], path: str 
         Per-vessel reports by id, for the filling curves (vessels without a report are left out).
     path : path-like
     """
-    from matplotlib import colormaps
+    from matplotlib import colormaps  # lazy: matplotlib (0.3 s) only for the figures
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -670,7 +672,7 @@ def write_timings_png(rows: Sequence[dict], reports: dict[str, dict], path: str 
         Per-vessel reports by id (vessels without a report are left out).
     path : path-like
     """
-    from matplotlib import colormaps
+    from matplotlib import colormaps  # lazy: matplotlib (0.3 s) only for the figures
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from matplotlib.ticker import MaxNLocator
@@ -743,8 +745,6 @@ class _Progress:
         self.failed = 0
         self.bar = None
         if enabled:
-            from tqdm import tqdm
-
             self.bar = tqdm(total=total, unit="vessel", desc="vessels", file=sys.stderr, dynamic_ncols=True,
                             bar_format="{desc}: {n_fmt}/{total_fmt} done |{bar:20}| [{elapsed}<{remaining}]{postfix}")
 
@@ -825,7 +825,7 @@ def _signals_interrupt() -> Iterator[list[int]]:
 def _parse_memory_limit(memory_limit: str | int | float | None) -> str | int | None:
     if memory_limit is None or memory_limit == "auto":
         return memory_limit
-    from dask.utils import parse_bytes
+    from dask.utils import parse_bytes  # lazy: Dask and distributed (0.35 s) only for a batch
 
     try:
         n = parse_bytes(memory_limit) if isinstance(memory_limit, str) else int(memory_limit)
@@ -1108,7 +1108,7 @@ def _run_on_dask(
     being computed.  Leaving the function by an exception (KeyboardInterrupt
     on a signal) closes the client and the local cluster.
     """
-    from distributed import Client, KilledWorker  # lazy: Dask and distributed only for a batch
+    from distributed import Client, KilledWorker  # lazy: Dask and distributed (0.35 s) only for a batch
 
     # The limit as the user gave it, for the messages (none on a shared cluster: its workers have their own).
     limit_text = None if scheduler else (limit_text or _memory_text(memory_limit))
@@ -1183,7 +1183,7 @@ def _run_on_dask(
 
 def _local_cluster(n: int, memory_limit: str | int | None, limit_text: str | None):
     """A local Dask cluster of ``n`` single-threaded worker processes (loopback only, quiet, the cores shared)."""
-    import dask  # lazy: Dask and distributed only for a batch (seconds of import otherwise)
+    import dask  # lazy: Dask and distributed (0.35 s) only for a batch
     from distributed import LocalCluster
 
     # A vessel that kills its worker (memory limit) is tried once more, then reported.
@@ -1262,7 +1262,7 @@ class _WorkerDeaths:
         return max(0, len(self.memory) - self.with_task)
 
     def _terminate_percent(self) -> str:
-        import dask
+        import dask  # lazy: Dask and distributed (0.35 s) only for a batch
 
         fraction = dask.config.get("distributed.worker.memory.terminate", 0.95)
         return f"{100 * float(fraction):.0f} %" if fraction else "all"

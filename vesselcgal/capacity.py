@@ -27,6 +27,7 @@ All volumes are in mm^3 internally; public results are in ml (= cm^3 = mm^3 /
 from __future__ import annotations
 
 import csv
+import io
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -948,7 +949,6 @@ class CapacityResult:
         pathlib.Path
             The path written.
         """
-        import io
 
         path = Path(path)
         buf = io.StringIO()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import manifold3d
 import numpy as np
 import trimesh
 
@@ -118,7 +119,6 @@ def mesh_checks(mesh: trimesh.Trimesh, *, self_intersection_limit: int = 1000,
         ``components`` (face-connected parts), ``volume_mm3``, ``faces``,
         ``vertices``, and ``valid`` (all of them good, volume > 0).
     """
-    import manifold3d
 
     faces = np.asarray(mesh.faces, dtype=np.int64)
     verts = np.asarray(mesh.vertices, dtype=np.float64)

@@ -231,7 +231,7 @@ def _mouth_centroid(shell: trimesh.Trimesh) -> np.ndarray:
 
 
 def _save(fig: Any, path: Path, overwrite: bool = True) -> Path:
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: matplotlib (0.3 s) only for the figures
 
     buf = _stdio.BytesIO()
     try:
@@ -243,7 +243,7 @@ def _save(fig: Any, path: Path, overwrite: bool = True) -> Path:
 
 
 def _pyplot():
-    import matplotlib
+    import matplotlib  # lazy: matplotlib (0.3 s) only for the figures
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -287,7 +287,7 @@ def plot_cross_section(
     BadInputError
         When the plane misses the mesh.
     """
-    from matplotlib.collections import LineCollection
+    from matplotlib.collections import LineCollection  # lazy: matplotlib (0.3 s) only for the figures
     from matplotlib.lines import Line2D
 
     plt = _pyplot()

@@ -668,3 +668,9 @@ def write_json(obj: Any, path: str | os.PathLike, *, overwrite: bool = True) -> 
     path = Path(path)
     atomic_write_bytes(path, (json.dumps(obj, indent=2, sort_keys=True) + "\n").encode(), overwrite=overwrite)
     return path
+
+
+def write_filling_curve(curve: list, path: str | os.PathLike, *, overwrite: bool = True) -> None:
+    """Write a filling curve ``[[height_mm, ml], ...]`` as CSV (``height_mm,volume_ml``), atomically."""
+    text = "height_mm,volume_ml\n" + "".join(f"{h:.6f},{v:.6f}\n" for h, v in curve)
+    atomic_write_bytes(Path(path), text.encode(), overwrite=overwrite)

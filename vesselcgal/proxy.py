@@ -19,6 +19,7 @@ tried (on a 1.9 M-face noisy scan, three such attempts cost 9 s for nothing).
 
 from __future__ import annotations
 
+import manifold3d
 import numpy as np
 import trimesh
 
@@ -73,7 +74,6 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     (trimesh.Trimesh, (P,) int) or None
         The proxy and its faces' groups; None when manifold3d rejects the mesh.
     """
-    import manifold3d
 
     # The vertices whose fans lie flat within a share of the tolerance are removed natively (the
     # 1.6 M-face hull in 0.9 s on two cores, to 19.9 k faces; manifold3d's simplification took 2.1 s,

@@ -510,7 +510,7 @@ def plot_sensitivity(result: SensitivityResult, path: str | Path, *, title: str 
     -------
     pathlib.Path
     """
-    import matplotlib
+    import matplotlib  # lazy: matplotlib (0.3 s) only for the figures
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -18,6 +18,8 @@ import time
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Callable, NamedTuple
 
+import nlopt
+
 from .errors import InfeasibleTargetError
 from .stages.offset import steiner_offset
 
@@ -224,7 +226,6 @@ def nlopt_root(
 
     Returns the best k seen, its f, and nlopt's result code.
     """
-    import nlopt
 
     best = [k0, math.inf]
 

@@ -9,6 +9,8 @@ depend on them).
 from __future__ import annotations
 
 import atexit
+import concurrent.futures
+import os
 import threading
 from concurrent.futures import Future, ThreadPoolExecutor
 
@@ -84,7 +86,6 @@ def build_concurrently(parts) -> None:
     arena once freed, out of the main thread's reach (a short-lived tree built here
     raised the peak memory of a 475k-face run by ~180 MB).
     """
-    import os
 
     parts = [(s, what) for s, what in parts if getattr(s, "_" + what) is None and (what == "tree" or s.closed)]
     workers = min(len(parts), default_threads() or os.cpu_count() or 1)
@@ -144,7 +145,6 @@ def wait_for_background(*futures) -> None:
     Their results and exceptions are left in their futures. Called on error paths,
     so that no native work goes on after the error is raised, and at exit.
     """
-    import concurrent.futures
 
     if not futures:
         with _RUNNING_LOCK:

@@ -6,6 +6,7 @@ manifold3d never raises on bad input: ``Manifold(mesh)`` comes back empty with a
 
 from __future__ import annotations
 
+import manifold3d
 import numpy as np
 import trimesh
 
@@ -29,7 +30,6 @@ def to_manifold(mesh: trimesh.Trimesh, *, what: str = "mesh"):
     InvalidOutputError
         When manifold3d rejects the mesh (not manifold, non-finite vertices, ...).
     """
-    import manifold3d
 
     verts = np.ascontiguousarray(mesh.vertices, dtype=np.float64)
     tris = np.ascontiguousarray(mesh.faces, dtype=np.uint64)

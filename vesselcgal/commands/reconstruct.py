@@ -64,14 +64,6 @@ def run(args) -> int:
     return reconstruct_to_files(args, out, report, args.force)
 
 
-def write_curve(curve: list, path: Path, *, overwrite: bool = True) -> None:
-    """Write [[height_mm, ml], ...] as CSV, atomically."""
-    from ..io import atomic_write_bytes
-
-    text = "height_mm,volume_ml\n" + "".join(f"{h:.6f},{v:.6f}\n" for h, v in curve)
-    atomic_write_bytes(path, text.encode(), overwrite=overwrite)
-
-
 def planned_outputs(args, out: Path, report_path: Path) -> list[Path]:
     """Every file a reconstruction with these options writes; checked before any work.
 
@@ -179,7 +171,7 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
 
 def _write_outputs(args, rep: dict, mesh_mm, out: Path, report_path: Path, scale: float, force: bool) -> None:
     """The mesh, the coloured mesh, the figures, the filling curve and the report (last)."""
-    from ..io import write_json, write_mesh
+    from ..io import write_filling_curve, write_json, write_mesh
 
     # The mesh first: if another run wrote the same --out meanwhile, stop before the rest is made.
     write_mesh(mesh_mm, out, overwrite=force, units="mm")
@@ -198,6 +190,6 @@ def _write_outputs(args, rep: dict, mesh_mm, out: Path, report_path: Path, scale
     if rep.get("capacity") is not None:
         # The filling curve as its own file beside the report, for spreadsheets.
         curve_path = filling_curve_path(report_path)
-        write_curve(rep["capacity"]["filling_curve"], curve_path, overwrite=force)
+        write_filling_curve(rep["capacity"]["filling_curve"], curve_path, overwrite=force)
         rep["filling_curve_csv"] = str(curve_path)
     write_json(rep, report_path, overwrite=force)

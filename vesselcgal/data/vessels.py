@@ -52,6 +52,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import manifold3d
 import numpy as np
 import trimesh
 from scipy import integrate
@@ -1099,7 +1100,6 @@ def _mesh_ok(m: trimesh.Trimesh, what: str) -> None:
 @functools.lru_cache(maxsize=32)
 def _build_arrays(spec: VesselSpec) -> dict:
     """Build everything as read-only arrays (cached per frozen spec)."""
-    import manifold3d
 
     prof = _Profile(spec)
     mouth = float(prof.r_inner(prof.H)) * {"oval": min(spec.oval), "lobed": 1.0 - spec.lobe_amplitude}.get(

@@ -13,6 +13,7 @@ from typing import Callable, NamedTuple
 
 import numpy as np
 import trimesh
+from skimage.measure import marching_cubes
 
 from .._native_loader import load_native
 from ..blocks import BLOCK, NODES, BlockLattice
@@ -38,8 +39,6 @@ def marching_cubes_surface(field: np.ndarray, grid: Grid) -> trimesh.Trimesh:
     The field must be negative on the grid's outer layer so that the surface
     closes; exact zeros are nudged so that no degenerate triangles appear.
     """
-    from skimage.measure import marching_cubes
-
     f = np.asarray(field, dtype=np.float64)
     tiny = 1e-7 * grid.spacing
     f = np.where(np.abs(f) < tiny, -tiny, f)
