@@ -85,42 +85,70 @@ def solve_wall_offset(
     InfeasibleTargetError
         When V_t lies outside [V(k_min), V(k_max)].
     """
-    iters: list[Iteration] = []
-    values: dict[float, float] = {}
-
-    def f(k: float) -> float:
-        t0 = time.perf_counter()
-        v = volume_of(k)
-        it = Iteration(k, v, (v - target_cm3) / target_cm3, time.perf_counter() - t0)
-        iters.append(it)
-        values[k] = v - target_cm3
-        if on_iteration is not None:
-            on_iteration(it)
-        return v - target_cm3
-
-    def done(reason: str, k: float, ok: bool) -> SolveResult:
-        return SolveResult(k, ok, reason, iters)
-
-    def close(fk: float) -> bool:
-        return abs(fk) / target_cm3 <= epsilon
-
+    ev = _Evaluations(volume_of, target_cm3, epsilon, on_iteration)
     a = min(max(k_start, k_min), k_max)
-    fa = f(a)
-    if close(fa):
-        return done("tolerance reached", a, True)
+    fa = ev(a)
+    if ev.close(fa):
+        return ev.result("tolerance reached", a, True)
     # Second guess: walls are thin, so V is roughly proportional to k.
     v_a = fa + target_cm3
     b = a * target_cm3 / v_a if v_a > 0 else 2 * a
     b = min(max(b, a / 4, k_min), min(4 * a, k_max))
     if b == a:
         b = min(k_max, a * 1.5) if fa < 0 else max(k_min, a / 1.5)
-    fb = f(b)
-    if close(fb):
-        return done("tolerance reached", b, True)
-    # Secant extrapolation until the target is bracketed.
+    fb = ev(b)
+    if ev.close(fb):
+        return ev.result("tolerance reached", b, True)
+    bracket = _bracketed(ev, a, fa, b, fb, k_min, k_max, max_iterations)
+    if isinstance(bracket, SolveResult):
+        return bracket
+    return _illinois(ev, *bracket, max_iterations)
+
+
+class _Evaluations:
+    """V(k) − V_t at each k tried, in order: the solver's iterations, each reported as it finishes."""
+
+    def __init__(self, volume_of: Callable[[float], float], target_cm3: float, epsilon: float,
+                 on_iteration: Callable[[Iteration], None] | None):
+        self.volume_of, self.target_cm3, self.epsilon, self.on_iteration = volume_of, target_cm3, epsilon, on_iteration
+        self.iters: list[Iteration] = []
+        self.values: dict[float, float] = {}
+
+    def __call__(self, k: float) -> float:
+        t0 = time.perf_counter()
+        v = self.volume_of(k)
+        it = Iteration(k, v, (v - self.target_cm3) / self.target_cm3, time.perf_counter() - t0)
+        self.iters.append(it)
+        self.values[k] = v - self.target_cm3
+        if self.on_iteration is not None:
+            self.on_iteration(it)
+        return v - self.target_cm3
+
+    def close(self, fk: float) -> bool:
+        return abs(fk) / self.target_cm3 <= self.epsilon
+
+    def result(self, reason: str, k: float, ok: bool) -> SolveResult:
+        return SolveResult(k, ok, reason, self.iters)
+
+    def best(self) -> float:
+        """The k tried whose V(k) came closest to V_t."""
+        return min(self.values, key=lambda k: abs(self.values[k]))
+
+
+def _bracketed(ev: _Evaluations, a: float, fa: float, b: float, fb: float, k_min: float, k_max: float,
+               max_iterations: int) -> tuple[float, float, float, float] | SolveResult:
+    """Secant extrapolation from (a, b) until V_t is bracketed: ``(a, fa, b, fb)``, or the result when
+    the tolerance was reached or the iterations ran out first.
+
+    Raises
+    ------
+    InfeasibleTargetError
+        When the step is stopped at k_min or k_max on the side V_t is not.
+    """
+    target_cm3 = ev.target_cm3
     while fa * fb > 0:
-        if len(iters) >= max_iterations:
-            return done("maximum iterations without a bracket", b if abs(fb) < abs(fa) else a, False)
+        if len(ev.iters) >= max_iterations:
+            return ev.result("maximum iterations without a bracket", b if abs(fb) < abs(fa) else a, False)
         slope = (fb - fa) / (b - a) if b != a else 0.0
         if slope > 0:
             c = b - fb / slope
@@ -136,23 +164,27 @@ def solve_wall_offset(
                 f"target volume {target_cm3:.4g} cm³ is {side} material volume reachable "
                 f"(V({c:.4g} mm) = {fb + target_cm3:.4g} cm³)"
             )
-        a, fa, b, fb = b, fb, c, f(c)
-        if close(fb):
-            return done("tolerance reached", b, True)
-    # Illinois regula falsi on the bracket [lo, hi].
+        a, fa, b, fb = b, fb, c, ev(c)
+        if ev.close(fb):
+            return ev.result("tolerance reached", b, True)
+    return a, fa, b, fb
+
+
+def _illinois(ev: _Evaluations, a: float, fa: float, b: float, fb: float, max_iterations: int) -> SolveResult:
+    """Illinois regula falsi on the bracket of V_t between a and b."""
+    target_cm3 = ev.target_cm3
     lo, flo, hi, fhi = (a, fa, b, fb) if fa < 0 else (b, fb, a, fa)
     side = 0
     prev = fb
-    while len(iters) < max_iterations:
+    while len(ev.iters) < max_iterations:
         c = (lo * fhi - hi * flo) / (fhi - flo)
         if not (min(lo, hi) < c < max(lo, hi)):
             c = 0.5 * (lo + hi)
-        fc = f(c)
-        if close(fc):
-            return done("tolerance reached", c, True)
+        fc = ev(c)
+        if ev.close(fc):
+            return ev.result("tolerance reached", c, True)
         if abs(fc - prev) <= 1e-12 * target_cm3 or abs(hi - lo) <= 1e-12 * max(abs(hi), 1.0):
-            best = min(values, key=lambda k: abs(values[k]))
-            return done("no progress between the last two iterations", best, False)
+            return ev.result("no progress between the last two iterations", ev.best(), False)
         prev = fc
         if fc < 0:
             lo, flo = c, fc
@@ -164,8 +196,7 @@ def solve_wall_offset(
             if side == 1:
                 flo *= 0.5
             side = 1
-    best = min(values, key=lambda k: abs(values[k]))
-    return done("maximum iterations reached", best, False)
+    return ev.result("maximum iterations reached", ev.best(), False)
 
 
 def relative_error(volume: float, target: float) -> float:
@@ -343,11 +374,19 @@ def solve_with_surrogate(
         if len(pairs) == 1:
             bias = it.volume_cm3 - surrogate(k)
     # The surrogate's bias can vary with k faster than its rounds can follow (a cavity that pinches
-    # off into enclosed voids, which the full build fills and the cell fractions do not). When full
-    # builds bracket the target, finish on them alone: regula falsi, bisecting whenever a step
-    # fails to halve the bracket, so each two builds at least halve it.
+    # off into enclosed voids, which the full build fills and the cell fractions do not).
+    return _finish_on_full_builds(full_build, pairs, full, target_cm3, epsilon=epsilon, k_min=k_min,
+                                  max_builds=max_bracketed_builds, surrogate_evaluations=len(cache), code=code)
+
+
+def _finish_on_full_builds(full_build: Callable[[float], Iteration], pairs: list[tuple[float, float]],
+                           full: list[Iteration], target_cm3: float, *, epsilon: float, k_min: float, max_builds: int,
+                           surrogate_evaluations: int, code: str) -> SurrogateSolveResult:
+    """When full builds bracket the target, finish on them alone: regula falsi, bisecting whenever a step
+    fails to halve the bracket, so each two builds at least halve it (``pairs``: the (k, V) of each build)."""
+    tol = epsilon * target_cm3
     width = None
-    for _ in range(max_bracketed_builds):
+    for _ in range(max_builds):
         bracket = _full_build_bracket(pairs, target_cm3)
         if bracket is None:
             break
@@ -358,15 +397,15 @@ def solve_with_surrogate(
             best = min(full, key=lambda i: abs(i.delta))
             reason = (f"no wall offset reaches the target: V(k) jumps from {va:.5g} to {vb:.5g} cm³ at "
                       f"k = {ka:.4g} mm, where part of the cavity closes off from the mouth")
-            return SurrogateSolveResult(best.k_mm, False, reason, full, len(cache), code)
+            return SurrogateSolveResult(best.k_mm, False, reason, full, surrogate_evaluations, code)
         k = ka + (target_cm3 - va) * (kb - ka) / (vb - va)
         if width is not None and kb - ka > 0.5 * width:
             k = 0.5 * (ka + kb)
         width = kb - ka
         if abs(full_build(k).delta) <= epsilon:
-            return SurrogateSolveResult(k, True, "tolerance reached (bracketed full builds)", full, len(cache), code)
+            return SurrogateSolveResult(k, True, "tolerance reached (bracketed full builds)", full, surrogate_evaluations, code)
     best = min(full, key=lambda i: abs(i.delta))
-    return SurrogateSolveResult(best.k_mm, False, "maximum full builds reached", full, len(cache), code)
+    return SurrogateSolveResult(best.k_mm, False, "maximum full builds reached", full, surrogate_evaluations, code)
 
 
 #: A bracket narrower than this fraction of k_min (half a cell) with a volume gap left is a jump of V(k).

@@ -238,6 +238,8 @@ class BandMouth:
 
     def __init__(self, inputs: VesselInputs, hull: CappedSurfaces, grid: Grid, lattice: BlockLattice,
                  block_d: BlockCentreDistance, distance_surface: Surface, inside: BandInside):
+        """The chimney's nodes (nearer the caps than S, in the sub-box about them), their proxies in the
+        cavity, and the guard along S: everything of the mouth that does not depend on k, once."""
         lat, h = lattice, grid.spacing
         self.h, self.distance_surface = h, distance_surface
         caps = hull.opening_caps
