@@ -135,3 +135,26 @@ def test_cgal_engine_surrogate_path(monkeypatch):
     assert all(r.converged for r in res.rows)
     assert res.rows[0].capacity_ml < res.rows[1].capacity_ml
     assert res.rows[0].target_volume_cm3 == pytest.approx(w / 1.9)
+
+
+def test_one_orchestration_with_reconstruct():
+    """Sensitivity checks and orients its inputs as reconstruct does (check_inputs): on inner patches
+    wound the wrong way round, which both flip, one density gives reconstruct's k and capacity; and a bad
+    option is refused by the same rule, naming its flag."""
+    import trimesh
+
+    import vesselcgal
+    from vesselcgal.sensitivity import density_sensitivity
+
+    v = build_vessel("mug_handle")
+    flipped = trimesh.Trimesh(v.inner.vertices, v.inner.faces[:, ::-1], process=False)  # normals out of the cavity
+    w, rho = 2.0 * v.info["material_volume_cm3"], 2.0
+    common = dict(resolution=48, engine="voxel", epsilon=1e-3)
+    res = density_sensitivity(v.shell, flipped, v.exterior, weight_g=w, densities=[rho], **common)
+    one = vesselcgal.reconstruct(v.shell, flipped, v.exterior, weight_g=w, density_g_cm3=rho, **common)
+    assert any("flipped" in c for c in one.report["cleaning"])
+    (row,) = res.rows
+    assert row.k_mm == pytest.approx(one.report["k_mm"], rel=1e-9)
+    assert row.capacity_ml == pytest.approx(one.report["capacity_ml"], rel=1e-6)
+    with pytest.raises(BadInputError, match=r"--resolution"):
+        density_sensitivity(v.shell, v.inner, v.exterior, weight_g=w, densities=[rho], resolution=8)
