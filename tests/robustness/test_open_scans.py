@@ -123,8 +123,8 @@ WALL_RANGE = {"seaVase_open_scan.ply": (2.0, 10.0), "blackVase_open_scan.ply": (
 OPEN_CASES = (
     [(name, "cgal", 150, WALL_RANGE[name]) for name in OPEN_SCANS]
     + [(name, "voxel", 150, (6.0,)) for name in OPEN_SCANS]
-    # At r = 300 seaVase here (13 s); blackVase (~3 min) and plasticVase (81 s, its 12 k-face scanned
-    # inside) are left to the benchmark, which runs them at r = 300: the suite stays under its budget.
+    # At r = 300 only seaVase (13 s with the cgal engine): blackVase (~3 min) and plasticVase (81 s, its
+    # 12 k-face scanned inside) would take the suite over its budget; both run here at r = 150.
     + [("seaVase_open_scan.ply", "cgal", 300, (6.0,))]
     + [("seaVase_open_scan.ply", "voxel", 300, (6.0,))]
 )
