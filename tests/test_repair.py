@@ -5,7 +5,7 @@ import pytest
 import trimesh
 
 from vesselcgal._native_loader import load_native
-from vesselcgal.checks import edge_use_counts
+from vesselcgal.checks import crossing_faces, edge_use_counts
 from vesselcgal.errors import NativeError, NativeInputError, VesselError
 from vesselcgal.prepare import cut_interior
 from vesselcgal.repair import clean_inner_patches, repair_self_intersections, split_nonmanifold
@@ -214,3 +214,77 @@ def test_local_repair_of_a_noisy_dense_shell_measures_as_the_whole_mesh_would():
     removed = np.array([p for p in noisy.vertices if tuple(p) not in kept])
     assert len(removed) > 0
     assert fix.max_displacement_mm == exact_distance(out.vertices, out.faces, removed).max()
+
+
+def _folded_at_the_handle():
+    """mug_handle with S folded where the handle meets the wall: a vertex on E's cut outline moved past a
+    handle vertex, so S crosses itself between wall and handle faces while E (no handle) does not."""
+    from scipy.spatial import cKDTree
+
+    from vesselcgal.checks import crossing_faces
+    from vesselcgal.data import build_vessel
+    from vesselcgal.topology import boundary_loops
+
+    v = build_vessel("mug_handle")
+    sv0, ev0 = np.asarray(v.shell.vertices), np.asarray(v.exterior.vertices)
+    d, e_of_s = cKDTree(ev0).query(sv0)
+    on_e = d == 0
+    loops = boundary_loops(v.exterior)
+    mouth = int(np.argmax([ev0[loop][:, 2].mean() for loop in loops]))
+    cut = np.concatenate([loop for i, loop in enumerate(loops) if i != mouth])
+    for vertex in np.flatnonzero(on_e & np.isin(e_of_s, cut))[::7]:
+        for handle_vertex in (u for u in v.shell.vertex_neighbors[vertex] if not on_e[u]):
+            sv, ev = sv0.copy(), ev0.copy()
+            sv[vertex] = ev[e_of_s[vertex]] = sv0[vertex] + 2.5 * (sv0[handle_vertex] - sv0[vertex])
+            if len(crossing_faces(sv, np.asarray(v.shell.faces))) and not len(crossing_faces(ev, np.asarray(v.exterior.faces))):
+                return v, trimesh.Trimesh(sv, v.shell.faces, process=False), trimesh.Trimesh(ev, v.exterior.faces,
+                                                                                              process=False)
+    pytest.fail("no fold between wall and handle found")
+
+
+def test_exterior_takes_the_shells_repair():
+    """E is S without solid parts: where S's repair removes faces E shares (here a crossing between the
+    wall and the handle, which E alone does not have), E takes the same repair and stays on S (it was
+    'exterior E does not lie on shell S ... 4.73 mm'); the capacity is the unfolded mug's within 0.1 %."""
+    import vesselcgal
+
+    v, shell, exterior = _folded_at_the_handle()
+    target = v.info["material_volume_cm3"]
+    res = vesselcgal.reconstruct(shell, v.inner, exterior, target_volume_cm3=target, resolution=64)
+    plain = vesselcgal.reconstruct(v.shell, v.inner, v.exterior, target_volume_cm3=target, resolution=64)
+    assert res.report["valid"] and res.report["converged"], res.report["checks"]
+    assert any(c.startswith("shell S: crossed itself") for c in res.report["cleaning"])
+    assert any(c.startswith("exterior E: took shell S's repair") for c in res.report["cleaning"])
+    assert res.report["capacity_ml"] == pytest.approx(plain.report["capacity_ml"], rel=1e-3)
+
+
+def test_carried_repair_keeps_e_on_s_and_its_own_faces():
+    """The carried E: every triangle one of the repaired S's, and no face of S's solid parts added."""
+    from vesselcgal._native_loader import load_native
+    from vesselcgal.repair import carried_repair
+
+    v, shell, exterior = _folded_at_the_handle()
+    fix = repair_self_intersections(shell, what="shell S")
+    carried = carried_repair(fix, shell, exterior)
+    on_s = load_native().triangles_also_in(np.asarray(carried.vertices, float), np.asarray(carried.faces, np.int64),
+                                           np.asarray(fix.mesh.vertices, float), np.asarray(fix.mesh.faces, np.int64))
+    assert on_s.all()
+    assert len(carried.faces) < len(exterior.faces)  # the region E shared went, its fill (handle side) did not come
+    assert len(crossing_faces(np.asarray(carried.vertices), np.asarray(carried.faces))) == 0
+
+
+@pytest.mark.slow
+def test_noisy_dense_mug_with_its_exterior():
+    """The issue's case: mug_handle split once (119 k faces) with ±0.05 mm of scanner-like noise, E given.
+    S crosses itself at 4 faces; E took S's repair (it was 'a vertex of E is 0.328 mm from S's vertices')
+    and the capacity is the noise-free one's within 0.5 %."""
+    import vesselcgal
+    from vesselcgal.data import build_vessel, scan_noise
+
+    v = build_vessel("mug_handle")
+    shell, inner, exterior = (scan_noise(m.subdivide(), 0.05) for m in (v.shell, v.inner, v.exterior))
+    res = vesselcgal.reconstruct(shell, inner, exterior, target_volume_cm3=v.info["material_volume_cm3"],
+                                 resolution=150)
+    assert res.report["valid"] and res.report["converged"]
+    assert any(c.startswith("exterior E: took shell S's repair") for c in res.report["cleaning"])
+    assert res.report["capacity_ml"] == pytest.approx(v.info["capacity_ml"], rel=5e-3)

@@ -28,7 +28,7 @@ from .inputs import capped_surfaces, orient_inner, prepare_inputs
 from .io import canonical_order_arrays, drop_stray_pieces, in_spatial_order, keep_written_order, load_mesh, units_scale
 from .memo import forget
 from .options import ReconstructOptions
-from .repair import repair_self_intersections
+from .repair import carried_repair, repair_self_intersections
 from .report import build_report, failed_checks
 from .sanity import check_up_axis, enclosed_volume_warning, input_warnings, longest_side_mm, repair_warnings, units_hint
 from .solver import Iteration, first_guess, solve_for_target
@@ -119,13 +119,14 @@ def consistent_winding(mesh: trimesh.Trimesh, what: str, cleaning: list[str]) ->
 
 def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[str],
                                known_clean: trimesh.Trimesh | None = None,
-                               crossing: np.ndarray | None = None, repairs: list | None = None) -> trimesh.Trimesh:
+                               crossing: np.ndarray | None = None, repairs: list | None = None,
+                               fixes: list | None = None) -> trimesh.Trimesh:
     """The mesh with its crossing faces repaired locally (S's crossings would pass into the output).
 
     ``known_clean``: a mesh already free of crossings whose triangles need no new test.
     ``crossing``: the mesh's crossing faces, when they were found already.
     ``repairs``: gets ``(what, crossing faces, largest displacement mm)`` of a repair (see
-    :func:`vesselcgal.sanity.repair_warnings`).
+    :func:`vesselcgal.sanity.repair_warnings`); ``fixes`` the repair itself.
     """
 
     fix = repair_self_intersections(mesh, what=what, known_clean=known_clean, crossing=crossing)
@@ -133,12 +134,25 @@ def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[
         return mesh
     if repairs is not None:
         repairs.append((what, fix.intersecting_faces, fix.max_displacement_mm))
+    if fixes is not None:
+        fixes.append(fix)
     cleaning.append(
         f"{what}: crossed itself at {fix.intersecting_faces} faces; removed {fix.removed_faces} faces around "
         f"the crossings and refilled the holes with {fix.filled_faces} (largest displacement "
         f"{fix.max_displacement_mm:.3g} mm; every other vertex unchanged)"
     )
     return fix.mesh
+
+
+def carried_exterior(fix, scanned: trimesh.Trimesh, exterior: trimesh.Trimesh, cleaning: list[str]) -> trimesh.Trimesh:
+    """E with S's repair ``fix`` carried over (:func:`vesselcgal.repair.carried_repair`), reported in ``cleaning``."""
+    carried = carried_repair(fix, scanned, exterior)
+    if len(carried.faces) == len(exterior.faces) and np.array_equal(carried.faces, exterior.faces) \
+            and np.array_equal(carried.vertices, exterior.vertices):
+        return exterior  # S's repair lay in its solid parts only
+    cleaning.append(f"exterior E: took shell S's repair of the faces they share ({len(exterior.faces)} -> "
+                    f"{len(carried.faces)} faces), so that E stays on S")
+    return carried
 
 
 def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up: str = "+z", repair: bool = True,
@@ -199,10 +213,15 @@ class ReadInputs:
         repairs: list = []
         s_mesh, e_mesh = self.shell, self.exterior
         if self.repair:
-            s_mesh = without_self_intersections(s_mesh, "shell S", cleaning, crossing=crossing, repairs=repairs)
+            scanned, fixes = s_mesh, []
+            s_mesh = without_self_intersections(s_mesh, "shell S", cleaning, crossing=crossing, repairs=repairs,
+                                                fixes=fixes)
             proceed()
             if e_mesh is not None:
-                # E is mostly S's triangles, tested with S just above.
+                if fixes:
+                    # E is S without solid parts: the faces it shares with S get S's repair, so E stays on S.
+                    e_mesh = carried_exterior(fixes[0], scanned, e_mesh, cleaning)
+                # E's own crossings (its triangles that are not S's) are repaired on their own.
                 e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh,
                                                     repairs=repairs)
             proceed()

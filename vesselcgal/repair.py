@@ -16,6 +16,7 @@ import trimesh
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
+from ._native_loader import load_native
 from .checks import crossing_faces, edge_use_counts, faces_to_test
 from .errors import BadInputError
 from .io import without_unreferenced_vertices
@@ -125,6 +126,11 @@ class SelfIntersectionRepair:
     filled_faces: int
     #: Largest distance of a removed input vertex from the repaired surface (mm).
     max_displacement_mm: float
+    #: (F,) bool over the input's faces: those removed. The output's faces are the kept input faces in
+    #: order, then ``fills``.
+    region: np.ndarray | None = None
+    #: (n, 3) int: the faces filling the removed regions, in the input's vertex indices.
+    fills: np.ndarray | None = None
 
 
 def _edge_manifold(faces: np.ndarray) -> bool:
@@ -250,7 +256,7 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
         out_vertices, out_faces = without_unreferenced_vertices(vertices, repaired_faces)
         repaired = trimesh.Trimesh(out_vertices, out_faces, process=False)
         return SelfIntersectionRepair(
-            repaired, int(len(crossing)), int(region.sum()), int(len(filled)), shift
+            repaired, int(len(crossing)), int(region.sum()), int(len(filled)), shift, region, filled
         )
     raise BadInputError(
         f"{what} crosses itself at {len(crossing)} faces and a local repair (up to {max_rings} rings of faces "
@@ -290,3 +296,60 @@ def _largest_shift(vertices: np.ndarray, faces: np.ndarray, fills: np.ndarray, r
         reach = float(bound[mine].max())
         near |= faces_meeting_box(vertices, faces, points[mine].min(axis=0) - reach, points[mine].max(axis=0) + reach)
     return float(np.max(exact_distance(vertices, faces[near], points)))
+
+
+def carried_repair(fix: SelfIntersectionRepair, source: trimesh.Trimesh, other: trimesh.Trimesh) -> trimesh.Trimesh:
+    """``other`` (E: S without its solid parts) with ``fix`` (the repair of ``source``, S) applied to the faces
+    it shares with S, so that E stays on the repaired S.
+
+    E's faces that are S's removed faces go; a region's fill comes in when E had every face of that
+    region, else E's opening grows to the region's outline (the region then counts as a cut part,
+    capped as wall like the rest of E's openings). E's own faces (not S's) are kept as they are.
+
+    Parameters
+    ----------
+    fix : SelfIntersectionRepair
+        The repair of ``source``.
+    source, other : trimesh.Trimesh
+        S before its repair, and E.
+    """
+    sv, sf = np.asarray(source.vertices, dtype=np.float64), np.asarray(source.faces, dtype=np.int64)
+    ev, ef = np.asarray(other.vertices, dtype=np.float64), np.asarray(other.faces, dtype=np.int64)
+    match = load_native().triangle_matches(ev, ef, sv, sf)  # per E face: the S face it is, or -1
+    region = fix.region
+    in_e = np.zeros(len(sf), dtype=bool)
+    in_e[match[match >= 0]] = True
+    # The removed regions' pieces (vertex-connected), and which fill closes which piece.
+    region_faces = np.flatnonzero(region)
+    used, local = np.unique(sf[region_faces], return_inverse=True)
+    local = local.reshape(-1, 3)
+    graph = coo_matrix((np.ones(2 * len(local), dtype=np.int8), (np.r_[local[:, 0], local[:, 1]],
+                                                                 np.r_[local[:, 1], local[:, 2]])),
+                       shape=(len(used), len(used)))
+    _, piece_of_vertex = connected_components(graph, directed=False)
+    piece_of_face = piece_of_vertex[local[:, 0]]
+    n_pieces = int(piece_of_vertex.max()) + 1 if len(used) else 0
+    whole_in_e = np.ones(n_pieces, dtype=bool)
+    np.logical_and.at(whole_in_e, piece_of_face, in_e[region_faces])
+    fills = fix.fills
+    fill_piece = piece_of_vertex[np.searchsorted(used, fills[:, 0])] if len(fills) else np.zeros(0, dtype=np.int64)
+    carried = fills[whole_in_e[fill_piece]] if len(fills) else fills
+    keep = (match < 0) | ~region[np.maximum(match, 0)]
+    # E's kept faces with their own vertices, then the carried fills with S's (the same points where
+    # they meet E: welded by their exact coordinates).
+    faces = np.concatenate([ef[keep], carried + len(ev)]) if len(carried) else ef[keep]
+    vertices = np.concatenate([ev, sv]) if len(carried) else ev
+    vertices, faces = _welded_exactly(vertices, faces)
+    vertices, faces = without_unreferenced_vertices(vertices, faces)
+    return trimesh.Trimesh(vertices, faces, process=False)
+
+
+def _welded_exactly(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """One vertex for each set of the faces' vertices with equal coordinates (the first of them)."""
+    referenced = np.unique(faces)
+    rows = np.ascontiguousarray(vertices[referenced]).view(np.dtype((np.void, 24))).ravel()
+    _, first, inverse = np.unique(rows, return_index=True, return_inverse=True)
+    target = np.arange(len(vertices))
+    target[referenced] = referenced[first[inverse.ravel()]]
+    return vertices, target[faces]
+
