@@ -122,6 +122,7 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     from ..report import failed_checks
 
     options = options_from_args(args)  # every option checked before any work
+    options.target_cm3  # noqa: B018  (and the target given: said before anything else)
     porosity = getattr(args, "porosity", None)
     if porosity is not None and not 0 <= porosity < 1:
         raise BadInputError(f"--porosity must be a fraction in [0, 1), got {porosity}")
