@@ -10,6 +10,7 @@ reconstructed by the CGAL engine at increasing r for the scaling table.
     python -m benchmarks.run --out benchmarks/results
     python -m benchmarks.run --dense               # scanner density: every triangle split ×4, ×16, ×64, r = 300
     python -m benchmarks.run --dense --repeat 3    # the same, the median of three runs per case
+    python -m benchmarks.run --dense --noisy       # every generated vessel at ×16 faces, rough, wavy, spiked
 
 Prints the tables and writes ``bench.md`` and ``bench.json`` into ``--out``.
 Seconds are wall-clock, load to written report; ratio = voxel s / cgal s.
@@ -35,26 +36,39 @@ SCALING = (100, 200, 300, 450, 600)
 #: in four L times (flat midpoint subdivision: the same surfaces, 4^L times the faces).
 #: ``name@L~A``: then moved by scanner-like noise of up to A mm per axis (vesselcgal.data.scan_noise),
 #: as a real scan's surface is rough at the scale of its triangles and a split one is flat.
+#: ``~wB``: also a smooth waviness of up to B mm over 5 mm (vesselcgal.data.scan_waviness), as a
+#: scanner's registration errors are correlated over millimetres; ``~sH``: spikes, about one vertex in
+#: a thousand moved H mm (vesselcgal.data.scan_spikes). The tokens combine: ``bowl@2~0.02~w0.05~s0.3``.
 #: ``...+shuffled``: the files' vertices and faces in a random order (seeded), as some scans come.
 DENSE = ("mug_handle", "mug_handle@1", "mug_handle@2", "mug_handle@3",
          "coffeemug_closed_scan.ply", "coffeemug_closed_scan.ply@2", "coffeemug_closed_scan.ply@3",
          "mug_handle@2~0.01", "mug_handle@3~0.01", "mug_handle@3+shuffled")
+#: Noise on every generated vessel (``--noisy``): roughness, waviness and spikes at scanner density (×16).
+NOISY = tuple(f"{name}@2~{noise}" for name in ("cylinder_cup", "bowl", "beaker_thick_floor", "mug_handle",
+                                                "goblet_stem", "oval_jar", "lobed_vase", "amphora_two_handles",
+                                                "tapered_tumbler")
+              for noise in ("0.05", "0.02~w0.05~s0.3"))
 
 
 def _scans_dir() -> Path:
     return Path(__file__).resolve().parents[1] / "data" / "scans"
 
 
-def densify(mesh, levels: int, noise_mm: float = 0.0, shuffled: bool = False):
+def densify(mesh, levels: int, noise_mm: float = 0.0, shuffled: bool = False, waviness_mm: float = 0.0,
+            spikes_mm: float = 0.0):
     """``mesh`` with every triangle split in four ``levels`` times (edge midpoints shared), then ``noise_mm``
-    of noise; ``shuffled``: its vertices and faces then in a random (seeded) order."""
+    of noise, ``waviness_mm`` of waviness and spikes of ``spikes_mm``; ``shuffled``: its vertices and faces
+    then in a random (seeded) order."""
     import numpy as np
     import trimesh
 
-    from vesselcgal.data import scan_noise
+    from vesselcgal.data import scan_noise, scan_spikes, scan_waviness
 
     for _ in range(levels):
         mesh = mesh.subdivide()
+    # Spikes and waviness first, by the positions S and E share; the roughness last.
+    mesh = scan_spikes(mesh, spikes_mm) if spikes_mm else mesh
+    mesh = scan_waviness(mesh, waviness_mm) if waviness_mm else mesh
     mesh = scan_noise(mesh, noise_mm) if noise_mm else mesh
     if shuffled:
         rng = np.random.default_rng(len(mesh.faces))
@@ -73,9 +87,14 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
     if plus and flag != "shuffled":
         raise ValueError(f"unknown dense variant +{flag} (only +shuffled)")
     shuffled = bool(plus)
-    level, _, noise = level.partition("~")
-    levels, noise_mm = int(level or 0), float(noise or 0.0)
-    tag = f"{name}@{levels}" + (f"~{noise_mm:g}" if noise_mm else "") + ("+shuffled" if shuffled else "")
+    level, *tokens = level.split("~")
+    levels, noise = int(level or 0), {"": 0.0, "w": 0.0, "s": 0.0}
+    for token in tokens:
+        kind = token[0] if token[:1] in ("w", "s") else ""
+        noise[kind] = float(token[len(kind):])
+    noise_mm = noise[""]
+    tag = f"{name}@{levels}" + "".join(f"~{k}{x:g}" for k, x in noise.items() if x) + ("+shuffled" if shuffled else "")
+    more = {"waviness_mm": noise["w"], "spikes_mm": noise["s"]}
     if name.endswith(".ply"):
         from vesselcgal.prepare import cut_interior
 
@@ -83,8 +102,8 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
         mesh.merge_vertices()
         split = cut_interior(mesh, band_mm=15.0)
         s, i = workdir / f"{tag}.S.ply", workdir / f"{tag}.I.ply"
-        densify(split.shell, levels, noise_mm, shuffled).export(s)
-        densify(split.inner, levels, noise_mm, shuffled).export(i)
+        densify(split.shell, levels, noise_mm, shuffled, **more).export(s)
+        densify(split.inner, levels, noise_mm, shuffled, **more).export(i)
         return [str(s), str(i)], float(mesh.volume / 1000.0)
     from vesselcgal.data import build_vessel
 
@@ -94,7 +113,7 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
         m = getattr(v, part)
         p = workdir / f"{tag}.{part}.ply"
         if m is not None:
-            densify(m, levels, noise_mm, shuffled).export(p)
+            densify(m, levels, noise_mm, shuffled, **more).export(p)
         paths.append(str(p) if m is not None else "")
     return paths, float(v.info["material_volume_cm3"])
 
@@ -246,6 +265,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--scaling-vessel", default="mug_handle")
     p.add_argument("--no-voxel", action="store_true", help="skip the voxel reference (no ratios)")
     p.add_argument("--dense", action="store_true", help="scanner-density cases (r = 300 unless --resolutions)")
+    p.add_argument("--noisy", action="store_true", help="with --dense: the noisy cases of every generated vessel")
     p.add_argument("--repeat", type=int, default=1,
                    help="--dense: run each case this many times and keep the median run (a noisy machine)")
     p.add_argument("--out", type=Path, default=Path("benchmarks/results"))
@@ -281,7 +301,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def _dense(a: argparse.Namespace) -> int:
     resolution = int((a.resolutions or "300").split(",")[0])
-    vessels = a.vessels.split(",") if a.vessels else list(DENSE)
+    vessels = a.vessels.split(",") if a.vessels else list(NOISY if a.noisy else DENSE)
     engines = ["cgal"] if a.no_voxel else ["cgal", "voxel"]
     rows = []
     with tempfile.TemporaryDirectory() as tmp:

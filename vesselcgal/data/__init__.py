@@ -1,6 +1,6 @@
 """Synthetic ground-truth vessels for tests and benchmarks (see :mod:`.vessels`)."""
 
-from .noise import scan_noise
+from .noise import scan_noise, scan_spikes, scan_waviness
 from .vessels import (
     CATALOGUE,
     LABEL_NAMES,
@@ -25,5 +25,7 @@ __all__ = [
     "build_vessel",
     "catalogue_names",
     "scan_noise",
+    "scan_spikes",
+    "scan_waviness",
     "write_vessel",
 ]
