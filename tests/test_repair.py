@@ -6,7 +6,7 @@ import trimesh
 
 from vesselcgal._native_loader import load_native
 from vesselcgal.checks import crossing_faces, edge_use_counts
-from vesselcgal.errors import NativeError, NativeInputError, VesselError
+from vesselcgal.errors import BadInputError, NativeError, NativeInputError, VesselError
 from vesselcgal.prepare import cut_interior
 from vesselcgal.repair import clean_inner_patches, repair_self_intersections, split_nonmanifold
 from vesselcgal.topology import boundary_loops
@@ -288,3 +288,33 @@ def test_noisy_dense_mug_with_its_exterior():
     assert res.report["valid"] and res.report["converged"]
     assert any(c.startswith("exterior E: took shell S's repair") for c in res.report["cleaning"])
     assert res.report["capacity_ml"] == pytest.approx(v.info["capacity_ml"], rel=5e-3)
+
+
+@pytest.mark.slow
+def test_a_rough_dense_shell_is_repaired_part_by_part():
+    """mug_handle split twice (475 k faces) with ±0.05 mm of noise crosses itself at 220 faces in many
+    places; one ring count for all of them failed at every count ('the removed region pinches the
+    surface'). Each part now grows on its own: no crossing is left, every output vertex is an input
+    vertex, and the parts cover a small share of the surface."""
+    from vesselcgal.data import build_vessel, scan_noise
+
+    shell = scan_noise(build_vessel("mug_handle").shell.subdivide().subdivide(), 0.05)
+    fix = repair_self_intersections(shell, what="shell S")
+    assert fix is not None and fix.intersecting_faces > 100
+    out = fix.mesh
+    assert len(crossing_faces(np.asarray(out.vertices), np.asarray(out.faces))) == 0
+    inputs = {tuple(p) for p in np.asarray(shell.vertices)}
+    assert all(tuple(p) in inputs for p in np.asarray(out.vertices))
+    assert fix.removed_faces < 0.01 * len(shell.faces) and fix.max_displacement_mm < 1.0
+    assert len(boundary_loops(out)) == len(boundary_loops(shell))
+
+
+def test_a_shell_folded_all_over_is_refused_with_its_share():
+    """Crossings over a large share of the surface are no local repair: exit 2 naming the share."""
+    from vesselcgal.data import scan_noise
+
+    sphere = trimesh.creation.icosphere(subdivisions=3, radius=10.0)
+    sphere.update_faces(sphere.triangles_center[:, 2] < 7.0)  # open at the top: a shell
+    rough = scan_noise(sphere, 1.5)  # noise of about the edge length
+    with pytest.raises(BadInputError, match=r"% of its area"):
+        repair_self_intersections(rough, what="shell S")

@@ -258,11 +258,111 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
         return SelfIntersectionRepair(
             repaired, int(len(crossing)), int(region.sum()), int(len(filled)), shift, region, filled
         )
+    # One ring count for every cluster of crossings fails when at each count some cluster has a problem
+    # (a rough dense scan: many clusters): each part of the removed region then grows on its own until
+    # its fill passes, the parts that pass are kept.
+    parts = _repair_by_parts(vertices, faces, crossing, keep_always, what=what)
+    region, filled = parts
+    repaired_faces = np.concatenate([faces[~region], filled])
+    in_region = np.zeros(len(vertices), dtype=bool)
+    in_region[faces[region].ravel()] = True
+    used = np.zeros(len(vertices), dtype=bool)
+    used[repaired_faces.ravel()] = True
+    shift = _largest_shift(vertices, repaired_faces, filled, faces[region], np.flatnonzero(in_region & ~used))
+    out_vertices, out_faces = without_unreferenced_vertices(vertices, repaired_faces)
+    return SelfIntersectionRepair(trimesh.Trimesh(out_vertices, out_faces, process=False), int(len(crossing)),
+                                  int(region.sum()), int(len(filled)), shift, region, filled)
+
+
+#: The removed regions of a repair may cover at most this share of the mesh's area.
+MAX_REPAIRED_SHARE = 0.05
+
+
+def _part_labels(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """(F,) the vertex-connected part of ``region`` each face is in (-1 outside it)."""
+    idx = np.flatnonzero(region)
+    used, local = np.unique(faces[idx], return_inverse=True)
+    local = local.reshape(-1, 3)
+    graph = coo_matrix((np.ones(2 * len(local), dtype=np.int8), (np.r_[local[:, 0], local[:, 1]],
+                                                                 np.r_[local[:, 1], local[:, 2]])),
+                       shape=(len(used), len(used)))
+    _, label = connected_components(graph, directed=False)
+    out = np.full(len(faces), -1, dtype=np.int64)
+    out[idx] = label[local[:, 0]]
+    return out
+
+
+def _part_fill(vertices: np.ndarray, faces: np.ndarray, part: np.ndarray, kept: np.ndarray) -> np.ndarray | None:
+    """The fill of one removed part (its holes triangulated by CGAL), or None when it does not join ``kept``
+    as a 2-manifold, consistently wound (the crossings of the fills are tested together, after)."""
+    try:
+        loops = hole_loops(faces[part])
+        fills = [cgal_cap_loop(vertices, loop) for loop in loops]
+    except (BadInputError, ValueError, RuntimeError):
+        return None
+    filled = np.concatenate(fills) if fills else np.zeros((0, 3), dtype=np.int64)
+    around = _around_fills(kept, filled, len(vertices))
+    if not _edge_manifold(around) or not _fills_join_consistently(around, filled, len(vertices)):
+        return None
+    return filled
+
+
+def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarray, keep_always: np.ndarray, *,
+                     what: str, max_rings: int = 40) -> tuple[np.ndarray, np.ndarray]:
+    """``(removed faces mask, fills)``: every part of the region around the crossings grown ring by ring on
+    its own until its fill joins the surface and crosses nothing; parts that meet merge.
+
+    Raises
+    ------
+    BadInputError
+        When the removed parts would cover more than :data:`MAX_REPAIRED_SHARE` of the mesh's area (the
+        share in the message), or a part still fails after ``max_rings`` rings.
+    """
+    tri = vertices[faces]
+    areas = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    total = float(areas.sum())
+    done = np.zeros(len(faces), dtype=bool)  # faces of the parts whose fills passed
+    done_fills: dict = {}  # a passed part's smallest face -> its fill
+    pending = np.zeros(len(faces), dtype=bool)
+    pending[crossing] = True
+    for _ in range(max_rings):
+        pending = grown_by_a_ring(faces, np.flatnonzero(pending)) & ~keep_always
+        region = pending | done
+        share = float(areas[region].sum()) / total
+        if share > MAX_REPAIRED_SHARE:
+            raise BadInputError(
+                f"{what} crosses itself at {len(crossing)} faces over {100 * share:.1f} % of its area (the repaired "
+                f"regions would cover more than {100 * MAX_REPAIRED_SHARE:.0f} %): it is too rough or folded to "
+                "repair locally; smooth or re-mesh the scan")
+        label = _part_labels(faces, region)
+        kept = faces[~region]
+        fills, failed = {}, set()
+        for p in np.unique(label[pending]):
+            filled = _part_fill(vertices, faces, label == p, kept)
+            if filled is None:
+                failed.add(int(p))
+            else:
+                fills[int(p)] = filled
+        # Parts that passed before and did not grow into a pending one keep their fills.
+        for key, filled in done_fills.items():
+            if int(label[key]) not in fills and int(label[key]) not in failed:
+                fills[int(label[key])] = filled
+        order = sorted(fills)
+        all_fills = [fills[p] for p in order]
+        owner = np.concatenate([np.full(len(f), p) for p, f in zip(order, all_fills)]) if all_fills else np.zeros(0, int)
+        filled = np.concatenate(all_fills) if all_fills else np.zeros((0, 3), dtype=np.int64)
+        repaired = np.concatenate([kept, filled])
+        crossed = crossing_faces(vertices, repaired, tested=np.arange(len(repaired)) >= len(kept))
+        failed |= set(int(p) for p in np.unique(owner[crossed[crossed >= len(kept)] - len(kept)]))
+        passed = [p for p in order if p not in failed]
+        done = np.isin(label, passed)
+        done_fills = {int(np.flatnonzero(label == p)[0]): fills[p] for p in passed}
+        pending = region & ~done
+        if not failed:
+            return region, filled
     raise BadInputError(
-        f"{what} crosses itself at {len(crossing)} faces and a local repair (up to {max_rings} rings of faces "
-        f"around them removed and the holes refilled) failed: {last_problem}. Repair the scan first "
-        "(e.g. MeshLab's or MeshFix's self-intersection removal)"
-    )
+        f"{what} crosses itself at {len(crossing)} faces and a part of it could not be repaired locally within "
+        f"{max_rings} rings of faces; smooth or re-mesh the scan there")
 
 
 def _largest_shift(vertices: np.ndarray, faces: np.ndarray, fills: np.ndarray, region_faces: np.ndarray,
