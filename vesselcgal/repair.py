@@ -278,17 +278,22 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
 MAX_REPAIRED_SHARE = 0.05
 
 
-def _part_labels(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
-    """(F,) the vertex-connected part of ``region`` each face is in (-1 outside it)."""
-    idx = np.flatnonzero(region)
-    used, local = np.unique(faces[idx], return_inverse=True)
+def _vertex_pieces(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The vertex-connected pieces of a set of faces: ``(used vertices (sorted), their piece, each face's piece)``."""
+    used, local = np.unique(faces, return_inverse=True)
     local = local.reshape(-1, 3)
     graph = coo_matrix((np.ones(2 * len(local), dtype=np.int8), (np.r_[local[:, 0], local[:, 1]],
                                                                  np.r_[local[:, 1], local[:, 2]])),
                        shape=(len(used), len(used)))
-    _, label = connected_components(graph, directed=False)
+    _, piece = connected_components(graph, directed=False)
+    return used, piece, piece[local[:, 0]]
+
+
+def _part_labels(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """(F,) the vertex-connected part of ``region`` each face is in (-1 outside it)."""
+    idx = np.flatnonzero(region)
     out = np.full(len(faces), -1, dtype=np.int64)
-    out[idx] = label[local[:, 0]]
+    out[idx] = _vertex_pieces(faces[idx])[2]
     return out
 
 
@@ -380,11 +385,7 @@ def _largest_shift(vertices: np.ndarray, faces: np.ndarray, fills: np.ndarray, r
     if len(removed) > 10_000:
         return float(np.max(exact_distance(vertices, faces, vertices[removed])))
     # The removed region's pieces (vertex-connected), each with its removed vertices.
-    used, local = np.unique(region_faces, return_inverse=True)
-    local = local.reshape(-1, 3)
-    graph = coo_matrix((np.ones(2 * len(local), dtype=np.int8), (np.r_[local[:, 0], local[:, 1]], np.r_[local[:, 1], local[:, 2]])),
-                       shape=(len(used), len(used)))
-    _, label = connected_components(graph, directed=False)
+    used, label, _ = _vertex_pieces(region_faces)
     piece = label[np.searchsorted(used, removed)]
     points = vertices[removed]
     bound = exact_distance(vertices, fills, points) if len(fills) else np.full(len(removed), np.inf)
@@ -421,13 +422,7 @@ def carried_repair(fix: SelfIntersectionRepair, source: trimesh.Trimesh, other: 
     in_e[match[match >= 0]] = True
     # The removed regions' pieces (vertex-connected), and which fill closes which piece.
     region_faces = np.flatnonzero(region)
-    used, local = np.unique(sf[region_faces], return_inverse=True)
-    local = local.reshape(-1, 3)
-    graph = coo_matrix((np.ones(2 * len(local), dtype=np.int8), (np.r_[local[:, 0], local[:, 1]],
-                                                                 np.r_[local[:, 1], local[:, 2]])),
-                       shape=(len(used), len(used)))
-    _, piece_of_vertex = connected_components(graph, directed=False)
-    piece_of_face = piece_of_vertex[local[:, 0]]
+    used, piece_of_vertex, piece_of_face = _vertex_pieces(sf[region_faces])
     n_pieces = int(piece_of_vertex.max()) + 1 if len(used) else 0
     whole_in_e = np.ones(n_pieces, dtype=bool)
     np.logical_and.at(whole_in_e, piece_of_face, in_e[region_faces])
