@@ -85,7 +85,9 @@ def test_a_flat_patch_simplifies_although_its_cap_lies_on_it():
     floor = split_faces(floor, 4)
     assert len(floor.faces) > 10_000
     tol = 0.002
-    proxy = open_surface_proxy(floor, tol)
+    made = open_surface_proxy(floor, tol / PROXY_TOLERANCE_CELLS)
+    assert made is not None and made.smoothed_mm == 0.0
+    proxy = made.mesh
     # Before the fan was raised manifold3d kept nearly every face of such a floor.
     assert proxy is not None and len(proxy.faces) < 0.05 * len(floor.faces)
     assert exact_distance(proxy.vertices, proxy.faces, floor.vertices).max() < tol
@@ -115,7 +117,8 @@ def test_a_rough_surface_that_hardly_simplifies_keeps_its_exact_form():
 
 
 def test_flat_edges_tell_a_noisy_scan_from_a_subdivided_one(monkeypatch):
-    """A scan whose noise is far above the tolerance is never handed to manifold3d; a subdivided one is."""
+    """A scan whose noise is far above the tolerance is never simplified as it is (it goes to the rough
+    proxy); a subdivided one is."""
     import vesselcgal.proxy as proxy_module
     from vesselcgal.proxy import PROXY_MIN_FLAT_EDGES, closed_surface_proxy, flat_edge_fraction
 
@@ -131,9 +134,12 @@ def test_flat_edges_tell_a_noisy_scan_from_a_subdivided_one(monkeypatch):
     real = proxy_module.simplified_groups
     monkeypatch.setattr(proxy_module, "simplified_groups", lambda *a: asked.append(1) or real(*a))
     groups = np.zeros(len(twice.faces), np.int64)
-    assert closed_surface_proxy(rough, groups, 0.002) is None and asked == []
-    made = closed_surface_proxy(twice, groups, 0.002)
-    assert asked == [1] and made is not None and len(made[0].faces) < 0.1 * len(twice.faces)
+    spacing = 0.002 / proxy_module.PROXY_TOLERANCE_CELLS
+    monkeypatch.setattr(proxy_module, "rough_proxy", lambda *a: asked.append("rough"))
+    assert closed_surface_proxy(rough, groups, spacing) is None and asked == ["rough"]
+    made = closed_surface_proxy(twice, groups, spacing)
+    assert asked == ["rough", 1] and made is not None and len(made.mesh.faces) < 0.1 * len(twice.faces)
+    assert made.smoothed_mm == 0.0 and made.bound_mm == proxy_module.FLAT_REMOVAL_SHARE * 0.002
 
 
 def test_proxies_are_within_a_strict_bound_with_every_face_on_its_own_group(dense_hull):

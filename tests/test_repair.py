@@ -295,7 +295,8 @@ def test_a_rough_dense_shell_is_repaired_part_by_part():
     """mug_handle split twice (475 k faces) with ±0.05 mm of noise crosses itself at 220 faces in many
     places; one ring count for all of them failed at every count ('the removed region pinches the
     surface'). Each part now grows on its own: no crossing is left, every output vertex is an input
-    vertex, and the parts cover a small share of the surface."""
+    vertex or one a smoothed region moved, each region is reported (its faces add up to those taken
+    out, its displacement bounds its moved vertices') and the parts cover a small share of the surface."""
     from vesselcgal.data import build_vessel, scan_noise
 
     shell = scan_noise(build_vessel("mug_handle").shell.subdivide().subdivide(), 0.05)
@@ -304,7 +305,15 @@ def test_a_rough_dense_shell_is_repaired_part_by_part():
     out = fix.mesh
     assert len(crossing_faces(np.asarray(out.vertices), np.asarray(out.faces))) == 0
     inputs = {tuple(p) for p in np.asarray(shell.vertices)}
-    assert all(tuple(p) in inputs for p in np.asarray(out.vertices))
+    moved = {tuple(p) for p in fix.moved_vertices}
+    assert all(tuple(p) in inputs or tuple(p) in moved for p in np.asarray(out.vertices))
+    # A moved vertex replaced one inside a removed region, and stays within its region's displacement.
+    in_region = np.unique(np.asarray(shell.faces)[fix.region])
+    assert np.all(np.isin(fix.moved_from, in_region))
+    step = np.linalg.norm(fix.moved_vertices - np.asarray(shell.vertices)[fix.moved_from], axis=1)
+    assert fix.regions and sum(r.faces for r in fix.regions) == fix.removed_faces
+    assert fix.max_displacement_mm == max(r.max_displacement_mm for r in fix.regions)
+    assert step.max() < 10 * fix.max_displacement_mm
     assert fix.removed_faces < 0.01 * len(shell.faces) and fix.max_displacement_mm < 1.0
     assert len(boundary_loops(out)) == len(boundary_loops(shell))
 

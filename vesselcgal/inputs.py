@@ -21,7 +21,6 @@ from .proxy import (
     closed_surface_proxy,
     open_surface_proxy,
     PROXY_MAX_EDGE_CELLS,
-    PROXY_TOLERANCE_CELLS,
     sub_mesh,
     without_long_edges,
     worth_a_proxy,
@@ -67,7 +66,8 @@ class VesselInputs:
     cleaning: tuple = ()
     #: S was tested by CGAL's exact test (and repaired): no two of its faces cross.
     shell_crossing_free: bool = False
-    #: Each local repair of crossing faces: (mesh name, crossing faces, largest displacement in mm).
+    #: Each local repair of crossing faces: (mesh name, crossing faces, largest displacement in mm,
+    #: its regions as dicts, :meth:`vesselcgal.repair.RepairedRegion.to_dict`).
     repairs: tuple = ()
 
     @property
@@ -166,7 +166,8 @@ class CappedSurfaces:
 
         ``name``: ``"exterior_hull"``, ``"distance_surface"``, ``"shell_hull"``,
         ``"shell"`` (S itself, open) or ``"exterior"`` (E itself, open). The proxy is the capped surface simplified
-        within ``PROXY_TOLERANCE_CELLS * spacing`` (see :mod:`vesselcgal.proxy`),
+        within ``proxy.PROXY_TOLERANCE_CELLS * spacing``, a rough one smoothed first (see :mod:`vesselcgal.proxy`;
+        its bound: :meth:`field_proxy_bound`),
         made once and shared by every stage; None for a surface too light to
         pay for one or that hardly simplifies. ``spacing=None``: the spacing the
         fields asked for last (None if they did not). ``make=False``: only a
@@ -182,25 +183,29 @@ class CappedSurfaces:
         mesh, groups = getattr(self, source), getattr(self, source + "_groups")
         if spacing is None or groups is None or not worth_a_proxy(mesh):
             return None
-        tolerance = PROXY_TOLERANCE_CELLS * spacing
-        if not make and ("made", source, tolerance) not in self._proxies:
+        if not make and ("made", source, spacing) not in self._proxies:
             return None
         self._proxies["spacing"] = spacing
-        if ("made", source, tolerance) not in self._proxies:
-            self._proxies[("made", source, tolerance)] = closed_surface_proxy(mesh, groups, tolerance)
-        made = self._proxies[("made", source, tolerance)]
+        if ("made", source, spacing) not in self._proxies:
+            self._proxies[("made", source, spacing)] = closed_surface_proxy(mesh, groups, spacing)
+        made = self._proxies[("made", source, spacing)]
         if made is None:
             return None
-        if ("surface", name, tolerance) not in self._proxies:
-            proxy, proxy_groups = made
+        if ("surface", name, spacing) not in self._proxies:
             if kept_groups is None:
                 # The closed proxy holds the inside tests: its long slivers are split (see proxy.py).
-                part = without_long_edges(proxy, PROXY_MAX_EDGE_CELLS * spacing)
+                part = without_long_edges(made.mesh, PROXY_MAX_EDGE_CELLS * spacing)
             else:
-                part = sub_mesh(proxy, np.isin(proxy_groups, kept_groups))
+                part = sub_mesh(made.mesh, np.isin(made.groups, kept_groups))
             exact_faces = int(np.isin(groups, kept_groups).sum()) if kept_groups is not None else len(mesh.faces)
-            self._proxies[("surface", name, tolerance)] = (Surface(part, closed=kept_groups is None), exact_faces)
-        return self._proxies[("surface", name, tolerance)][0]
+            self._proxies[("surface", name, spacing)] = (Surface(part, closed=kept_groups is None), exact_faces, made)
+        return self._proxies[("surface", name, spacing)][0]
+
+    def field_proxy_bound(self, name: str, spacing: float) -> float:
+        """The bound (mm) of the proxy :meth:`field_proxy` gives for ``name`` (see
+        :attr:`vesselcgal.proxy.Proxy.bound_mm`); 0 where the surface is measured exactly."""
+        made = self._proxies.get(("surface", name, float(spacing)))
+        return float(made[2].bound_mm) if made is not None else 0.0
 
     def inner_proxy(self, inner: trimesh.Trimesh, spacing: float) -> trimesh.Trimesh | None:
         """The proxy of I for the constraint fields (see :func:`vesselcgal.proxy.open_surface_proxy`), or None.
@@ -208,23 +213,28 @@ class CappedSurfaces:
         Made once per spacing; None where I is light or hardly simplifies.
         """
 
-        tolerance = PROXY_TOLERANCE_CELLS * float(spacing)
-        key = ("surface", "inner", tolerance)
+        key = ("surface", "inner", float(spacing))
         if key not in self._proxies:
-            proxy = open_surface_proxy(inner, tolerance)
-            self._proxies[key] = (Surface(proxy, closed=False), len(inner.faces)) if proxy is not None else None
+            proxy = open_surface_proxy(inner, float(spacing))
+            self._proxies[key] = (Surface(proxy.mesh, closed=False), len(inner.faces), proxy) \
+                if proxy is not None else None
         made = self._proxies[key]
         return made[0].mesh if made is not None else None
 
     def proxy_report(self) -> dict:
-        """The field proxies made, for the report: their tolerance (mm) and faces (exact, proxy) per surface."""
-        made = {key[1]: (key[2], value) for key, value in self._proxies.items()
+        """The field proxies made, for the report: their largest bound (mm), faces (exact, proxy) per surface
+        and, where a rough surface was smoothed first, its largest vertex move (mm) per surface."""
+        made = {key[1]: value for key, value in self._proxies.items()
                 if isinstance(key, tuple) and key[0] == "surface" and value is not None}
         if not made:
             return {}
-        return {"tolerance_mm": max(tol for tol, _ in made.values()),
-                "faces": {name: [int(exact), int(len(surface.mesh.faces))]
-                          for name, (_, (surface, exact)) in sorted(made.items())}}
+        out = {"bound_mm": max(proxy.bound_mm for _, _, proxy in made.values()),
+               "faces": {name: [int(exact), int(len(surface.mesh.faces))]
+                         for name, (surface, exact, _) in sorted(made.items())}}
+        smoothed = {name: proxy.smoothed_mm for name, (_, _, proxy) in sorted(made.items()) if proxy.smoothed_mm > 0}
+        if smoothed:
+            out["smoothed_mm"] = smoothed
+        return out
 
     @property
     def shell_hull_is_exterior_hull(self) -> bool:

@@ -133,15 +133,34 @@ def without_self_intersections(mesh: trimesh.Trimesh, what: str, cleaning: list[
     if fix is None:
         return mesh
     if repairs is not None:
-        repairs.append((what, fix.intersecting_faces, fix.max_displacement_mm))
+        repairs.append((what, fix.intersecting_faces, fix.max_displacement_mm,
+                        tuple(region.to_dict() for region in fix.regions)))
     if fixes is not None:
         fixes.append(fix)
-    cleaning.append(
-        f"{what}: crossed itself at {fix.intersecting_faces} faces; removed {fix.removed_faces} faces around "
-        f"the crossings and refilled the holes with {fix.filled_faces} (largest displacement "
-        f"{fix.max_displacement_mm:.3g} mm; every other vertex unchanged)"
-    )
+    cleaning.append(repair_summary(what, fix))
     return fix.mesh
+
+
+def repair_summary(what: str, fix) -> str:
+    """The cleaning line of a repair of crossing faces: what it removed and how each region was re-surfaced."""
+    regions = fix.regions
+    smoothed = [r for r in regions if r.patch == "smoothed"]
+    filled = len(regions) - len(smoothed)
+    how = [f"smoothed the triangles of {len(smoothed)} over their outlines"] if smoothed else []
+    how += [f"refilled the holes of {filled} with {fix.filled_faces - sum(r.faces for r in smoothed)} faces"] if filled else []
+    how = " and ".join(how)
+    listed = "; ".join(f"{r.faces} faces, {r.area_mm2:.3g} mm², {r.max_displacement_mm:.3g} mm at "
+                       f"({', '.join(f'{c:.1f}' for c in r.centre_mm)})" for r in regions[:REGIONS_LISTED])
+    more = f"; {len(regions) - REGIONS_LISTED} more, each moved less" if len(regions) > REGIONS_LISTED else ""
+    return (f"{what}: crossed itself at {fix.intersecting_faces} faces; took out {fix.removed_faces} faces around "
+            f"the crossings in {len(regions)} region{'s' if len(regions) != 1 else ''}, {how} (largest displacement "
+            f"{fix.max_displacement_mm:.3g} mm; every other vertex unchanged). Regions (faces, area, largest "
+            f"displacement, centre): {listed}{more}")
+
+
+#: The regions of a repair named one by one in its cleaning line (the largest displacements; the
+#: report's ``repaired_regions`` has them all).
+REGIONS_LISTED = 5
 
 
 def carried_exterior(fix, scanned: trimesh.Trimesh, exterior: trimesh.Trimesh, cleaning: list[str]) -> trimesh.Trimesh:
@@ -672,6 +691,9 @@ def _checked_result(mesh, out, inputs, checked, solve, built, written_order, geo
     proxies = checked.hull.proxy_report()
     if proxies:  # dense inputs only: the fields measured simplified surfaces (see vesselcgal.proxy)
         report["field_proxies"] = proxies
+    regions = [dict(region, mesh=what) for what, _, _, listed in inputs.repairs for region in listed]
+    if regions:  # inputs that crossed themselves: every repaired region (see vesselcgal.repair)
+        report["repaired_regions"] = regions
     if out is mesh:
         forget(out)  # the output's edge topology and Manifold were for the checks
     keep_written_order(out, written_order.result())

@@ -12,20 +12,28 @@ the cavity is subtracted from the exact capped shell.
 
 A surface is proxied only when it has more than :data:`PROXY_MIN_FACES`
 faces (I: :data:`INNER_PROXY_MIN_FACES`) and the proxy has at most half as many; lighter inputs are measured
-exactly, as before. A real scan's noise is far above the tolerance, so it
-hardly simplifies: :func:`flat_edge_fraction` tells so before the simplification is
-tried (on a 1.9 M-face noisy scan, three such attempts cost 9 s for nothing).
+exactly, as before. A real scan's noise is far above that tolerance, so it
+hardly simplifies (:func:`flat_edge_fraction` tells so before the simplification is
+tried): a rough surface's proxy is instead the surface smoothed, each vertex moved
+by at most :data:`ROUGH_SMOOTHING_CELLS`, then simplified within
+:data:`ROUGH_TOLERANCE_CELLS` (:func:`rough_proxy`). Every proxy states its bound
+(:attr:`Proxy.bound_mm`): no point of it is farther from the surface, and no point of
+the surface farther from it, so every distance the fields measure is within the
+bound of the exact one.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import manifold3d
 import numpy as np
 import trimesh
+from scipy.sparse import coo_matrix
 
 from ._native_loader import load_native
 from .errors import BadInputError
-from .topology import boundary_loops, capped
+from .topology import boundary_loops, capped, edge_topology
 
 #: Surfaces with fewer faces are measured exactly: a proxy would not pay for its simplification.
 PROXY_MIN_FACES = 60_000
@@ -48,6 +56,16 @@ FLAT_REMOVAL_SHARE = 0.25
 #: 2.4-2.8 s against 0.9-1.0 s split, the same k. D_E's open surface keeps its long edges (its
 #: distance queries were slower split).
 PROXY_MAX_EDGE_CELLS = 10.0
+#: A rough surface (the strict proxy does not pay): each vertex moves by at most this many cells in
+#: its smoothing (:func:`smoothed_within`), and the smoothed surface is simplified within
+#: :data:`ROUGH_TOLERANCE_CELLS`. The budget is set by the scans' noise: ±0.05 mm is 0.12 cell at
+#: r = 300 on a 130 mm vessel, and a vertex held closer than the noise keeps it (a 1.9 M-face mug
+#: with ±0.05 mm: 164 k proxy faces at 0.25 and 0.25 cell, 671 k at 0.125 and 0.125).
+ROUGH_SMOOTHING_CELLS = 0.25
+#: The rough proxy's simplification tolerance (cells; its strict bound is FLAT_REMOVAL_SHARE of it).
+ROUGH_TOLERANCE_CELLS = 0.25
+#: Laplacian steps of the rough proxy's smoothing (each: every free vertex halfway to its neighbours' mean).
+ROUGH_SMOOTHING_STEPS = 30
 #: A surface is simplified only if at least this fraction of its edges is flat within the tolerance
 #: (see :func:`flat_edge_fraction`). To lose half its faces, a surface must lose about half its
 #: vertices, and a vertex off its neighbours' plane by the tolerance stays; the bar is set lower
@@ -88,21 +106,97 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     return trimesh.Trimesh(verts, faces, process=False), proxy_groups
 
 
-def closed_surface_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: float):
-    """:func:`simplified_groups` of a closed surface where it pays, else None (measure the surface exactly).
+@dataclass(frozen=True)
+class Proxy:
+    """A surface the fields measure in place of a dense one."""
 
-    None for a surface of at most :data:`PROXY_MIN_FACES` faces, one manifold3d
-    rejects, or one that keeps more than :data:`PROXY_MAX_FRACTION` of its faces.
+    mesh: trimesh.Trimesh
+    #: Each face's group (closed proxies; None for an open one).
+    groups: np.ndarray | None
+    #: No point of the proxy is farther than this from the surface, nor any point of the surface from
+    #: the proxy (mm): every distance measured to it is within this of the exact one.
+    bound_mm: float
+    #: Largest vertex move of the smoothing before the simplification (mm; 0 for a smooth surface).
+    smoothed_mm: float = 0.0
+
+
+def closed_surface_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: float) -> Proxy | None:
+    """The proxy of a closed surface on a grid of ``spacing`` where it pays, else None (measure it exactly).
+
+    :func:`simplified_groups` within :data:`PROXY_TOLERANCE_CELLS`; for a rough
+    surface, where that does not pay, :func:`rough_proxy`. None for a surface of
+    at most :data:`PROXY_MIN_FACES` faces, one manifold3d rejects, or one whose
+    proxy keeps more than :data:`PROXY_MAX_FRACTION` of its faces.
     """
-    if not worth_a_proxy(mesh) or flat_edge_fraction(mesh, tolerance) < PROXY_MIN_FLAT_EDGES:
+    if not worth_a_proxy(mesh):
         return None
-    made = simplified_groups(mesh, groups, tolerance)
-    return made if made is not None and _pays(len(made[0].faces), len(mesh.faces)) else None
+    tolerance = PROXY_TOLERANCE_CELLS * spacing
+    if flat_edge_fraction(mesh, tolerance) >= PROXY_MIN_FLAT_EDGES:
+        made = simplified_groups(mesh, groups, tolerance)
+        if made is not None and _pays(len(made[0].faces), len(mesh.faces)):
+            return Proxy(made[0], made[1], FLAT_REMOVAL_SHARE * tolerance)
+    return rough_proxy(mesh, groups, spacing)
 
 
-def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trimesh | None:
-    """The proxy of an open surface (I, above :data:`INNER_PROXY_MIN_FACES` faces): its boundary loops capped
-    by fans, simplified, the caps dropped.
+def rough_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: float) -> Proxy | None:
+    """The proxy of a rough closed surface: smoothed within :data:`ROUGH_SMOOTHING_CELLS`, then simplified
+    within :data:`ROUGH_TOLERANCE_CELLS`; None where even that does not pay.
+
+    Its bound is the two added: the smoothing keeps the faces, so each point of a
+    face moves by at most its corners' largest move, and the simplification's
+    bound is strict (:func:`simplified_groups`).
+    """
+    smoothed, moved = smoothed_within(mesh, groups, ROUGH_SMOOTHING_CELLS * spacing)
+    tolerance = ROUGH_TOLERANCE_CELLS * spacing
+    made = simplified_groups(smoothed, groups, tolerance)
+    if made is None or not _pays(len(made[0].faces), len(mesh.faces)):
+        return None
+    return Proxy(made[0], made[1], moved + FLAT_REMOVAL_SHARE * tolerance, moved)
+
+
+def smoothed_within(mesh: trimesh.Trimesh, groups: np.ndarray, bound: float,
+                    steps: int = ROUGH_SMOOTHING_STEPS) -> tuple[trimesh.Trimesh, float]:
+    """``(mesh smoothed, largest vertex move)``: ``steps`` Laplacian steps, each vertex held within ``bound``
+    of where it was.
+
+    Each step moves every free vertex halfway to the mean of its neighbours, then
+    back onto the ball of radius ``bound`` around its place. Vertices where groups
+    meet, and those on a boundary, stay: each group's surface smooths within
+    itself and keeps its outline. Scanner noise averages out over a few rings
+    while the shape, at the scale of millimetres, does not move.
+    """
+    v0 = np.asarray(mesh.vertices, dtype=np.float64)
+    f = np.asarray(mesh.faces, dtype=np.int64)
+    n = len(v0)
+    in_groups = np.zeros(n, dtype=np.int64)
+    for g in np.unique(groups):
+        touched = np.zeros(n, dtype=bool)
+        touched[f[groups == g].ravel()] = True
+        in_groups += touched
+    fixed = in_groups != 1
+    # Half-edges both ways: an interior edge counts twice for both its vertices, a boundary edge once.
+    a, b = f.ravel(), f[:, [1, 2, 0]].ravel()
+    adjacency = coo_matrix((np.ones(2 * len(a)), (np.r_[a, b], np.r_[b, a])), shape=(n, n)).tocsr()
+    fixed[edge_topology(f, n).boundary_edges.ravel()] = True
+    degree = np.asarray(adjacency.sum(axis=1)).ravel()
+    degree[degree == 0] = 1.0
+    free = ~fixed
+    x = v0.copy()
+    for _ in range(steps):
+        step = 0.5 * (x + (adjacency @ x) / degree[:, None])
+        x[free] = step[free]
+        d = x - v0
+        length = np.linalg.norm(d, axis=1)
+        over = length > bound
+        x[over] = v0[over] + d[over] * (bound / length[over])[:, None]
+    moved = float(np.linalg.norm(x - v0, axis=1).max()) if n else 0.0
+    return trimesh.Trimesh(x, f, process=False), min(moved, float(bound))
+
+
+def open_surface_proxy(mesh: trimesh.Trimesh, spacing: float) -> Proxy | None:
+    """The proxy of an open surface (I, above :data:`INNER_PROXY_MIN_FACES` faces) on a grid of ``spacing``:
+    its boundary loops capped by fans, simplified (a rough surface smoothed first, as in
+    :func:`closed_surface_proxy`), the caps dropped.
 
     The caps only make the surface closed for the simplification; they are a group of
     their own, so the proxy's faces lie on the surface and its boundary on the
@@ -111,7 +205,7 @@ def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trime
     surface is not a closed 2-manifold (then it is measured exactly).
     """
 
-    if len(mesh.faces) <= INNER_PROXY_MIN_FACES or flat_edge_fraction(mesh, tolerance) < PROXY_MIN_FLAT_EDGES:
+    if len(mesh.faces) <= INNER_PROXY_MIN_FACES:
         return None
     try:
         loops = boundary_loops(mesh)
@@ -120,13 +214,23 @@ def open_surface_proxy(mesh: trimesh.Trimesh, tolerance: float) -> trimesh.Trime
     closed, owner = capped(mesh, loops, "fan")
     closed = _with_raised_fans(closed, mesh, loops)
     groups = np.r_[np.zeros(len(mesh.faces), dtype=np.int64), np.full(len(owner), 2, dtype=np.int64)]
-    made = simplified_groups(closed, groups, tolerance)
-    if made is None:
-        return None
-    proxy, proxy_groups = made
-    part = sub_mesh(proxy, proxy_groups == 0)
+    tolerance = PROXY_TOLERANCE_CELLS * spacing
+    made = None
+    if flat_edge_fraction(mesh, tolerance) >= PROXY_MIN_FLAT_EDGES:
+        made = simplified_groups(closed, groups, tolerance)
+        if made is not None:
+            made = Proxy(made[0], made[1], FLAT_REMOVAL_SHARE * tolerance)
+            if not _pays(int(np.count_nonzero(made.groups == 0)), len(mesh.faces)):
+                made = None
+    if made is None:  # rough: smoothed first (the fans' loops, where the groups meet, stay)
+        made = rough_proxy(closed, groups, spacing)
+        if made is None:
+            return None
+    part = sub_mesh(made.mesh, made.groups == 0)
     part.remove_unreferenced_vertices()  # the extrusion takes its vertices as they are
-    return part if _pays(len(part.faces), len(mesh.faces)) else None
+    if not _pays(len(part.faces), len(mesh.faces)):
+        return None
+    return Proxy(part, None, made.bound_mm, made.smoothed_mm)
 
 
 #: How far each fan's centre is raised off its loop (see :func:`_with_raised_fans`), in the loop's RMS radius.

@@ -13,8 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import trimesh
-from scipy.sparse import coo_matrix
+from scipy.sparse import coo_matrix, diags
 from scipy.sparse.csgraph import connected_components
+from scipy.sparse.linalg import spsolve
 
 from ._native_loader import load_native
 from .checks import crossing_faces, edge_use_counts, faces_to_test
@@ -129,8 +130,36 @@ class SelfIntersectionRepair:
     #: (F,) bool over the input's faces: those removed. The output's faces are the kept input faces in
     #: order, then ``fills``.
     region: np.ndarray | None = None
-    #: (n, 3) int: the faces filling the removed regions, in the input's vertex indices.
+    #: (n, 3) int: the faces filling the removed regions, in the input's vertex indices; index
+    #: ``len(input vertices) + j`` is the moved vertex ``moved_vertices[j]``.
     fills: np.ndarray | None = None
+    #: (m, 3) float: the positions of the vertices a smoothed region moved, and (m,) int: the input
+    #: vertex each replaced.
+    moved_vertices: np.ndarray | None = None
+    moved_from: np.ndarray | None = None
+    #: Each repaired region (a vertex-connected piece of the removed faces), largest displacement first.
+    regions: tuple = ()
+
+
+@dataclass(frozen=True)
+class RepairedRegion:
+    """One region of a :class:`SelfIntersectionRepair`."""
+
+    #: Input faces removed in it.
+    faces: int
+    #: Their area (mm²).
+    area_mm2: float
+    #: Largest distance of one of its removed input vertices from the repaired surface (mm).
+    max_displacement_mm: float
+    #: How it was re-surfaced: "filled" (its hole triangulated) or "smoothed" (its own triangles,
+    #: their inner vertices moved).
+    patch: str
+    #: Centre of its removed vertices' bounding box (mm), to find it in the scan.
+    centre_mm: tuple
+
+    def to_dict(self) -> dict:
+        return {"faces": self.faces, "area_mm2": self.area_mm2, "max_displacement_mm": self.max_displacement_mm,
+                "patch": self.patch, "centre_mm": list(self.centre_mm)}
 
 
 def _edge_manifold(faces: np.ndarray) -> bool:
@@ -247,31 +276,50 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
         if not _fills_join_consistently(around, filled, len(vertices)):
             last_problem = "the filled holes do not join the surface consistently"
             continue
-        in_region = np.zeros(len(vertices), dtype=bool)
-        in_region[faces[region].ravel()] = True
-        used = np.zeros(len(vertices), dtype=bool)
-        used[repaired_faces.ravel()] = True
-        removed_vertices = np.flatnonzero(in_region & ~used)
-        shift = _largest_shift(vertices, repaired_faces, filled, faces[region], removed_vertices)
-        out_vertices, out_faces = without_unreferenced_vertices(vertices, repaired_faces)
-        repaired = trimesh.Trimesh(out_vertices, out_faces, process=False)
-        return SelfIntersectionRepair(
-            repaired, int(len(crossing)), int(region.sum()), int(len(filled)), shift, region, filled
-        )
+        return _finished(vertices, faces, len(crossing), region, filled)
     # One ring count for every cluster of crossings fails when at each count some cluster has a problem
     # (a rough dense scan: many clusters): each part of the removed region then grows on its own until
     # its fill passes, the parts that pass are kept.
-    parts = _repair_by_parts(vertices, faces, crossing, keep_always, what=what)
-    region, filled = parts
+    region, filled, moved, moved_from, smoothed = _repair_by_parts(vertices, faces, crossing, keep_always, what=what)
+    return _finished(vertices, faces, len(crossing), region, filled, moved, moved_from, smoothed)
+
+
+def _finished(vertices: np.ndarray, faces: np.ndarray, n_crossing: int, region: np.ndarray, filled: np.ndarray,
+              moved: np.ndarray | None = None, moved_from: np.ndarray | None = None,
+              smoothed: np.ndarray | None = None) -> SelfIntersectionRepair:
+    """The repair that removes ``region`` and adds ``filled`` (whose indices from ``len(vertices)`` on are
+    the ``moved`` vertices), with each region's faces, area, largest displacement and patch."""
+    n = len(vertices)
+    moved = np.zeros((0, 3)) if moved is None else moved
+    moved_from = np.zeros(0, dtype=np.int64) if moved_from is None else moved_from
+    smoothed = np.zeros(len(faces), dtype=bool) if smoothed is None else smoothed
+    everything = np.concatenate([vertices, moved])
     repaired_faces = np.concatenate([faces[~region], filled])
-    in_region = np.zeros(len(vertices), dtype=bool)
+    in_region = np.zeros(n, dtype=bool)
     in_region[faces[region].ravel()] = True
-    used = np.zeros(len(vertices), dtype=bool)
-    used[repaired_faces.ravel()] = True
-    shift = _largest_shift(vertices, repaired_faces, filled, faces[region], np.flatnonzero(in_region & ~used))
-    out_vertices, out_faces = without_unreferenced_vertices(vertices, repaired_faces)
-    return SelfIntersectionRepair(trimesh.Trimesh(out_vertices, out_faces, process=False), int(len(crossing)),
-                                  int(region.sum()), int(len(filled)), shift, region, filled)
+    referenced = np.zeros(len(everything), dtype=bool)
+    referenced[repaired_faces.ravel()] = True
+    removed = np.flatnonzero(in_region & ~referenced[:n])
+    shift = _shifts(everything, repaired_faces, filled, faces[region], removed)
+    region_idx = np.flatnonzero(region)
+    used, piece, face_piece = _vertex_pieces(faces[region_idx])
+    tri = vertices[faces[region_idx]]
+    areas = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    removed_piece = piece[np.searchsorted(used, removed)]
+    regions = []
+    for p in range(int(piece.max()) + 1 if len(used) else 0):
+        mine = face_piece == p
+        points = vertices[used[piece == p]]
+        here = shift[removed_piece == p]
+        regions.append(RepairedRegion(
+            int(mine.sum()), float(areas[mine].sum()), float(here.max()) if len(here) else 0.0,
+            "smoothed" if bool(smoothed[region_idx[mine]].any()) else "filled",
+            tuple(float(c) for c in 0.5 * (points.min(axis=0) + points.max(axis=0)))))
+    regions.sort(key=lambda r: (-r.max_displacement_mm, -r.faces))
+    out_vertices, out_faces = without_unreferenced_vertices(everything, repaired_faces)
+    return SelfIntersectionRepair(
+        trimesh.Trimesh(out_vertices, out_faces, process=False), int(n_crossing), int(region.sum()), int(len(filled)),
+        float(shift.max()) if len(shift) else 0.0, region, filled, moved, moved_from, tuple(regions))
 
 
 #: The removed regions of a repair may cover at most this share of the mesh's area.
@@ -312,10 +360,80 @@ def _part_fill(vertices: np.ndarray, faces: np.ndarray, part: np.ndarray, kept: 
     return filled
 
 
+def _part_smoothed(vertices: np.ndarray, faces: np.ndarray, part: np.ndarray, fixed: np.ndarray,
+                   iterations: int | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """One removed part re-surfaced over its outline: ``(faces, positions, moved vertices)`` or None.
+
+    The part's own triangles are kept, and each vertex not on a kept face (``fixed``) is
+    moved to the harmonic interpolation of the fixed ones (uniform weights: every free
+    vertex at the mean of its neighbours). A fold of noise flattens out while the
+    connectivity, and so the 2-manifold and its winding, stay as they were; the
+    triangles the hole filling cannot place (a loop whose minimal-area cap reuses an
+    edge of the surface or is pinched) are no problem here. ``iterations``: so many
+    Laplacian steps from the scanned positions (the shape kept but for the noise), or
+    None: the membrane itself. The returned faces number the j-th moved vertex
+    ``len(vertices) + j``, at ``positions[j]``, in place of input vertex ``moved[j]``.
+    """
+    part_faces = faces[part]
+    used, local = np.unique(part_faces, return_inverse=True)
+    local = local.reshape(-1, 3)
+    free = ~fixed[used]
+    if not free.any() or free.all():
+        return None
+    edges = np.unique(np.sort(np.concatenate([local[:, [0, 1]], local[:, [1, 2]], local[:, [2, 0]]]), axis=1), axis=0)
+    n = len(used)
+    adjacency = coo_matrix((np.ones(2 * len(edges)), (np.r_[edges[:, 0], edges[:, 1]], np.r_[edges[:, 1], edges[:, 0]])),
+                           shape=(n, n)).tocsr()
+    laplacian = (diags(np.asarray(adjacency.sum(axis=1)).ravel()) - adjacency).tocsr()
+    fi, bi = np.flatnonzero(free), np.flatnonzero(~free)
+    if iterations is None:
+        rhs = adjacency[fi][:, bi] @ vertices[used[bi]]
+        positions = np.asarray(spsolve(laplacian[fi][:, fi].tocsc(), rhs), dtype=np.float64).reshape(-1, 3)
+    else:
+        x = vertices[used].copy()
+        step = adjacency[fi]
+        degree = np.asarray(step.sum(axis=1)).ravel()[:, None]
+        for _ in range(iterations):
+            x[fi] = (step @ x) / degree
+        positions = x[fi]
+    if not np.all(np.isfinite(positions)):
+        return None
+    index = used.copy()
+    index[fi] = len(vertices) + np.arange(len(fi))
+    return index[local], positions, used[fi]
+
+
+def _assembled(n_vertices: int, candidates: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(faces, new positions, owner part per face)`` of the parts' candidates, their moved vertices
+    numbered after the input's (``n_vertices + j``) in the parts' order."""
+    faces, positions, owner, offset = [], [], [], 0
+    for p in sorted(candidates):
+        f, pos = candidates[p][:2]
+        f = np.where(f >= n_vertices, f + offset, f)
+        faces.append(f)
+        positions.append(pos)
+        owner.append(np.full(len(f), p, dtype=np.int64))
+        offset += len(pos)
+    if not faces:
+        return np.zeros((0, 3), dtype=np.int64), np.zeros((0, 3)), np.zeros(0, dtype=np.int64)
+    return np.concatenate(faces), np.concatenate(positions), np.concatenate(owner)
+
+
+#: The patches tried on a part of a repair, in order: its holes filled, its triangles smoothed
+#: (so many Laplacian steps, or None: the harmonic membrane over its outline).
+PATCH_LADDER = (4, 16, "fill", 64, None)
+
+
 def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarray, keep_always: np.ndarray, *,
-                     what: str, max_rings: int = 40) -> tuple[np.ndarray, np.ndarray]:
-    """``(removed faces mask, fills)``: every part of the region around the crossings grown ring by ring on
-    its own until its fill joins the surface and crosses nothing; parts that meet merge.
+                     what: str, max_rings: int = 40) -> tuple[np.ndarray, ...]:
+    """``(removed faces mask, fills, moved vertices' positions, the input vertex each moved one replaced,
+    smoothed faces mask)``: every part of the
+    region around the crossings grown ring by ring on its own until its patch joins the surface and
+    crosses nothing; parts that meet merge.
+
+    A part's patch is its holes' fill (:func:`_part_fill`), or where that fails or crosses the
+    surface, the part's own triangles smoothed over its outline (:func:`_part_smoothed`). The
+    fills number the moved vertices ``len(vertices) + j``.
 
     Raises
     ------
@@ -326,10 +444,19 @@ def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarr
     tri = vertices[faces]
     areas = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
     total = float(areas.sum())
-    done = np.zeros(len(faces), dtype=bool)  # faces of the parts whose fills passed
-    done_fills: dict = {}  # a passed part's smallest face -> its fill
+    n = len(vertices)
+    done = np.zeros(len(faces), dtype=bool)  # faces of the parts whose patches passed
+    done_patches: dict = {}  # a passed part's smallest face -> its patch
     pending = np.zeros(len(faces), dtype=bool)
     pending[crossing] = True
+
+    def crossed_parts(kept: np.ndarray, patches: dict) -> set:
+        filled, moved, owner = _assembled(n, patches)
+        repaired = np.concatenate([kept, filled])
+        crossed = crossing_faces(np.concatenate([vertices, moved]), repaired,
+                                 tested=np.arange(len(repaired)) >= len(kept))
+        return set(int(p) for p in np.unique(owner[crossed[crossed >= len(kept)] - len(kept)]))
+
     for _ in range(max_rings):
         pending = grown_by_a_ring(faces, np.flatnonzero(pending)) & ~keep_always
         region = pending | done
@@ -341,71 +468,95 @@ def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarr
                 "repair locally; smooth or re-mesh the scan")
         label = _part_labels(faces, region)
         kept = faces[~region]
-        fills, failed = {}, set()
+        fixed = np.zeros(n, dtype=bool)
+        fixed[kept.ravel()] = True
+        patches, failed, stage = {}, set(), {}
+
+        def next_patch(p: int) -> None:
+            # The part's next patch on the ladder that can be built, or the part fails.
+            while stage[p] < len(PATCH_LADDER):
+                kind = PATCH_LADDER[stage[p]]
+                stage[p] += 1
+                if kind == "fill":
+                    fill = _part_fill(vertices, faces, label == p, kept)
+                    patch = None if fill is None else (fill, np.zeros((0, 3)), np.zeros(0, dtype=np.int64))
+                else:
+                    patch = _part_smoothed(vertices, faces, label == p, fixed, kind)
+                if patch is not None:
+                    patches[p] = patch
+                    return
+            patches.pop(p, None)
+            failed.add(p)
+
         for p in np.unique(label[pending]):
-            filled = _part_fill(vertices, faces, label == p, kept)
-            if filled is None:
-                failed.add(int(p))
-            else:
-                fills[int(p)] = filled
-        # Parts that passed before and did not grow into a pending one keep their fills.
-        for key, filled in done_fills.items():
-            if int(label[key]) not in fills and int(label[key]) not in failed:
-                fills[int(label[key])] = filled
-        order = sorted(fills)
-        all_fills = [fills[p] for p in order]
-        owner = np.concatenate([np.full(len(f), p) for p, f in zip(order, all_fills)]) if all_fills else np.zeros(0, int)
-        filled = np.concatenate(all_fills) if all_fills else np.zeros((0, 3), dtype=np.int64)
-        repaired = np.concatenate([kept, filled])
-        crossed = crossing_faces(vertices, repaired, tested=np.arange(len(repaired)) >= len(kept))
-        failed |= set(int(p) for p in np.unique(owner[crossed[crossed >= len(kept)] - len(kept)]))
-        passed = [p for p in order if p not in failed]
-        done = np.isin(label, passed)
-        done_fills = {int(np.flatnonzero(label == p)[0]): fills[p] for p in passed}
+            stage[int(p)] = 0
+            next_patch(int(p))
+        # Parts that passed before and did not grow into a pending one keep their patches.
+        for key, patch in done_patches.items():
+            if int(label[key]) not in patches and int(label[key]) not in failed:
+                patches[int(label[key])] = patch
+        # Crossing patches of this round's parts: the next patch, tested again.
+        while True:
+            crossed = crossed_parts(kept, patches)
+            retried = [p for p in sorted(crossed) if p in stage and stage[p] < len(PATCH_LADDER)]
+            if not retried:
+                break
+            for p in retried:
+                next_patch(p)
+        failed |= crossed
+        passed = {p: patches[p] for p in sorted(patches) if p not in failed}
+        done = np.isin(label, list(passed))
+        done_patches = {int(np.flatnonzero(label == p)[0]): patch for p, patch in passed.items()}
         pending = region & ~done
         if not failed:
-            return region, filled
+            filled, moved, _ = _assembled(n, passed)
+            moved_from = np.concatenate([patch[2] for _, patch in sorted(passed.items())]) if passed else np.zeros(0, int)
+            smoothed = np.isin(label, [p for p, patch in passed.items() if len(patch[1])])
+            return region, filled, moved, moved_from, smoothed
     raise BadInputError(
         f"{what} crosses itself at {len(crossing)} faces and a part of it could not be repaired locally within "
         f"{max_rings} rings of faces; smooth or re-mesh the scan there")
 
 
-def _largest_shift(vertices: np.ndarray, faces: np.ndarray, fills: np.ndarray, region_faces: np.ndarray,
-                   removed: np.ndarray) -> float:
-    """Largest exact distance of the ``removed`` vertices from the surface ``faces`` (mm).
+def _shifts(vertices: np.ndarray, faces: np.ndarray, fills: np.ndarray, region_faces: np.ndarray,
+            removed: np.ndarray) -> np.ndarray:
+    """(R,) exact distance of each of the ``removed`` vertices from the surface ``faces`` (mm).
 
     Measured against the faces that can be that close only: each removed
-    piece's distance to its fill bounds the answer, so faces whose bounding box
-    stays farther from the piece than that bound cannot be nearer (no tree of
-    the whole dense mesh). With many pieces, the whole surface is measured.
+    vertex's distance to the fills bounds its answer, so faces whose bounding box
+    stays farther from its piece than the piece's largest bound cannot be nearer
+    (no tree of the whole dense mesh). With many removed vertices, the whole
+    surface is measured.
     """
 
     if len(removed) == 0:
-        return 0.0
+        return np.zeros(0)
+    points = vertices[removed]
     if len(removed) > 10_000:
-        return float(np.max(exact_distance(vertices, faces, vertices[removed])))
+        return exact_distance(vertices, faces, points)
     # The removed region's pieces (vertex-connected), each with its removed vertices.
     used, label, _ = _vertex_pieces(region_faces)
     piece = label[np.searchsorted(used, removed)]
-    points = vertices[removed]
     bound = exact_distance(vertices, fills, points) if len(fills) else np.full(len(removed), np.inf)
     if not np.all(np.isfinite(bound)):
-        return float(np.max(exact_distance(vertices, faces, points)))
+        return exact_distance(vertices, faces, points)
     near = np.zeros(len(faces), dtype=bool)
     for p in np.unique(piece):
         mine = piece == p
         reach = float(bound[mine].max())
         near |= faces_meeting_box(vertices, faces, points[mine].min(axis=0) - reach, points[mine].max(axis=0) + reach)
-    return float(np.max(exact_distance(vertices, faces[near], points)))
+    return exact_distance(vertices, faces[near], points)
 
 
 def carried_repair(fix: SelfIntersectionRepair, source: trimesh.Trimesh, other: trimesh.Trimesh) -> trimesh.Trimesh:
     """``other`` (E: S without its solid parts) with ``fix`` (the repair of ``source``, S) applied to the faces
     it shares with S, so that E stays on the repaired S.
 
-    E's faces that are S's removed faces go; a region's fill comes in when E had every face of that
-    region, else E's opening grows to the region's outline (the region then counts as a cut part,
-    capped as wall like the rest of E's openings). E's own faces (not S's) are kept as they are.
+    A smoothed region (its triangles kept, inner vertices moved) moves E's vertices that are S's
+    moved ones, wherever E has them. Of a filled region, E's faces that are S's removed faces go; the
+    fill comes in when E had every face of that region, else E's opening grows to the region's
+    outline (the region then counts as a cut part, capped as wall like the rest of E's openings).
+    E's own faces (not S's) are kept as they are but for moved vertices.
 
     Parameters
     ----------
@@ -427,9 +578,21 @@ def carried_repair(fix: SelfIntersectionRepair, source: trimesh.Trimesh, other: 
     whole_in_e = np.ones(n_pieces, dtype=bool)
     np.logical_and.at(whole_in_e, piece_of_face, in_e[region_faces])
     fills = fix.fills
-    fill_piece = piece_of_vertex[np.searchsorted(used, fills[:, 0])] if len(fills) else np.zeros(0, dtype=np.int64)
-    carried = fills[whole_in_e[fill_piece]] if len(fills) else fills
-    keep = (match < 0) | ~region[np.maximum(match, 0)]
+    moved = np.zeros((0, 3)) if fix.moved_vertices is None else fix.moved_vertices
+    moved_from = np.zeros(0, dtype=np.int64) if fix.moved_from is None else fix.moved_from
+    # A smoothed region keeps its triangles and moves their inner vertices: E, whole or cut through
+    # it, keeps its faces there and takes the moved positions (its vertices are S's, by coordinates).
+    smoothed = np.zeros(n_pieces, dtype=bool)
+    smoothed[piece_of_vertex[np.searchsorted(used, moved_from)]] = True
+    removed = region.copy()
+    removed[region_faces[smoothed[piece_of_face]]] = False
+    ev = _moved_alike(ev, sv[moved_from], moved)
+    # A filled region's fill comes in when E had all of it; fills of smoothed regions (whose
+    # corners may all be moved vertices: their piece is that of the vertices they replaced) stay out.
+    original = np.concatenate([np.arange(len(sv)), moved_from])
+    fill_piece = piece_of_vertex[np.searchsorted(used, original[fills[:, 0]])] if len(fills) else np.zeros(0, int)
+    carried = fills[whole_in_e[fill_piece] & ~smoothed[fill_piece]] if len(fills) else fills
+    keep = (match < 0) | ~removed[np.maximum(match, 0)]
     # E's kept faces with their own vertices, then the carried fills with S's (the same points where
     # they meet E: welded by their exact coordinates).
     faces = np.concatenate([ef[keep], carried + len(ev)]) if len(carried) else ef[keep]
@@ -437,6 +600,21 @@ def carried_repair(fix: SelfIntersectionRepair, source: trimesh.Trimesh, other: 
     vertices, faces = _welded_exactly(vertices, faces)
     vertices, faces = without_unreferenced_vertices(vertices, faces)
     return trimesh.Trimesh(vertices, faces, process=False)
+
+
+def _moved_alike(vertices: np.ndarray, before: np.ndarray, after: np.ndarray) -> np.ndarray:
+    """``vertices`` with each one exactly at a point of ``before`` moved to the matching point of ``after``."""
+    if len(before) == 0:
+        return vertices
+    void = np.dtype((np.void, 24))
+    keys = np.ascontiguousarray(before).view(void).ravel()
+    order = np.argsort(keys)
+    rows = np.ascontiguousarray(vertices).view(void).ravel()
+    at = np.minimum(np.searchsorted(keys[order], rows), len(keys) - 1)
+    hit = keys[order][at] == rows
+    out = vertices.copy()
+    out[hit] = after[order[at[hit]]]
+    return out
 
 
 def _welded_exactly(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

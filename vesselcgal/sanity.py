@@ -130,14 +130,14 @@ def repair_warnings(repairs, spacing_mm: float) -> list[str]:
 
     Parameters
     ----------
-    repairs : iterable of (str, int, float)
-        Each repair's mesh name, crossing faces and largest displacement in mm
-        (``VesselInputs.repairs``).
+    repairs : iterable of (str, int, float, tuple)
+        Each repair's mesh name, crossing faces, largest displacement in mm and
+        regions (``VesselInputs.repairs``).
     spacing_mm : float
         The grid's cell size: a shift below a few cells is within what the build resolves anyway.
     """
     out = []
-    for what, crossing, shift in repairs:
+    for what, crossing, shift, _ in repairs:
         if shift > REPAIR_WARNING_CELLS * spacing_mm:
             out.append(f"{what}: repairing its {crossing} crossing faces moved the surface by up to {shift:.3g} mm "
                        f"({shift / spacing_mm:.0f} cells of {spacing_mm:.3g} mm): the vessel there is the repair's, "

@@ -25,7 +25,7 @@ from ..errors import BadInputError
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
 from ..memo import cached_value
-from ..proxy import PROXY_TOLERANCE_CELLS, worth_a_proxy
+from ..proxy import worth_a_proxy
 from ..surface import Surface, default_threads, mesh_arrays
 from ..topology import faces_meeting_box
 from .distance import EXACT_BAND_CELLS, voxel_distance
@@ -94,10 +94,10 @@ def near_shell_faces(shell: trimesh.Trimesh, lo: np.ndarray, hi: np.ndarray,
     Every point of S within the box lies on one of them, so a point's distance
     to them is its distance to S wherever the nearest point of S is in the box.
 
-    ``exterior``: ``(the S triangle each face of E is, E's proxy, its tolerance)``
+    ``exterior``: ``(the S triangle each face of E is, E's proxy, its bound)``
     (see :func:`exterior_proxy`). Where every face of E is one of S's, S is E
     plus the triangles of S that E lacks (a handle), and E's proxy is E within
-    its tolerance: E's proxy faces meeting the box grown by two tolerances and
+    its bound: E's proxy faces meeting the box grown by ten bounds and
     S's own faces there that E lacks serve instead (on a 1.9 M-face shell 232 k
     exact faces, whose distances took 0.6 s).
     """
@@ -106,12 +106,12 @@ def near_shell_faces(shell: trimesh.Trimesh, lo: np.ndarray, hi: np.ndarray,
     f = np.asarray(shell.faces, dtype=np.int64)
     near = faces_meeting_box(v, f, lo, hi)
     if exterior is not None:
-        e_to_s, proxy, tolerance = exterior
+        e_to_s, proxy, bound = exterior
         if len(e_to_s) and int(e_to_s.min()) >= 0:
             in_e = np.zeros(len(f), dtype=bool)
             in_e[e_to_s] = True
             pv, pf = np.asarray(proxy.vertices), np.asarray(proxy.faces)
-            grow = 2.5 * tolerance  # manifold3d's bound is approximate (see vesselcgal.proxy)
+            grow = 10.0 * bound  # a margin of ten bounds (the strict proxy's 2.5 tolerances)
             pf = pf[faces_meeting_box(pv, pf, lo - grow, hi + grow)]
             own = f[near & ~in_e]
             return trimesh.Trimesh(np.concatenate([pv, v]), np.concatenate([pf, own + len(pv)]), process=False)
@@ -119,7 +119,7 @@ def near_shell_faces(shell: trimesh.Trimesh, lo: np.ndarray, hi: np.ndarray,
 
 
 def exterior_proxy(inputs: VesselInputs, hull: CappedSurfaces, h: float) -> tuple | None:
-    """``(the S triangle each face of E is, E's own faces' proxy, its tolerance)`` for :func:`near_shell_faces`, or None.
+    """``(the S triangle each face of E is, E's own faces' proxy, its bound)`` for :func:`near_shell_faces`, or None.
 
     None unless E's proxy was made already (for the fields) and E's faces were
     matched against this S (by the self-intersection test of E).
@@ -129,7 +129,7 @@ def exterior_proxy(inputs: VesselInputs, hull: CappedSurfaces, h: float) -> tupl
     found = cached_value(inputs.exterior, "triangles_also_in") if inputs.exterior is not None else None
     if proxy is None or found is None or found[0] is not inputs.shell:
         return None
-    return found[2], proxy.mesh, PROXY_TOLERANCE_CELLS * h
+    return found[2], proxy.mesh, hull.field_proxy_bound("exterior", h)
 
 
 def cap_side_inside(points: np.ndarray, near_cap: np.ndarray, normal: np.ndarray) -> np.ndarray:
