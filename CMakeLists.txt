@@ -41,6 +41,7 @@ pybind11_add_module(_native MODULE
   native/measures.cpp
   native/topology.cpp
   native/flat_vertices.cpp
+  native/smoothing.cpp
 )
 target_include_directories(_native PRIVATE native)
 target_link_libraries(_native PRIVATE CGAL::CGAL CGAL::Eigen3_support Threads::Threads)

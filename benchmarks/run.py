@@ -11,6 +11,7 @@ reconstructed by the CGAL engine at increasing r for the scaling table.
     python -m benchmarks.run --dense               # scanner density: every triangle split ×4, ×16, ×64, r = 300
     python -m benchmarks.run --dense --repeat 3    # the same, the median of three runs per case
     python -m benchmarks.run --dense --noisy       # every generated vessel at ×16 faces, rough, wavy, spiked
+    python -m benchmarks.run --noise-matrix        # every vessel and scan at ×16 faces, ±0.02, 0.05, 0.1 mm
 
 Prints the tables and writes ``bench.md`` and ``bench.json`` into ``--out``.
 Seconds are wall-clock, load to written report; ratio = voxel s / cgal s.
@@ -40,6 +41,9 @@ SCALING = (100, 200, 300, 450, 600)
 #: scanner's registration errors are correlated over millimetres; ``~sH``: spikes, about one vertex in
 #: a thousand moved H mm (vesselcgal.data.scan_spikes). The tokens combine: ``bowl@2~0.02~w0.05~s0.3``.
 #: ``...+shuffled``: the files' vertices and faces in a random order (seeded), as some scans come.
+#: A closed scan's interior is cut away but a band of 15 mm (``name.ply%B``: B mm); an open scan
+#: (``_open_`` in its name) is split at its rim (vesselcgal.prepare.prepare_open_scan), its target
+#: the material of the CGAL engine's full build at k = 6 mm on the light split at r = 150.
 DENSE = ("mug_handle", "mug_handle@1", "mug_handle@2", "mug_handle@3",
          "coffeemug_closed_scan.ply", "coffeemug_closed_scan.ply@2", "coffeemug_closed_scan.ply@3",
          "mug_handle@2~0.01", "mug_handle@3~0.01", "mug_handle@3+shuffled")
@@ -48,6 +52,20 @@ NOISY = tuple(f"{name}@2~{noise}" for name in ("cylinder_cup", "bowl", "beaker_t
                                                 "goblet_stem", "oval_jar", "lobed_vase", "amphora_two_handles",
                                                 "tapered_tumbler")
               for noise in ("0.05", "0.02~w0.05~s0.3"))
+
+
+#: ``--noise-matrix`` (issue 30's targets): every generated vessel, every closed scan cut at 5 and 30 mm
+#: and the open scans, each noise-free and at each of NOISE_LEVELS, at ×16 faces (``--levels``).
+CLOSED_SCANS = ("coffeemug_closed_scan.ply", "room_essentials_mug_closed_scan.ply", "yellow_bowl_closed_scan.ply",
+                "goblet_cad_closed.ply")
+OPEN_SCANS = ("seaVase_open_scan.ply", "blackVase_open_scan.ply", "plasticVase_open_scan.ply")
+NOISE_LEVELS = ("0.02", "0.05", "0.1")
+
+
+def noise_matrix_bases() -> list[str]:
+    from vesselcgal.data import catalogue_names
+
+    return [*catalogue_names(), *(f"{n}%{b:g}" for n in CLOSED_SCANS for b in (5.0, 30.0)), *OPEN_SCANS]
 
 
 def _scans_dir() -> Path:
@@ -83,6 +101,7 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
     import trimesh
 
     name, _, level = name.partition("@")
+    name, _, band = name.partition("%")
     level, plus, flag = level.partition("+")
     if plus and flag != "shuffled":
         raise ValueError(f"unknown dense variant +{flag} (only +shuffled)")
@@ -93,18 +112,23 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
         kind = token[0] if token[:1] in ("w", "s") else ""
         noise[kind] = float(token[len(kind):])
     noise_mm = noise[""]
-    tag = f"{name}@{levels}" + "".join(f"~{k}{x:g}" for k, x in noise.items() if x) + ("+shuffled" if shuffled else "")
+    tag = f"{name}%{band}@{levels}" + "".join(f"~{k}{x:g}" for k, x in noise.items() if x) + ("+shuffled" if shuffled else "")
     more = {"waviness_mm": noise["w"], "spikes_mm": noise["s"]}
     if name.endswith(".ply"):
-        from vesselcgal.prepare import cut_interior
+        from vesselcgal.prepare import cut_interior, prepare_open_scan
 
         mesh = trimesh.load(_scans_dir() / name, process=False)
-        mesh.merge_vertices()
-        split = cut_interior(mesh, band_mm=15.0)
+        if "_open_" in name:
+            split = prepare_open_scan(mesh)
+            target = _open_scan_target(name, split)
+        else:
+            mesh.merge_vertices()
+            split = cut_interior(mesh, band_mm=float(band or 15.0))
+            target = float(mesh.volume / 1000.0)
         s, i = workdir / f"{tag}.S.ply", workdir / f"{tag}.I.ply"
         densify(split.shell, levels, noise_mm, shuffled, **more).export(s)
         densify(split.inner, levels, noise_mm, shuffled, **more).export(i)
-        return [str(s), str(i)], float(mesh.volume / 1000.0)
+        return [str(s), str(i)], target
     from vesselcgal.data import build_vessel
 
     v = build_vessel(name)
@@ -116,6 +140,20 @@ def _inputs(name: str, workdir: Path) -> tuple[list[str], float]:
             densify(m, levels, noise_mm, shuffled, **more).export(p)
         paths.append(str(p) if m is not None else "")
     return paths, float(v.info["material_volume_cm3"])
+
+
+_OPEN_TARGETS: dict = {}
+
+
+def _open_scan_target(name: str, split) -> float:
+    """The material (cm³) of the CGAL engine's full build at k = 6 mm on an open scan's light split, r = 150."""
+    if name not in _OPEN_TARGETS:
+        from vesselcgal.engines import make_engine
+        from vesselcgal.pipeline import load_inputs
+
+        inputs, _ = load_inputs(split.shell, split.inner, None)
+        _OPEN_TARGETS[name] = make_engine("cgal", inputs, 150).build(6.0).volume_mm3 / 1000.0
+    return _OPEN_TARGETS[name]
 
 
 def run_one(name: str, engine: str, resolution: int, workdir: Path) -> dict:
@@ -163,6 +201,9 @@ def _child(argv: list[str]) -> None:
         "triangles": len(res.mesh.faces),
         "shell_faces": len(shell.faces),
         "capacity_ml": (rep.get("capacity") or {}).get("capacity_ml"),
+        "levels_ml": [lv["ml"] for lv in (rep.get("capacity") or {}).get("levels", [])],
+        "repairs": rep.get("input_repairs", []),
+        "field_proxies": rep.get("field_proxies", {}),
         "stages": rep["timings_s"],
     }))
 
@@ -266,10 +307,15 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--no-voxel", action="store_true", help="skip the voxel reference (no ratios)")
     p.add_argument("--dense", action="store_true", help="scanner-density cases (r = 300 unless --resolutions)")
     p.add_argument("--noisy", action="store_true", help="with --dense: the noisy cases of every generated vessel")
+    p.add_argument("--noise-matrix", action="store_true",
+                   help="every vessel and scan noise-free and at ±0.02, 0.05, 0.1 mm (r = 300 unless --resolutions)")
+    p.add_argument("--levels", default="2", help="--noise-matrix: comma-separated splits into four (default 2: ×16)")
     p.add_argument("--repeat", type=int, default=1,
                    help="--dense: run each case this many times and keep the median run (a noisy machine)")
     p.add_argument("--out", type=Path, default=Path("benchmarks/results"))
     a = p.parse_args(argv)
+    if a.noise_matrix:
+        return _noise_matrix(a)
     if a.dense:
         return _dense(a)
     resolutions = [int(x) for x in (a.resolutions or ("150" if a.quick else "150,300")).split(",")]
@@ -329,6 +375,57 @@ def _dense(a: argparse.Namespace) -> int:
     (a.out / "dense.md").write_text(text)
     (a.out / "dense.json").write_text(json.dumps(rows, indent=1))
     return 0
+
+
+def _noise_matrix(a: argparse.Namespace) -> int:
+    """Every case of :func:`noise_matrix_bases` at each level, noise-free and noisy: the table of issue 30."""
+    resolution = int((a.resolutions or "300").split(",")[0])
+    bases = a.vessels.split(",") if a.vessels else noise_matrix_bases()
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for base in bases:
+            for level in (int(x) for x in a.levels.split(",")):
+                plain = run_one(f"{base}@{level}", "cgal", resolution, Path(tmp))
+                plain.update(base=base, level=level, noise="0")
+                rows.append(plain)
+                for noise in NOISE_LEVELS:
+                    row = run_one(f"{base}@{level}~{noise}", "cgal", resolution, Path(tmp))
+                    row.update(base=base, level=level, noise=noise)
+                    rows.append(row)
+                    print(noise_row(row, plain), flush=True)
+    text = (f"# Noise matrix ({time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, r = {resolution})\n\n"
+            f"{noise_table(rows)}\n")
+    print(text)
+    a.out.mkdir(parents=True, exist_ok=True)
+    (a.out / "noise.md").write_text(text)
+    (a.out / "noise.json").write_text(json.dumps(rows, indent=1))
+    return 0
+
+
+def noise_row(row: dict, plain: dict) -> str:
+    """One line of the noise table: a noisy run against the noise-free run of its vessel and density."""
+    head = f"| {row['base']} | ×{4 ** row['level']} | ±{row['noise']} |"
+    if "error" in row or "error" in plain:
+        return head + f" error: {(row.get('error') or plain.get('error'))[-120:]} | | | | | | | |"
+    crossing = sum(r["crossing_faces"] for r in row["repairs"])
+    regions = sum(len(r["regions"]) for r in row["repairs"])
+    shift = max((r["max_displacement_mm"] for r in row["repairs"]), default=0.0)
+    cap = (row["capacity_ml"] / plain["capacity_ml"] - 1.0) * 100 if row["capacity_ml"] and plain["capacity_ml"] else math.nan
+    curve = max((abs(x / row["capacity_ml"] - y / plain["capacity_ml"]) * 100
+                 for x, y in zip(row["levels_ml"], plain["levels_ml"])), default=math.nan) if row["capacity_ml"] else math.nan
+    bound = (row.get("field_proxies") or {}).get("bound_mm")
+    return (head + f" {row['shell_faces']} | {crossing} | {regions} | {shift:.3f} | {cap:+.3f} | {curve:.3f} | "
+            f"{row['seconds']:.1f} ({plain['seconds']:.1f}) | {row['peak_mb']:.0f} ({plain['peak_mb']:.0f}) | "
+            f"{'-' if bound is None else f'{bound:.3g}'} | {row['valid'] and row['converged']} |")
+
+
+def noise_table(rows: list[dict]) -> str:
+    lines = ["| vessel | faces | noise mm | S faces | crossing faces | repaired regions | largest displacement mm | "
+             "capacity vs noise-free % | filling curve vs noise-free (points) | seconds (noise-free) | peak MB (noise-free) | "
+             "field proxy bound mm | valid |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    plain = {(r["base"], r["level"]): r for r in rows if r["noise"] == "0"}
+    lines += [noise_row(r, plain[(r["base"], r["level"])]) for r in rows if r["noise"] != "0"]
+    return "\n".join(lines)
 
 
 if __name__ == "__main__":

@@ -46,12 +46,16 @@ def output_record(name: str, engine: str, resolution: int = RESOLUTION) -> dict:
     import trimesh
 
     import vesselcgal
+    from catalogue_runs import RESOLUTION as SHARED_RESOLUTION, catalogue_run
     from vesselcgal.data import build_vessel
     from vesselcgal.io import write_mesh
 
-    v = build_vessel(name)
-    res = vesselcgal.reconstruct(v.shell, v.inner, v.exterior, target_volume_cm3=v.info["material_volume_cm3"],
-                                 resolution=resolution, engine=engine)
+    if resolution == SHARED_RESOLUTION:
+        res = catalogue_run(name, engine)  # the run the noise tests compare against, made once
+    else:
+        v = build_vessel(name)
+        res = vesselcgal.reconstruct(v.shell, v.inner, v.exterior, target_volume_cm3=v.info["material_volume_cm3"],
+                                     resolution=resolution, engine=engine)
     with tempfile.TemporaryDirectory() as tmp:
         path = write_mesh(res.mesh, Path(tmp) / "out.ply")
         sha = hashlib.sha256(path.read_bytes()).hexdigest()

@@ -57,27 +57,40 @@ def test_spikes_are_isolated_and_of_their_height():
     assert both <= max(2, len(spikes) // 100)
 
 
-def _noisy(mesh: trimesh.Trimesh | None) -> trimesh.Trimesh | None:
-    """Spikes of 0.3 mm, waviness of 0.05 mm over 5 mm and roughness of 0.02 mm, by position."""
-    return None if mesh is None else scan_noise(scan_waviness(scan_spikes(mesh, 0.3), 0.05), 0.02)
+#: The noise of the issue-30 targets, each on S, I and E alike (by position): roughness of a
+#: structured-light scanner's ±0.02, 0.05 and 0.1 mm, and all three kinds together.
+SCANNER_NOISES = {
+    "rough0.02": lambda m: scan_noise(m, 0.02),
+    "rough0.05": lambda m: scan_noise(m, 0.05),
+    "rough0.1": lambda m: scan_noise(m, 0.1),
+    "spiked+wavy+rough": lambda m: scan_noise(scan_waviness(scan_spikes(m, 0.3), 0.05), 0.02),
+}
+
+
+def assert_like_noise_free(rep: dict, ref: dict) -> None:
+    """A valid, converged vessel whose brim capacity is the noise-free run's within 0.5 % and whose filling
+    curve is within 0.5 percentage points of it at every level; a repair of crossing inputs is reported
+    region by region, each within the repair's largest displacement."""
+    assert rep["valid"] and rep["converged"], (rep["checks"], rep["cleaning"])
+    assert rep["capacity_ml"] == pytest.approx(ref["capacity_ml"], rel=5e-3)
+    for a, b in zip(rep["capacity"]["levels"], ref["capacity"]["levels"]):
+        assert abs(a["ml"] / rep["capacity_ml"] - b["ml"] / ref["capacity_ml"]) <= 5e-3, (a, b)
+    for fix in rep.get("input_repairs", []):
+        assert fix["regions"] and fix["crossing_faces"] > 0
+        assert max(r["max_displacement_mm"] for r in fix["regions"]) == fix["max_displacement_mm"]
+        assert any(c.startswith(fix["mesh"] + ": crossed itself") for c in rep["cleaning"])
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("noise", sorted(SCANNER_NOISES))
 @pytest.mark.parametrize("name", catalogue_names())
-def test_every_vessel_through_scanner_noise(name):
-    """Every generated vessel, its S, I and E spiked, wavy and rough alike: a valid vessel whose brim
-    capacity is the noise-free run's within 0.5 % and whose filling curve is within 0.5 percentage
-    points of it at every level (r = 150)."""
+def test_every_vessel_through_scanner_noise(name, noise):
+    """Every generated vessel, its S, I and E moved alike by each noise, against the noise-free run (r = 150)."""
     import vesselcgal
+    from catalogue_runs import catalogue_run
 
     v = build_vessel(name)
-    target = v.info["material_volume_cm3"]
-    plain = vesselcgal.reconstruct(v.shell, v.inner, v.exterior, target_volume_cm3=target, resolution=150)
-    noisy = vesselcgal.reconstruct(_noisy(v.shell), _noisy(v.inner), _noisy(v.exterior), target_volume_cm3=target,
-                                   resolution=150)
-    rep, ref = noisy.report, plain.report
-    assert rep["valid"] and rep["converged"], (rep["checks"], rep["cleaning"])
-    assert rep["capacity_ml"] == pytest.approx(ref["capacity_ml"], rel=5e-3)
-    levels = [lv["fraction"] for lv in ref["capacity"]["levels"]]
-    for a, b in zip(rep["capacity"]["levels"], ref["capacity"]["levels"]):
-        assert abs(a["ml"] / rep["capacity_ml"] - b["ml"] / ref["capacity_ml"]) <= 5e-3, levels
+    move = SCANNER_NOISES[noise]
+    noisy = vesselcgal.reconstruct(*(None if m is None else move(m) for m in (v.shell, v.inner, v.exterior)),
+                                   target_volume_cm3=v.info["material_volume_cm3"], resolution=150)
+    assert_like_noise_free(noisy.report, catalogue_run(name).report)

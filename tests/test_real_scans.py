@@ -71,19 +71,53 @@ def closed_scans(scans_dir):
     return out
 
 
+_BAND_RUNS: dict = {}
+
+
+def _band_run(closed_scans, name: str, band_mm: float, noise_mm: float = 0.0) -> dict:
+    """The report of a closed scan cut at ``band_mm`` (S and I with ``noise_mm`` of noise) reconstructed to
+    the scan's material volume at r = 150; each noise-free run is made once (the noisy runs compare with it)."""
+    from vesselcgal.data import scan_noise
+    from vesselcgal.volume import signed_volume
+
+    key = (name, band_mm, noise_mm)
+    if key not in _BAND_RUNS:
+        mesh, _ = closed_scans[name]
+        split = cut_interior(mesh, band_mm=band_mm)
+        shell, inner = (m if not noise_mm or m is None else scan_noise(m, noise_mm) for m in (split.shell, split.inner))
+        report = vesselcgal.reconstruct(shell, inner, target_volume_cm3=signed_volume(mesh) / 1000.0,
+                                        resolution=150).report
+        if noise_mm:
+            return report
+        _BAND_RUNS[key] = report
+    return _BAND_RUNS[key]
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("band_mm", [3.0, 5.0, 10.0, 20.0, 30.0])
 @pytest.mark.parametrize("name", CLOSED_SCANS)
 def test_every_closed_scan_cut_at_any_band_gives_a_valid_vessel(name, band_mm, closed_scans):
     """The sweep: interior cut away but a band (ragged, pinched, several pieces), reconstructed to
     the scan's own material volume at r = 150: converged, valid, brim capacity within 1 %."""
-    from vesselcgal.volume import signed_volume
-
-    mesh, truth_ml = closed_scans[name]
-    split = cut_interior(mesh, band_mm=band_mm)
-    res = vesselcgal.reconstruct(split.shell, split.inner, target_volume_cm3=signed_volume(mesh) / 1000.0, resolution=150)
-    rep = res.report
+    _, truth_ml = closed_scans[name]
+    rep = _band_run(closed_scans, name, band_mm)
     assert rep["converged"] and abs(rep["relative_error"]) <= 1e-4
     assert rep["valid"], rep["checks"]
     assert rep["checks"]["self_intersecting_faces"] == 0 and rep["checks"]["components"] == 1
     assert rep["capacity_ml"] == pytest.approx(truth_ml, rel=0.01)
+
+
+#: Each closed scan with each noise of issue 30, on one band each (5-30 mm; the sweep above cuts every band).
+NOISY_BANDS = {0.1: 5.0, 0.05: 20.0, 0.02: 30.0}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("noise_mm", sorted(NOISY_BANDS))
+@pytest.mark.parametrize("name", CLOSED_SCANS)
+def test_every_closed_scan_through_scanner_noise(name, noise_mm, closed_scans):
+    """A closed scan cut at a band, then rough by ±0.02, 0.05 or 0.1 mm: valid, and its brim capacity and
+    filling curve those of the noise-free cut's run (0.5 %, 0.5 points)."""
+    from test_noise import assert_like_noise_free
+
+    band = NOISY_BANDS[noise_mm]
+    assert_like_noise_free(_band_run(closed_scans, name, band, noise_mm), _band_run(closed_scans, name, band))

@@ -159,7 +159,7 @@ def repair_summary(what: str, fix) -> str:
 
 
 #: The regions of a repair named one by one in its cleaning line (the largest displacements; the
-#: report's ``repaired_regions`` has them all).
+#: report's ``input_repairs`` has them all).
 REGIONS_LISTED = 5
 
 
@@ -691,9 +691,9 @@ def _checked_result(mesh, out, inputs, checked, solve, built, written_order, geo
     proxies = checked.hull.proxy_report()
     if proxies:  # dense inputs only: the fields measured simplified surfaces (see vesselcgal.proxy)
         report["field_proxies"] = proxies
-    regions = [dict(region, mesh=what) for what, _, _, listed in inputs.repairs for region in listed]
-    if regions:  # inputs that crossed themselves: every repaired region (see vesselcgal.repair)
-        report["repaired_regions"] = regions
+    if inputs.repairs:  # inputs that crossed themselves: each repair with every region (see vesselcgal.repair)
+        report["input_repairs"] = [{"mesh": what, "crossing_faces": int(crossing), "max_displacement_mm": float(shift),
+                                    "regions": list(regions)} for what, crossing, shift, regions in inputs.repairs]
     if out is mesh:
         forget(out)  # the output's edge topology and Manifold were for the checks
     keep_written_order(out, written_order.result())

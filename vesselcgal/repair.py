@@ -22,7 +22,8 @@ from .checks import crossing_faces, edge_use_counts, faces_to_test
 from .errors import BadInputError
 from .io import without_unreferenced_vertices
 from .surface import exact_distance
-from .topology import (boundary_loops, cgal_cap_loop, edge_topology, face_edges, faces_meeting_box, grown_by_a_ring,
+from .volume import face_areas
+from .topology import (FaceCells, boundary_loops, cgal_cap_loop, edge_topology, face_edges, grown_by_a_ring,
                        hole_loops)
 
 
@@ -248,7 +249,12 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     region = np.zeros(len(faces), dtype=bool)
     region[crossing] = True
     last_problem = ""
-    for _ring in range(1, max_rings + 1):
+    cells = FaceCells(vertices, faces)  # the kept faces near the fills, for their tests
+    # One ring count for all the crossings must pass at every cluster of them at once: with many
+    # clusters (a rough scan's) some fails at every count (the 76 of a 1.9 M-face mug with ±0.05 mm
+    # noise, up to 6 rings, 1.0 s for nothing): those go to the part-wise repair at once.
+    clusters = int(_vertex_pieces(faces[crossing])[1].max()) + 1
+    for _ring in range(1, max_rings + 1 if clusters <= RING_REPAIR_MAX_CLUSTERS else 1):
         region = grown_by_a_ring(faces, np.flatnonzero(region)) & ~keep_always
         kept = faces[~region]
         # Every step below reads the region and the faces around it, not the whole (dense) mesh.
@@ -268,25 +274,39 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
             last_problem = "a filled hole reuses an edge of the surface"
             continue
         # Kept faces do not cross each other (every crossing face was removed): test the fills.
-        repaired_faces = np.concatenate([kept, filled])
-        fills_only = np.arange(len(repaired_faces)) >= len(kept)
-        if len(crossing_faces(vertices, repaired_faces, tested=fills_only)):
+        if len(_crossing_fills(vertices, faces, ~region, filled, cells)):
             last_problem = "the filled holes still cross the surface"
             continue
         if not _fills_join_consistently(around, filled, len(vertices)):
             last_problem = "the filled holes do not join the surface consistently"
             continue
-        return _finished(vertices, faces, len(crossing), region, filled)
+        return _finished(vertices, faces, len(crossing), region, filled, cells=cells)
     # One ring count for every cluster of crossings fails when at each count some cluster has a problem
     # (a rough dense scan: many clusters): each part of the removed region then grows on its own until
     # its fill passes, the parts that pass are kept.
-    region, filled, moved, moved_from, smoothed = _repair_by_parts(vertices, faces, crossing, keep_always, what=what)
-    return _finished(vertices, faces, len(crossing), region, filled, moved, moved_from, smoothed)
+    region, filled, moved, moved_from, smoothed = _repair_by_parts(vertices, faces, crossing, keep_always, cells,
+                                                                   what=what)
+    return _finished(vertices, faces, len(crossing), region, filled, moved, moved_from, smoothed, cells=cells)
+
+
+def _crossing_fills(vertices: np.ndarray, faces: np.ndarray, kept: np.ndarray, fills: np.ndarray,
+                    cells: FaceCells) -> np.ndarray:
+    """Indices into ``fills`` of the fill faces that cross a kept face (``kept``: mask over ``faces``) or
+    another fill; only the kept faces near the fills are tested against them (none farther can cross)."""
+    if len(fills) == 0:
+        return np.zeros(0, dtype=np.int64)
+    corners = vertices[fills]
+    near = kept & cells.near(corners.min(axis=1), corners.max(axis=1))
+    n_near = int(near.sum())
+    tested = np.concatenate([faces[near], fills])
+    used, local = np.unique(tested, return_inverse=True)  # the test copies the vertices it is given
+    crossed = crossing_faces(vertices[used], local.reshape(-1, 3), tested=np.arange(len(tested)) >= n_near)
+    return crossed[crossed >= n_near] - n_near
 
 
 def _finished(vertices: np.ndarray, faces: np.ndarray, n_crossing: int, region: np.ndarray, filled: np.ndarray,
               moved: np.ndarray | None = None, moved_from: np.ndarray | None = None,
-              smoothed: np.ndarray | None = None) -> SelfIntersectionRepair:
+              smoothed: np.ndarray | None = None, *, cells: FaceCells) -> SelfIntersectionRepair:
     """The repair that removes ``region`` and adds ``filled`` (whose indices from ``len(vertices)`` on are
     the ``moved`` vertices), with each region's faces, area, largest displacement and patch."""
     n = len(vertices)
@@ -300,11 +320,10 @@ def _finished(vertices: np.ndarray, faces: np.ndarray, n_crossing: int, region: 
     referenced = np.zeros(len(everything), dtype=bool)
     referenced[repaired_faces.ravel()] = True
     removed = np.flatnonzero(in_region & ~referenced[:n])
-    shift = _shifts(everything, repaired_faces, filled, faces[region], removed)
+    shift = _shifts(everything, faces, region, filled, removed, cells)
     region_idx = np.flatnonzero(region)
     used, piece, face_piece = _vertex_pieces(faces[region_idx])
-    tri = vertices[faces[region_idx]]
-    areas = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    areas = face_areas(vertices, faces[region_idx])
     removed_piece = piece[np.searchsorted(used, removed)]
     regions = []
     for p in range(int(piece.max()) + 1 if len(used) else 0):
@@ -321,6 +340,9 @@ def _finished(vertices: np.ndarray, faces: np.ndarray, n_crossing: int, region: 
         trimesh.Trimesh(out_vertices, out_faces, process=False), int(n_crossing), int(region.sum()), int(len(filled)),
         float(shift.max()) if len(shift) else 0.0, region, filled, moved, moved_from, tuple(regions))
 
+
+#: Crossings in more vertex-connected clusters than this go to the part-wise repair directly.
+RING_REPAIR_MAX_CLUSTERS = 16
 
 #: The removed regions of a repair may cover at most this share of the mesh's area.
 MAX_REPAIRED_SHARE = 0.05
@@ -424,8 +446,8 @@ def _assembled(n_vertices: int, candidates: dict) -> tuple[np.ndarray, np.ndarra
 PATCH_LADDER = (4, 16, "fill", 64, None)
 
 
-def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarray, keep_always: np.ndarray, *,
-                     what: str, max_rings: int = 40) -> tuple[np.ndarray, ...]:
+def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarray, keep_always: np.ndarray,
+                     cells: FaceCells, *, what: str, max_rings: int = 40) -> tuple[np.ndarray, ...]:
     """``(removed faces mask, fills, moved vertices' positions, the input vertex each moved one replaced,
     smoothed faces mask)``: every part of the
     region around the crossings grown ring by ring on its own until its patch joins the surface and
@@ -441,8 +463,7 @@ def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarr
         When the removed parts would cover more than :data:`MAX_REPAIRED_SHARE` of the mesh's area (the
         share in the message), or a part still fails after ``max_rings`` rings.
     """
-    tri = vertices[faces]
-    areas = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    areas = face_areas(vertices, faces)
     total = float(areas.sum())
     n = len(vertices)
     done = np.zeros(len(faces), dtype=bool)  # faces of the parts whose patches passed
@@ -450,12 +471,10 @@ def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarr
     pending = np.zeros(len(faces), dtype=bool)
     pending[crossing] = True
 
-    def crossed_parts(kept: np.ndarray, patches: dict) -> set:
+    def crossed_parts(region: np.ndarray, patches: dict) -> set:
         filled, moved, owner = _assembled(n, patches)
-        repaired = np.concatenate([kept, filled])
-        crossed = crossing_faces(np.concatenate([vertices, moved]), repaired,
-                                 tested=np.arange(len(repaired)) >= len(kept))
-        return set(int(p) for p in np.unique(owner[crossed[crossed >= len(kept)] - len(kept)]))
+        crossed = _crossing_fills(np.concatenate([vertices, moved]), faces, ~region, filled, cells)
+        return set(int(p) for p in np.unique(owner[crossed]))
 
     for _ in range(max_rings):
         pending = grown_by_a_ring(faces, np.flatnonzero(pending)) & ~keep_always
@@ -497,7 +516,7 @@ def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarr
                 patches[int(label[key])] = patch
         # Crossing patches of this round's parts: the next patch, tested again.
         while True:
-            crossed = crossed_parts(kept, patches)
+            crossed = crossed_parts(region, patches)
             retried = [p for p in sorted(crossed) if p in stage and stage[p] < len(PATCH_LADDER)]
             if not retried:
                 break
@@ -518,34 +537,34 @@ def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarr
         f"{max_rings} rings of faces; smooth or re-mesh the scan there")
 
 
-def _shifts(vertices: np.ndarray, faces: np.ndarray, fills: np.ndarray, region_faces: np.ndarray,
-            removed: np.ndarray) -> np.ndarray:
-    """(R,) exact distance of each of the ``removed`` vertices from the surface ``faces`` (mm).
+def _shifts(vertices: np.ndarray, faces: np.ndarray, region: np.ndarray, fills: np.ndarray, removed: np.ndarray,
+            cells: FaceCells) -> np.ndarray:
+    """(R,) exact distance of each of the ``removed`` vertices from the repaired surface (mm): the kept
+    ``faces`` (not in ``region``) and the ``fills`` (whose indices may reach into ``vertices`` past the
+    input's: the moved ones).
 
     Measured against the faces that can be that close only: each removed
-    vertex's distance to the fills bounds its answer, so faces whose bounding box
-    stays farther from its piece than the piece's largest bound cannot be nearer
-    (no tree of the whole dense mesh). With many removed vertices, the whole
-    surface is measured.
+    vertex's distance to the fills bounds its answer, so kept faces whose boxes
+    stay farther from its piece than the piece's largest bound cannot be nearer
+    (no tree of the whole dense mesh).
     """
 
     if len(removed) == 0:
         return np.zeros(0)
     points = vertices[removed]
-    if len(removed) > 10_000:
-        return exact_distance(vertices, faces, points)
+    kept = ~region
+    if len(fills) == 0:
+        return exact_distance(vertices, faces[kept], points)
     # The removed region's pieces (vertex-connected), each with its removed vertices.
-    used, label, _ = _vertex_pieces(region_faces)
+    used, label, _ = _vertex_pieces(faces[region])
     piece = label[np.searchsorted(used, removed)]
-    bound = exact_distance(vertices, fills, points) if len(fills) else np.full(len(removed), np.inf)
-    if not np.all(np.isfinite(bound)):
-        return exact_distance(vertices, faces, points)
-    near = np.zeros(len(faces), dtype=bool)
-    for p in np.unique(piece):
-        mine = piece == p
-        reach = float(bound[mine].max())
-        near |= faces_meeting_box(vertices, faces, points[mine].min(axis=0) - reach, points[mine].max(axis=0) + reach)
-    return exact_distance(vertices, faces[near], points)
+    bound = exact_distance(vertices, fills, points)
+    order = np.argsort(piece, kind="stable")
+    starts = np.flatnonzero(np.r_[True, piece[order][1:] != piece[order][:-1]])
+    lo = np.minimum.reduceat(points[order], starts) - np.maximum.reduceat(bound[order], starts)[:, None]
+    hi = np.maximum.reduceat(points[order], starts) + np.maximum.reduceat(bound[order], starts)[:, None]
+    near = kept & cells.near(lo, hi)
+    return exact_distance(vertices, np.concatenate([faces[near], fills]), points)
 
 
 def carried_repair(fix: SelfIntersectionRepair, source: trimesh.Trimesh, other: trimesh.Trimesh) -> trimesh.Trimesh:
@@ -567,6 +586,11 @@ def carried_repair(fix: SelfIntersectionRepair, source: trimesh.Trimesh, other: 
     """
     sv, sf = np.asarray(source.vertices, dtype=np.float64), np.asarray(source.faces, dtype=np.int64)
     ev, ef = np.asarray(other.vertices, dtype=np.float64), np.asarray(other.faces, dtype=np.int64)
+    moved = np.zeros((0, 3)) if fix.moved_vertices is None else fix.moved_vertices
+    moved_from = np.zeros(0, dtype=np.int64) if fix.moved_from is None else fix.moved_from
+    if fix.regions and all(r.patch == "smoothed" for r in fix.regions):
+        # Every region smoothed: S kept its faces, so E keeps its own and takes the moved positions.
+        return trimesh.Trimesh(_moved_alike(ev, sv[moved_from], moved), ef, process=False)
     match = load_native().triangle_matches(ev, ef, sv, sf)  # per E face: the S face it is, or -1
     region = fix.region
     in_e = np.zeros(len(sf), dtype=bool)
@@ -578,8 +602,6 @@ def carried_repair(fix: SelfIntersectionRepair, source: trimesh.Trimesh, other: 
     whole_in_e = np.ones(n_pieces, dtype=bool)
     np.logical_and.at(whole_in_e, piece_of_face, in_e[region_faces])
     fills = fix.fills
-    moved = np.zeros((0, 3)) if fix.moved_vertices is None else fix.moved_vertices
-    moved_from = np.zeros(0, dtype=np.int64) if fix.moved_from is None else fix.moved_from
     # A smoothed region keeps its triangles and moves their inner vertices: E, whole or cut through
     # it, keeps its faces there and takes the moved positions (its vertices are S's, by coordinates).
     smoothed = np.zeros(n_pieces, dtype=bool)

@@ -320,6 +320,62 @@ def faces_meeting_box(vertices: np.ndarray, faces: np.ndarray, lo: np.ndarray, h
     return (code[f[:, 0]] & code[f[:, 1]] & code[f[:, 2]]) == 0
 
 
+class FaceCells:
+    """A mesh's faces binned by the cell of a coarse grid their bounding boxes start in: the faces near a
+    few boxes at one lookup per face, where :func:`faces_meeting_box` reads every vertex once per box.
+
+    A dense mesh's faces are far smaller than the cells, so such a face's box spans at most two cells
+    per axis; the few larger faces are always near.
+
+    Parameters
+    ----------
+    vertices : (V, 3) float
+    faces : (F, 3) int
+    cells : int
+        Cells along the longest side of the vertices' bounds.
+    """
+
+    def __init__(self, vertices: np.ndarray, faces: np.ndarray, cells: int = 128):
+        v = np.asarray(vertices, dtype=np.float64)
+        f = np.asarray(faces, dtype=np.int64)
+        self.origin = v.min(axis=0) if len(v) else np.zeros(3)
+        extent = float(np.max(v.max(axis=0) - self.origin)) if len(v) else 1.0
+        self.size = max(extent / cells, 1e-12)
+        self.shape = tuple(int(x) + 2 for x in np.floor((v.max(axis=0) - self.origin) / self.size)) if len(v) \
+            else (1, 1, 1)
+        # Each vertex's cell, then each face's first and last cell per axis (integers: no float gathers).
+        at = self._cell(v).astype(np.int32)
+        first, last = at[f[:, 0]], at[f[:, 0]]
+        for j in (1, 2):
+            corner = at[f[:, j]]
+            first, last = np.minimum(first, corner), np.maximum(last, corner)
+        self.start = np.ravel_multi_index(tuple(first.T), self.shape)
+        self.large = np.any(last - first > 1, axis=1)
+
+    def _cell(self, points: np.ndarray) -> np.ndarray:
+        return np.clip(np.floor((points - self.origin) / self.size).astype(np.int64), 0, np.asarray(self.shape) - 1)
+
+    def near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        """(F,) bool: every face whose bounding box meets one of the boxes ``[lo[i], hi[i]]`` ((B, 3) each),
+        and some more (those in the same cells)."""
+        marked = np.zeros(self.shape, dtype=bool)
+        a, b = self._cell(np.atleast_2d(lo)), self._cell(np.atleast_2d(hi))
+        small = np.all(b - a <= 1, axis=1)
+        for corner in range(8):  # boxes of at most two cells per axis: their corners' cells are all of theirs
+            pick = [b[small, j] if corner >> j & 1 else a[small, j] for j in range(3)]
+            marked[tuple(pick)] = True
+        for lo_cell, hi_cell in zip(a[~small], b[~small]):
+            marked[lo_cell[0]:hi_cell[0] + 1, lo_cell[1]:hi_cell[1] + 1, lo_cell[2]:hi_cell[2] + 1] = True
+        # A face starting in cell c reaches c + 1 at most on each axis: it is near where c or a cell
+        # up to one above it on each axis is marked.
+        for axis in range(3):
+            head = [slice(None)] * 3
+            tail = [slice(None)] * 3
+            head[axis], tail[axis] = slice(0, -1), slice(1, None)
+            marked[tuple(head)] |= marked[tuple(tail)]
+        return marked.ravel()[self.start] | self.large
+
+
 def grown_by_a_ring(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
     """(F,) bool: the faces ``region`` (indices) plus every face sharing a vertex with them."""
     touched = np.zeros(int(faces.max()) + 1, dtype=bool)

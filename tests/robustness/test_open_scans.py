@@ -130,6 +130,10 @@ OPEN_CASES = (
 )
 
 
+#: Reports of the runs above, by (scan, engine, resolution, wall): the noisy runs below compare with them.
+_RUNS: dict = {}
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name,engine,resolution,walls", OPEN_CASES,
                          ids=[f"{n.split('_')[0]}-{e}-r{r}" for n, e, r, _ in OPEN_CASES])
@@ -145,6 +149,7 @@ def test_prepared_open_scan_gives_a_valid_vessel(name, engine, resolution, walls
         res = vesselcgal.reconstruct(split.shell, split.inner, target_volume_cm3=targets[wall],
                                      resolution=resolution, engine=engine)
         rep = res.report
+        _RUNS[(name, engine, resolution, wall)] = rep
         assert rep["converged"] and abs(rep["relative_error"]) <= 1e-4, (wall, rep["iterations"])
         assert rep["valid"], (wall, rep["checks"])
         again = mesh_checks(res.mesh)
@@ -152,3 +157,27 @@ def test_prepared_open_scan_gives_a_valid_vessel(name, engine, resolution, walls
         # The engines agree with the build that chose the target: k within a cell and a half of the wall.
         assert abs(rep["k_mm"] - wall) <= 1.5 * rep["grid"]["spacing_mm"]
         assert rep["capacity_ml"] > 0
+
+
+#: Each open scan with each noise of issue 30, but plasticVase (12 s a run) with the roughest only; its
+#: others run in the benchmark's noise matrix (python -m benchmarks.run --noise-matrix).
+NOISY_OPEN = [(name, noise) for name in OPEN_SCANS for noise in (0.02, 0.05, 0.1)
+              if not name.startswith("plasticVase") or noise == 0.1]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name,noise_mm", NOISY_OPEN)
+def test_open_scan_through_scanner_noise(name, noise_mm, prepared):
+    """An open scan prepared, then S and I rough by ±0.02, 0.05 or 0.1 mm, at its 2 mm wall's target:
+    valid, and its brim capacity and filling curve those of the noise-free run (0.5 %, 0.5 points)."""
+    from test_noise import assert_like_noise_free
+    from vesselcgal.data import scan_noise
+
+    split, targets = prepared[name]
+    key = (name, "cgal", 150, 2.0)
+    if key not in _RUNS:  # run alone: the noise-free run first
+        _RUNS[key] = vesselcgal.reconstruct(split.shell, split.inner, target_volume_cm3=targets[2.0],
+                                            resolution=150).report
+    noisy = vesselcgal.reconstruct(scan_noise(split.shell, noise_mm), scan_noise(split.inner, noise_mm),
+                                   target_volume_cm3=targets[2.0], resolution=150)
+    assert_like_noise_free(noisy.report, _RUNS[key])
