@@ -58,12 +58,11 @@ def test_spikes_are_isolated_and_of_their_height():
 
 
 #: The noise of the issue-30 targets, each on S, I and E alike (by position): roughness of a
-#: structured-light scanner's ±0.02, 0.05 and 0.1 mm, and all three kinds together.
+#: structured-light scanner's ±0.05 and 0.1 mm, and its ±0.02 mm with waviness and spikes.
 SCANNER_NOISES = {
-    "rough0.02": lambda m: scan_noise(m, 0.02),
+    "rough0.02+wavy+spiked": lambda m: scan_noise(scan_waviness(scan_spikes(m, 0.3), 0.05), 0.02),
     "rough0.05": lambda m: scan_noise(m, 0.05),
     "rough0.1": lambda m: scan_noise(m, 0.1),
-    "spiked+wavy+rough": lambda m: scan_noise(scan_waviness(scan_spikes(m, 0.3), 0.05), 0.02),
 }
 
 
