@@ -338,11 +338,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"scaling {a.scaling_vessel} r={res}: " + (f"{row['seconds']:.1f} s" if "seconds" in row else row["error"][:200]), flush=True)
     text = (f"# Benchmark ({time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores)\n\n## CGAL vs voxel\n\n"
             f"{comparison_table(rows)}\n\n## Scaling ({a.scaling_vessel}, CGAL)\n\n{scaling_table(scale_rows)}\n")
-    print(text)
-    a.out.mkdir(parents=True, exist_ok=True)
-    (a.out / "bench.md").write_text(text)
-    (a.out / "bench.json").write_text(json.dumps({"comparison": rows, "scaling": scale_rows}, indent=1))
-    return 0
+    return _written(a.out, "bench", text, {"comparison": rows, "scaling": scale_rows})
 
 
 def _dense(a: argparse.Namespace) -> int:
@@ -370,11 +366,7 @@ def _dense(a: argparse.Namespace) -> int:
                                                     if "seconds" in row else row["error"][:200]), flush=True)
     text = (f"# Dense benchmark ({time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, r = {resolution})\n\n"
             f"{dense_table(rows)}\n")
-    print(text)
-    a.out.mkdir(parents=True, exist_ok=True)
-    (a.out / "dense.md").write_text(text)
-    (a.out / "dense.json").write_text(json.dumps(rows, indent=1))
-    return 0
+    return _written(a.out, "dense", text, rows)
 
 
 def _noise_matrix(a: argparse.Namespace) -> int:
@@ -395,10 +387,15 @@ def _noise_matrix(a: argparse.Namespace) -> int:
                     print(noise_row(row, plain), flush=True)
     text = (f"# Noise matrix ({time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, r = {resolution})\n\n"
             f"{noise_table(rows)}\n")
+    return _written(a.out, "noise", text, rows)
+
+
+def _written(out: Path, stem: str, text: str, data) -> int:
+    """Print the tables and write them as ``stem.md`` and the rows as ``stem.json`` into ``out``."""
     print(text)
-    a.out.mkdir(parents=True, exist_ok=True)
-    (a.out / "noise.md").write_text(text)
-    (a.out / "noise.json").write_text(json.dumps(rows, indent=1))
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{stem}.md").write_text(text)
+    (out / f"{stem}.json").write_text(json.dumps(data, indent=1))
     return 0
 
 

@@ -15,8 +15,8 @@ faces (I: :data:`INNER_PROXY_MIN_FACES`) and the proxy has at most half as many;
 exactly, as before. A real scan's noise is far above that tolerance, so it
 hardly simplifies (:func:`flat_edge_fraction` tells so before the simplification is
 tried): a rough surface's proxy is instead the surface smoothed, each vertex moved
-by at most :data:`ROUGH_SMOOTHING_CELLS`, then simplified within
-:data:`ROUGH_TOLERANCE_CELLS` (:func:`rough_proxy`). Every proxy states its bound
+by at most a budget of :data:`ROUGH_BUDGETS_CELLS`, then simplified within it
+(:func:`rough_proxy`). Every proxy states its bound
 (:attr:`Proxy.bound_mm`): no point of it is farther from the surface, and no point of
 the surface farther from it, so every distance the fields measure is within the
 bound of the exact one.
@@ -55,14 +55,13 @@ FLAT_REMOVAL_SHARE = 0.25
 #: 2.4-2.8 s against 0.9-1.0 s split, the same k. D_E's open surface keeps its long edges (its
 #: distance queries were slower split).
 PROXY_MAX_EDGE_CELLS = 10.0
-#: A rough surface (the strict proxy does not pay): each vertex moves by at most this many cells in
-#: its smoothing (:func:`smoothed_within`), and the smoothed surface is simplified within
-#: :data:`ROUGH_TOLERANCE_CELLS`. The budget is set by the scans' noise: ±0.05 mm is 0.12 cell at
-#: r = 300 on a 130 mm vessel, and a vertex held closer than the noise keeps it (a 1.9 M-face mug
-#: with ±0.05 mm: 164 k proxy faces at 0.25 and 0.25 cell, 671 k at 0.125 and 0.125).
-ROUGH_SMOOTHING_CELLS = 0.25
-#: The rough proxy's simplification tolerance (cells; its strict bound is FLAT_REMOVAL_SHARE of it).
-ROUGH_TOLERANCE_CELLS = 0.25
+#: A rough surface (the strict proxy does not pay): each vertex moves by at most so many cells in its
+#: smoothing (:func:`smoothed_within`), and the smoothed surface is simplified within as many (its
+#: strict bound FLAT_REMOVAL_SHARE of that), the first budget that pays. The budget follows the
+#: scan's noise: a vertex held closer than its noise keeps it (a 1.9 M-face mug with ±0.05 mm, 0.12
+#: cell at r = 300: 164 k proxy faces at 0.25 cell, 671 k at 0.125; ±0.1 mm on a cup split to 409 k
+#: faces, 0.29 cell, did not pay at 0.25).
+ROUGH_BUDGETS_CELLS = (0.25, 0.5)
 #: Laplacian steps of the rough proxy's smoothing (each: every free vertex halfway to its neighbours' mean).
 ROUGH_SMOOTHING_STEPS = 30
 #: A surface is simplified only if at least this fraction of its edges is flat within the tolerance
@@ -138,19 +137,24 @@ def closed_surface_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: flo
 
 
 def rough_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: float) -> Proxy | None:
-    """The proxy of a rough closed surface: smoothed within :data:`ROUGH_SMOOTHING_CELLS`, then simplified
-    within :data:`ROUGH_TOLERANCE_CELLS`; None where even that does not pay.
+    """The proxy of a rough closed surface: smoothed within a budget of :data:`ROUGH_BUDGETS_CELLS`, then
+    simplified within it, the first budget that pays; None where none does.
 
-    Its bound is the two added: the smoothing keeps the faces, so each point of a
-    face moves by at most its corners' largest move, and the simplification's
-    bound is strict (:func:`simplified_groups`).
+    Its bound is the smoothing's largest move plus the simplification's strict
+    bound: the smoothing keeps the faces, so each point of a face moves by at most
+    its corners' largest move (:func:`simplified_groups` for the other).
+    A budget whose smoothed surface has too few flat edges to pay is not simplified
+    (:func:`flat_edge_fraction`, as for the strict proxy).
     """
-    smoothed, moved = smoothed_within(mesh, groups, ROUGH_SMOOTHING_CELLS * spacing)
-    tolerance = ROUGH_TOLERANCE_CELLS * spacing
-    made = simplified_groups(smoothed, groups, tolerance)
-    if made is None or not _pays(len(made[0].faces), len(mesh.faces)):
-        return None
-    return Proxy(made[0], made[1], moved + FLAT_REMOVAL_SHARE * tolerance, moved)
+    for cells in ROUGH_BUDGETS_CELLS:
+        budget = cells * spacing
+        smoothed, moved = smoothed_within(mesh, groups, budget)
+        if flat_edge_fraction(smoothed, budget) < PROXY_MIN_FLAT_EDGES:
+            continue
+        made = simplified_groups(smoothed, groups, budget)
+        if made is not None and _pays(len(made[0].faces), len(mesh.faces)):
+            return Proxy(made[0], made[1], moved + FLAT_REMOVAL_SHARE * budget, moved)
+    return None
 
 
 def smoothed_within(mesh: trimesh.Trimesh, groups: np.ndarray, bound: float,

@@ -200,8 +200,12 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     (``PMP::triangulate_hole_polyline``), and the result is tested again. Rings
     grow from 1 to ``max_rings`` until the mesh has no crossings and its
     boundary is the one it had (openings stay open; faces on the original
-    boundary are never removed). Vertices outside the removed regions keep
-    their coordinates exactly.
+    boundary are never removed). Where that fails, or the crossings lie in more
+    than :data:`RING_REPAIR_MAX_CLUSTERS` clusters (a rough scan), each part of
+    the region grows on its own and takes the first patch of
+    :data:`PATCH_LADDER` that crosses nothing (:func:`_repair_by_parts`): its
+    own triangles smoothed over their outline, or its hole refilled. Vertices
+    outside the repaired regions keep their coordinates exactly.
 
     Parameters
     ----------
@@ -227,7 +231,8 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     ------
     BadInputError
         Naming ``what``: when CGAL cannot test the mesh, its boundary is pinched,
-        or no repair within ``max_rings`` rings leaves it free of crossings.
+        the repaired regions would cover more than :data:`MAX_REPAIRED_SHARE` of
+        its area, or a part still crosses after 40 rings.
     """
     vertices = np.asarray(mesh.vertices, dtype=np.float64)
     faces = np.asarray(mesh.faces, dtype=np.int64)
@@ -248,7 +253,6 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
     keep_always = on_boundary[faces].any(axis=1)
     region = np.zeros(len(faces), dtype=bool)
     region[crossing] = True
-    last_problem = ""
     cells = FaceCells(vertices, faces)  # the kept faces near the fills, for their tests
     # One ring count for all the crossings must pass at every cluster of them at once: with many
     # clusters (a rough scan's) some fails at every count (the 76 of a 1.9 M-face mug with ±0.05 mm
@@ -261,29 +265,24 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
         try:
             new_loops = hole_loops(faces[region])  # the region touches no boundary (keep_always)
         except BadInputError:
-            last_problem = "the removed region pinches the surface"
-            continue
+            continue  # the removed region pinches the surface
         try:
             fills = [cgal_cap_loop(vertices, loop) for loop in new_loops]
         except (ValueError, RuntimeError):
-            last_problem = "a hole could not be triangulated"
-            continue
+            continue  # a hole could not be triangulated
         filled = np.concatenate(fills) if fills else np.zeros((0, 3), dtype=np.int64)
         around = _around_fills(kept, filled, len(vertices))
         if not _edge_manifold(around):
-            last_problem = "a filled hole reuses an edge of the surface"
-            continue
+            continue  # a filled hole reuses an edge of the surface
         # Kept faces do not cross each other (every crossing face was removed): test the fills.
         if len(_crossing_fills(vertices, faces, ~region, filled, cells)):
-            last_problem = "the filled holes still cross the surface"
-            continue
+            continue  # the filled holes still cross the surface
         if not _fills_join_consistently(around, filled, len(vertices)):
-            last_problem = "the filled holes do not join the surface consistently"
-            continue
+            continue  # the filled holes do not join the surface consistently
         return _finished(vertices, faces, len(crossing), region, filled, cells=cells)
     # One ring count for every cluster of crossings fails when at each count some cluster has a problem
     # (a rough dense scan: many clusters): each part of the removed region then grows on its own until
-    # its fill passes, the parts that pass are kept.
+    # its patch (its triangles smoothed, or its hole filled) passes; the parts that pass are kept.
     region, filled, moved, moved_from, smoothed = _repair_by_parts(vertices, faces, crossing, keep_always, cells,
                                                                    what=what)
     return _finished(vertices, faces, len(crossing), region, filled, moved, moved_from, smoothed, cells=cells)
