@@ -161,3 +161,31 @@ def test_proxies_are_within_a_strict_bound_with_every_face_on_its_own_group(dens
         centres = proxy.vertices[part].mean(axis=1)
         assert exact_distance(mesh.vertices, mesh.faces[groups == g], centres).max() <= bound, g
     assert proxy.volume == pytest.approx(mesh.volume, rel=1e-6)
+
+
+@pytest.mark.slow
+def test_a_rough_dense_surface_gets_a_proxy_within_its_stated_bound():
+    """mug_handle split twice with ±0.05 mm of noise (r = 300: 0.12 cell) hardly simplifies within the strict
+    tolerance: its capped E is smoothed (each vertex within the budget) and simplified, and the proxy is
+    within the bound it states both ways (every proxy vertex near the surface, every surface vertex near the
+    proxy), a closed 2-manifold of at most half the faces, its volume the surface's within the bound."""
+    import vesselcgal.proxy as proxy_mod
+    from vesselcgal.data import scan_noise
+
+    v = build_vessel("mug_handle")
+    s, i, e = (scan_noise(split_faces(m, 2), 0.05) for m in (v.shell, v.inner, v.exterior))
+    checked = check_inputs(s, i, e, target_volume_cm3=v.info["material_volume_cm3"], resolution=300)
+    hull, h = checked.hull, checked.grid.spacing
+    made = proxy_mod.closed_surface_proxy(hull.exterior_hull, hull.exterior_hull_groups, h)
+    assert made is not None and 0.0 < made.smoothed_mm <= proxy_mod.ROUGH_BUDGETS_CELLS[-1] * h * (1 + 1e-12)
+    assert made.bound_mm < 0.7 * h  # the largest budget's: 0.5 cell smoothing + a quarter of 0.5 cell
+    exact, proxy = hull.exterior_hull, made.mesh
+    assert len(proxy.faces) <= 0.5 * len(exact.faces)
+    assert proxy.is_watertight and proxy.is_winding_consistent
+    assert exact_distance(exact.vertices, exact.faces, proxy.vertices).max() <= made.bound_mm
+    assert exact_distance(proxy.vertices, proxy.faces, exact.vertices).max() <= made.bound_mm
+    assert abs(proxy.volume - exact.volume) <= made.bound_mm * exact.area
+    # The report states it: the fields measured the proxy, within its bound.
+    assert hull.field_proxy("exterior_hull", h) is not None
+    assert hull.field_proxy_bound("exterior_hull", h) == made.bound_mm
+    assert hull.proxy_report()["bound_mm"] >= made.bound_mm and hull.proxy_report()["smoothed_mm"]

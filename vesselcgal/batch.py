@@ -59,7 +59,7 @@ from .errors import BadInputError, VesselError
 from .figures import figure_paths, write_figures
 from .io import (UNITS_TO_MM, atomic_write_bytes, check_writable, load_mesh, write_filling_curve, write_json,
                  write_mesh)
-from .options import TARGET_FIELDS, ReconstructOptions, option_fields
+from .options import TARGET_FIELDS, ReconstructOptions, option_fields, options_with
 from .pipeline import check_inputs, reconstruct_with
 
 __all__ = [
@@ -153,7 +153,7 @@ class BatchItem:
         dict
             ``ReconstructOptions.as_dict()`` (JSON-ready; ``ReconstructOptions(**it)`` gives them back).
         """
-        defaults = (defaults or ReconstructOptions()).replace(**option_values)
+        defaults = options_with(defaults, **option_values)
         row = {name: getattr(self, name) for name in option_fields("manifest") if getattr(self, name) is not None}
         return defaults.replace(**{**dict.fromkeys(TARGET_FIELDS), **row}).as_dict()
 
@@ -988,7 +988,7 @@ def run_batch(
         down, the vessels finished so far are kept; a re-run resumes.
     """
     t0 = time.perf_counter()
-    options = (options or ReconstructOptions()).replace(**option_values)
+    options = options_with(options, **option_values)
     out, mem = _checked_run(items, out_dir, workers, scheduler, memory_limit)
 
     params = {it.id: it.parameters(options) for it in items}

@@ -201,6 +201,13 @@ class ReconstructOptions:
         return {f.name: f.default for f in fields(cls) if f.default is not MISSING}
 
 
+def options_with(options: ReconstructOptions | None = None, **changes: Any) -> ReconstructOptions:
+    """``options`` (default: the defaults) with ``changes`` (fields of :class:`ReconstructOptions`): how every
+    entry point that takes both combines them."""
+    base = options or ReconstructOptions()
+    return base.replace(**changes) if changes else base
+
+
 def option_fields(where: str) -> dict[str, Any]:
     """Field name → its flag (``where="cli"``) or manifest column (``where="manifest"``), where it has one."""
     return {f.name: f.metadata[where] for f in fields(ReconstructOptions) if f.metadata.get(where)}

@@ -27,7 +27,7 @@ from .grid import Grid
 from .inputs import capped_surfaces, orient_inner, prepare_inputs
 from .io import canonical_order_arrays, drop_stray_pieces, in_spatial_order, keep_written_order, load_mesh, units_scale
 from .memo import forget
-from .options import ReconstructOptions
+from .options import ReconstructOptions, options_with
 from .repair import carried_repair, repair_self_intersections
 from .report import build_report, failed_checks
 from .sanity import check_up_axis, enclosed_volume_warning, input_warnings, longest_side_mm, repair_warnings, units_hint
@@ -370,8 +370,7 @@ def check_inputs(
     BadInputError, InfeasibleTargetError
         Naming the input or the option at fault.
     """
-    options = (options or ReconstructOptions()).replace(**option_values) if option_values else (
-        options or ReconstructOptions())
+    options = options_with(options, **option_values)
     vt = options.target_cm3
     engine, resolution, units, up, repair = options.engine, options.resolution, options.units, options.up, options.repair
 

@@ -35,7 +35,7 @@ from .density import porosity_corrected_capacity
 from .engines import make_engine
 from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError
 from .io import atomic_write_bytes
-from .options import ReconstructOptions
+from .options import ReconstructOptions, options_with
 from .pipeline import check_inputs
 from .solver import Iteration, first_guess, solve_for_target
 
@@ -450,7 +450,7 @@ def density_sensitivity(
     rhos = sorted(float(d) for d in densities)
     if not rhos:
         raise BadInputError("give at least one density")
-    options = (options or ReconstructOptions()).replace(**option_values)
+    options = options_with(options, **option_values)
     # Every density checked (the weight and each density by the options' rules); the inputs once, as
     # reconstruct checks them, for the smallest target: the feasibility of the others is per row.
     per_density = [options.replace(target_volume_cm3=None, weight_g=weight_g, density_g_cm3=rho) for rho in rhos]
