@@ -343,8 +343,11 @@ def _finished(vertices: np.ndarray, faces: np.ndarray, n_crossing: int, region: 
 #: Crossings in more vertex-connected clusters than this go to the part-wise repair directly.
 RING_REPAIR_MAX_CLUSTERS = 16
 
-#: The removed regions of a repair may cover at most this share of the mesh's area.
-MAX_REPAIRED_SHARE = 0.05
+#: The removed regions of a repair may cover at most this share of the mesh's area. A tenth: a CAD
+#: goblet of slivers split to 107 k faces with ±0.1 mm of noise crosses itself at 9359 faces (1.5 % of
+#: its area) and its repair needs 6.1 % (90 regions, 0.41 mm; capacity 0.38 % below the noise-free);
+#: a surface folded all over (noise of its edge length) needs 88 %.
+MAX_REPAIRED_SHARE = 0.10
 
 
 def _vertex_pieces(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
