@@ -394,8 +394,8 @@ def _part_smoothed(vertices: np.ndarray, faces: np.ndarray, part: np.ndarray, fi
     connectivity, and so the 2-manifold and its winding, stay as they were; the
     triangles the hole filling cannot place (a loop whose minimal-area cap reuses an
     edge of the surface or is pinched) are no problem here. ``iterations``: so many
-    Laplacian steps from the scanned positions (the shape kept but for the noise), or
-    None: the membrane itself. The returned faces number the j-th moved vertex
+    Jacobi steps towards it from the scanned positions (each free vertex to its
+    neighbours' mean: the noise goes first, the shape last), or None: the membrane itself. The returned faces number the j-th moved vertex
     ``len(vertices) + j``, at ``positions[j]``, in place of input vertex ``moved[j]``.
     """
     part_faces = faces[part]
@@ -408,9 +408,9 @@ def _part_smoothed(vertices: np.ndarray, faces: np.ndarray, part: np.ndarray, fi
     n = len(used)
     adjacency = coo_matrix((np.ones(2 * len(edges)), (np.r_[edges[:, 0], edges[:, 1]], np.r_[edges[:, 1], edges[:, 0]])),
                            shape=(n, n)).tocsr()
-    laplacian = (diags(np.asarray(adjacency.sum(axis=1)).ravel()) - adjacency).tocsr()
     fi, bi = np.flatnonzero(free), np.flatnonzero(~free)
     if iterations is None:
+        laplacian = (diags(np.asarray(adjacency.sum(axis=1)).ravel()) - adjacency).tocsr()
         rhs = adjacency[fi][:, bi] @ vertices[used[bi]]
         positions = np.asarray(spsolve(laplacian[fi][:, fi].tocsc(), rhs), dtype=np.float64).reshape(-1, 3)
     else:
