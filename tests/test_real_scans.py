@@ -74,23 +74,23 @@ def closed_scans(scans_dir):
 _BAND_RUNS: dict = {}
 
 
-def _band_run(closed_scans, name: str, band_mm: float, noise_mm: float = 0.0) -> dict:
+def _band_report(closed_scans, name: str, band_mm: float, noise_mm: float = 0.0) -> dict:
     """The report of a closed scan cut at ``band_mm`` (S and I with ``noise_mm`` of noise) reconstructed to
-    the scan's material volume at r = 150; each noise-free run is made once (the noisy runs compare with it)."""
+    the scan's material volume at r = 150."""
     from vesselcgal.data import scan_noise
     from vesselcgal.volume import signed_volume
 
-    key = (name, band_mm, noise_mm)
-    if key not in _BAND_RUNS:
-        mesh, _ = closed_scans[name]
-        split = cut_interior(mesh, band_mm=band_mm)
-        shell, inner = (m if not noise_mm or m is None else scan_noise(m, noise_mm) for m in (split.shell, split.inner))
-        report = vesselcgal.reconstruct(shell, inner, target_volume_cm3=signed_volume(mesh) / 1000.0,
-                                        resolution=150).report
-        if noise_mm:
-            return report
-        _BAND_RUNS[key] = report
-    return _BAND_RUNS[key]
+    mesh, _ = closed_scans[name]
+    split = cut_interior(mesh, band_mm=band_mm)
+    shell, inner = (m if not noise_mm or m is None else scan_noise(m, noise_mm) for m in (split.shell, split.inner))
+    return vesselcgal.reconstruct(shell, inner, target_volume_cm3=signed_volume(mesh) / 1000.0, resolution=150).report
+
+
+def _band_run(closed_scans, name: str, band_mm: float) -> dict:
+    """:func:`_band_report` without noise, made once (the sweep and the noisy runs share it)."""
+    if (name, band_mm) not in _BAND_RUNS:
+        _BAND_RUNS[(name, band_mm)] = _band_report(closed_scans, name, band_mm)
+    return _BAND_RUNS[(name, band_mm)]
 
 
 @pytest.mark.slow
@@ -120,4 +120,4 @@ def test_every_closed_scan_through_scanner_noise(name, noise_mm, closed_scans):
     from test_noise import assert_like_noise_free
 
     band = NOISY_BANDS[noise_mm]
-    assert_like_noise_free(_band_run(closed_scans, name, band, noise_mm), _band_run(closed_scans, name, band))
+    assert_like_noise_free(_band_report(closed_scans, name, band, noise_mm), _band_run(closed_scans, name, band))

@@ -128,12 +128,22 @@ def closed_surface_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: flo
     """
     if not worth_a_proxy(mesh):
         return None
+    return _strict_else_rough(mesh, groups, spacing, mesh, None)
+
+
+def _strict_else_rough(closed: trimesh.Trimesh, groups: np.ndarray, spacing: float, surface: trimesh.Trimesh,
+                       kept_group: int | None) -> Proxy | None:
+    """``closed`` simplified within :data:`PROXY_TOLERANCE_CELLS` where ``surface`` (the surface it closes)
+    has flat edges enough and its faces (of ``kept_group``, or all) pay against ``surface``'s; else
+    :func:`rough_proxy`."""
     tolerance = PROXY_TOLERANCE_CELLS * spacing
-    if flat_edge_fraction(mesh, tolerance) >= PROXY_MIN_FLAT_EDGES:
-        made = simplified_groups(mesh, groups, tolerance)
-        if made is not None and _pays(len(made[0].faces), len(mesh.faces)):
-            return Proxy(made[0], made[1], FLAT_REMOVAL_SHARE * tolerance)
-    return rough_proxy(mesh, groups, spacing)
+    if flat_edge_fraction(surface, tolerance) >= PROXY_MIN_FLAT_EDGES:
+        made = simplified_groups(closed, groups, tolerance)
+        if made is not None:
+            kept = len(made[0].faces) if kept_group is None else int(np.count_nonzero(made[1] == kept_group))
+            if _pays(kept, len(surface.faces)):
+                return Proxy(made[0], made[1], FLAT_REMOVAL_SHARE * tolerance)
+    return rough_proxy(closed, groups, spacing)
 
 
 def rough_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: float) -> Proxy | None:
@@ -204,18 +214,10 @@ def open_surface_proxy(mesh: trimesh.Trimesh, spacing: float) -> Proxy | None:
     closed, owner = capped(mesh, loops, "fan")
     closed = _with_raised_fans(closed, mesh, loops)
     groups = np.r_[np.zeros(len(mesh.faces), dtype=np.int64), np.full(len(owner), 2, dtype=np.int64)]
-    tolerance = PROXY_TOLERANCE_CELLS * spacing
-    made = None
-    if flat_edge_fraction(mesh, tolerance) >= PROXY_MIN_FLAT_EDGES:
-        made = simplified_groups(closed, groups, tolerance)
-        if made is not None:
-            made = Proxy(made[0], made[1], FLAT_REMOVAL_SHARE * tolerance)
-            if not _pays(int(np.count_nonzero(made.groups == 0)), len(mesh.faces)):
-                made = None
-    if made is None:  # rough: smoothed first (the fans' loops, where the groups meet, stay)
-        made = rough_proxy(closed, groups, spacing)
-        if made is None:
-            return None
+    # A rough I is smoothed first; the fans' loops, where the groups meet, stay.
+    made = _strict_else_rough(closed, groups, spacing, mesh, 0)
+    if made is None:
+        return None
     part = sub_mesh(made.mesh, made.groups == 0)
     part.remove_unreferenced_vertices()  # the extrusion takes its vertices as they are
     if not _pays(len(part.faces), len(mesh.faces)):

@@ -395,8 +395,9 @@ def _part_smoothed(vertices: np.ndarray, faces: np.ndarray, part: np.ndarray, fi
     triangles the hole filling cannot place (a loop whose minimal-area cap reuses an
     edge of the surface or is pinched) are no problem here. ``iterations``: so many
     Jacobi steps towards it from the scanned positions (each free vertex to its
-    neighbours' mean: the noise goes first, the shape last), or None: the membrane itself. The returned faces number the j-th moved vertex
-    ``len(vertices) + j``, at ``positions[j]``, in place of input vertex ``moved[j]``.
+    neighbours' mean: the noise goes first, the shape last), or None: the membrane
+    itself. The returned faces number the j-th moved vertex ``len(vertices) + j``,
+    at ``positions[j]``, in place of input vertex ``moved[j]``.
     """
     part_faces = faces[part]
     used, local = np.unique(part_faces, return_inverse=True)
@@ -443,21 +444,21 @@ def _assembled(n_vertices: int, candidates: dict) -> tuple[np.ndarray, np.ndarra
     return np.concatenate(faces), np.concatenate(positions), np.concatenate(owner)
 
 
-#: The patches tried on a part of a repair, in order: its holes filled, its triangles smoothed
-#: (so many Laplacian steps, or None: the harmonic membrane over its outline).
+#: The patches tried on a part of a repair, in order: its triangles smoothed by so many Jacobi steps
+#: (:func:`_part_smoothed`), "fill": its holes filled (:func:`_part_fill`), None: the harmonic membrane
+#: over its outline.
 PATCH_LADDER = (4, 16, "fill", 64, None)
 
 
 def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarray, keep_always: np.ndarray,
                      cells: FaceCells, *, what: str, max_rings: int = 40) -> tuple[np.ndarray, ...]:
     """``(removed faces mask, fills, moved vertices' positions, the input vertex each moved one replaced,
-    smoothed faces mask)``: every part of the
-    region around the crossings grown ring by ring on its own until its patch joins the surface and
-    crosses nothing; parts that meet merge.
+    smoothed faces mask)``: every part of the region around the crossings grown ring by ring on its own
+    until its patch joins the surface and crosses nothing; parts that meet merge.
 
-    A part's patch is its holes' fill (:func:`_part_fill`), or where that fails or crosses the
-    surface, the part's own triangles smoothed over its outline (:func:`_part_smoothed`). The
-    fills number the moved vertices ``len(vertices) + j``.
+    A part's patch is the first of :data:`PATCH_LADDER` that can be built and crosses nothing: its
+    own triangles smoothed over its outline (:func:`_part_smoothed`) or its holes' fill
+    (:func:`_part_fill`). The fills number the moved vertices ``len(vertices) + j``.
 
     Raises
     ------
