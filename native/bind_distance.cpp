@@ -62,6 +62,24 @@ void vessel::bind_distance(py::module_& m) {
           },
           py::arg("queries"), py::arg("threads") = 0, "Exact distance (n,) of each query point to the soup.")
       .def(
+          "first_hits",
+          [](const DistanceTree& t, const DoubleArray& origins, const DoubleArray& directions, double max_t,
+             int threads) {
+            auto ov = points_view(origins, "origins");
+            auto dv = points_view(directions, "directions");
+            if (dv.n != ov.n) throw std::invalid_argument("one direction per origin");
+            if (!(max_t >= 0)) throw std::invalid_argument("max_t must be >= 0");
+            py::array_t<double> out(ov.n);
+            double* o = out.mutable_data();
+            {
+              py::gil_scoped_release release;
+              t.first_hits(ov, dv.data, max_t, threads, o);
+            }
+            return out;
+          },
+          py::arg("origins"), py::arg("directions"), py::arg("max_t"), py::arg("threads") = 0,
+          "Distance (n,) along each ray to its first hit of the soup, at most max_t (see distance.h).")
+      .def(
           "heights",
           [](const DistanceTree& t, const DoubleArray& Q, const DoubleArray& normals, const DoubleArray& values,
              int threads) {

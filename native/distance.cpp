@@ -1,6 +1,8 @@
 #include "distance.h"
 #include "distance_tree.h"
 
+#include <boost/variant/get.hpp>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -100,6 +102,31 @@ DistanceTree::Height DistanceTree::height(double x, double y, double z, const do
   const bool interior = along * along >= 0.99 * u2;
   return {u, interior ? (along >= 0 ? u : -u) : along, interior ? 0.0 : std::sqrt(std::max(u2 - along * along, 0.0)),
           values[v]};
+}
+
+void DistanceTree::first_hits(PointsView origins, const double* directions, double max_t, int threads,
+                              double* t_out) const {
+  const Tree& tree = impl_->tree;
+  parallel_for(origins.n, threads, 256, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t i = begin; i < end; ++i) {
+      const double* o = origins.data + 3 * i;
+      const double* d = directions + 3 * i;
+      const Point p(o[0], o[1], o[2]);
+      double t = max_t;
+      if (d[0] != 0.0 || d[1] != 0.0 || d[2] != 0.0) {
+        const auto hit = tree.first_intersection(K::Ray_3(p, K::Vector_3(d[0], d[1], d[2])));
+        if (hit) {
+          // A point, or a segment where the ray runs in a triangle's plane: its nearer end.
+          if (const Point* q = boost::get<Point>(&hit->first)) {
+            t = std::sqrt(CGAL::squared_distance(p, *q));
+          } else if (const K::Segment_3* s = boost::get<K::Segment_3>(&hit->first)) {
+            t = std::sqrt(std::min(CGAL::squared_distance(p, s->source()), CGAL::squared_distance(p, s->target())));
+          }
+        }
+      }
+      t_out[i] = std::min(t, max_t);
+    }
+  });
 }
 
 void DistanceTree::heights(PointsView queries, const double* normals, const double* values, int threads,

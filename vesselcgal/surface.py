@@ -66,6 +66,11 @@ class Surface:
         """Exact unsigned distance (n,) of each point (n, 3) to the surface."""
         return self.tree.distances(np.ascontiguousarray(points, dtype=np.float64), default_threads())
 
+    def first_hits(self, origins: np.ndarray, directions: np.ndarray, max_t: float) -> np.ndarray:
+        """Distance (n,) along each ray (origins, unit directions: (n, 3)) to its first hit, at most ``max_t``."""
+        return self.tree.first_hits(np.ascontiguousarray(origins, dtype=np.float64),
+                                    np.ascontiguousarray(directions, dtype=np.float64), float(max_t), default_threads())
+
     def inside(self, points: np.ndarray) -> np.ndarray:
         """Boolean (n,): each point inside or on the closed surface (``Side_of_triangle_mesh``)."""
         return self.side.inside(np.ascontiguousarray(points, dtype=np.float64), default_threads())

@@ -16,7 +16,8 @@ from scipy import ndimage
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
 from ..stages.connect import Connected, subtract_cavity
-from ..stages.constraints import apply_constraints, extrude_patch, inner_patch_normals, out_depth, signed_distance_in_box
+from ..stages.constraints import (MAX_SWEEP_FACTOR, apply_constraints, extrude_patch, inner_patch_normals, out_depth,
+                                 signed_distance_in_box, sweep_walls)
 from ..stages.distance import voxel_distance
 from ..stages.inside import parity_inside
 from ..stages.isosurface import marching_cubes_surface
@@ -66,9 +67,12 @@ class VoxelEngine:
         self.inner = inputs.inner
         if self.inner is not None:
             self.inner_normals = inner_patch_normals(self.inner)
-            # Local wall thickness at I: its distance to E, read off the field.
-            coords = grid.to_index_space(self.inner.vertices).T
-            self.inner_wall = ndimage.map_coordinates(self.distance_e, coords, order=1, mode="nearest")
+            # Local wall thickness at I: its distance to E, read off the field; and as I_out's sweep meets
+            # it, by sphere tracing the field against the normals to E.
+            v = np.asarray(self.inner.vertices, dtype=np.float64)
+            wall = ndimage.map_coordinates(self.distance_e, grid.to_index_space(v).T, order=1, mode="nearest")
+            self.inner_wall = sweep_walls(wall, _traced(self.distance_e, grid, v, -self.inner_normals,
+                                                        MAX_SWEEP_FACTOR * wall))
         self._tick("constraints_setup", t)
 
     def _tick(self, stage: str, t0: float) -> None:
@@ -113,3 +117,28 @@ class VoxelEngine:
 
     def counters(self) -> dict[str, int]:
         return {}
+
+
+#: Steps of :func:`_traced`'s sphere tracing.
+SPHERE_TRACING_STEPS = 48
+
+
+def _traced(distance: np.ndarray, grid: Grid, origins: np.ndarray, directions: np.ndarray, max_t: np.ndarray) -> np.ndarray:
+    """Distance (n,) along each ray to where the unsigned distance field falls below half a cell, at most ``max_t``.
+
+    Sphere tracing: each step advances by the field's value, which no surface is nearer than.
+    """
+    h = grid.spacing
+    t = np.zeros(len(origins))
+    going = max_t > 0
+    for _ in range(SPHERE_TRACING_STEPS):
+        if not going.any():
+            break
+        p = origins[going] + t[going, None] * directions[going]
+        d = ndimage.map_coordinates(distance, grid.to_index_space(p).T, order=1, mode="nearest")
+        hit = d < 0.5 * h
+        idx = np.flatnonzero(going)
+        t[idx[~hit]] += d[~hit]
+        going[idx[hit]] = False
+        going &= t < max_t
+    return np.minimum(t, max_t)

@@ -111,8 +111,38 @@ def out_depth(wall: np.ndarray, k: float, h: float) -> np.ndarray:
     """Depth of I_out at local wall thicknesses ``wall``: to the offset wall, plus two cells.
 
     I_out reaches from I to the offset wall, else a floor patch thicker than k floats free.
+    ``wall``: as the sweep sees it (:func:`sweep_walls`).
     """
     return np.maximum(wall - k, 0.0) + 2.0 * h
+
+
+#: How many times its distance to E a wall may count as thick along I_out's sweep (see :func:`sweep_walls`).
+MAX_SWEEP_FACTOR = 2.0
+
+
+def sweep_walls(walls: np.ndarray, ray_walls: np.ndarray) -> np.ndarray:
+    """The wall thickness at I's vertices as I_out's sweep meets it: how far it runs to E.
+
+    I_out moves each vertex against its normal, while the wall's thickness is
+    its distance to E, along another way where the normal is not square to
+    the wall; a depth of that thickness less k then stops short of the offset
+    wall (at a vase's thick, curling rim, walls up to 19 mm, it left a ring
+    of void inside the wall). The distance along the sweep to E's first hit
+    (``ray_walls``) reaches it: at that depth less k, the sweep's end is
+    within k of the hit, so of E. It lies between the thickness and
+    :data:`MAX_SWEEP_FACTOR` times it (a sweep that grazes the wall, or leaves
+    through the mouth, is not followed farther).
+
+    Parameters
+    ----------
+    walls : (V,) float
+        Distance of each vertex of I to E (mm).
+    ray_walls : (V,) float
+        Distance from each vertex of I against its normal to where it meets E (mm; any larger number where it
+        does not).
+    """
+    walls = np.asarray(walls, dtype=np.float64)
+    return np.clip(np.asarray(ray_walls, dtype=np.float64), walls, MAX_SWEEP_FACTOR * walls)
 
 
 class InnerPatchField:
@@ -137,12 +167,15 @@ class InnerPatchField:
         Half-width of the exact band (mm).
     """
 
-    def __init__(self, lattice: BlockLattice, surface: Surface, normals: np.ndarray, walls: np.ndarray, margin: float):
+    def __init__(self, lattice: BlockLattice, surface: Surface, normals: np.ndarray, walls: np.ndarray, margin: float,
+                 min_wall: float | None = None):
         self.lattice, self.surface, self.margin = lattice, surface, margin
         self.band = BandDistance(lattice, surface.tree, threads=default_threads())
         self._normals = np.ascontiguousarray(normals, dtype=np.float64)
         self._walls = np.ascontiguousarray(walls, dtype=np.float64)
-        self.min_wall = float(walls.min())
+        self.min_wall = float(walls.min()) if min_wall is None else float(min_wall)
+        #: No node deeper in the wall than this (from E) lies in I_out (see :func:`sweep_walls`).
+        self.max_wall = float(walls.max())
         # Aligned with ``band``'s slots: distance u to I, height s, lateral excess l
         # and wall at the foot, where ``done``.
         self.u = np.zeros((0, NODES**3), np.float32)
@@ -176,7 +209,7 @@ class InnerPatchField:
         self._grow()
         u_even = self.band.values[ub] - self.band.radius[ub]  # a lower bound of u
         use_in = (d_hi >= self.min_wall - m) & (d_lo <= k_hi + m) & (u_even <= reach_in)
-        use_out = (d_hi >= k_lo - m) & (u_even <= reach_out)
+        use_out = (d_hi >= k_lo - m) & (d_lo <= self.max_wall + m) & (u_even <= reach_out)
         cand = use_in | use_out
         # Two passes. Behind I (its wall side) I_in binds only within the band of I
         # itself; so where the nearest node of the 2-cell lattice lies over I's
@@ -252,10 +285,12 @@ class BandConstraints:
         self.inner, self.lattice, self.margin, self.h = inner, lattice, margin, lattice.h
         self.normals = inner_patch_normals(inner)
         self._arrays = mesh_arrays(inner)
-        # Exact local wall thickness at I.
+        # Exact local wall thickness at I, and as I_out's sweep meets it.
         self.wall = distance_surface.distances(inner.vertices)
+        along = distance_surface.first_hits(inner.vertices, -self.normals, MAX_SWEEP_FACTOR * float(self.wall.max()))
+        self.sweep_wall = sweep_walls(self.wall, along)
         surface = Surface(inner, closed=False) if surface is None else surface
-        self.field = InnerPatchField(lattice, surface, self.normals, self.wall, margin)
+        self.field = InnerPatchField(lattice, surface, self.normals, self.sweep_wall, margin, min_wall=self.wall.min())
         #: Distance to I at block centres, exact within reach of the k asked (see exact_bounds).
         self.block_d = BlockCentreDistance(lattice, self.field.surface.distances)
         # A lower bound of each chimney proxy's distance to I, from its block's centre.
@@ -269,16 +304,26 @@ class BandConstraints:
         self._window: ConstraintWindow | None = None
 
     def out_depth(self, k: float, wall: np.ndarray | None = None) -> np.ndarray:
-        """:func:`out_depth` at walls ``wall`` (default: at I's vertices)."""
-        return out_depth(self.wall if wall is None else wall, k, self.h)
+        """:func:`out_depth` at sweep walls ``wall`` (default: at I's vertices, :func:`sweep_walls`)."""
+        return out_depth(self.sweep_wall if wall is None else wall, k, self.h)
 
     def reach(self, k: float) -> float:
         """How far from I the constraint solids reach for wall offset k."""
         return max(k, float(self.out_depth(k).max()))
 
-    def near_blocks(self, k: float) -> np.ndarray:
-        """Blocks whose nodes the constraints can reach, within the band (mask over the lattice)."""
-        return self.block_d.lower <= self.lattice.radius + self.reach(k) + self.margin
+    def near_blocks(self, k: float, d_lower: np.ndarray, d_upper: np.ndarray) -> np.ndarray:
+        """Blocks whose nodes the constraints can reach, within the band (mask over the lattice).
+
+        ``d_lower``, ``d_upper``: bounds of D_E at the blocks' centres. I_in reaches
+        k from I; I_out, deeper, only nodes of the wall that D(k) leaves at least
+        -margin and no farther from E than I_out's deepest sweep wall
+        (a node on a sweep from I lies nearer E than the sweep's hit of it).
+        """
+        r, m, lower = self.lattice.radius, self.margin, self.block_d.lower
+        near_in = lower <= r + k + m
+        near_out = (lower <= r + float(self.out_depth(k).max()) + m) & (d_upper + r >= k - m) \
+            & (d_lower - r <= self.field.max_wall + m)
+        return near_in | near_out
 
     def exact_bounds(self, k: float) -> None:
         """Exact distances to I at the block centres where the bounds leave :meth:`near_blocks` open."""
@@ -293,7 +338,8 @@ class BandConstraints:
         at the thinnest wall.
         """
         m = self.margin
-        reach = self.lattice.radius + self.reach(k) + 2 * m
+        # I_in's reach: I_out only adds wall, which needs no side of B_inner.
+        reach = self.lattice.radius + k + 2 * m
         near_i = np.flatnonzero(self.block_d.lower[blocks] <= reach)
         floor[near_i] = k - 4 * m
         thin = self.wall < k - 2 * m
