@@ -116,7 +116,8 @@ void DistanceTree::first_hits(PointsView origins, const double* directions, doub
       if (d[0] != 0.0 || d[1] != 0.0 || d[2] != 0.0) {
         const auto hit = tree.first_intersection(K::Ray_3(p, K::Vector_3(d[0], d[1], d[2])));
         if (hit) {
-          // A point, or a segment where the ray runs in a triangle's plane: its nearer end.
+          // A point, or a segment where the ray runs in a triangle's plane: its nearer end. (CGAL 5.5's
+          // result is a boost::variant; CGAL 6 makes it a std::variant.)
           if (const Point* q = boost::get<Point>(&hit->first)) {
             t = std::sqrt(CGAL::squared_distance(p, *q));
           } else if (const K::Segment_3* s = boost::get<K::Segment_3>(&hit->first)) {

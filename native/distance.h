@@ -25,10 +25,10 @@ class DistanceTree {
   // closest points when not null; thread-safe.
   void distances(PointsView queries, int threads, double* distance_out, double* closest_out = nullptr) const;
   std::int64_t n_triangles() const;
-  // Distance along each ray (origin, unit direction) to its first hit of the surface, up to
-  // max_t (max_t where it hits nothing before); thread-safe.
-  void first_hits(PointsView origins, const double* directions, double max_t, int threads, double* t_out) const;
   std::int64_t n_vertices() const;
+  // Distance along each ray (origin, non-zero direction) to its first hit of the surface, up
+  // to max_t (max_t where it hits nothing before, or the direction is zero); thread-safe.
+  void first_hits(PointsView origins, const double* directions, double max_t, int threads, double* t_out) const;
 
   // Height of each query over the surface, for a patch swept along its normals.
   // With q the closest point and v the vertex of q's triangle nearest to q:

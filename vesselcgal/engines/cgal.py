@@ -137,7 +137,7 @@ class CgalEngine:
         near = (hi >= k - r - m) & (lo <= k + r + m)
         near |= mixed & (hi + r >= k - m)
         if self.constraints is not None:
-            near |= self.constraints.near_blocks(k, lo, hi)
+            near |= self.constraints.near_blocks(k, hi)
         act = near & ~outside
         act[self.mouth.forced_blocks] = True
         return np.flatnonzero(act)

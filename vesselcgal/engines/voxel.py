@@ -124,9 +124,13 @@ SPHERE_TRACING_STEPS = 48
 
 
 def _traced(distance: np.ndarray, grid: Grid, origins: np.ndarray, directions: np.ndarray, max_t: np.ndarray) -> np.ndarray:
-    """Distance (n,) along each ray to where the unsigned distance field falls below half a cell, at most ``max_t``.
+    """Distance (n,) along each ray to where the unsigned distance field falls to a cell, at most ``max_t``.
 
-    Sphere tracing: each step advances by the field's value, which no surface is nearer than.
+    Sphere tracing: each step advances by the field's value. Interpolated
+    between nodes the field reads up to half a cell on the surface itself, so
+    a ray stops within a cell of it (past it only by the field's own error):
+    short of the hit by at most a cell, which I_out's two cells beyond the
+    offset wall cover.
     """
     h = grid.spacing
     t = np.zeros(len(origins))
@@ -136,7 +140,7 @@ def _traced(distance: np.ndarray, grid: Grid, origins: np.ndarray, directions: n
             break
         p = origins[going] + t[going, None] * directions[going]
         d = ndimage.map_coordinates(distance, grid.to_index_space(p).T, order=1, mode="nearest")
-        hit = d < 0.5 * h
+        hit = d <= h
         idx = np.flatnonzero(going)
         t[idx[~hit]] += d[~hit]
         going[idx[hit]] = False

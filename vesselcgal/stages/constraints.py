@@ -161,8 +161,12 @@ class InnerPatchField:
     lattice : BlockLattice
     surface : Surface
         I with its distance tree.
-    normals, walls : (V,) arrays
-        I's vertex normals and the local wall thickness at its vertices.
+    normals, walls : (V, 3), (V,) arrays
+        I's vertex normals and the wall thickness at its vertices as I_out's
+        sweep meets it (:func:`sweep_walls`).
+    min_wall : float, optional
+        The thinnest wall at I (its distance to E; default: the least of ``walls``),
+        where I_in can start to matter.
     margin : float
         Half-width of the exact band (mm).
     """
@@ -174,8 +178,6 @@ class InnerPatchField:
         self._normals = np.ascontiguousarray(normals, dtype=np.float64)
         self._walls = np.ascontiguousarray(walls, dtype=np.float64)
         self.min_wall = float(walls.min()) if min_wall is None else float(min_wall)
-        #: No node deeper in the wall than this (from E) lies in I_out (see :func:`sweep_walls`).
-        self.max_wall = float(walls.max())
         # Aligned with ``band``'s slots: distance u to I, height s, lateral excess l
         # and wall at the foot, where ``done``.
         self.u = np.zeros((0, NODES**3), np.float32)
@@ -209,7 +211,7 @@ class InnerPatchField:
         self._grow()
         u_even = self.band.values[ub] - self.band.radius[ub]  # a lower bound of u
         use_in = (d_hi >= self.min_wall - m) & (d_lo <= k_hi + m) & (u_even <= reach_in)
-        use_out = (d_hi >= k_lo - m) & (d_lo <= self.max_wall + m) & (u_even <= reach_out)
+        use_out = (d_hi >= k_lo - m) & (u_even <= reach_out)
         cand = use_in | use_out
         # Two passes. Behind I (its wall side) I_in binds only within the band of I
         # itself; so where the nearest node of the 2-cell lattice lies over I's
@@ -311,18 +313,16 @@ class BandConstraints:
         """How far from I the constraint solids reach for wall offset k."""
         return max(k, float(self.out_depth(k).max()))
 
-    def near_blocks(self, k: float, d_lower: np.ndarray, d_upper: np.ndarray) -> np.ndarray:
+    def near_blocks(self, k: float, d_upper: np.ndarray) -> np.ndarray:
         """Blocks whose nodes the constraints can reach, within the band (mask over the lattice).
 
-        ``d_lower``, ``d_upper``: bounds of D_E at the blocks' centres. I_in reaches
-        k from I; I_out, deeper, only nodes of the wall that D(k) leaves at least
-        -margin and no farther from E than I_out's deepest sweep wall
-        (a node on a sweep from I lies nearer E than the sweep's hit of it).
+        ``d_upper``: upper bounds of D_E at the blocks' centres. I_in reaches k
+        from I; I_out, deeper, matters only where D(k) is at least -margin (a
+        block of wall deeper than that stays wall under its min).
         """
         r, m, lower = self.lattice.radius, self.margin, self.block_d.lower
         near_in = lower <= r + k + m
-        near_out = (lower <= r + float(self.out_depth(k).max()) + m) & (d_upper + r >= k - m) \
-            & (d_lower - r <= self.field.max_wall + m)
+        near_out = (lower <= r + float(self.out_depth(k).max()) + m) & (d_upper + r >= k - m)
         return near_in | near_out
 
     def exact_bounds(self, k: float) -> None:
