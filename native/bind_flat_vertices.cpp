@@ -27,16 +27,18 @@ py::tuple py_remove_flat_vertices(const DoubleArray& V, const IndexArray& F, con
                         r.passes);
 }
 
-py::tuple py_smoothed_within(const DoubleArray& V, const IndexArray& F, const BoolArray& fixed, double bound, int steps,
-                             int threads) {
+py::tuple py_smoothed_within(const DoubleArray& V, const IndexArray& F, const BoolArray& fixed, const IndexArray& line,
+                             double bound, int steps, int threads) {
   auto pv = points_view(V, "vertices");
   auto tv = triangles_view(F, "faces");
   if (fixed.ndim() != 1 || fixed.shape(0) != pv.n) throw std::invalid_argument("fixed must have one entry per vertex");
+  if (line.ndim() != 2 || line.shape(0) != pv.n || line.shape(1) != 2)
+    throw std::invalid_argument("line must be (vertices, 2)");
   if (!(bound >= 0.0) || steps < 0) throw std::invalid_argument("bound and steps must not be negative");
   Smoothing r;
   {
     py::gil_scoped_release release;
-    r = smoothed_within(pv, tv, fixed.data(), bound, steps, threads);
+    r = smoothed_within(pv, tv, fixed.data(), line.data(), bound, steps, threads);
   }
   py::array_t<double> out({static_cast<py::ssize_t>(r.points.size()), static_cast<py::ssize_t>(3)});
   std::copy(&r.points.data()[0][0], &r.points.data()[0][0] + 3 * r.points.size(), out.mutable_data());
@@ -52,7 +54,8 @@ void vessel::bind_flat_vertices(py::module_& m) {
         "`tolerance` (each collapsed into a corner of its fan, see flat_vertices.h); `sources`: each kept vertex's\n"
         "index, `max_error`: a bound on the distance between the two surfaces both ways (vesselcgal.proxy).");
   m.def("smoothed_within", &py_smoothed_within, py::arg("vertices"), py::arg("faces"), py::arg("fixed"),
-        py::arg("bound"), py::arg("steps"), py::arg("threads") = 0,
-        "(points, largest_move): `steps` Laplacian steps, each free vertex halfway to its neighbours' mean and\n"
-        "back within `bound` of where it was (smoothing.h; vesselcgal.proxy.smoothed_within).");
+        py::arg("line"), py::arg("bound"), py::arg("steps"), py::arg("threads") = 0,
+        "(points, largest_move): `steps` Laplacian steps, each free vertex halfway to its neighbours' mean (a\n"
+        "vertex with two `line` neighbours: theirs) and back within `bound` of where it was (smoothing.h;\n"
+        "vesselcgal.proxy.smoothed_within).");
 }

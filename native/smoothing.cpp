@@ -5,9 +5,11 @@
 
 namespace vessel {
 
-Smoothing smoothed_within(PointsView pts, TrianglesView tris, const bool* fixed, double bound, int steps,
-                          int threads) {
+Smoothing smoothed_within(PointsView pts, TrianglesView tris, const bool* fixed, const std::int64_t* line, double bound,
+                          int steps, int threads) {
   check_vertex_indices(tris, pts.n);
+  for (std::int64_t i = 0; i < 2 * pts.n; ++i)
+    if (line[i] < -1 || line[i] >= pts.n) throw std::invalid_argument("line neighbour out of range");
   const std::int64_t n = pts.n;
   // Neighbour lists (CSR) from the half-edges, both ways: a -> b adds b to a's list and a to b's.
   std::vector<std::int64_t> start(static_cast<std::size_t>(n + 1), 0);
@@ -33,17 +35,26 @@ Smoothing smoothed_within(PointsView pts, TrianglesView tris, const bool* fixed,
       for (std::int64_t i = i0; i < i1; ++i) {
         const auto iu = static_cast<std::size_t>(i);
         const std::int64_t b = start[iu], e = start[iu + 1];
-        if (fixed[i] || b == e) {
+        const std::int64_t l0 = line[2 * i], l1 = line[2 * i + 1];
+        const bool on_line = l0 >= 0 && l1 >= 0;
+        if (!on_line && (fixed[i] || b == e)) {
           next[iu] = x[iu];
           continue;
         }
         std::array<double, 3> mean{0.0, 0.0, 0.0};
-        for (std::int64_t k = b; k < e; ++k)
-          for (int c = 0; c < 3; ++c) mean[c] += x[static_cast<std::size_t>(nbr[static_cast<std::size_t>(k)])][c];
+        double count = 2.0;
+        if (on_line) {
+          for (int c = 0; c < 3; ++c)
+            mean[c] = x[static_cast<std::size_t>(l0)][c] + x[static_cast<std::size_t>(l1)][c];
+        } else {
+          for (std::int64_t k = b; k < e; ++k)
+            for (int c = 0; c < 3; ++c) mean[c] += x[static_cast<std::size_t>(nbr[static_cast<std::size_t>(k)])][c];
+          count = static_cast<double>(e - b);
+        }
         std::array<double, 3> d;
         double len2 = 0.0;
         for (int c = 0; c < 3; ++c) {
-          const double y = 0.5 * (x[iu][c] + mean[c] / static_cast<double>(e - b));
+          const double y = 0.5 * (x[iu][c] + mean[c] / count);
           d[c] = y - p0[i][c];
           len2 += d[c] * d[c];
         }

@@ -189,3 +189,35 @@ def test_a_rough_dense_surface_gets_a_proxy_within_its_stated_bound():
     assert hull.field_proxy("exterior_hull", h) is not None
     assert hull.field_proxy_bound("exterior_hull", h) == made.bound_mm
     assert hull.proxy_report()["bound_mm"] >= made.bound_mm and hull.proxy_report()["smoothed_mm"]
+
+
+
+def test_a_rough_rim_smooths_along_itself():
+    """A rough tube's open ends (boundaries) and the line where its halves (two groups) meet smooth along
+    themselves, each vertex within the budget: a scan's rim is as rough as its faces. The tube's wall,
+    split fine and roughened by ±0.1 mm along its normals."""
+    from vesselcgal.data import scan_noise
+    from vesselcgal.proxy import smoothed_within
+
+    tube = trimesh.creation.cylinder(radius=40.0, height=60.0, sections=128)
+    tube = trimesh.Trimesh(tube.vertices, tube.faces[np.abs(tube.face_normals[:, 2]) < 0.5], process=False)
+    tube.remove_unreferenced_vertices()
+    for _ in range(3):
+        tube = tube.subdivide()
+    rough = scan_noise(tube, 0.1)
+    groups = (rough.triangles_center[:, 2] < 0.0).astype(np.int64)
+    budget = 0.2
+    smooth, moved = smoothed_within(rough, groups, budget)
+    v0, v1 = np.asarray(rough.vertices), np.asarray(smooth.vertices)
+    assert moved <= budget + 1e-12 and np.linalg.norm(v1 - v0, axis=1).max() <= budget + 1e-12
+
+    def spread(v):  # how far the radii of a circle's points spread (their standard deviation)
+        return float(np.std(np.linalg.norm(v[:, :2], axis=1)))
+
+    loops = boundary_loops(rough)
+    assert len(loops) == 2
+    for loop in loops:
+        assert spread(v1[loop]) <= 0.3 * spread(v0[loop]), (spread(v0[loop]), spread(v1[loop]))
+    on_line = np.flatnonzero(np.abs(tube.vertices[:, 2]) < 1e-9)
+    assert len(on_line) >= 128
+    assert spread(v1[on_line]) <= 0.3 * spread(v0[on_line]), (spread(v0[on_line]), spread(v1[on_line]))

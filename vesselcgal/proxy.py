@@ -173,10 +173,13 @@ def smoothed_within(mesh: trimesh.Trimesh, groups: np.ndarray, bound: float,
     of where it was.
 
     Each step moves every free vertex halfway to the mean of its neighbours, then
-    back onto the ball of radius ``bound`` around its place. Vertices where groups
-    meet, and those on a boundary, stay: each group's surface smooths within
-    itself and keeps its outline. Scanner noise averages out over a few rings
-    while the shape, at the scale of millimetres, does not move.
+    back onto the ball of radius ``bound`` around its place. A vertex on a line
+    (a boundary, or where two groups meet) smooths along the line alone, to the
+    mean of its two neighbours on it: a scan's rim is as rough as its faces, and
+    a rim left rough kept the cavity field wrinkled at the mouth (Mesh_3 left
+    non-manifold edges there, and a build's projection crossed itself). Vertices
+    where lines meet, or three groups, stay. Scanner noise averages out over a
+    few rings while the shape, at the scale of millimetres, does not move.
     """
     v0 = np.asarray(mesh.vertices, dtype=np.float64)
     f = np.asarray(mesh.faces, dtype=np.int64)
@@ -186,11 +189,36 @@ def smoothed_within(mesh: trimesh.Trimesh, groups: np.ndarray, bound: float,
         touched = np.zeros(n, dtype=bool)
         touched[f[groups == g].ravel()] = True
         in_groups += touched
+    topology = edge_topology(f, n)
     fixed = in_groups != 1
-    fixed[edge_topology(f, n).boundary_edges.ravel()] = True
+    fixed[topology.boundary_edges.ravel()] = True
+    line = _line_neighbours(topology, np.asarray(groups), n)
     # Natively (the Jacobi steps on two cores: a 1.9 M-face hull in 0.2 s, 1.1 s in numpy).
-    x, moved = load_native().smoothed_within(v0, f, fixed, float(bound), int(steps), default_threads())
+    x, moved = load_native().smoothed_within(v0, f, fixed, line, float(bound), int(steps), default_threads())
     return trimesh.Trimesh(x, f, process=False), float(moved)
+
+
+def _line_neighbours(topology, groups: np.ndarray, n: int) -> np.ndarray:
+    """(n, 2) int: each vertex's two neighbours along the boundary and group lines it lies on, -1 for a
+    vertex on no line or where lines meet (more or fewer than two line edges)."""
+    counts = np.asarray(topology.counts)
+    first = np.asarray(topology.order)[np.asarray(topology.starts)] % len(topology.faces)
+    second = np.asarray(topology.order)[np.minimum(np.asarray(topology.starts) + 1, 3 * len(topology.faces) - 1)] \
+        % len(topology.faces)
+    on_line = (counts == 1) | ((counts == 2) & (groups[first] != groups[second]))
+    keys = np.asarray(topology.unique_keys)[on_line].astype(np.int64)
+    a, b = keys // topology.n_vertices, keys % topology.n_vertices
+    ends = np.concatenate([a, b])
+    other = np.concatenate([b, a])
+    degree = np.bincount(ends, minlength=n)
+    line = np.full((n, 2), -1, dtype=np.int64)
+    keep = degree[ends] == 2
+    ends, other = ends[keep], other[keep]
+    order = np.argsort(ends, kind="stable")
+    ends, other = ends[order], other[order]
+    line[ends[0::2], 0] = other[0::2]
+    line[ends[1::2], 1] = other[1::2]
+    return line
 
 
 def open_surface_proxy(mesh: trimesh.Trimesh, spacing: float) -> Proxy | None:
