@@ -221,3 +221,21 @@ def test_a_rough_rim_smooths_along_itself():
     on_line = np.flatnonzero(np.abs(tube.vertices[:, 2]) < 1e-9)
     assert len(on_line) >= 128
     assert spread(v1[on_line]) <= 0.3 * spread(v0[on_line]), (spread(v0[on_line]), spread(v1[on_line]))
+
+
+def test_inner_patches_at_a_moved_rim_count_as_inside_within_the_bound():
+    """I meets S at the mouth, where a rough proxy's rim moved within its bound: I's vertices outside the
+    proxied hull by less than the bound count as inside it; farther, I is reported outside S."""
+    from vesselcgal.errors import BadInputError
+    from vesselcgal.inputs import orient_inner_patches
+    from vesselcgal.surface import Surface
+
+    ball = trimesh.creation.icosphere(subdivisions=4, radius=50.0)
+    hull = Surface(ball, closed=True)
+    cap = ball.triangles_center[:, 2] > 0.0
+    inner = trimesh.Trimesh(ball.vertices * (50.05 / 50.0), ball.faces[cap], process=False)  # 0.05 mm outside
+    inner.remove_unreferenced_vertices()
+    wall = Surface(trimesh.creation.icosphere(subdivisions=4, radius=60.0), closed=False)
+    assert len(orient_inner_patches(inner, wall, hull, 1.0, [], bound=0.1).faces) == len(inner.faces)
+    with pytest.raises(BadInputError, match="not inside the shell"):
+        orient_inner_patches(inner, wall, hull, 1.0, [], bound=0.0)

@@ -483,12 +483,15 @@ def orient_inner(inputs: VesselInputs, hull: CappedSurfaces, spacing: float | No
     if inputs.inner is None:
         return inputs, []
     cleaning: list[str] = []
-    inner = orient_inner_patches(inputs.inner, hull.field_surface("distance_surface", spacing),
-                                 hull.field_surface("exterior_hull", spacing), _vote_step(inputs.shell), cleaning)
+    exterior_hull = hull.field_surface("exterior_hull", spacing)
+    bound = hull.field_proxy_bound("exterior_hull", spacing) if spacing is not None else 0.0
+    inner = orient_inner_patches(inputs.inner, hull.field_surface("distance_surface", spacing), exterior_hull,
+                                 _vote_step(inputs.shell), cleaning, bound=bound)
     return replace(inputs, inner=inner, cleaning=tuple(inputs.cleaning) + tuple(cleaning)), cleaning
 
 
-def orient_inner_patches(inner: trimesh.Trimesh, wall, shell_hull, step: float, cleaning: list[str]) -> trimesh.Trimesh:
+def orient_inner_patches(inner: trimesh.Trimesh, wall, shell_hull, step: float, cleaning: list[str], *,
+                         bound: float = 0.0) -> trimesh.Trimesh:
     """I with every connected patch's normals pointing into the cavity.
 
     A face whose normal points into the cavity moves away from the wall when
@@ -506,6 +509,9 @@ def orient_inner_patches(inner: trimesh.Trimesh, wall, shell_hull, step: float, 
         holding the cavity (the capped shell, or E capped).
     step : float
         How far (mm) a face centre moves along its normal for its vote.
+    bound : float
+        How far ``shell_hull`` may lie from the exact hull (a field proxy's bound, mm): a vertex outside it
+        by no more counts as inside (I meets S at the mouth, where a rough proxy's rim moved).
 
     Raises
     ------
@@ -515,7 +521,10 @@ def orient_inner_patches(inner: trimesh.Trimesh, wall, shell_hull, step: float, 
 
     # Evenly spread samples decide both tests as well as every vertex and face would,
     # at a fixed cost on a dense scan's I (light inputs are sampled whole).
-    inside = shell_hull.inside(inner.vertices[_spread(len(inner.vertices))])
+    samples = inner.vertices[_spread(len(inner.vertices))]
+    inside = shell_hull.inside(samples)
+    if bound > 0 and not inside.all():
+        inside[~inside] = shell_hull.distances(samples[~inside]) <= bound
     if inside.mean() < 0.9:
         raise BadInputError(
             f"inner I is not inside the shell S: {100 * (1 - inside.mean()):.0f}% of its vertices lie outside "
