@@ -190,32 +190,28 @@ def smoothed_within(mesh: trimesh.Trimesh, groups: np.ndarray, bound: float,
         touched[f[groups == g].ravel()] = True
         in_groups += touched
     topology = edge_topology(f, n)
+    boundary = topology.boundary_edges
     fixed = in_groups != 1
-    fixed[topology.boundary_edges.ravel()] = True
-    line = _line_neighbours(topology, np.asarray(groups), n)
+    fixed[boundary.ravel()] = True
+    line = _line_neighbours(topology, boundary, np.asarray(groups), n)
     # Natively (the Jacobi steps on two cores: a 1.9 M-face hull in 0.2 s, 1.1 s in numpy).
     x, moved = load_native().smoothed_within(v0, f, fixed, line, float(bound), int(steps), default_threads())
     return trimesh.Trimesh(x, f, process=False), float(moved)
 
 
-def _line_neighbours(topology, groups: np.ndarray, n: int) -> np.ndarray:
-    """(n, 2) int: each vertex's two neighbours along the boundary and group lines it lies on, -1 for a
-    vertex on no line or where lines meet (more or fewer than two line edges)."""
-    counts = np.asarray(topology.counts)
-    first = np.asarray(topology.order)[np.asarray(topology.starts)] % len(topology.faces)
-    second = np.asarray(topology.order)[np.minimum(np.asarray(topology.starts) + 1, 3 * len(topology.faces) - 1)] \
-        % len(topology.faces)
-    on_line = (counts == 1) | ((counts == 2) & (groups[first] != groups[second]))
-    keys = np.asarray(topology.unique_keys)[on_line].astype(np.int64)
-    a, b = keys // topology.n_vertices, keys % topology.n_vertices
-    ends = np.concatenate([a, b])
-    other = np.concatenate([b, a])
-    degree = np.bincount(ends, minlength=n)
-    line = np.full((n, 2), -1, dtype=np.int64)
-    keep = degree[ends] == 2
+def _line_neighbours(topology, boundary: np.ndarray, groups: np.ndarray, n: int) -> np.ndarray:
+    """(n, 2) int: each vertex's two neighbours along the boundary (``boundary``: its edges) and group lines
+    it lies on, -1 for a vertex on no line or where lines meet (more or fewer than two line edges)."""
+    h1, h2 = topology.pairs()
+    faces = topology.n_faces
+    seam = h1[groups[h1 % faces] != groups[h2 % faces]]
+    a, b = np.concatenate([boundary, np.stack(topology.halfedge_vertices(seam), axis=1)]).T.astype(np.int64)
+    ends, other = np.concatenate([a, b]), np.concatenate([b, a])
+    keep = np.bincount(ends, minlength=n)[ends] == 2
     ends, other = ends[keep], other[keep]
     order = np.argsort(ends, kind="stable")
     ends, other = ends[order], other[order]
+    line = np.full((n, 2), -1, dtype=np.int64)
     line[ends[0::2], 0] = other[0::2]
     line[ends[1::2], 1] = other[1::2]
     return line
