@@ -334,8 +334,8 @@ def test_dense_vessels_cut_by_booleans_give_the_trimmed_capacity(monkeypatch):
 @pytest.mark.parametrize("levels", [1, 2])
 @pytest.mark.parametrize("rim", ["slanted", "notched"])
 def test_search_from_a_low_hint_on_the_surface_guess_is_the_search_by_cuts(monkeypatch, rim, levels):
-    """From a hint below the spill level the bisection runs on a guess read off the surface, checked by two cuts:
-    the same level, volume and curve as the bisection by cuts, with fewer cuts."""
+    """From a hint below the spill level the bisection runs on a guess read off the surface, checked by a cut
+    (and the hint's own): the same level, volume and curve as the bisection by cuts, with fewer cuts."""
     from shapes import split_faces
 
     if rim == "slanted":
@@ -349,11 +349,23 @@ def test_search_from_a_low_hint_on_the_surface_guess_is_the_search_by_cuts(monke
     monkeypatch.setattr(cap, "_pockets", lambda v, h: cuts.append(h) or pockets(v, h))
     guessed = cap.measure_capacity(mesh, spill_hint_mm=50.0)
     n_guessed = len(cuts)
+    surface_guess = cap._surface_guess
     monkeypatch.setattr(cap, "_surface_guess", lambda *a: None)
     cuts.clear()
     by_cuts = cap.measure_capacity(mesh.copy(), spill_hint_mm=50.0)
     assert json.dumps(guessed.to_dict()) == json.dumps(by_cuts.to_dict())
-    assert n_guessed == 3 < len(cuts)
+    assert n_guessed == 2 < len(cuts)
+    # Its "not held" is right at every height (it is not checked by a cut); its "held" holds below the spill level.
+    vessel = cap.prepare_vessel(mesh)
+    h0 = float(vessel.vertex_z[np.searchsorted(vessel.vertex_z, 50.0 + vessel.z_eps, side="right") - 1])
+    ref = max(pockets(vessel, h0), key=lambda p: p.volume())
+    guess = surface_guess(vessel, ref, h0)
+    top = guessed.fill_plane_height_mm
+    for h in np.linspace(h0, vessel.z_max + 1.0, 40):
+        if not guess(h):
+            assert h > top and not cap._still_held(vessel, pockets(vessel, h), ref)
+        elif h <= top:
+            assert cap._still_held(vessel, pockets(vessel, h), ref)
 
 
 def test_inverted_mesh_with_its_manifold_cached_is_fixed(cup, cup_result):

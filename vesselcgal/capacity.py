@@ -477,7 +477,7 @@ def _search_spill(
     with its pockets: the search then bisects from there to the top.
     ``guess``: ``(guess, at_least)`` with ``start``, a guess of "still holds"
     (:func:`_surface_guess`) to bisect on and a height that must hold: the
-    bisection's result when two cuts confirm it and it is at least
+    bisection's result when a cut confirms it holds and it is at least
     ``at_least`` (which then holds too), else None.
     """
     z0, H = vessel.z_min, vessel.height
@@ -520,19 +520,13 @@ def _search_spill(
         return _still_held(vessel, pockets(h), ref)
 
     if guess is not None:
-        # The same search on the guess, then two cuts to check it: holds() is monotone above best_h
+        # The same search on the guess, then one cut to check it: holds() is monotone above best_h
         # (a pocket merged with the outside air stays merged), so the guesses are all right when
-        # they are right at the highest height guessed held (the result) and at the lowest guessed
-        # not held. Then the search by cuts would have found the same height.
-        said: dict[float, bool] = {}
-
-        def guessed(h: float) -> bool:
-            said[h] = guess[0](h)
-            return said[h]
-
-        lo = _bisect_spill(vessel, rel_tol, best_h, step, guessed)
-        above = [h for h, held in said.items() if not held]
-        if lo >= guess[1] and holds(lo) and (not above or not holds(min(above))):
+        # they are right at the highest height guessed held (the result, cut here: its pockets are
+        # the answer) and at the lowest guessed not held. A guess of "not held" is always right
+        # (see _surface_guess), so the search by cuts would have found the same height.
+        lo = _bisect_spill(vessel, rel_tol, best_h, step, guess[0])
+        if lo >= guess[1] and holds(lo):
             return lo, pockets(lo)
         return None
     lo = _bisect_spill(vessel, rel_tol, best_h, step, holds)
@@ -578,7 +572,12 @@ def _surface_guess(vessel: PreparedVessel, ref: manifold3d.Manifold, start: floa
     outside (about the vessel's lowest vertex) are separate pieces of the
     surface; they join once the plane passes the lowest point of the rim,
     where the liquid spills. Two faces sharing an edge join below the plane
-    where the edge reaches below it. One labelling of the faces joined below
+    where the edge reaches below it. "Not held" is always right: the air
+    along one connected piece of a closed embedded surface is one region (the
+    piece's air side, a thin layer over it below the plane), so the floor's
+    air is then the outside's, the air about the lowest vertex. "Held" may be
+    wrong (air can join across pieces of surface that do not meet): a cut
+    confirms it. One labelling of the faces joined below
     ``start``, then per height a small one of the edges above it. None without
     the mesh, or where the floor's face is not found or already joined to the
     outside at ``start`` (then the guess would be wrong; the search cuts).
@@ -713,8 +712,8 @@ def _spill_at(vessel: PreparedVessel, hint: float) -> tuple[float, list[manifold
     mid = 0.5 * (h0 + h1)
     guess = _surface_guess(vessel, ref, h0)
     if guess is not None and guess(mid):
-        # Guessed to hold above h0: bisect from h0 on the guess; the two cuts that confirm its
-        # result (at least mid) also show that it holds at mid.
+        # Guessed to hold above h0: bisect from h0 on the guess; the cut that confirms its
+        # result (at least mid) also shows that it holds at mid.
         found = _search_spill(vessel, DEFAULT_REL_TOL, start=(h0, held), guess=(guess, mid))
         if found is not None:
             return found
