@@ -288,3 +288,34 @@ def test_mesh_part_has_the_arrays_of_trimesh_submesh_and_keeps_s_provenance():
     assert shell is a
     np.testing.assert_array_equal(f_is, face_is[keep])
     np.testing.assert_array_equal(v_is, vertex_is[used])
+
+
+def test_the_fan_a_cgal_cap_falls_back_to_is_split_along_its_spokes(monkeypatch):
+    """Where CGAL's cap of a ragged rim cannot be patched, the fan from the centroid closes the loop, in
+    pieces along its spokes: the same surface (area, enclosed volume) as the one fan, closed and wound
+    alike, its triangles a fraction of the spokes' length."""
+    import vesselcgal.topology as topology
+    from shapes import jittered
+
+    tube = trimesh.creation.cylinder(radius=40.0, height=30.0, sections=768)
+    open_tube = trimesh.Trimesh(tube.vertices, tube.faces[tube.face_normals[:, 2] < 0.9])
+    open_tube.merge_vertices()
+    open_tube.remove_unreferenced_vertices()
+    shell = jittered(open_tube, 0.05)
+    loops = topology.boundary_loops(shell)
+    monkeypatch.setattr(topology, "_uncrossed_cap", lambda *a, **k: (None, np.zeros((0, 3))))
+    split, owner = topology.capped(shell, loops, "cgal")
+    fan, _ = topology.capped(shell, loops, "fan")
+    assert split.is_watertight and split.is_winding_consistent
+    assert split.volume == pytest.approx(fan.volume, rel=1e-12)
+    assert split.area == pytest.approx(fan.area, rel=1e-12)
+    cap = split.faces[len(shell.faces):]
+    edges = np.linalg.norm(split.vertices[cap] - split.vertices[np.roll(cap, 1, axis=1)], axis=2).max(axis=1)
+    assert len(cap) > 8 * len(loops[0]) and edges.max() < 40.0 / 6
+    # A short spoke stays whole: the fan itself.
+    ring = np.arange(8)
+    pts = np.c_[np.cos(ring * np.pi / 4), np.sin(ring * np.pi / 4), np.zeros(8)]
+    centre, tris = topology.cap_loop(pts, ring)
+    points, whole = topology.split_fan(pts, ring, centre)
+    np.testing.assert_array_equal(whole, tris)
+    np.testing.assert_array_equal(points, centre[None])

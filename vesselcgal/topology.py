@@ -432,6 +432,52 @@ def cap_loop(vertices: np.ndarray, loop: np.ndarray) -> tuple[np.ndarray, np.nda
     return centroid, tris
 
 
+#: A fan's spokes are split into pieces about this many loop edges long (see :func:`split_fan`).
+SPOKE_PIECE_EDGES = 16
+#: At most this many pieces per spoke.
+MAX_SPOKE_PIECES = 8
+
+
+def split_fan(vertices: np.ndarray, loop: np.ndarray, centroid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`cap_loop`'s fan with its spokes split into pieces: the same surface, in shorter triangles.
+
+    A dense loop's fan is one long sliver per loop edge, all meeting at the
+    centroid: every triangle's box holds the middle of the cap, so a distance
+    query there tests them all (a ragged 1536-edge rim's cap took 0.57 s for
+    the mouth's 147 k nodes, 0.20 s split into 8). Each spoke is cut at the
+    same fractions of its length, so the pieces of neighbouring fan triangles
+    meet edge to edge; a loop's fan whose spokes are shorter than
+    :data:`SPOKE_PIECE_EDGES` loop edges stays one piece.
+
+    Returns
+    -------
+    points : (m, 3) float
+        The centroid, then the spokes' inner points.
+    tris : (T, 3) int
+        Triangles wound as :func:`cap_loop`'s, index ``-1 - i`` standing for ``points[i]``.
+    """
+    p = vertices[loop]
+    edge = float(np.linalg.norm(p - np.roll(p, -1, axis=0), axis=1).mean())
+    spoke = float(np.linalg.norm(p - centroid, axis=1).mean())
+    pieces = int(np.clip(np.ceil(spoke / max(SPOKE_PIECE_EDGES * edge, 1e-300)), 1, MAX_SPOKE_PIECES))
+    n = len(loop)
+    a = np.asarray(loop, dtype=np.int64)
+    b = np.roll(a, -1)
+    if pieces == 1:
+        return centroid[None, :].copy(), np.stack([b, a, np.full_like(a, -1)], axis=1)
+    t = np.arange(1, pieces) / pieces  # the cuts, from the centroid out
+    points = np.concatenate([centroid[None, :], (centroid + t[:, None, None] * (p - centroid)[None]).reshape(-1, 3)])
+    # ring[j][i]: loop vertex i's spoke point at cut j (0: the centroid, pieces: the loop vertex itself).
+    ring = [np.full(n, -1, dtype=np.int64)] + [-2 - (j * n + np.arange(n)) for j in range(pieces - 1)] + [a]
+    nxt = np.roll(np.arange(n), -1)
+    tris = [np.stack([ring[1][nxt], ring[1], ring[0]], axis=1)]
+    for j in range(1, pieces):
+        outer, inner = ring[j + 1], ring[j]
+        tris.append(np.stack([outer[nxt], outer, inner], axis=1))
+        tris.append(np.stack([outer[nxt], inner, inner[nxt]], axis=1))
+    return points, np.concatenate(tris)
+
+
 def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
     """Triangles (n, 3) of mesh vertex indices closing a loop, by CGAL's hole filling.
 
@@ -570,6 +616,9 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
         if tris is None:
             c, tris = cap_loop(verts[0], loop)
             centres = c[None, :]
+            if method == "cgal":
+                # The fan the CGAL cap falls back to (a ragged rim), in shorter pieces for the fields' trees.
+                centres, tris = split_fan(verts[0], loop, c)
         if len(centres):
             # New vertices -1, -2, ... become n, n + 1, ...
             tris = np.where(tris < 0, n - 1 - tris, tris)
