@@ -334,8 +334,9 @@ def test_dense_vessels_cut_by_booleans_give_the_trimmed_capacity(monkeypatch):
 @pytest.mark.parametrize("levels", [1, 2])
 @pytest.mark.parametrize("rim", ["slanted", "notched"])
 def test_search_from_a_low_hint_on_the_surface_guess_is_the_search_by_cuts(monkeypatch, rim, levels):
-    """From a hint below the spill level the bisection runs on a guess read off the surface, checked by a cut
-    (and the hint's own): the same level, volume and curve as the bisection by cuts, with fewer cuts."""
+    """From a hint below the spill level the bisection runs on a guess read off the surface: with one cavity
+    from the floor of its piece of surface and one cut, else from the hint's pocket, checked by a cut. The same
+    level, volume and curve as the bisection by cuts, with fewer cuts."""
     from shapes import split_faces
 
     if rim == "slanted":
@@ -349,12 +350,17 @@ def test_search_from_a_low_hint_on_the_surface_guess_is_the_search_by_cuts(monke
     monkeypatch.setattr(cap, "_pockets", lambda v, h: cuts.append(h) or pockets(v, h))
     guessed = cap.measure_capacity(mesh, spill_hint_mm=50.0)
     n_guessed = len(cuts)
+    monkeypatch.setattr(cap, "_one_cavity_spill", lambda *a: None)
+    cuts.clear()
+    from_pocket = cap.measure_capacity(mesh.copy(), spill_hint_mm=50.0)
+    n_from_pocket = len(cuts)
     surface_guess = cap._surface_guess
     monkeypatch.setattr(cap, "_surface_guess", lambda *a: None)
     cuts.clear()
     by_cuts = cap.measure_capacity(mesh.copy(), spill_hint_mm=50.0)
     assert json.dumps(guessed.to_dict()) == json.dumps(by_cuts.to_dict())
-    assert n_guessed == 2 < len(cuts)
+    assert json.dumps(from_pocket.to_dict()) == json.dumps(by_cuts.to_dict())
+    assert n_guessed == 1 and n_from_pocket == 2 < len(cuts)
     # Its "not held" is right at every height (it is not checked by a cut); its "held" holds below the spill level.
     vessel = cap.prepare_vessel(mesh)
     h0 = float(vessel.vertex_z[np.searchsorted(vessel.vertex_z, 50.0 + vessel.z_eps, side="right") - 1])
@@ -366,6 +372,31 @@ def test_search_from_a_low_hint_on_the_surface_guess_is_the_search_by_cuts(monke
             assert h > top and not cap._still_held(vessel, pockets(vessel, h), ref)
         elif h <= top:
             assert cap._still_held(vessel, pockets(vessel, h), ref)
+
+
+@pytest.mark.parametrize("extra", ["immersed body", "second cavity"])
+def test_a_slanted_cup_with_more_than_one_pocket_is_cut_at_the_hint(monkeypatch, extra):
+    """More pieces of surface below the hint than the cavity's and the outside's (a body immersed in the
+    liquid, a second cavity): the surface does not tell the one pocket, so the hint's pockets are cut; the
+    same level, volume and curve as the search by cuts."""
+    n = np.array([-0.1, 0.0, 1.0])
+    solid = cup_manifold().trim_by_plane(tuple(-n / np.linalg.norm(n)), -90.0 / np.linalg.norm(n))
+    if extra == "immersed body":
+        solid = M.compose([solid, box((-5, -5, 20), (5, 5, 30))])
+    else:
+        solid = solid + (box((50, -10, 0), (70, 10, 60)) - box((54, -6, 4), (66, 6, 61)))
+    mesh = from_manifold(solid)
+    vessel = cap.prepare_vessel(mesh)
+    h0 = float(vessel.vertex_z[np.searchsorted(vessel.vertex_z, 50.0 + vessel.z_eps, side="right") - 1])
+    assert cap._SurfaceBelow.of(vessel, h0).one_cavity_floor() is None
+    cuts = []
+    pockets = cap._pockets
+    monkeypatch.setattr(cap, "_pockets", lambda v, h: cuts.append(h) or pockets(v, h))
+    hinted = cap.measure_capacity(mesh, spill_hint_mm=50.0)
+    assert cuts[0] == h0
+    monkeypatch.setattr(cap, "_surface_guess", lambda *a: None)
+    by_cuts = cap.measure_capacity(mesh.copy(), spill_hint_mm=50.0)
+    assert json.dumps(hinted.to_dict()) == json.dumps(by_cuts.to_dict())
 
 
 def test_inverted_mesh_with_its_manifold_cached_is_fixed(cup, cup_result):

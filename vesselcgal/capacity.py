@@ -582,45 +582,130 @@ def _surface_guess(vessel: PreparedVessel, ref: manifold3d.Manifold, start: floa
     the mesh, or where the floor's face is not found or already joined to the
     outside at ``start`` (then the guess would be wrong; the search cuts).
     """
-    mesh = vessel.mesh
-    if mesh is None:
+    below = _SurfaceBelow.of(vessel, start)
+    if below is None:
         return None
-
-    v = np.asarray(mesh.vertices, dtype=np.float64)
-    faces = np.asarray(mesh.faces, dtype=np.int64)
     floor = np.asarray(ref.to_mesh64().vert_properties[:, :3], dtype=np.float64)
     floor = floor[np.argmin(floor[:, 2])]
+    v = below.vertices
     near = np.flatnonzero(v[:, 2] == floor[2])  # the floor's vertex is one of the mesh's, as it is
     near = near[np.all(v[near] == floor, axis=1)]
     if len(near) == 0:
         return None
-    topo = mesh_topology(mesh)
-    n = topo.n_faces
-    h1, h2 = topo.pairs()
-    a, b = topo.halfedge_vertices(h1)
-    reach = np.minimum(v[a, 2], v[b, 2])  # the edge reaches below a plane above its lower end
-    f1, f2 = h1 % n, h2 % n
-    seeds = np.array([np.flatnonzero(np.any(faces == near[0], axis=1))[0],
-                      np.flatnonzero(np.any(faces == int(np.argmin(v[:, 2])), axis=1))[0]])
-    native = load_native()
-    c0 = _cut_height(vessel, start)
-    joined = reach < c0
-    count, labels = native.component_labels(n, f1[joined], f2[joined])
-    if labels[seeds[0]] == labels[seeds[1]]:
+    return below.guess(int(near[0]))
+
+
+class _SurfaceBelow:
+    """The vessel's faces labelled by the pieces of surface they join below a plane (see :func:`_surface_guess`)."""
+
+    @classmethod
+    def of(cls, vessel: PreparedVessel, start: float) -> "_SurfaceBelow | None":
+        """The labelling below ``start``'s cut; None without the mesh."""
+        return None if vessel.mesh is None else cls(vessel, start)
+
+    def __init__(self, vessel: PreparedVessel, start: float):
+        mesh = vessel.mesh
+        self.vessel = vessel
+        v = self.vertices = np.asarray(mesh.vertices, dtype=np.float64)
+        faces = self.faces = np.asarray(mesh.faces, dtype=np.int64)
+        topo = mesh_topology(mesh)
+        n = topo.n_faces
+        h1, h2 = topo.pairs()
+        a, b = topo.halfedge_vertices(h1)
+        reach = np.minimum(v[a, 2], v[b, 2])  # the edge reaches below a plane above its lower end
+        f1, f2 = h1 % n, h2 % n
+        self.native = load_native()
+        self.c0 = _cut_height(vessel, start)
+        joined = reach < self.c0
+        self.count, self.labels = self.native.component_labels(n, f1[joined], f2[joined])
+        self.outside = int(self.labels[np.flatnonzero(np.any(faces == int(np.argmin(v[:, 2])), axis=1))[0]])
+        rest = ~joined
+        self.r_reach = reach[rest]
+        self.r1, self.r2 = self.labels[f1[rest]].astype(np.int64), self.labels[f2[rest]].astype(np.int64)
+
+    def one_cavity_floor(self) -> int | None:
+        """The lowest vertex of the one piece of surface below the plane besides the outside's, or None.
+
+        The air on one piece's side is one region (see :func:`_surface_guess`),
+        so with one such piece the pockets below the plane are one, about it
+        (an immersed body, an enclosed void, a second cavity: more pieces).
+        A piece whose pocket cannot exceed the vessel's tiny volume, which
+        :func:`_pockets` drops, does not count: the pocket lies within the
+        piece's box in x, y and between its lowest point and the plane (a
+        ragged rim's dents below the plane, a few faces each, hold such pockets).
+        """
+        v, faces = self.vertices, self.faces
+        zf = v[faces, 2]
+        mine = (zf.min(axis=1) < self.c0) & (self.labels != self.outside)
+        labels, corners = self.labels[mine], faces[mine]
+        if len(labels) == 0:
+            return None
+        order = np.argsort(labels, kind="stable")
+        labels, corners = labels[order], corners[order]
+        starts = np.flatnonzero(np.r_[True, labels[1:] != labels[:-1]])
+        p = v[corners]  # (faces, 3 corners, xyz)
+        lo = np.minimum.reduceat(p.min(axis=1), starts, axis=0)
+        hi = np.maximum.reduceat(p.max(axis=1), starts, axis=0)
+        bound = np.prod(hi[:, :2] - lo[:, :2], axis=1) * (self.c0 - lo[:, 2])
+        held = np.flatnonzero(bound > self.vessel.tiny_volume)
+        if len(held) != 1:
+            return None
+        ends = np.r_[starts[1:], len(labels)]
+        piece = corners[starts[held[0]]:ends[held[0]]].ravel()
+        return int(piece[np.argmin(v[piece, 2])])
+
+    def guess(self, floor: int):
+        """The guess of "the pocket about vertex ``floor`` still holds at h"; None if it is the outside's already."""
+        s0 = int(self.labels[np.flatnonzero(np.any(self.faces == floor, axis=1))[0]])
+        s1 = self.outside
+        if s0 == s1:
+            return None
+        vessel, native, c0, count = self.vessel, self.native, self.c0, int(self.count)
+        r_reach, r1, r2 = self.r_reach, self.r1, self.r2
+
+        def guess(h: float) -> bool:
+            c = _cut_height(vessel, h)
+            if c <= c0:
+                return True
+            on = r_reach < c
+            _, lab = native.component_labels(count, r1[on], r2[on])
+            return bool(lab[s0] != lab[s1])
+
+        return guess
+
+
+def _one_cavity_spill(vessel: PreparedVessel, h0: float, h1: float) -> tuple[float, list[manifold3d.Manifold]] | None:
+    """:func:`_spill_at` from vertex height ``h0`` (``h1`` the next) with one cut, where one cavity holds at h0.
+
+    The one piece of surface about the cavity below h0 (see
+    :meth:`_SurfaceBelow.one_cavity_floor`) bounds the one pocket there,
+    which :func:`_spill_at` would cut to find; its floor is the piece's lowest
+    vertex. The search on the guess from that floor is the one
+    :func:`_spill_at` makes, and its result is cut once: the pocket about the
+    floor still there is the pocket of h0 not spilled (a pocket only grows
+    with the plane), as :func:`_still_held` would have found. None where the
+    surface does not tell (the caller cuts at h0).
+    """
+    below = _SurfaceBelow.of(vessel, h0)
+    if below is None:
         return None
-    rest = ~joined
-    r_reach, r1, r2 = reach[rest], labels[f1[rest]].astype(np.int64), labels[f2[rest]].astype(np.int64)
-    s0, s1 = int(labels[seeds[0]]), int(labels[seeds[1]])
-
-    def guess(h: float) -> bool:
-        c = _cut_height(vessel, h)
-        if c <= c0:
-            return True
-        on = r_reach < c
-        _, lab = native.component_labels(int(count), r1[on], r2[on])
-        return bool(lab[s0] != lab[s1])
-
-    return guess
+    floor = below.one_cavity_floor()
+    guess = None if floor is None else below.guess(floor)
+    if guess is None:
+        return None
+    mid = 0.5 * (h0 + h1)
+    lo = h0
+    if guess(mid):
+        lo = _bisect_spill(vessel, DEFAULT_REL_TOL, h0, max(vessel.z_max - h0, 1e-9 * vessel.height), guess)
+        if lo < mid:
+            return None
+    pockets = _pockets(vessel, lo)
+    p = below.vertices[floor]
+    for pocket in pockets:
+        bb = _bbox(pocket)
+        if bb[0, 2] == p[2] and np.all(bb[0, :2] <= p[:2]) and np.all(p[:2] <= bb[1, :2]):
+            return (lo, pockets) if pocket.volume() > vessel.tiny_volume else None
+    return None
 
 
 def spill_height(
@@ -700,6 +785,10 @@ def _spill_at(vessel: PreparedVessel, hint: float) -> tuple[float, list[manifold
     if i < 0:
         return None
     h0 = float(vz[i])
+    if i + 1 < len(vz):
+        found = _one_cavity_spill(vessel, h0, float(vz[i + 1]))
+        if found is not None:
+            return found
     held = _pockets(vessel, h0)
     if held and i + 1 == len(vz):
         return h0, held  # the top of the vessel: above it all air is one
