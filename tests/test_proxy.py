@@ -178,7 +178,8 @@ def test_a_rough_dense_surface_gets_a_proxy_within_its_stated_bound():
     hull, h = checked.hull, checked.grid.spacing
     made = proxy_mod.closed_surface_proxy(hull.exterior_hull, hull.exterior_hull_groups, h)
     assert made is not None and 0.0 < made.smoothed_mm <= proxy_mod.ROUGH_BUDGETS_CELLS[-1] * h * (1 + 1e-12)
-    assert made.bound_mm < 0.7 * h  # the largest budget's: 0.5 cell smoothing + a quarter of 0.5 cell
+    # At most the largest budget's: its smoothing and the simplification's share of it.
+    assert made.bound_mm <= proxy_mod.ROUGH_BUDGETS_CELLS[-1] * (1 + proxy_mod.ROUGH_FLAT_REMOVAL_SHARE) * h
     exact, proxy = hull.exterior_hull, made.mesh
     assert len(proxy.faces) <= 0.5 * len(exact.faces)
     assert proxy.is_watertight and proxy.is_winding_consistent

@@ -57,11 +57,17 @@ FLAT_REMOVAL_SHARE = 0.25
 PROXY_MAX_EDGE_CELLS = 10.0
 #: A rough surface (the strict proxy does not pay): each vertex moves by at most so many cells in its
 #: smoothing (:func:`smoothed_within`), and the smoothed surface is simplified within as many (its
-#: strict bound FLAT_REMOVAL_SHARE of that), the first budget that pays. The budget follows the
+#: strict bound ROUGH_FLAT_REMOVAL_SHARE of that), the first budget that pays. The budget follows the
 #: scan's noise: a vertex held closer than its noise keeps it (a 1.9 M-face mug with ±0.05 mm, 0.12
 #: cell at r = 300: 164 k proxy faces at 0.25 cell, 671 k at 0.125; ±0.1 mm on a cup split to 409 k
 #: faces, 0.29 cell, did not pay at 0.25).
 ROUGH_BUDGETS_CELLS = (0.25, 0.5)
+#: The share of a rough proxy's budget its simplification uses. A smoothed rough surface, unlike a
+#: flat one, loses more faces with more budget: the 1.64 M-face noisy mug's hull (±0.05 mm, r = 300)
+#: kept 152 k, 109 k and 88 k faces at 0.25, 0.5 and 0.75 (I's 254 k: 18.6 k, 13.5 k and 10.8 k); its
+#: reconstruction took 17.2, 15.3-15.9 and 15.8 s, for a bound of 0.31, 0.38 and 0.44 cell (capacity
+#: 406.1150, 406.1149 and 406.1150 ml).
+ROUGH_FLAT_REMOVAL_SHARE = 0.5
 #: Laplacian steps of the rough proxy's smoothing (each: every free vertex halfway to its neighbours' mean).
 ROUGH_SMOOTHING_STEPS = 30
 #: A surface is simplified only if at least this fraction of its edges is flat within the tolerance
@@ -71,8 +77,9 @@ ROUGH_SMOOTHING_STEPS = 30
 PROXY_MIN_FLAT_EDGES = 0.25
 
 
-def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: float):
-    """A closed mesh simplified within ``tolerance``, each face with its group.
+def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: float,
+                      share: float = FLAT_REMOVAL_SHARE):
+    """A closed mesh simplified within ``share`` of ``tolerance``, each face with its group.
 
     Parameters
     ----------
@@ -84,6 +91,8 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
         own group.
     tolerance : float
         No point of the surface moves by this much or more (mesh units).
+    share : float
+        The part of ``tolerance`` the simplification spends (its strict bound is ``share * tolerance``).
 
     Returns
     -------
@@ -97,7 +106,7 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     # proxy up to twice its tolerance off). manifold3d checks the result is a closed 2-manifold.
     verts, faces, proxy_groups, _, _, _ = load_native().remove_flat_vertices(
         np.ascontiguousarray(mesh.vertices, dtype=np.float64), np.ascontiguousarray(mesh.faces, dtype=np.int64),
-        np.ascontiguousarray(groups, dtype=np.int64), FLAT_REMOVAL_SHARE * float(tolerance))
+        np.ascontiguousarray(groups, dtype=np.int64), float(share) * float(tolerance))
     solid = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=verts, tri_verts=faces.astype(np.uint64)))
     if solid.status() != manifold3d.Error.NoError:
         return None
@@ -161,9 +170,9 @@ def rough_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: float) -> Pr
         smoothed, moved = smoothed_within(mesh, groups, budget)
         if flat_edge_fraction(smoothed, budget) < PROXY_MIN_FLAT_EDGES:
             continue
-        made = simplified_groups(smoothed, groups, budget)
+        made = simplified_groups(smoothed, groups, budget, ROUGH_FLAT_REMOVAL_SHARE)
         if made is not None and _pays(len(made[0].faces), len(mesh.faces)):
-            return Proxy(made[0], made[1], moved + FLAT_REMOVAL_SHARE * budget, moved)
+            return Proxy(made[0], made[1], moved + ROUGH_FLAT_REMOVAL_SHARE * budget, moved)
     return None
 
 
