@@ -318,6 +318,31 @@ def test_a_rough_dense_shell_is_repaired_part_by_part():
     assert len(boundary_loops(out)) == len(boundary_loops(shell))
 
 
+@pytest.mark.slow
+def test_retried_patches_tested_against_their_surroundings_give_the_test_of_every_patch(monkeypatch):
+    """After a part's patch is retried only the pairs with changed patches are tested, near them: the same
+    repair, bit for bit, as testing every patch against every kept face near any, each time."""
+    import vesselcgal.repair as repair_mod
+    from vesselcgal.data import build_vessel, scan_noise
+
+    shell = scan_noise(build_vessel("mug_handle").shell.subdivide().subdivide(), 0.05)
+    marked_tests = []
+    real = repair_mod._crossing_fills
+
+    def spy(vertices, faces, kept, fills, cells, marked=None):
+        marked_tests.append(marked is not None and not marked.all())
+        return real(vertices, faces, kept, fills, cells, marked)
+
+    monkeypatch.setattr(repair_mod, "_crossing_fills", spy)
+    fix = repair_self_intersections(shell, what="shell S")
+    assert sum(marked_tests) >= 2  # retries tested their parts alone
+    monkeypatch.setattr(repair_mod, "_crossing_fills", lambda *a: real(*a[:5]))
+    every = repair_self_intersections(shell, what="shell S")
+    np.testing.assert_array_equal(fix.mesh.vertices, every.mesh.vertices)
+    np.testing.assert_array_equal(fix.mesh.faces, every.mesh.faces)
+    assert fix.regions == every.regions
+
+
 def test_a_shell_folded_all_over_is_refused_with_its_share():
     """Crossings over a large share of the surface are no local repair: exit 2 naming the share."""
     from vesselcgal.data import scan_noise

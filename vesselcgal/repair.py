@@ -24,7 +24,7 @@ from .io import without_unreferenced_vertices
 from .surface import exact_distance
 from .volume import face_areas
 from .topology import (FaceCells, boundary_loops, cgal_cap_loop, edge_topology, face_edges, grown_by_a_ring,
-                       hole_loops)
+                       hole_loops, label_members)
 
 
 def split_nonmanifold(mesh: trimesh.Trimesh) -> tuple[trimesh.Trimesh, int, int]:
@@ -289,18 +289,25 @@ def repair_self_intersections(mesh: trimesh.Trimesh, *, what: str, max_rings: in
 
 
 def _crossing_fills(vertices: np.ndarray, faces: np.ndarray, kept: np.ndarray, fills: np.ndarray,
-                    cells: FaceCells) -> np.ndarray:
+                    cells: FaceCells, marked: np.ndarray | None = None) -> np.ndarray:
     """Indices into ``fills`` of the fill faces that cross a kept face (``kept``: mask over ``faces``) or
-    another fill; only the kept faces near the fills are tested against them (none farther can cross)."""
-    if len(fills) == 0:
+    another fill, in pairs with a ``marked`` fill (a mask over ``fills``; all by default). Only the kept
+    faces and the other fills near the marked fills are tested against them (none farther can cross)."""
+    if marked is None:
+        marked = np.ones(len(fills), dtype=bool)
+    if not marked.any():
         return np.zeros(0, dtype=np.int64)
     corners = vertices[fills]
-    near = kept & cells.near(corners.min(axis=1), corners.max(axis=1))
+    lo, hi = corners.min(axis=1), corners.max(axis=1)
+    grid = cells.cells_near(lo[marked], hi[marked])
+    near = kept & (grid.ravel()[cells.start] | cells.large)
+    fill_idx = np.flatnonzero(marked | cells.boxes_near(grid, lo, hi))
     n_near = int(near.sum())
-    tested = np.concatenate([faces[near], fills])
+    tested = np.concatenate([faces[near], fills[fill_idx]])
     used, local = np.unique(tested, return_inverse=True)  # the test copies the vertices it is given
-    crossed = crossing_faces(vertices[used], local.reshape(-1, 3), tested=np.arange(len(tested)) >= n_near)
-    return crossed[crossed >= n_near] - n_near
+    is_marked = np.r_[np.zeros(n_near, dtype=bool), marked[fill_idx]]
+    crossed = crossing_faces(vertices[used], local.reshape(-1, 3), tested=is_marked)
+    return fill_idx[crossed[crossed >= n_near] - n_near]
 
 
 def _finished(vertices: np.ndarray, faces: np.ndarray, n_crossing: int, region: np.ndarray, filled: np.ndarray,
@@ -370,8 +377,9 @@ def _part_labels(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
 
 
 def _part_fill(vertices: np.ndarray, faces: np.ndarray, part: np.ndarray, kept: np.ndarray) -> np.ndarray | None:
-    """The fill of one removed part (its holes triangulated by CGAL), or None when it does not join ``kept``
-    as a 2-manifold, consistently wound (the crossings of the fills are tested together, after)."""
+    """The fill of one removed part (``part``: its faces, indices or mask; its holes triangulated by CGAL), or
+    None when it does not join ``kept`` as a 2-manifold, consistently wound (the crossings of the fills are
+    tested together, after)."""
     try:
         loops = hole_loops(faces[part])
         fills = [cgal_cap_loop(vertices, loop) for loop in loops]
@@ -386,7 +394,8 @@ def _part_fill(vertices: np.ndarray, faces: np.ndarray, part: np.ndarray, kept: 
 
 def _part_smoothed(vertices: np.ndarray, faces: np.ndarray, part: np.ndarray, fixed: np.ndarray,
                    iterations: int | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-    """One removed part re-surfaced over its outline: ``(faces, positions, moved vertices)`` or None.
+    """One removed part (``part``: its faces, indices or mask) re-surfaced over its outline: ``(faces,
+    positions, moved vertices)`` or None.
 
     The part's own triangles are kept, and each vertex not on a kept face (``fixed``) is
     moved to the harmonic interpolation of the fixed ones (uniform weights: every free
@@ -474,9 +483,11 @@ def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarr
     pending = np.zeros(len(faces), dtype=bool)
     pending[crossing] = True
 
-    def crossed_parts(region: np.ndarray, patches: dict) -> set:
+    def crossed_parts(region: np.ndarray, patches: dict, marking: set) -> set:
+        # The parts whose patches cross, in pairs with a patch of the parts ``marking``.
         filled, moved, owner = _assembled(n, patches)
-        crossed = _crossing_fills(np.concatenate([vertices, moved]), faces, ~region, filled, cells)
+        crossed = _crossing_fills(np.concatenate([vertices, moved]), faces, ~region, filled, cells,
+                                  np.isin(owner, list(marking)))
         return set(int(p) for p in np.unique(owner[crossed]))
 
     for _ in range(max_rings):
@@ -489,6 +500,10 @@ def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarr
                 f"regions would cover more than {100 * MAX_REPAIRED_SHARE:.0f} %): it is too rough or folded to "
                 "repair locally; smooth or re-mesh the scan")
         label = _part_labels(faces, region)
+        # Each part's faces, ascending (a part's mask over the dense mesh, once per patch tried, cost more).
+        in_region = np.flatnonzero(region)
+        parts = label[in_region]
+        members = [in_region[m] for m in label_members(parts, int(parts.max()) + 1 if len(parts) else 0)]
         kept = faces[~region]
         fixed = np.zeros(n, dtype=bool)
         fixed[kept.ravel()] = True
@@ -500,10 +515,10 @@ def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarr
                 kind = PATCH_LADDER[stage[p]]
                 stage[p] += 1
                 if kind == "fill":
-                    fill = _part_fill(vertices, faces, label == p, kept)
+                    fill = _part_fill(vertices, faces, members[p], kept)
                     patch = None if fill is None else (fill, np.zeros((0, 3)), np.zeros(0, dtype=np.int64))
                 else:
-                    patch = _part_smoothed(vertices, faces, label == p, fixed, kind)
+                    patch = _part_smoothed(vertices, faces, members[p], fixed, kind)
                 if patch is not None:
                     patches[p] = patch
                     return
@@ -517,23 +532,33 @@ def _repair_by_parts(vertices: np.ndarray, faces: np.ndarray, crossing: np.ndarr
         for key, patch in done_patches.items():
             if int(label[key]) not in patches and int(label[key]) not in failed:
                 patches[int(label[key])] = patch
-        # Crossing patches of this round's parts: the next patch, tested again.
+        # Crossing patches of this round's parts: the next patch, tested again. Only pairs with a changed
+        # patch are tested: the patches kept from before crossed nothing, and the faces kept around
+        # them only grew fewer; after a retry, those of the parts that crossed (the others may be
+        # clear now, or still cross). The same parts cross as in a test of every patch.
+        marking = set(stage)
         while True:
-            crossed = crossed_parts(region, patches)
+            crossed = crossed_parts(region, patches, marking)
             retried = [p for p in sorted(crossed) if p in stage and stage[p] < len(PATCH_LADDER)]
             if not retried:
                 break
             for p in retried:
                 next_patch(p)
+            marking = crossed
         failed |= crossed
         passed = {p: patches[p] for p in sorted(patches) if p not in failed}
-        done = np.isin(label, list(passed))
-        done_patches = {int(np.flatnonzero(label == p)[0]): patch for p, patch in passed.items()}
+        done = np.zeros(len(faces), dtype=bool)
+        for p in passed:
+            done[members[p]] = True
+        done_patches = {int(members[p][0]): patch for p, patch in passed.items()}
         pending = region & ~done
         if not failed:
             filled, moved, _ = _assembled(n, passed)
             moved_from = np.concatenate([patch[2] for _, patch in sorted(passed.items())]) if passed else np.zeros(0, int)
-            smoothed = np.isin(label, [p for p, patch in passed.items() if len(patch[1])])
+            smoothed = np.zeros(len(faces), dtype=bool)
+            for p, patch in passed.items():
+                if len(patch[1]):
+                    smoothed[members[p]] = True
             return region, filled, moved, moved_from, smoothed
     raise BadInputError(
         f"{what} crosses itself at {len(crossing)} faces and a part of it could not be repaired locally within "

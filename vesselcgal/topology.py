@@ -358,6 +358,17 @@ class FaceCells:
     def near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
         """(F,) bool: every face whose bounding box meets one of the boxes ``[lo[i], hi[i]]`` ((B, 3) each),
         and some more (those in the same cells)."""
+        return self.cells_near(lo, hi).ravel()[self.start] | self.large
+
+    def boxes_near(self, cells_near: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        """(Q,) bool: each box ``[lo[q], hi[q]]`` (not a face's) that meets the boxes :meth:`cells_near` marked,
+        as :meth:`near` tells of the faces (and some more)."""
+        a, b = self._cell(np.atleast_2d(lo)), self._cell(np.atleast_2d(hi))
+        return cells_near[tuple(a.T)] | np.any(b - a > 1, axis=1)
+
+    def cells_near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        """The cells (a bool grid) where a box starting there and at most two cells long per axis may meet
+        one of the boxes ``[lo[i], hi[i]]``."""
         marked = np.zeros(self.shape, dtype=bool)
         a, b = self._cell(np.atleast_2d(lo)), self._cell(np.atleast_2d(hi))
         small = np.all(b - a <= 1, axis=1)
@@ -373,7 +384,7 @@ class FaceCells:
             tail = [slice(None)] * 3
             head[axis], tail[axis] = slice(0, -1), slice(1, None)
             marked[tuple(head)] |= marked[tuple(tail)]
-        return marked.ravel()[self.start] | self.large
+        return marked
 
 
 def grown_by_a_ring(faces: np.ndarray, region: np.ndarray) -> np.ndarray:
