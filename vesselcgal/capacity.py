@@ -403,6 +403,24 @@ def _pockets(vessel: PreparedVessel, height: float) -> list[manifold3d.Manifold]
     return [p for p in out if p.volume() > tiny]
 
 
+def _composed(pockets: list[manifold3d.Manifold]) -> manifold3d.Manifold:
+    """The pockets as one manifold (``Manifold.compose``), built at once from their meshes where they are many.
+
+    A ragged rim holds a drop in each dent below the fill plane: the noisy 1.9 M-face mug's 613 pockets
+    took ``compose`` 0.45 s, their concatenated meshes (disjoint, so one manifold) 0.05 s.
+    """
+    if len(pockets) <= 1:
+        return manifold3d.Manifold.compose(pockets)
+    vertices, triangles, offset = [], [], 0
+    for pocket in pockets:
+        mesh = pocket.to_mesh64()
+        vertices.append(np.asarray(mesh.vert_properties[:, :3], dtype=np.float64))
+        triangles.append(np.asarray(mesh.tri_verts, dtype=np.int64) + offset)
+        offset += len(vertices[-1])
+    return manifold3d.Manifold(manifold3d.Mesh64(vert_properties=np.ascontiguousarray(np.concatenate(vertices)),
+                                                 tri_verts=np.ascontiguousarray(np.concatenate(triangles), dtype=np.uint64)))
+
+
 def _flipped(m: manifold3d.Manifold) -> manifold3d.Manifold:
     """The solid bounded by a negative (inside-out) shell."""
     mesh = m.to_mesh64()
@@ -449,7 +467,7 @@ def liquid_below(mesh_or_manifold: MeshLike, height_mm: float) -> manifold3d.Man
     """
     vessel = prepare_vessel(mesh_or_manifold)
     h = _check_height(height_mm, "height_mm")
-    return manifold3d.Manifold.compose(_pockets(vessel, h))
+    return _composed(_pockets(vessel, h))
 
 
 def _still_held(vessel: PreparedVessel, pockets: list[manifold3d.Manifold], ref: manifold3d.Manifold) -> bool:
@@ -821,7 +839,7 @@ def _fill(vessel: PreparedVessel, fill_height_mm: float | None,
         h, pk = _search_spill(vessel, DEFAULT_REL_TOL)
     else:
         h, pk = _given_fill(vessel, fill_height_mm)
-    return h, manifold3d.Manifold.compose(pk)
+    return h, _composed(pk)
 
 
 def floor_height(mesh: MeshLike, fill_height: float | None = None) -> float:
