@@ -440,7 +440,7 @@ def test_cuts_split_like_decompose(monkeypatch, pits_n):
 def test_many_pockets_composed_at_once_are_their_compose():
     """Many pockets (a ragged rim's dents each hold a drop) are made one manifold from their meshes at once:
     the solid ``Manifold.compose`` makes (the pockets' triangles, the same pieces, bounds and volume)."""
-    pockets = [box((3 * i, 0, 0), (3 * i + 1 + 0.1 * i, 2, 1)) for i in range(40)]
+    pockets = [box((3 * i, 0, 0), (3 * i + 1 + 0.02 * i, 2, 1)) for i in range(40)]  # disjoint
     at_once, composed = cap._composed(pockets), M.compose(pockets)
     assert at_once.status() == manifold3d.Error.NoError
     assert at_once.num_tri() == sum(p.num_tri() for p in pockets) and len(at_once.decompose()) == len(pockets)
