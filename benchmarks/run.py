@@ -274,6 +274,12 @@ def dense_table(rows: list[dict]) -> str:
             lines.append(f"\n{base}: " + ", ".join(
                 f"{b['shell_faces'] / 1000:.0f}k / {a['shell_faces'] / 1000:.0f}k faces: {b['seconds'] / a['seconds']:.2f}× time, "
                 f"{b['peak_mb'] / a['peak_mb']:.2f}× memory" for a, b in zip(runs, runs[1:])))
+    # A noisy case against its noise-free one of the same run (#30's target: at most 2× the time).
+    for (name, eng), c in by.items():
+        plain = by.get((name.partition("~")[0], eng), {})
+        if eng == "cgal" and "~" in name and "seconds" in c and "seconds" in plain:
+            lines.append(f"\n{name} / {name.partition('~')[0]}: {c['seconds'] / plain['seconds']:.2f}× time, "
+                         f"{c['peak_mb'] / plain['peak_mb']:.2f}× memory")
     return "\n".join(lines)
 
 

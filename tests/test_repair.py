@@ -352,3 +352,41 @@ def test_a_shell_folded_all_over_is_refused_with_its_share():
     rough = scan_noise(sphere, 1.5)  # noise of about the edge length
     with pytest.raises(BadInputError, match=r"% of its area"):
         repair_self_intersections(rough, what="shell S")
+
+
+@pytest.mark.slow
+def test_a_carried_exterior_keeps_its_match_against_the_repaired_shell(monkeypatch):
+    """E of a noisy dense mug keeps its faces through S's repair (its regions smoothed): the match of E's
+    triangles against S, made by E's test while S's ran, is carried to the repaired S (the one
+    ``triangle_matches`` makes afresh), and E, all S's triangles, is not tested again."""
+    import vesselcgal.pipeline as pipeline
+    from vesselcgal._native_loader import load_native
+    from vesselcgal.data import build_vessel, scan_noise
+    from vesselcgal.memo import cached_value
+
+    v = build_vessel("mug_handle")
+    shell, inner, exterior = (scan_noise(m.subdivide().subdivide(), 0.05) for m in (v.shell, v.inner, v.exterior))
+    read = pipeline.read_inputs(shell, inner, exterior)
+    try:
+        read.finish(np.zeros(0, dtype=np.int64))  # as check_inputs goes on while S's test runs: E tested against S
+    except BadInputError:
+        pass
+    crossing = read.shell_crossing()
+    assert len(crossing)
+    tested, carried = [], []
+    real_test, real_carry = pipeline.without_self_intersections, pipeline.carried_exterior
+    monkeypatch.setattr(pipeline, "without_self_intersections",
+                        lambda mesh, what, *a, **k: tested.append(what) or real_test(mesh, what, *a, **k))
+    monkeypatch.setattr(pipeline, "carried_exterior",
+                        lambda fix, *a: carried.append((fix, real_carry(fix, *a))) or carried[-1][1])
+    read.finish(crossing)
+    (fix, e_mesh), = carried
+    assert all(r.patch == "smoothed" for r in fix.regions) and len(e_mesh.faces) == len(exterior.faces)
+    assert tested == ["shell S"]
+    found = cached_value(e_mesh, "triangles_also_in")
+    assert found[0] is fix.mesh
+    fresh = load_native().triangle_matches(np.asarray(e_mesh.vertices, dtype=np.float64),
+                                           np.asarray(e_mesh.faces, dtype=np.int64),
+                                           np.asarray(fix.mesh.vertices, dtype=np.float64),
+                                           np.asarray(fix.mesh.faces, dtype=np.int64))
+    np.testing.assert_array_equal(found[2], fresh)

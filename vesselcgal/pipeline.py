@@ -26,9 +26,9 @@ from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, No
 from .grid import Grid
 from .inputs import capped_surfaces, orient_inner, prepare_inputs
 from .io import canonical_order_arrays, drop_stray_pieces, in_spatial_order, keep_written_order, load_mesh, units_scale
-from .memo import forget
+from .memo import cached_value, forget, keep_on
 from .options import ReconstructOptions, options_with
-from .repair import carried_repair, repair_self_intersections
+from .repair import carried_repair, repair_self_intersections, repaired_face_index
 from .report import build_report, failed_checks
 from .sanity import check_up_axis, enclosed_volume_warning, input_warnings, longest_side_mm, repair_warnings, units_hint
 from .solver import Iteration, first_guess, solve_for_target
@@ -164,14 +164,40 @@ REGIONS_LISTED = 5
 
 
 def carried_exterior(fix, scanned: trimesh.Trimesh, exterior: trimesh.Trimesh, cleaning: list[str]) -> trimesh.Trimesh:
-    """E with S's repair ``fix`` carried over (:func:`vesselcgal.repair.carried_repair`), reported in ``cleaning``."""
+    """E with S's repair ``fix`` carried over (:func:`vesselcgal.repair.carried_repair`), reported in ``cleaning``.
+
+    Where E keeps its faces (S's repair smoothed, or lay in its solid parts), so does its edge
+    topology; where its triangles were also matched against S before the repair (E's test on the
+    way, see :func:`check_inputs`), the match is carried too: each of E's triangles is the repaired
+    S's that its S triangle became.
+    """
     carried = carried_repair(fix, scanned, exterior)
-    if len(carried.faces) == len(exterior.faces) and np.array_equal(carried.faces, exterior.faces) \
-            and np.array_equal(carried.vertices, exterior.vertices):
-        return exterior  # S's repair lay in its solid parts only
-    cleaning.append(f"exterior E: took shell S's repair of the faces they share ({len(exterior.faces)} -> "
-                    f"{len(carried.faces)} faces), so that E stays on S")
+    same_faces = len(carried.faces) == len(exterior.faces) and np.array_equal(carried.faces, exterior.faces)
+    if same_faces and np.array_equal(carried.vertices, exterior.vertices):
+        carried = exterior  # S's repair lay in its solid parts only
+    else:
+        cleaning.append(f"exterior E: took shell S's repair of the faces they share ({len(exterior.faces)} -> "
+                        f"{len(carried.faces)} faces), so that E stays on S")
+    topology = cached_value(exterior, "edge_topology")
+    if same_faces and topology is not None and carried is not exterior and len(carried.vertices) == len(exterior.vertices):
+        keep_on(carried, "edge_topology", topology)  # its faces': E's, unchanged
+    found = cached_value(exterior, "triangles_also_in")
+    if same_faces and found is not None and found[0] is scanned:
+        index = repaired_face_index(fix, scanned)
+        matches = np.where(found[2] >= 0, index[np.maximum(found[2], 0)], -1)
+        keep_on(carried, "triangles_also_in", (fix.mesh, matches >= 0, matches))
     return carried
+
+
+def _triangles_all_of(mesh: trimesh.Trimesh, other: trimesh.Trimesh) -> bool:
+    """Whether every triangle of ``mesh`` is known to be a distinct one of ``other``'s (so ``mesh`` crosses
+    itself nowhere ``other`` does not, and is a polygon mesh where ``other`` is)."""
+    found = cached_value(mesh, "triangles_also_in")
+    if found is None or found[0] is not other or not np.all(found[1]):
+        return False
+    seen = np.zeros(len(other.faces), dtype=bool)
+    seen[found[2]] = True
+    return int(np.count_nonzero(seen)) == len(found[2])
 
 
 def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up: str = "+z", repair: bool = True,
@@ -240,9 +266,11 @@ class ReadInputs:
                 if fixes:
                     # E is S without solid parts: the faces it shares with S get S's repair, so E stays on S.
                     e_mesh = carried_exterior(fixes[0], scanned, e_mesh, cleaning)
-                # E's own crossings (its triangles that are not S's) are repaired on their own.
-                e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh,
-                                                    repairs=repairs)
+                # E's own crossings (its triangles that are not S's) are repaired on their own; E without
+                # triangles of its own (carried, see carried_exterior) has none.
+                if not _triangles_all_of(e_mesh, s_mesh):
+                    e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh,
+                                                        repairs=repairs)
             proceed()
         inputs = replace(prepare_inputs(s_mesh, self.inner, e_mesh, orient=orient), shell_crossing_free=self.repair,
                          repairs=tuple(repairs))

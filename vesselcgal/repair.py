@@ -652,6 +652,30 @@ def carried_repair(fix: SelfIntersectionRepair, source: trimesh.Trimesh, other: 
     return trimesh.Trimesh(vertices, faces, process=False)
 
 
+def repaired_face_index(fix: SelfIntersectionRepair, source: trimesh.Trimesh) -> np.ndarray:
+    """(F,) each face of ``source`` (the mesh ``fix`` repaired) as a face of ``fix.mesh``, or -1 where it went.
+
+    A kept face is where the kept faces come, in order; a smoothed region's face is its own
+    triangle among the fills (with its moved corners); a filled region's faces went.
+    """
+    faces = np.asarray(source.faces, dtype=np.int64)
+    region = fix.region
+    out = np.full(len(faces), -1, dtype=np.int64)
+    kept = ~region
+    n_kept = int(kept.sum())
+    out[kept] = np.arange(n_kept)
+    if fix.fills is not None and len(fix.fills):
+        moved_from = np.zeros(0, dtype=np.int64) if fix.moved_from is None else fix.moved_from
+        original = np.concatenate([np.arange(len(source.vertices)), moved_from])  # a fill corner's input vertex
+        removed = np.flatnonzero(region)
+        at = {tuple(t): int(f) for t, f in zip(faces[removed].tolist(), removed)}
+        for j, t in enumerate(original[fix.fills].tolist()):
+            f = at.get(tuple(t))
+            if f is not None:
+                out[f] = n_kept + j
+    return out
+
+
 def _moved_alike(vertices: np.ndarray, before: np.ndarray, after: np.ndarray) -> np.ndarray:
     """``vertices`` with each one exactly at a point of ``before`` moved to the matching point of ``after``."""
     if len(before) == 0:
