@@ -13,14 +13,14 @@ using namespace vessel;
 namespace {
 
 py::tuple py_remove_flat_vertices(const DoubleArray& V, const IndexArray& F, const IndexArray& G, double tolerance,
-                                  int max_passes, int threads) {
+                                  int max_passes, int threads, bool flips_between_stages) {
   auto pv = points_view(V, "vertices");
   auto tv = triangles_view(F, "faces");
   if (G.ndim() != 1 || G.shape(0) != tv.n) throw std::invalid_argument("groups must have one entry per face");
   FlatRemoval r;
   {
     py::gil_scoped_release release;
-    r = remove_flat_vertices(pv, tv, G.data(), tolerance, max_passes, threads);
+    r = remove_flat_vertices(pv, tv, G.data(), tolerance, max_passes, threads, flips_between_stages);
   }
   py::tuple arrays = plain_to_arrays(r.mesh);
   return py::make_tuple(arrays[0], arrays[1], index_array(r.groups), index_array(r.mesh.point_source), r.max_error,
@@ -49,7 +49,7 @@ py::tuple py_smoothed_within(const DoubleArray& V, const IndexArray& F, const Bo
 
 void vessel::bind_flat_vertices(py::module_& m) {
   m.def("remove_flat_vertices", &py_remove_flat_vertices, py::arg("vertices"), py::arg("faces"), py::arg("groups"),
-        py::arg("tolerance"), py::arg("max_passes") = 8, py::arg("threads") = 0,
+        py::arg("tolerance"), py::arg("max_passes") = 8, py::arg("threads") = 0, py::arg("flips_between_stages") = true,
         "(vertices, faces, groups, sources, max_error, passes): the mesh less the vertices it can lose within\n"
         "`tolerance` (each collapsed into a corner of its fan, see flat_vertices.h); `sources`: each kept vertex's\n"
         "index, `max_error`: a bound on the distance between the two surfaces both ways (vesselcgal.proxy).");

@@ -550,7 +550,7 @@ void flip_edges(State& s, double tolerance, int sweeps) {
 }  // namespace
 
 FlatRemoval remove_flat_vertices(PointsView pts, TrianglesView tris, const std::int64_t* groups, double tolerance,
-                                 int max_passes, int threads) {
+                                 int max_passes, int threads, bool flips_between_stages) {
   check_vertex_indices(tris, pts.n);
   State s;
   s.pts = pts.data;
@@ -601,7 +601,9 @@ FlatRemoval remove_flat_vertices(PointsView pts, TrianglesView tris, const std::
       remaining -= removed;
       if (removed < std::max<std::int64_t>(1, remaining / 100)) break;
     }
-    flip_edges(s, budget, kFlipSweeps);
+    // Serial: on a smoothed rough hull the flips between stages took 0.43 of 1.2 s and left more
+    // faces after the last stage (91.1 k against 90.2 k without them).
+    if (stage == 0 || flips_between_stages) flip_edges(s, budget, kFlipSweeps);
   }
   std::vector<std::int64_t> index(static_cast<std::size_t>(pts.n), -1);
   for (const auto& t : s.faces)

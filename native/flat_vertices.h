@@ -23,9 +23,9 @@ struct FlatRemoval {
 // the vertices, each tested on its fan as it stands, until a pass removes under 1 % of them or
 // `max_passes` ran, first within a quarter of the tolerance, then within all of it; a dense
 // mesh's first passes run in slabs of space on up to `threads` threads (the result does not
-// depend on their number); edge flips improve the shapes after each stage. Vertices are never
-// moved; boundary and non-manifold vertices are kept.
+// depend on their number); edge flips improve the shapes after each stage (`flips_between_stages`)
+// or after the last only. Vertices are never moved; boundary and non-manifold vertices are kept.
 FlatRemoval remove_flat_vertices(PointsView pts, TrianglesView tris, const std::int64_t* groups, double tolerance,
-                                 int max_passes, int threads);
+                                 int max_passes, int threads, bool flips_between_stages = true);
 
 }  // namespace vessel

@@ -10,10 +10,11 @@ from vesselcgal._native_loader import load_native
 from vesselcgal.surface import exact_distance
 
 
-def remove(mesh, tolerance, groups=None, threads=0):
+def remove(mesh, tolerance, groups=None, threads=0, flips_between_stages=True):
     g = np.zeros(len(mesh.faces), dtype=np.int64) if groups is None else np.asarray(groups, dtype=np.int64)
     v, f, out_groups, sources, bound, passes = load_native().remove_flat_vertices(
-        np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64), g, tolerance, 8, threads)
+        np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64), g, tolerance, 8, threads,
+        flips_between_stages)
     return trimesh.Trimesh(v, f, process=False), out_groups, sources, bound
 
 
@@ -50,10 +51,13 @@ def test_a_split_box_goes_back_to_few_faces_with_its_volume():
     assert_within(out, box, 1e-9)
 
 
-def test_a_curved_surface_stays_within_its_bound_both_ways():
+@pytest.mark.parametrize("flips_between_stages", [True, False])
+def test_a_curved_surface_stays_within_its_bound_both_ways(flips_between_stages):
+    """Within the bound both ways, a closed 2-manifold, with edge flips after each stage or after the last only
+    (as the rough proxies take it)."""
     ball = split_faces(sphere(20.0, 3), 2)  # 20 k faces of a sphere (split faces are flat in their parents)
     tol = 0.05
-    out, _, _, bound = remove(ball, tol)
+    out, _, _, bound = remove(ball, tol, flips_between_stages=flips_between_stages)
     assert 0.0 < bound <= tol
     assert len(out.faces) < 0.5 * len(ball.faces)
     assert_closed_manifold(out)

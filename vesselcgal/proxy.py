@@ -68,6 +68,8 @@ ROUGH_BUDGETS_CELLS = (0.25, 0.5)
 #: reconstruction took 17.2, 15.3-15.9 and 15.8 s, for a bound of 0.31, 0.38 and 0.44 cell (capacity
 #: 406.1150, 406.1149 and 406.1150 ml).
 ROUGH_FLAT_REMOVAL_SHARE = 0.5
+#: (Its edge flips run after the last stage only: between the stages they took 0.43 of the 1.2 s the
+#: hull's removal took, and left 91.1 k faces against 90.2 k without.)
 #: Laplacian steps of the rough proxy's smoothing (each: every free vertex halfway to its neighbours' mean).
 ROUGH_SMOOTHING_STEPS = 30
 #: A surface is simplified only if at least this fraction of its edges is flat within the tolerance
@@ -78,7 +80,7 @@ PROXY_MIN_FLAT_EDGES = 0.25
 
 
 def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: float,
-                      share: float = FLAT_REMOVAL_SHARE):
+                      share: float = FLAT_REMOVAL_SHARE, flips_between_stages: bool = True):
     """A closed mesh simplified within ``share`` of ``tolerance``, each face with its group.
 
     Parameters
@@ -93,6 +95,9 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
         No point of the surface moves by this much or more (mesh units).
     share : float
         The part of ``tolerance`` the simplification spends (its strict bound is ``share * tolerance``).
+    flips_between_stages : bool
+        Edge flips after each stage of the native removal, or after its last only (see
+        :data:`ROUGH_FLAT_REMOVAL_SHARE`).
 
     Returns
     -------
@@ -106,7 +111,8 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
     # proxy up to twice its tolerance off). manifold3d checks the result is a closed 2-manifold.
     verts, faces, proxy_groups, _, _, _ = load_native().remove_flat_vertices(
         np.ascontiguousarray(mesh.vertices, dtype=np.float64), np.ascontiguousarray(mesh.faces, dtype=np.int64),
-        np.ascontiguousarray(groups, dtype=np.int64), float(share) * float(tolerance))
+        np.ascontiguousarray(groups, dtype=np.int64), float(share) * float(tolerance),
+        flips_between_stages=bool(flips_between_stages))
     solid = manifold3d.Manifold(manifold3d.Mesh64(vert_properties=verts, tri_verts=faces.astype(np.uint64)))
     if solid.status() != manifold3d.Error.NoError:
         return None
@@ -170,7 +176,7 @@ def rough_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: float) -> Pr
         smoothed, moved = smoothed_within(mesh, groups, budget)
         if flat_edge_fraction(smoothed, budget) < PROXY_MIN_FLAT_EDGES:
             continue
-        made = simplified_groups(smoothed, groups, budget, ROUGH_FLAT_REMOVAL_SHARE)
+        made = simplified_groups(smoothed, groups, budget, ROUGH_FLAT_REMOVAL_SHARE, flips_between_stages=False)
         if made is not None and _pays(len(made[0].faces), len(mesh.faces)):
             return Proxy(made[0], made[1], moved + ROUGH_FLAT_REMOVAL_SHARE * budget, moved)
     return None
