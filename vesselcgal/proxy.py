@@ -68,8 +68,6 @@ ROUGH_BUDGETS_CELLS = (0.25, 0.5)
 #: reconstruction took 17.2, 15.3-15.9 and 15.8 s, for a bound of 0.31, 0.38 and 0.44 cell (capacity
 #: 406.1150, 406.1149 and 406.1150 ml).
 ROUGH_FLAT_REMOVAL_SHARE = 0.5
-#: (Its edge flips run after the last stage only: between the stages they took 0.43 of the 1.2 s the
-#: hull's removal took, and left 91.1 k faces against 90.2 k without.)
 #: Laplacian steps of the rough proxy's smoothing (each: every free vertex halfway to its neighbours' mean).
 ROUGH_SMOOTHING_STEPS = 30
 #: A surface is simplified only if at least this fraction of its edges is flat within the tolerance
@@ -97,7 +95,7 @@ def simplified_groups(mesh: trimesh.Trimesh, groups: np.ndarray, tolerance: floa
         The part of ``tolerance`` the simplification spends (its strict bound is ``share * tolerance``).
     flips_between_stages : bool
         Edge flips after each stage of the native removal, or after its last only (see
-        :data:`ROUGH_FLAT_REMOVAL_SHARE`).
+        :func:`closed_surface_proxy`).
 
     Returns
     -------
@@ -143,11 +141,13 @@ def closed_surface_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: flo
     """
     if not worth_a_proxy(mesh):
         return None
-    return _strict_else_rough(mesh, groups, spacing, mesh, None)
+    # A rough hull's edge flips run after the last stage of its simplification only: between the stages
+    # (serial) they took 0.43 of the 1.2 s the noisy mug's hull took, and left 91.1 k faces against 90.2 k.
+    return _strict_else_rough(mesh, groups, spacing, mesh, None, flips_between_stages=False)
 
 
 def _strict_else_rough(closed: trimesh.Trimesh, groups: np.ndarray, spacing: float, surface: trimesh.Trimesh,
-                       kept_group: int | None) -> Proxy | None:
+                       kept_group: int | None, flips_between_stages: bool = True) -> Proxy | None:
     """``closed`` simplified within :data:`PROXY_TOLERANCE_CELLS` where ``surface`` (the surface it closes)
     has flat edges enough and its faces (of ``kept_group``, or all) pay against ``surface``'s; else
     :func:`rough_proxy`."""
@@ -158,10 +158,11 @@ def _strict_else_rough(closed: trimesh.Trimesh, groups: np.ndarray, spacing: flo
             kept = len(made[0].faces) if kept_group is None else int(np.count_nonzero(made[1] == kept_group))
             if _pays(kept, len(surface.faces)):
                 return Proxy(made[0], made[1], FLAT_REMOVAL_SHARE * tolerance)
-    return rough_proxy(closed, groups, spacing)
+    return rough_proxy(closed, groups, spacing, flips_between_stages)
 
 
-def rough_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: float) -> Proxy | None:
+def rough_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: float,
+                flips_between_stages: bool = True) -> Proxy | None:
     """The proxy of a rough closed surface: smoothed within a budget of :data:`ROUGH_BUDGETS_CELLS`, then
     simplified within it, the first budget that pays; None where none does.
 
@@ -169,14 +170,15 @@ def rough_proxy(mesh: trimesh.Trimesh, groups: np.ndarray, spacing: float) -> Pr
     bound: the smoothing keeps the faces, so each point of a face moves by at most
     its corners' largest move (:func:`simplified_groups` for the other).
     A budget whose smoothed surface has too few flat edges to pay is not simplified
-    (:func:`flat_edge_fraction`, as for the strict proxy).
+    (:func:`flat_edge_fraction`, as for the strict proxy). ``flips_between_stages``: see
+    :func:`simplified_groups`.
     """
     for cells in ROUGH_BUDGETS_CELLS:
         budget = cells * spacing
         smoothed, moved = smoothed_within(mesh, groups, budget)
         if flat_edge_fraction(smoothed, budget) < PROXY_MIN_FLAT_EDGES:
             continue
-        made = simplified_groups(smoothed, groups, budget, ROUGH_FLAT_REMOVAL_SHARE, flips_between_stages=False)
+        made = simplified_groups(smoothed, groups, budget, ROUGH_FLAT_REMOVAL_SHARE, flips_between_stages)
         if made is not None and _pays(len(made[0].faces), len(mesh.faces)):
             return Proxy(made[0], made[1], moved + ROUGH_FLAT_REMOVAL_SHARE * budget, moved)
     return None
@@ -253,7 +255,9 @@ def open_surface_proxy(mesh: trimesh.Trimesh, spacing: float) -> Proxy | None:
     closed, owner = capped(mesh, loops, "fan")
     closed = _with_raised_fans(closed, mesh, loops)
     groups = np.r_[np.zeros(len(mesh.faces), dtype=np.int64), np.full(len(owner), 2, dtype=np.int64)]
-    # A rough I is smoothed first; the fans' loops, where the groups meet, stay.
+    # A rough I is smoothed first; the fans' loops, where the groups meet, stay. Its edge flips run after
+    # every stage of the simplification: its triangles' shapes steer I_out's sweep along their normals
+    # (blackVase ×16 with ±0.02 mm at r = 300: k 6.05 mm with them, 6.32 without, 6.08 noise-free).
     made = _strict_else_rough(closed, groups, spacing, mesh, 0)
     if made is None:
         return None
