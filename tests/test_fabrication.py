@@ -70,3 +70,22 @@ def test_self_crossing_real_scan_as_float32_stl_is_print_ready(scans_dir, tmp_pa
     assert code == 0
     assert_print_ready(out)
     assert np.isfinite(admesh_stats(out)["Volume"])
+
+
+@pytest.mark.slow
+def test_a_noisy_scan_with_its_exterior_as_float32_stl_is_print_ready(tmp_path):
+    """mug_handle split once with ±0.05 mm of scanner-like noise, E given (S crosses itself and is repaired,
+    E takes the repair): the print file admesh reads needs nothing fixed either."""
+    from vesselcgal.data import scan_noise
+
+    vessel = build_vessel("mug_handle")
+    paths = {}
+    for name, part in (("S", vessel.shell), ("I", vessel.inner), ("E", vessel.exterior)):
+        paths[name] = tmp_path / f"{name}.ply"
+        scan_noise(part.subdivide(), 0.05).export(paths[name])
+    out = tmp_path / "noisy_mug.stl"
+    code = main(["reconstruct", "--shell", str(paths["S"]), "--inner", str(paths["I"]), "--exterior", str(paths["E"]),
+                 "--target-volume", str(vessel.info["material_volume_cm3"]), "--resolution", "150", "--out", str(out),
+                 "--quiet"])
+    assert code == 0
+    assert_print_ready(out)
