@@ -1089,9 +1089,10 @@ def measure_capacity(
         Number of points of the filling curve, at least 2.
     spill_hint_mm : float, optional
         A height to try first for the spill level (e.g. the lowest point of
-        the shell's mouth): used when the vessel is verified to spill right
-        above the highest vertex height at or below it (two cuts instead of a
-        search); otherwise the full search runs. Ignored with ``fill_height_mm``.
+        the shell's mouth): the spill level is then found from it on the
+        vessel's surface and confirmed by one cut (one cavity) or two, where
+        the surface tells; otherwise the full search runs (a cut per height
+        tried). Ignored with ``fill_height_mm``.
 
     Returns
     -------
