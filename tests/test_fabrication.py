@@ -44,16 +44,20 @@ def assert_print_ready(stl_path) -> None:
     assert stats["Total disconnected facets"] == 0
 
 
+def reconstructed_stl(vessel, paths, resolution: int, out):
+    """``vesselcgal reconstruct`` of a catalogue vessel's S, I, E files (``paths``) to the STL ``out`` (exit 0)."""
+    code = main(["reconstruct", "--shell", str(paths["S"]), "--inner", str(paths["I"]), "--exterior", str(paths["E"]),
+                 "--target-volume", str(vessel.info["material_volume_cm3"]), "--resolution", str(resolution),
+                 "--out", str(out), "--quiet"])
+    assert code == 0
+    return out
+
+
 @pytest.mark.slow
 def test_generated_vessel_as_float32_stl_is_print_ready(tmp_path):
     vessel = build_vessel("mug_handle")
     paths = write_vessel(vessel, tmp_path / "in")
-    out = tmp_path / "mug.stl"
-    code = main(["reconstruct", "--shell", str(paths["S"]), "--inner", str(paths["I"]), "--exterior", str(paths["E"]),
-                 "--target-volume", str(vessel.info["material_volume_cm3"]), "--resolution", "80", "--out", str(out),
-                 "--quiet"])
-    assert code == 0
-    assert_print_ready(out)
+    assert_print_ready(reconstructed_stl(vessel, paths, 80, tmp_path / "mug.stl"))
 
 
 @pytest.mark.slow
@@ -83,9 +87,4 @@ def test_a_noisy_scan_with_its_exterior_as_float32_stl_is_print_ready(tmp_path):
     for name, part in (("S", vessel.shell), ("I", vessel.inner), ("E", vessel.exterior)):
         paths[name] = tmp_path / f"{name}.ply"
         scan_noise(part.subdivide(), 0.05).export(paths[name])
-    out = tmp_path / "noisy_mug.stl"
-    code = main(["reconstruct", "--shell", str(paths["S"]), "--inner", str(paths["I"]), "--exterior", str(paths["E"]),
-                 "--target-volume", str(vessel.info["material_volume_cm3"]), "--resolution", "150", "--out", str(out),
-                 "--quiet"])
-    assert code == 0
-    assert_print_ready(out)
+    assert_print_ready(reconstructed_stl(vessel, paths, 150, tmp_path / "noisy_mug.stl"))

@@ -381,6 +381,17 @@ def _triangles_of(mesh: trimesh.Trimesh, other: trimesh.Trimesh) -> bool:
     return found is not None and found[0] is other and bool(np.all(found[1]))
 
 
+def triangles_all_of(mesh: trimesh.Trimesh, other: trimesh.Trimesh) -> bool:
+    """Whether every triangle of ``mesh`` is known to be a distinct one of ``other``'s (so ``mesh`` crosses
+    itself nowhere ``other`` does not, and is a polygon mesh where ``other`` is)."""
+    if not _triangles_of(mesh, other):
+        return False
+    found = cached_value(mesh, "triangles_also_in")
+    seen = np.zeros(len(other.faces), dtype=bool)
+    seen[found[2]] = True
+    return int(np.count_nonzero(seen)) == len(found[2])
+
+
 def _check_fan_hull(mesh: trimesh.Trimesh, hull: trimesh.Trimesh, what: str) -> None:
     """Raise as ``to_manifold(hull)`` would, for ``hull`` the mesh with every loop fan-capped.
 

@@ -24,7 +24,7 @@ from .checks import crossing_faces, mesh_checks, self_intersecting_faces
 from .engines import CAP_METHODS, ENGINES, EngineName, make_engine
 from .errors import BadInputError, InfeasibleTargetError, InvalidOutputError, NotConvergedError
 from .grid import Grid
-from .inputs import capped_surfaces, orient_inner, prepare_inputs
+from .inputs import capped_surfaces, orient_inner, prepare_inputs, triangles_all_of
 from .io import canonical_order_arrays, drop_stray_pieces, in_spatial_order, keep_written_order, load_mesh, units_scale
 from .memo import cached_value, forget, keep_on
 from .options import ReconstructOptions, options_with
@@ -189,17 +189,6 @@ def carried_exterior(fix, scanned: trimesh.Trimesh, exterior: trimesh.Trimesh, c
     return carried
 
 
-def _triangles_all_of(mesh: trimesh.Trimesh, other: trimesh.Trimesh) -> bool:
-    """Whether every triangle of ``mesh`` is known to be a distinct one of ``other``'s (so ``mesh`` crosses
-    itself nowhere ``other`` does not, and is a polygon mesh where ``other`` is)."""
-    found = cached_value(mesh, "triangles_also_in")
-    if found is None or found[0] is not other or not np.all(found[1]):
-        return False
-    seen = np.zeros(len(other.faces), dtype=bool)
-    seen[found[2]] = True
-    return int(np.count_nonzero(seen)) == len(found[2])
-
-
 def load_inputs(shell: Any, inner: Any, exterior: Any, *, units: str = "mm", up: str = "+z", repair: bool = True,
                 orient: bool = True):
     """S, I, E read, cleaned, brought to millimetres with +z up and analysed.
@@ -268,7 +257,7 @@ class ReadInputs:
                     e_mesh = carried_exterior(fixes[0], scanned, e_mesh, cleaning)
                 # E's own crossings (its triangles that are not S's) are repaired on their own; E without
                 # triangles of its own (carried, see carried_exterior) has none.
-                if not _triangles_all_of(e_mesh, s_mesh):
+                if not triangles_all_of(e_mesh, s_mesh):
                     e_mesh = without_self_intersections(e_mesh, "exterior E", cleaning, known_clean=s_mesh,
                                                         repairs=repairs)
             proceed()

@@ -300,7 +300,7 @@ def _crossing_fills(vertices: np.ndarray, faces: np.ndarray, kept: np.ndarray, f
     corners = vertices[fills]
     lo, hi = corners.min(axis=1), corners.max(axis=1)
     grid = cells.cells_near(lo[marked], hi[marked])
-    near = kept & (grid.ravel()[cells.start] | cells.large)
+    near = kept & cells.faces_near(grid)
     fill_idx = np.flatnonzero(marked | cells.boxes_near(grid, lo, hi))
     n_near = int(near.sum())
     tested = np.concatenate([faces[near], fills[fill_idx]])

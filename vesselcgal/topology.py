@@ -358,7 +358,11 @@ class FaceCells:
     def near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
         """(F,) bool: every face whose bounding box meets one of the boxes ``[lo[i], hi[i]]`` ((B, 3) each),
         and some more (those in the same cells)."""
-        return self.cells_near(lo, hi).ravel()[self.start] | self.large
+        return self.faces_near(self.cells_near(lo, hi))
+
+    def faces_near(self, cells_near: np.ndarray) -> np.ndarray:
+        """(F,) bool: every face that meets the boxes :meth:`cells_near` marked (and some more)."""
+        return cells_near.ravel()[self.start] | self.large
 
     def boxes_near(self, cells_near: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
         """(Q,) bool: each box ``[lo[q], hi[q]]`` (not a face's) that meets the boxes :meth:`cells_near` marked,
