@@ -1,0 +1,720 @@
+"""One scan in: its faces as the method's inputs S, I and E (the paper's by-hand preprocessing, automated).
+
+The paper splits each scan by hand into the outer shell S, the scanned inner
+parts I and the exterior E (S without its solid parts) and names automating it
+as future work (§IV, "Preprocessing"). The steps, each recorded in
+:attr:`ScanSplit.decisions`:
+
+1. **Pieces**: the largest connected piece is the vessel; a smaller piece
+   inside the vessel's closed envelope (a scanned floor patch) is inside, any
+   other is a stray fragment and dropped. Pinched boundary vertices (two holes
+   touching) lose their triangles until every boundary is a simple loop.
+2. **Inside and outside**: a path along the surface from the vessel's lowest
+   point reaches the outer wall climbing no higher than each point, the inner
+   wall only over the rim (:func:`vesselcgal.prepare.pass_heights`): the deepest
+   depression below the rim is the inside I (normals into the cavity, as the
+   outside's normals point out), the rest is the outside. A closed scan whose
+   inside is one depression down to its floor is *complete*: its capacity can
+   be measured directly.
+3. **Openings and holes**: S's boundary along I is the mouth (one loop per
+   opening); with nothing scanned inside, the highest large loop. Every other
+   loop of S (an open base, scan gaps) is closed by CGAL hole filling.
+4. **Solid parts** (:func:`solid_parts`), on the closed envelope of S as a voxel
+   solid: a handle is a tunnel of it (its genus from the Euler characteristic),
+   the thin part that an opening (erosion then dilation by a ball) of the
+   smallest radius that leaves no tunnel removes and whose removal takes a
+   tunnel away; a foot or stem is the bottom part of the envelope below a
+   height where its horizontal section jumps outwards (the body overhangs it)
+   while below it the section does not grow. E is S without them.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import trimesh
+from scipy import ndimage
+
+from . import _native
+from .errors import BadInputError
+from .grid import Grid
+from .io import load_mesh
+from .prepare import _pinched_vertices, pass_heights, MAX_FILL_ROUNDS  # noqa: F401  (MAX_FILL_ROUNDS: the fill's rounds)
+from .prepare import _closed_but_mouth
+from .stages.inside import parity_inside
+from .topology import boundary_loops, capped, loop_length, mesh_part, mesh_topology
+
+__all__ = ["PART_NAMES", "PART_COLOURS", "OUTSIDE", "INSIDE", "HANDLE", "FOOT", "DROPPED", "ScanSplit",
+           "split_scan", "split_from_parts", "solid_parts"]
+
+#: Part codes of the labelled scan's faces (the PLY face property ``part``).
+OUTSIDE, INSIDE, HANDLE, FOOT, DROPPED = range(5)
+PART_NAMES = ("outside", "inside", "handle", "foot", "dropped")
+#: One colour per part (RGBA): the outside yellow and I blue as in the reconstruction's figures.
+PART_COLOURS = np.array([[230, 190, 40, 255], [40, 110, 230, 255], [40, 170, 70, 255], [150, 60, 190, 255],
+                         [150, 150, 150, 255]], dtype=np.uint8)
+
+#: Cells along the longest side of the voxel solid that finds the solid parts (about 1 mm on a mug).
+SOLID_RESOLUTION = 160
+#: A piece smaller than this share of the vessel's area is noise wherever it lies (dropped).
+MIN_PIECE_SHARE = 0.002
+#: A second piece at least this share of the largest one's area, not inside it: a second vessel.
+SECOND_VESSEL_SHARE = 0.3
+#: A foot: the section grows by this factor within FOOT_STEP_MM above its top ...
+FOOT_JUMP = 1.5
+FOOT_STEP_MM = 3.0
+#: ... and shrinks by no more than this factor over FOOT_STEP_MM below it (a round bottom does).
+FOOT_FLAT = 0.85
+#: Fewest faces a scan needs to have a mouth one can find.
+MIN_FACES = 200
+
+
+@dataclass(frozen=True, eq=False)
+class ScanSplit:
+    """A scan's faces split into S, I and E, with every decision.
+
+    Attributes
+    ----------
+    scan : trimesh.Trimesh
+        The scan as cleaned (merged vertices, pinched boundaries opened, the
+        outside's normals pointing out and I's into the cavity): the faces
+        ``parts`` labels.
+    parts : (F,) uint8
+        One of :data:`PART_NAMES` per face of ``scan``.
+    shell, inner, exterior : trimesh.Trimesh
+        S (outside, handles, foot; every hole but the mouth closed), I (None
+        when nothing inside was scanned) and E (S without the solid parts).
+    complete : bool
+        Closed scan whose inside reaches its floor: its capacity can be
+        measured directly (``vesselcgal capacity``).
+    decisions : dict
+        JSON-ready: the mouth loops and their heights, holes filled and their
+        areas, pieces dropped, faces per part, solid parts and why, seconds per step.
+    """
+
+    scan: trimesh.Trimesh
+    parts: np.ndarray
+    shell: trimesh.Trimesh
+    inner: trimesh.Trimesh | None
+    exterior: trimesh.Trimesh
+    complete: bool
+    decisions: dict = field(repr=False)
+
+
+class _Clock:
+    """Seconds per step, in the order the steps ran."""
+
+    def __init__(self) -> None:
+        self.seconds: dict[str, float] = {}
+        self._t = time.perf_counter()
+
+    def step(self, name: str) -> None:
+        now = time.perf_counter()
+        self.seconds[name] = round(self.seconds.get(name, 0.0) + now - self._t, 4)
+        self._t = now
+
+
+def _face_components(faces: np.ndarray, n_vertices: int) -> tuple[int, np.ndarray]:
+    topo = mesh_topology(trimesh.Trimesh(np.zeros((n_vertices, 3)), faces, process=False))
+    return topo.face_components
+
+
+def _areas(mesh: trimesh.Trimesh) -> np.ndarray:
+    return np.asarray(mesh.area_faces, dtype=np.float64)
+
+
+def _opened_pinches(mesh: trimesh.Trimesh, keep: np.ndarray, notes: list[str]) -> np.ndarray:
+    """``keep`` without the faces around pinched boundary vertices, until every boundary is simple."""
+
+    f = np.asarray(mesh.faces)
+    for _ in range(20):
+        part, used = mesh_part(mesh, keep)
+        pinched = _pinched_vertices(part)
+        if len(pinched) == 0:
+            return keep
+        global_ids = np.nonzero(used)[0][pinched]
+        drop = keep & np.isin(f, global_ids).any(axis=1)
+        keep = keep & ~drop
+        notes.append(f"dropped {int(drop.sum())} triangles around {len(pinched)} pinched boundary vertices")
+    raise BadInputError("the scan's boundary stays pinched (holes touching at a vertex) after repeated repair")
+
+
+def _oriented_outwards(mesh: trimesh.Trimesh, notes: list[str]) -> trimesh.Trimesh:
+    """One connected piece consistently wound, its (capped) solid of positive volume: normals out."""
+
+    if not mesh_topology(mesh).winding_consistent:
+        before = np.asarray(mesh.faces).copy()
+        trimesh.repair.fix_winding(mesh)
+        changed = int(np.any(np.asarray(mesh.faces) != before, axis=1).sum())
+        notes.append(f"re-wound {changed} faces to one consistent orientation")
+    loops = boundary_loops(mesh)
+    hull = capped(mesh, loops, "fan")[0] if loops else mesh
+    volume = float(_native.signed_volume(np.asarray(hull.vertices, dtype=np.float64),
+                                         np.asarray(hull.faces, dtype=np.int64)))
+    if volume < 0:
+        mesh = trimesh.Trimesh(np.asarray(mesh.vertices), np.asarray(mesh.faces)[:, ::-1].copy(), process=False)
+        notes.append("the scan's normals pointed into the material: flipped")
+    return mesh
+
+
+def _depression(mesh: trimesh.Trimesh) -> tuple[np.ndarray, float, float] | None:
+    """The inside: faces in the deepest depression of the pass heights, the rim's level and the depth below it.
+
+    A face is in it when any corner lies below its pass (the row along the rim
+    top belongs to the inner wall it turns into). Puddles (a handle's crook, a
+    groove) hold less water (area times depth) than the cavity; a depression
+    shallower than a twentieth of the scan's height is no cavity.
+    """
+
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    f = np.asarray(mesh.faces, dtype=np.int64)
+    z = v[:, 2]
+    climb = pass_heights(v, f, int(np.argmin(z)))
+    depth = climb - z
+    tol = 1e-6 * float(np.ptp(v, axis=0).max())
+    wet_vertex = depth > tol
+    wet = wet_vertex[f].any(axis=1)
+    if not wet.any():
+        return None
+    n, labels = _face_components(f[wet], len(v))
+    held = np.bincount(labels, weights=_areas(mesh)[wet] * depth[f[wet]].max(axis=1), minlength=n)
+    best = int(np.argmax(held))
+    inside = np.zeros(len(f), dtype=bool)
+    inside[np.nonzero(wet)[0][labels == best]] = True
+    corners = np.unique(f[inside])
+    deepest = float(depth[corners].max())
+    if deepest < 0.05 * float(np.ptp(z)):
+        return None
+    return inside, float(climb[corners].max()), deepest
+
+
+def _one_outside(mesh: trimesh.Trimesh, inside: np.ndarray, notes: list[str]) -> np.ndarray:
+    """``inside`` grown until the outside is one piece with simple boundary loops (S must be)."""
+
+    f = np.asarray(mesh.faces)
+    moved = 0
+    for _ in range(50):
+        outside, used = mesh_part(mesh, ~inside)
+        n, lab = mesh_topology(outside).face_components
+        out_faces = np.nonzero(~inside)[0]
+        if n > 1:
+            # Islands of the outside within the cavity (a bump on the inner wall as high as the rim) are inside.
+            keep = int(np.argmax(np.bincount(lab, weights=_areas(outside), minlength=n)))
+            inside[out_faces[lab != keep]] = True
+            moved += int((lab != keep).sum())
+            continue
+        pinched = _pinched_vertices(outside)
+        if len(pinched) == 0:
+            break
+        touch = np.isin(f, np.nonzero(used)[0][pinched]).any(axis=1) & ~inside
+        inside |= touch
+        moved += int(touch.sum())
+    else:
+        raise BadInputError("the outside of the scan stays pinched along the rim after repeated repair")
+    if moved:
+        notes.append(f"moved {moved} faces along the rim from the outside to I so that S is one piece with "
+                     "simple boundaries")
+    return inside
+
+
+def _loop_record(vertices: np.ndarray, loop: np.ndarray) -> dict:
+    z = vertices[loop][:, 2]
+    return {"vertices": int(len(loop)), "length_mm": round(loop_length(vertices, loop), 3),
+            "z_min_mm": round(float(z.min()), 3), "z_max_mm": round(float(z.max()), 3),
+            "z_mean_mm": round(float(z.mean()), 3)}
+
+
+def _fill_records(shell: trimesh.Trimesh, n_scan_faces: int) -> list[dict]:
+    """The holes filled: the added faces of ``shell`` (after its scan faces) as connected patches."""
+
+    added = np.asarray(shell.faces)[n_scan_faces:]
+    if len(added) == 0:
+        return []
+    patch = trimesh.Trimesh(np.asarray(shell.vertices), added, process=False)
+    n, lab = mesh_topology(patch).face_components
+    area = np.bincount(lab, weights=_areas(patch), minlength=n)
+    zc = np.asarray(patch.triangles_center)[:, 2]
+    out = [{"faces": int((lab == i).sum()), "area_mm2": round(float(area[i]), 3),
+            "z_mean_mm": round(float(zc[lab == i].mean()), 3)} for i in range(n)]
+    return sorted(out, key=lambda r: -r["area_mm2"])
+
+
+# --------------------------------------------------------------------------- solid parts
+def _euler_characteristic(x: np.ndarray) -> int:
+    """χ of the union of the closed unit cubes of the True voxels (vertices − edges + squares − cubes)."""
+
+    p = np.pad(x, 1)
+    cubes = int(p.sum())
+    squares = int((p[1:] | p[:-1]).sum() + (p[:, 1:] | p[:, :-1]).sum() + (p[:, :, 1:] | p[:, :, :-1]).sum())
+    ex = p[:, 1:, 1:] | p[:, :-1, 1:] | p[:, 1:, :-1] | p[:, :-1, :-1]
+    ey = p[1:, :, 1:] | p[:-1, :, 1:] | p[1:, :, :-1] | p[:-1, :, :-1]
+    ez = p[1:, 1:, :] | p[:-1, 1:, :] | p[1:, :-1, :] | p[:-1, :-1, :]
+    edges = int(ex.sum() + ey.sum() + ez.sum())
+    xy = p[1:, 1:] | p[:-1, 1:] | p[1:, :-1] | p[:-1, :-1]
+    vertices = int((xy[:, :, 1:] | xy[:, :, :-1]).sum())
+    return vertices - edges + squares - cubes
+
+
+_FULL = np.ones((3, 3, 3), dtype=bool)
+
+
+def genus(solid: np.ndarray) -> int:
+    """Tunnels of a voxel solid (26-connected, no enclosed voids): components − χ."""
+
+    filled = ndimage.binary_fill_holes(solid)
+    components = int(ndimage.label(filled, structure=_FULL)[1])
+    return components - _euler_characteristic(filled)
+
+
+def _opened(depth_inside: np.ndarray, radius: float) -> np.ndarray:
+    """The solid opened by a ball of ``radius`` cells: the union of the balls that fit inside it."""
+
+    core = depth_inside > radius
+    if not core.any():
+        return core
+    return ndimage.distance_transform_edt(~core) <= radius
+
+
+@dataclass(frozen=True)
+class SolidParts:
+    """Voxel regions of the solid parts of a closed envelope, on ``grid``."""
+
+    grid: Grid
+    handles: list  # list of (nx, ny, nz) bool, one per handle
+    foot: np.ndarray | None  # (nx, ny, nz) bool
+    why: list  # one JSON-ready record per part found
+
+
+def solid_parts(hull: trimesh.Trimesh, *, floor_limit_mm: float, solid_below_mm: float | None = None,
+                resolution: int = SOLID_RESOLUTION) -> SolidParts:
+    """Handles and a foot of a closed envelope (S with every opening closed), as voxel regions.
+
+    Parameters
+    ----------
+    hull : trimesh.Trimesh
+        Closed mesh, mm, +z up.
+    floor_limit_mm : float
+        A foot's top lies below this height (the lowest point of the scanned
+        inside, or the middle of the vessel with nothing scanned inside).
+    solid_below_mm : float, optional
+        The foot is everything below this height (the automatic search is off).
+    resolution : int
+        Cells along the longest side.
+
+    Returns
+    -------
+    SolidParts
+    """
+
+    v = np.asarray(hull.vertices, dtype=np.float64)
+    grid = Grid.around(v.min(axis=0), v.max(axis=0), resolution, pad_cells=2)
+    solid = ndimage.binary_fill_holes(parity_inside(v, np.asarray(hull.faces, dtype=np.int64), grid))
+    why: list[dict] = []
+    h = grid.spacing
+    handles: list[np.ndarray] = []
+    tunnels = genus(solid)
+    if tunnels > 0:
+        depth = ndimage.distance_transform_edt(solid)
+        # The smallest opening radius (in cells) that leaves no tunnel: bisection over half-cell steps.
+        lo, hi = 0.5, max(1.0, 0.5 * float(depth.max()))
+        if genus(_opened(depth, hi)) > 0:
+            why.append({"kind": "tunnels", "count": tunnels, "why": "tunnels of the closed envelope that no opening "
+                        f"up to {hi * h:.1f} mm removes: no handle taken (a scan gap? see --keep-solid-parts)"})
+        else:
+            while hi - lo > 0.5:
+                mid = 0.5 * (lo + hi)
+                if genus(_opened(depth, mid)) > 0:
+                    lo = mid
+                else:
+                    hi = mid
+            radius = hi + 0.5
+            body = _opened(depth, radius)
+            thin = solid & ~body
+            far = ndimage.distance_transform_edt(~body) > max(0.6 * radius, 1.5)
+            cores, n_cores = ndimage.label(thin & far, structure=_FULL)
+            grow = int(math.ceil(0.6 * radius)) + 2
+            for c in range(1, n_cores + 1):
+                region = ndimage.binary_dilation(cores == c, structure=_FULL, iterations=grow, mask=thin)
+                left = genus(solid & ~region)
+                if left < tunnels:
+                    handles.append(region)
+                    why.append({"kind": "handle", "voxels": int(region.sum()), "volume_cm3":
+                                round(float(region.sum()) * h ** 3 / 1000.0, 3),
+                                "why": f"a tunnel of the closed envelope (genus {tunnels} → {left} without it), "
+                                       f"thinner than {2 * radius * h:.1f} mm (the smallest opening that leaves "
+                                       "no tunnel)"})
+    foot = None
+    rest = solid.copy()
+    for region in handles:
+        rest &= ~region
+    z_nodes = grid.origin[2] + h * np.arange(grid.shape[2])
+    if solid_below_mm is not None:
+        top = int(np.searchsorted(z_nodes, solid_below_mm))
+        why.append({"kind": "foot", "why": f"--solid-below {solid_below_mm:g} mm"})
+    else:
+        top = _foot_top(rest.sum(axis=(0, 1)).astype(np.float64), z_nodes, h, floor_limit_mm)
+        if top is not None:
+            why.append({"kind": "foot", "top_mm": round(float(z_nodes[top] - 0.5 * h), 3),
+                        "why": f"the section grows ≥ {FOOT_JUMP}× within {FOOT_STEP_MM:g} mm above this height, "
+                               "below the scanned inside, and does not shrink below it: the body overhangs a foot"})
+    if top is not None and top > 0:
+        foot = np.zeros_like(solid)
+        foot[:, :, :top] = rest[:, :, :top]
+        if not foot.any():
+            foot = None
+        else:
+            why[-1]["volume_cm3"] = round(float(foot.sum()) * h ** 3 / 1000.0, 3)
+    return SolidParts(grid, handles, foot, why)
+
+
+def _foot_top(area: np.ndarray, z_nodes: np.ndarray, h: float, limit_mm: float) -> int | None:
+    """The first node layer above a foot (None: no foot), from the solid's section area per layer."""
+
+    m = max(2, int(round(FOOT_STEP_MM / h)))
+    filled = np.nonzero(area > 0)[0]
+    if len(filled) == 0:
+        return None
+    first = int(filled[0])
+    best = None
+    for j in range(first + m, len(area) - m):
+        if z_nodes[j] >= limit_mm:
+            break
+        a = area[j]
+        if a <= 0 or area[j + m] < FOOT_JUMP * a or area[j - m] < FOOT_FLAT * a:
+            continue
+        # The jump's own layer: the first above j whose section is well past j's.
+        k = j + 1 + int(np.argmax(area[j + 1:j + m + 1] >= 0.5 * (1.0 + FOOT_JUMP) * a))
+        best = k
+    return best
+
+
+def _faces_in(region: np.ndarray, grid: Grid, points: np.ndarray) -> np.ndarray:
+    idx = np.rint((points - np.asarray(grid.origin)) / grid.spacing).astype(np.int64)
+    idx = np.clip(idx, 0, np.asarray(grid.shape) - 1)
+    return region[idx[:, 0], idx[:, 1], idx[:, 2]]
+
+
+# --------------------------------------------------------------------------- the split
+def _pieces(mesh: trimesh.Trimesh) -> tuple[int, np.ndarray, np.ndarray]:
+    n, labels = mesh_topology(mesh).face_components
+    area = np.bincount(labels, weights=_areas(mesh), minlength=n)
+    return n, labels, area
+
+
+def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = False,
+               solid_below_mm: float | None = None, what: str = "scan") -> ScanSplit:
+    """Split one scanned mesh of a vessel (mm, +z up) into S, I and E.
+
+    Parameters
+    ----------
+    scan : path or trimesh.Trimesh
+        The vessel as scanned: open at the mouth (one or several openings),
+        maybe open at the base, with holes, stray pieces, pinched boundaries
+        and inconsistent normals; or closed.
+    mouth_mm : float, optional
+        The mouth's height: the inside is the cavity's faces below it (the
+        rest is the outside). Default: the rim's lowest point.
+    keep_solid_parts : bool
+        E is S (no handle or foot is looked for).
+    solid_below_mm : float, optional
+        Everything of S below this height is a foot or stem (not in E).
+
+    Returns
+    -------
+    ScanSplit
+
+    Raises
+    ------
+    BadInputError
+        No vessel in the scan (no opening and no cavity), several vessels, or
+        a mesh too sparse to find a mouth in.
+    """
+
+    clock = _Clock()
+    notes: list[str] = []
+    mesh = load_mesh(scan, what=what, cleaning=notes)
+    if len(mesh.faces) < MIN_FACES:
+        raise BadInputError(f"{what}: {len(mesh.faces)} triangles are too few to find a vessel's mouth in "
+                            f"(at least {MIN_FACES})")
+    n_pieces, labels, area = _pieces(mesh)
+    main = int(np.argmax(area))
+    keep = labels == main
+    keep = _opened_pinches(mesh, keep, notes)
+    vessel, used = mesh_part(mesh, keep)
+    kept_faces = np.nonzero(keep)[0]
+    # The largest piece may have lost faces at pinches: its biggest remaining part is the vessel.
+    n_v, lab_v = mesh_topology(vessel).face_components
+    if n_v > 1:
+        big = int(np.argmax(np.bincount(lab_v, weights=_areas(vessel), minlength=n_v)))
+        vessel, used2 = mesh_part(vessel, lab_v == big)
+        kept_faces = kept_faces[lab_v == big]
+    vessel = _oriented_outwards(vessel, notes)
+    clock.step("pieces and orientation")
+
+    found = _depression(vessel)
+    if mouth_mm is not None and found is not None:
+        inside = found[0] & (np.asarray(vessel.triangles_center)[:, 2] < mouth_mm)
+        found = (inside, float(mouth_mm), found[2]) if inside.any() else None
+    loops = boundary_loops(vessel)
+    if found is None and not loops:
+        raise BadInputError(f"{what}: no vessel in it: the mesh is closed and holds no cavity (no opening and "
+                            "nothing below a rim)")
+    v = np.asarray(vessel.vertices, dtype=np.float64)
+    mouths: list[np.ndarray]
+    if found is not None:
+        inside = _one_outside(vessel, found[0].copy(), notes)
+        outside, in_out = mesh_part(vessel, ~inside)
+        s_loops = boundary_loops(outside)
+        inner_vertex = np.zeros(len(v), dtype=bool)
+        inner_vertex[np.asarray(vessel.faces)[inside].ravel()] = True
+        along = [float(inner_vertex[np.nonzero(in_out)[0][l]].mean()) for l in s_loops]
+        mouth_ids = [i for i, a in enumerate(along) if a >= 0.5]
+        if not mouth_ids:
+            raise BadInputError(f"{what}: its outside and inside meet at no loop: cannot tell its mouth")
+    else:
+        inside = np.zeros(len(vessel.faces), dtype=bool)
+        outside, in_out = vessel, np.ones(len(v), dtype=bool)
+        s_loops = loops
+        lengths = np.array([loop_length(v, l) for l in s_loops])
+        large = np.nonzero(lengths >= 0.2 * lengths.max())[0]
+        mouth_ids = [int(large[np.argmax([v[s_loops[i]][:, 2].mean() for i in large])])]
+    ov = np.asarray(outside.vertices)
+    mouth_records = [_loop_record(ov, s_loops[i]) for i in mouth_ids]
+    clock.step("inside and outside")
+
+    # Every loop of S but the mouths is closed; several mouths: each but the longest is kept open too.
+    scan_outside, shell = _closed_but_mouths(outside, s_loops, mouth_ids, notes)
+    holes = _fill_records(shell, len(scan_outside.faces))
+    # Faces the fill dropped (a curled edge) leave the outside: map the kept ones back.
+    out_index = np.nonzero(~inside)[0]
+    kept_outside = _surviving(outside, scan_outside, out_index)
+    clock.step("holes")
+
+    # Pieces besides the vessel: inside its envelope (a scanned floor patch) they are I, else stray.
+    envelope = capped(shell, boundary_loops(shell), "fan")[0]
+    inner_pieces, dropped = [], []
+    total_area = float(area.sum())
+    for p in range(n_pieces):
+        if p == main:
+            continue
+        faces_p = np.nonzero(labels == p)[0]
+        rec = {"faces": int(len(faces_p)), "area_mm2": round(float(area[p]), 3)}
+        if area[p] >= MIN_PIECE_SHARE * total_area:
+            piece, _ = mesh_part(mesh, labels == p)
+            pts = np.asarray(piece.vertices)[:: max(1, len(piece.vertices) // 200)]
+            share_in = float(np.mean(_native.points_inside(np.asarray(envelope.vertices, dtype=np.float64),
+                                                           np.asarray(envelope.faces, dtype=np.int64), pts)))
+            if share_in >= 0.5:
+                inner_pieces.append((p, piece))
+                continue
+            if area[p] >= SECOND_VESSEL_SHARE * area[main]:
+                raise BadInputError(f"{what}: holds several vessels (a second piece of {area[p]:.0f} mm² beside the "
+                                    f"largest of {area[main]:.0f} mm², outside it): split the file into one per vessel")
+        dropped.append(rec)
+    clock.step("pieces inside")
+
+    # The labelled scan: the vessel's faces (outside as kept, inside), the inner pieces oriented, the dropped.
+    vf = np.asarray(vessel.faces)
+    out_faces_kept = out_index[kept_outside]
+    parts_v = np.full(len(vf), DROPPED, dtype=np.uint8)
+    parts_v[out_faces_kept] = OUTSIDE
+    parts_v[inside] = INSIDE
+    inner_meshes = []
+    if inside.any():
+        inner_meshes.append(mesh_part(vessel, inside)[0])
+    for _, piece in inner_pieces:
+        inner_meshes.append(_facing_away_from(piece, shell))
+
+    # Solid parts on S's closed envelope: handles and a foot are S's faces whose material is theirs.
+    hull = envelope
+    solid_why: list[dict] = []
+    handle_faces = np.zeros(len(shell.faces), dtype=bool)
+    foot_faces = np.zeros(len(shell.faces), dtype=bool)
+    if not keep_solid_parts:
+        zi = [float(np.asarray(m.vertices)[:, 2].min()) for m in inner_meshes]
+        limit = min(zi) if zi else float(v[:, 2].min() + 0.5 * np.ptp(v[:, 2]))
+        found_parts = solid_parts(hull, floor_limit_mm=limit, solid_below_mm=solid_below_mm)
+        probe = np.asarray(shell.triangles_center) - 0.5 * found_parts.grid.spacing * np.asarray(shell.face_normals)
+        for region in found_parts.handles:
+            handle_faces |= _faces_in(region, found_parts.grid, probe)
+        if found_parts.foot is not None:
+            foot_faces = _faces_in(found_parts.foot, found_parts.grid, probe) & ~handle_faces
+        solid_why = found_parts.why
+        handle_faces, foot_faces = _tidied(shell, handle_faces, foot_faces)
+    clock.step("solid parts")
+
+    in_e = ~(handle_faces | foot_faces)
+    exterior = mesh_part(shell, in_e)[0]
+    n_e, lab_e = mesh_topology(exterior).face_components
+    if n_e > 1:
+        exterior = mesh_part(exterior, lab_e == int(np.argmax(np.bincount(lab_e, weights=_areas(exterior)))))[0]
+    n_scan = len(scan_outside.faces)
+    parts_v[out_faces_kept[handle_faces[:n_scan]]] = HANDLE
+    parts_v[out_faces_kept[foot_faces[:n_scan]]] = FOOT
+    # The labelled scan: the vessel's faces, then the pieces kept as I, then the dropped pieces.
+    extra_v, extra_f, extra_p = [], [], []
+    offset = len(vessel.vertices)
+    for _, m in zip(inner_pieces, inner_meshes[1 if inside.any() else 0:]):
+        extra_v.append(np.asarray(m.vertices))
+        extra_f.append(np.asarray(m.faces) + offset)
+        extra_p.append(np.full(len(m.faces), INSIDE, dtype=np.uint8))
+        offset += len(m.vertices)
+    stray = ~np.isin(labels, [piece_label for piece_label, _ in inner_pieces] + [main])
+    if stray.any():
+        sm = mesh_part(mesh, stray)[0]
+        extra_v.append(np.asarray(sm.vertices))
+        extra_f.append(np.asarray(sm.faces) + offset)
+        extra_p.append(np.full(len(sm.faces), DROPPED, dtype=np.uint8))
+    labelled = trimesh.Trimesh(np.concatenate([v] + extra_v), np.concatenate([vf] + extra_f), process=False)
+    parts = np.concatenate([parts_v] + extra_p)
+    inner = trimesh.util.concatenate(inner_meshes) if inner_meshes else None
+    complete = bool(not boundary_loops(vessel) and inside.any())
+    counts = {name: int((parts == code).sum()) for code, name in enumerate(PART_NAMES)}
+    decisions = {
+        "faces": int(len(mesh.faces)),
+        "faces_per_part": counts,
+        "mouths": mouth_records,
+        "holes_filled": holes,
+        "pieces_dropped": dropped,
+        "pieces_inside": [{"faces": int(len(m.faces)), "area_mm2": round(float(m.area), 3)}
+                          for m in inner_meshes[1 if inside.any() else 0:]],
+        "solid_parts": solid_why if not keep_solid_parts else [{"kind": "none", "why": "--keep-solid-parts"}],
+        "handles": sum(1 for w in solid_why if w["kind"] == "handle"),
+        "foot": any(w["kind"] == "foot" for w in solid_why) and bool(foot_faces.any()),
+        "complete": complete,
+        "inside_depth_mm": round(float(found[2]), 3) if found is not None else 0.0,
+        "areas_mm2": {"S": round(float(shell.area), 3), "I": round(float(inner.area), 3) if inner is not None else 0.0,
+                      "E": round(float(exterior.area), 3)},
+        "notes": notes,
+        "seconds": clock.seconds,
+    }
+    if complete:
+        notes.append("the scan is complete (closed, its inside reaches the floor): its capacity can be measured "
+                     "directly (vesselcgal capacity)")
+    return ScanSplit(labelled, parts, shell, inner, exterior, complete, decisions)
+
+
+def _closed_but_mouths(outside: trimesh.Trimesh, loops: list, mouth_ids: list,
+                       notes: list[str]) -> tuple[trimesh.Trimesh, trimesh.Trimesh]:
+    """``prepare._closed_but_mouth`` keeping every mouth open: the mesh it filled and S."""
+
+    if len(mouth_ids) == 1:
+        return _closed_but_mouth(outside, loops, mouth_ids[0], notes)
+    others = [l for i, l in enumerate(loops) if i not in mouth_ids]
+    shell, _ = capped(outside, others, "cgal") if others else (outside, None)
+    if others:
+        notes.append(f"closed {len(others)} holes (open base, scan gaps) by CGAL hole filling")
+    return outside, shell
+
+
+def _surviving(before: trimesh.Trimesh, after: trimesh.Trimesh, index: np.ndarray) -> np.ndarray:
+    """Which faces of ``before`` are still in ``after`` (the fill may drop a curled edge), as a mask."""
+
+    if len(after.faces) == len(before.faces):
+        return np.ones(len(before.faces), dtype=bool)
+    a = np.asarray(after.vertices)[np.asarray(after.faces)].reshape(len(after.faces), -1)
+    b = np.asarray(before.vertices)[np.asarray(before.faces)].reshape(len(before.faces), -1)
+    keys_a = {row.tobytes() for row in np.ascontiguousarray(a)}
+    return np.array([row.tobytes() in keys_a for row in np.ascontiguousarray(b)], dtype=bool)
+
+
+def _facing_away_from(piece: trimesh.Trimesh, shell: trimesh.Trimesh) -> trimesh.Trimesh:
+    """A piece inside the vessel wound so that its normals face away from the nearest outside (into the cavity)."""
+
+    piece = piece.copy()
+    if not mesh_topology(piece).winding_consistent:
+        trimesh.repair.fix_winding(piece)
+    from scipy.spatial import cKDTree
+
+    centres = np.asarray(piece.triangles_center)
+    _, nearest = cKDTree(np.asarray(shell.vertices)).query(centres)
+    away = centres - np.asarray(shell.vertices)[nearest]
+    if float(np.sum(np.einsum("ij,ij->i", away, np.asarray(piece.face_normals)) * _areas(piece))) < 0:
+        piece = trimesh.Trimesh(np.asarray(piece.vertices), np.asarray(piece.faces)[:, ::-1].copy(), process=False)
+    return piece
+
+
+def _tidied(shell: trimesh.Trimesh, handle: np.ndarray, foot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Solid-part labels without specks: small islands of one label inside another take their neighbours'."""
+
+    def islands(mask: np.ndarray) -> tuple[int, np.ndarray]:
+        part, _ = mesh_part(shell, mask)
+        return mesh_topology(part).face_components
+
+    for mask in (handle, foot):
+        if not mask.any():
+            continue
+        n, lab = islands(mask)
+        if n > 1:
+            sizes = np.bincount(lab, minlength=n)
+            tiny = sizes[lab] < 0.05 * sizes.max()
+            idx = np.nonzero(mask)[0]
+            mask[idx[tiny]] = False
+    rest = ~(handle | foot)
+    n, lab = islands(rest)
+    if n > 1:
+        sizes = np.bincount(lab, minlength=n)
+        idx = np.nonzero(rest)[0]
+        lost = idx[lab != int(np.argmax(sizes))]
+        # An island of the exterior inside a solid part belongs to it.
+        handle[lost] = True
+        handle[lost[foot[lost]]] = False
+    return handle, foot
+
+
+def split_from_parts(scan, parts: np.ndarray, *, what: str = "labelled scan") -> ScanSplit:
+    """S, I and E from a scan whose faces are labelled already (a labelled PLY corrected by hand).
+
+    Parameters
+    ----------
+    scan : trimesh.Trimesh
+        The labelled scan's faces.
+    parts : (F,) int
+        One of :data:`PART_NAMES` per face.
+    """
+
+    mesh = scan if isinstance(scan, trimesh.Trimesh) else load_mesh(scan, what=what)
+    parts = np.asarray(parts).astype(np.int64)
+    if len(parts) != len(mesh.faces) or parts.min() < 0 or parts.max() >= len(PART_NAMES):
+        raise BadInputError(f"{what}: its face property 'part' must hold one of 0..{len(PART_NAMES) - 1} "
+                            f"({', '.join(PART_NAMES)}) per face")
+    clock = _Clock()
+    notes: list[str] = []
+    s_mask = np.isin(parts, (OUTSIDE, HANDLE, FOOT))
+    if not s_mask.any():
+        raise BadInputError(f"{what}: no face is labelled outside, handle or foot: S would be empty")
+    outside, _ = mesh_part(mesh, s_mask)
+    loops = boundary_loops(outside)
+    if not loops:
+        raise BadInputError(f"{what}: the outside is closed: S needs its mouth open")
+    i_mask = parts == INSIDE
+    inner = mesh_part(mesh, i_mask)[0] if i_mask.any() else None
+    ov = np.asarray(outside.vertices)
+    if inner is not None:
+        near = np.isin(np.round(ov, 9).view([("", ov.dtype)] * 3).ravel(),
+                       np.round(np.asarray(inner.vertices), 9).view([("", ov.dtype)] * 3).ravel())
+        along = [float(near[l].mean()) for l in loops]
+        mouth_ids = [i for i, a in enumerate(along) if a >= 0.5] or [int(np.argmax(along))]
+    else:
+        mouth_ids = [int(np.argmax([ov[l][:, 2].mean() for l in loops]))]
+    scan_outside, shell = _closed_but_mouths(outside, loops, mouth_ids, notes)
+    solid = np.isin(parts[s_mask], (HANDLE, FOOT))
+    kept = _surviving(outside, scan_outside, np.arange(len(outside.faces)))
+    in_e = np.ones(len(shell.faces), dtype=bool)
+    in_e[: len(scan_outside.faces)] = ~solid[kept]
+    exterior = mesh_part(shell, in_e)[0]
+    clock.step("from labels")
+    counts = {name: int((parts == code).sum()) for code, name in enumerate(PART_NAMES)}
+    decisions = {"faces": int(len(mesh.faces)), "faces_per_part": counts, "from_labels": True,
+                 "mouths": [_loop_record(ov, loops[i]) for i in mouth_ids],
+                 "holes_filled": _fill_records(shell, len(scan_outside.faces)), "pieces_dropped": [],
+                 "solid_parts": [{"kind": "labelled", "why": "the scan's face property 'part'"}],
+                 "handles": None, "foot": bool(counts["foot"]), "complete": False,
+                 "areas_mm2": {"S": round(float(shell.area), 3),
+                               "I": round(float(inner.area), 3) if inner is not None else 0.0,
+                               "E": round(float(exterior.area), 3)},
+                 "notes": notes, "seconds": clock.seconds}
+    return ScanSplit(mesh, parts.astype(np.uint8), shell, inner, exterior, False, decisions)
