@@ -58,16 +58,18 @@ PART_COLOURS = np.array([[230, 190, 40, 255], [40, 110, 230, 255], [40, 170, 70,
                          [150, 150, 150, 255]], dtype=np.uint8)
 
 #: Cells along the longest side of the voxel solid that finds the solid parts (about 1 mm on a mug).
-SOLID_RESOLUTION = 160
+SOLID_RESOLUTION = 128
 #: A piece smaller than this share of the vessel's area is noise wherever it lies (dropped).
 MIN_PIECE_SHARE = 0.002
 #: A second piece at least this share of the largest one's area, not inside it: a second vessel.
 SECOND_VESSEL_SHARE = 0.3
-#: A foot: the section grows by this factor within FOOT_STEP_MM above its top ...
+#: A foot's top: the section grows by this factor within two layers ...
 FOOT_JUMP = 1.5
+#: ... this many times faster than anywhere within FOOT_STEP_MM below (where the foot is).
+FOOT_SPIKE = 2.5
 FOOT_STEP_MM = 3.0
-#: ... and shrinks by no more than this factor over FOOT_STEP_MM below it (a round bottom does).
-FOOT_FLAT = 0.85
+#: A foot holds at most this share of the closed envelope's volume (a ledge halfway up is no foot).
+FOOT_MAX_SHARE = 0.3
 #: Fewest faces a scan needs to have a mouth one can find.
 MIN_FACES = 200
 
@@ -163,8 +165,9 @@ def _oriented_outwards(mesh: trimesh.Trimesh, notes: list[str]) -> trimesh.Trime
 def _depression(mesh: trimesh.Trimesh) -> tuple[np.ndarray, float, float] | None:
     """The inside: faces in the deepest depression of the pass heights, the rim's level and the depth below it.
 
-    A face is in it when any corner lies below its pass (the row along the rim
-    top belongs to the inner wall it turns into). Puddles (a handle's crook, a
+    A face is in it when a corner lies below its pass and none above the
+    brim-full level (the row along a flat rim top belongs to the inner wall it
+    turns into; a face across the fill line of an uneven rim does not). Puddles (a handle's crook, a
     groove) hold less water (area times depth) than the cavity; a depression
     shallower than a twentieth of the scan's height is no cavity.
     """
@@ -185,10 +188,14 @@ def _depression(mesh: trimesh.Trimesh) -> tuple[np.ndarray, float, float] | None
     inside = np.zeros(len(f), dtype=bool)
     inside[np.nonzero(wet)[0][labels == best]] = True
     corners = np.unique(f[inside])
+    corners = corners[wet_vertex[corners]]
     deepest = float(depth[corners].max())
     if deepest < 0.05 * float(np.ptp(z)):
         return None
-    return inside, float(climb[corners].max()), deepest
+    # The brim-full level: a face reaching above it (across the fill line of an uneven rim) is outside.
+    spill = float(climb[corners].max())
+    inside &= z[f].max(axis=1) <= spill + tol
+    return inside, spill, deepest
 
 
 def _one_outside(mesh: trimesh.Trimesh, inside: np.ndarray, notes: list[str]) -> np.ndarray:
@@ -336,16 +343,36 @@ def solid_parts(hull: trimesh.Trimesh, *, floor_limit_mm: float, solid_below_mm:
             far = ndimage.distance_transform_edt(~body) > max(0.6 * radius, 1.5)
             cores, n_cores = ndimage.label(thin & far, structure=_FULL)
             grow = int(math.ceil(0.6 * radius)) + 2
-            for c in range(1, n_cores + 1):
-                region = ndimage.binary_dilation(cores == c, structure=_FULL, iterations=grow, mask=thin)
-                left = genus(solid & ~region)
-                if left < tunnels:
+            sizes = ndimage.sum_labels(np.ones_like(cores), cores, index=np.arange(1, n_cores + 1))
+            removed = np.zeros_like(solid)
+            left = tunnels
+            # Largest cores first; a core whose removal takes no further tunnel away but that lies
+            # against a handle found is a piece of that handle (its middle can come close to the body).
+            boxes = ndimage.find_objects(cores)
+            for c in (np.argsort(-sizes, kind="stable") + 1).tolist():
+                if sizes[c - 1] < max(27, 0.02 * sizes.max()):
+                    break  # specks of rough scan surface, no handle
+                box = tuple(slice(max(b.start - grow - 1, 0), b.stop + grow + 1) for b in boxes[c - 1])
+                region = np.zeros_like(solid)
+                region[box] = ndimage.binary_dilation(cores[box] == c, structure=_FULL, iterations=grow,
+                                                      mask=thin[box])
+                now = genus(solid & ~(removed | region))
+                if now < left:
                     handles.append(region)
-                    why.append({"kind": "handle", "voxels": int(region.sum()), "volume_cm3":
-                                round(float(region.sum()) * h ** 3 / 1000.0, 3),
-                                "why": f"a tunnel of the closed envelope (genus {tunnels} → {left} without it), "
-                                       f"thinner than {2 * radius * h:.1f} mm (the smallest opening that leaves "
-                                       "no tunnel)"})
+                    why.append({"kind": "handle", "why": f"a tunnel of the closed envelope (genus {left} → {now} "
+                                f"without it), thinner than {2 * radius * h:.1f} mm (the smallest opening that "
+                                "leaves no tunnel)"})
+                    removed |= region
+                    left = now
+                    continue
+                near = ndimage.binary_dilation(region, structure=_FULL, iterations=2)
+                for i, found in enumerate(handles):
+                    if (near & found).any():
+                        handles[i] = found | region
+                        removed |= region
+                        break
+            for record, region in zip(why[-len(handles):] if handles else [], handles):
+                record["volume_cm3"] = round(float(region.sum()) * h ** 3 / 1000.0, 3)
     foot = None
     rest = solid.copy()
     for region in handles:
@@ -355,11 +382,15 @@ def solid_parts(hull: trimesh.Trimesh, *, floor_limit_mm: float, solid_below_mm:
         top = int(np.searchsorted(z_nodes, solid_below_mm))
         why.append({"kind": "foot", "why": f"--solid-below {solid_below_mm:g} mm"})
     else:
-        top = _foot_top(rest.sum(axis=(0, 1)).astype(np.float64), z_nodes, h, floor_limit_mm)
+        section = rest.sum(axis=(0, 1)).astype(np.float64)
+        top = _foot_top(section, z_nodes, h, floor_limit_mm)
+        if top is not None and section[:top].sum() > FOOT_MAX_SHARE * section.sum():
+            top = None
         if top is not None:
             why.append({"kind": "foot", "top_mm": round(float(z_nodes[top] - 0.5 * h), 3),
-                        "why": f"the section grows ≥ {FOOT_JUMP}× within {FOOT_STEP_MM:g} mm above this height, "
-                               "below the scanned inside, and does not shrink below it: the body overhangs a foot"})
+                        "why": f"the section grows ≥ {FOOT_JUMP}× within two layers ({2 * h:.2f} mm) at this height, "
+                               f"≥ {FOOT_SPIKE}× faster than within {FOOT_STEP_MM:g} mm below, below the scanned inside: the body "
+                               "overhangs a foot or stem"})
     if top is not None and top > 0:
         foot = np.zeros_like(solid)
         foot[:, :, :top] = rest[:, :, :top]
@@ -371,23 +402,33 @@ def solid_parts(hull: trimesh.Trimesh, *, floor_limit_mm: float, solid_below_mm:
 
 
 def _foot_top(area: np.ndarray, z_nodes: np.ndarray, h: float, limit_mm: float) -> int | None:
-    """The first node layer above a foot (None: no foot), from the solid's section area per layer."""
+    """The first node layer above a foot (None: no foot), from the solid's section area per layer.
 
-    m = max(2, int(round(FOOT_STEP_MM / h)))
+    Where a foot or stem meets the body, the section grows by half or more
+    within two layers, much faster than anywhere just below it: a round
+    bottom or a tapering foot ring grows smoothly (or slows), a stem not at
+    all. The highest such layer below ``limit_mm`` with at least
+    :data:`FOOT_STEP_MM` of foot under it is the foot's top.
+    """
+
+    m = max(3, int(round(FOOT_STEP_MM / h)))
     filled = np.nonzero(area > 0)[0]
     if len(filled) == 0:
         return None
     first = int(filled[0])
+    grow = np.zeros_like(area)
+    grow[:-2] = area[2:] - area[:-2]  # growth over two layers
     best = None
-    for j in range(first + m, len(area) - m):
-        if z_nodes[j] >= limit_mm:
+    for k in range(first + m, len(area) - 2):
+        if z_nodes[k] >= limit_mm:
             break
-        a = area[j]
-        if a <= 0 or area[j + m] < FOOT_JUMP * a or area[j - m] < FOOT_FLAT * a:
+        if area[k] <= 0 or grow[k] < (FOOT_JUMP - 1.0) * area[k]:
             continue
-        # The jump's own layer: the first above j whose section is well past j's.
-        k = j + 1 + int(np.argmax(area[j + 1:j + m + 1] >= 0.5 * (1.0 + FOOT_JUMP) * a))
-        best = k
+        below = float(max(grow[k - m:k - 1].max(), 0.0))
+        if grow[k] < FOOT_SPIKE * below:
+            continue
+        # The jump's own layer: the first above k past the middle of the jump.
+        best = k + 1 + int(np.argmax(area[k + 1:k + 3] >= area[k] + 0.5 * grow[k]))
     return best
 
 
@@ -659,9 +700,14 @@ def _tidied(shell: trimesh.Trimesh, handle: np.ndarray, foot: np.ndarray) -> tup
         sizes = np.bincount(lab, minlength=n)
         idx = np.nonzero(rest)[0]
         lost = idx[lab != int(np.argmax(sizes))]
-        # An island of the exterior inside a solid part belongs to it.
-        handle[lost] = True
-        handle[lost[foot[lost]]] = False
+        # An island of the exterior inside a solid part belongs to it (below the foot's top: the foot's).
+        if foot.any():
+            top = float(np.asarray(shell.triangles_center)[foot, 2].max())
+            low = np.asarray(shell.triangles_center)[lost, 2] <= top
+            foot[lost[low | ~handle.any()]] = True
+            handle[lost[~low & handle.any()]] = True
+        else:
+            handle[lost] = True
     return handle, foot
 
 
