@@ -22,6 +22,7 @@ EXIT_BROKEN_PIPE = 141
 #: Subcommand modules in ``vesselcgal.commands``, in the order ``--help`` lists them.
 COMMANDS = (
     "reconstruct",
+    "split",
     "demo",
     "capacity",
     "check",

@@ -495,3 +495,113 @@ def figure_paths(out_dir: str | Path, coloured_mesh: str | None = "coloured.ply"
     """Every file :func:`write_figures` may write into ``out_dir`` (for a check before any work)."""
     names = list(FIGURE_FILES) + ([coloured_mesh] if coloured_mesh else [])
     return [Path(out_dir) / n for n in names]
+
+
+# --------------------------------------------------------------------------- #
+# The split of one scan
+# --------------------------------------------------------------------------- #
+#: Pixels of each view of the split's preview (square).
+PREVIEW_PIXELS = 420
+
+
+def _splatted_view(mesh: trimesh.Trimesh, colours: np.ndarray, view: np.ndarray, pixels: int,
+                   box: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    """An orthographic picture of a mesh seen along ``view`` (RGB, pixels × pixels), by points on its faces.
+
+    Points sampled on every face (more on larger faces, a fixed pattern: the
+    same picture every time) are kept nearest-first per pixel, shaded by how
+    squarely their face looks at the viewer: a z-buffer without a renderer, as
+    fast for 1.5 M faces as for 10 k.
+    """
+    view = np.asarray(view, dtype=np.float64) / np.linalg.norm(view)
+    right = np.cross([0.0, 0.0, 1.0], view)
+    right = right / np.linalg.norm(right) if np.linalg.norm(right) > 1e-9 else np.array([1.0, 0.0, 0.0])
+    up = np.cross(view, right)
+    lo, hi = box
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    size = float(max(np.ptp(corners @ np.stack([right, up]).T, axis=0).max(), 1e-9)) * 1.04
+    centre = 0.5 * (lo + hi)
+    tri = np.asarray(mesh.triangles, dtype=np.float64)
+    area = np.asarray(mesh.area_faces)
+    pixel_area = (size / pixels) ** 2
+    per_face = np.clip(np.ceil(5.0 * area / pixel_area), 1, 256).astype(np.int64)
+    face = np.repeat(np.arange(len(tri)), per_face)
+    # A low-discrepancy pattern of barycentric points (the same for every run).
+    k = np.arange(len(face)) - np.repeat(np.cumsum(per_face) - per_face, per_face)
+    a = np.mod(0.5 + k * 0.7548776662, 1.0)
+    b = np.mod(0.5 + k * 0.5698402910, 1.0)
+    flip = a + b > 1.0
+    a, b = np.where(flip, 1.0 - a, a), np.where(flip, 1.0 - b, b)
+    t = tri[face]
+    pts = t[:, 0] + a[:, None] * (t[:, 1] - t[:, 0]) + b[:, None] * (t[:, 2] - t[:, 0])
+    rel = pts - centre
+    u = np.floor((rel @ right / size + 0.5) * pixels).astype(np.int64)
+    w = np.floor((0.5 - rel @ up / size) * pixels).astype(np.int64)
+    depth = rel @ view
+    ok = (u >= 0) & (u < pixels) & (w >= 0) & (w < pixels)
+    u, w, depth, face = u[ok], w[ok], depth[ok], face[ok]
+    pixel = w * pixels + u
+    order = np.lexsort((depth, pixel))
+    first = order[np.r_[True, pixel[order][1:] != pixel[order][:-1]]]
+    shade = 0.35 + 0.65 * np.abs(np.asarray(mesh.face_normals)[face[first]] @ view)
+    image = np.ones((pixels * pixels, 3))
+    image[pixel[first]] = colours[face[first], :3] / 255.0 * shade[:, None]
+    return image.reshape(pixels, pixels, 3)
+
+
+def plot_split_preview(mesh: trimesh.Trimesh, parts: np.ndarray, path: str | Path, *, part_names: tuple,
+                       part_colours: np.ndarray, title: str = "", overwrite: bool = True) -> Path:
+    """The labelled scan from the front and the back, and its cross-section through the axis (x–z plane).
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        The scan, mm, +z up.
+    parts : (F,) int
+        Part code per face (an index into ``part_names`` and ``part_colours``).
+    path : str or pathlib.Path
+        Output PNG.
+    part_names : tuple of str
+    part_colours : (P, 4) uint8
+    title : str
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    from matplotlib.collections import LineCollection  # lazy: matplotlib (0.3 s) only for the figures
+    from matplotlib.patches import Patch
+
+    plt = _pyplot()
+    parts = np.asarray(parts, dtype=np.int64)
+    colours = np.asarray(part_colours)[parts]
+    v = np.asarray(mesh.vertices)
+    box = (v.min(axis=0), v.max(axis=0))
+    fig, axes = plt.subplots(1, 3, figsize=(12.0, 4.6), dpi=110)
+    for ax, (view, name) in zip(axes[:2], ((np.array([0.0, 1.0, -0.35]), "front (from −y)"),
+                                         (np.array([0.0, -1.0, -0.35]), "back (from +y)"))):
+        ax.imshow(_splatted_view(mesh, colours, view, PREVIEW_PIXELS, box), interpolation="nearest")
+        ax.set_title(name, fontsize=9)
+        ax.set_axis_off()
+    ax = axes[2]
+    centre = 0.5 * (box[0] + box[1])
+    lines, face_index = trimesh.intersections.mesh_plane(mesh, [0.0, 1.0, 0.0], centre, return_faces=True)
+    if len(lines):
+        seg = np.asarray(lines)[:, :, [0, 2]]
+        ax.add_collection(LineCollection(seg, colors=np.asarray(part_colours)[parts[face_index], :3] / 255.0,
+                                         linewidths=1.6))
+        ax.set_xlim(float(seg[..., 0].min()) - 5, float(seg[..., 0].max()) + 5)
+        ax.set_ylim(float(seg[..., 1].min()) - 5, float(seg[..., 1].max()) + 5)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("z (mm, up)")
+    ax.set_title(f"cross-section y = {centre[1]:.1f} mm", fontsize=9)
+    ax.grid(True, alpha=0.25)
+    shown = [i for i in range(len(part_names)) if np.any(parts == i)]
+    fig.legend(handles=[Patch(color=np.asarray(part_colours)[i, :3] / 255.0,
+                              label=f"{part_names[i]} ({int(np.sum(parts == i))} faces)") for i in shown],
+               loc="lower center", ncol=len(shown), fontsize=8)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    return _save(fig, Path(path), overwrite)

@@ -503,10 +503,11 @@ def intersecting_faces_from_shell(mesh: trimesh.Trimesh, shell: trimesh.Trimesh,
 
 
 def reconstruct(
-    shell: Any,
+    shell: Any = None,
     inner: Any = None,
     exterior: Any = None,
     *,
+    scan: Any = None,
     target_volume_cm3: float | None = None,
     weight_g: float | None = None,
     density_g_cm3: float | None = None,
@@ -531,6 +532,10 @@ def reconstruct(
         I, known inner patches with normals into the cavity.
     exterior : path or trimesh.Trimesh, optional
         E, S without solid parts (handles, foot); defaults to S.
+    scan : path or trimesh.Trimesh, optional
+        Instead of S, I and E: one scanned mesh, split into them first
+        (:func:`vesselcgal.split.split_file`; a labelled PLY's ``part`` is taken
+        as given); the report's ``split`` holds the split's decisions.
     target_volume_cm3 : float, optional
         V_t directly; otherwise ``weight_g / density_g_cm3``.
     resolution : int
@@ -582,13 +587,44 @@ def reconstruct(
         target_volume_cm3=target_volume_cm3, weight_g=weight_g, density_g_cm3=density_g_cm3, resolution=resolution,
         epsilon=epsilon, engine=engine, units=units, up=up, repair=repair, max_iterations=max_iterations,
         trust_up=trust_up)
-    return reconstruct_with(shell, inner, exterior, options, on_iteration=on_iteration, check=check)
+    return reconstruct_with(shell, inner, exterior, options, on_iteration=on_iteration, check=check, scan=scan)
+
+
+def split_inputs(scan: Any, options: ReconstructOptions, split_options: dict | None = None) -> tuple:
+    """S, I and E of one scan in the options' frame (units, up axis), and the split's decisions.
+
+    Raises
+    ------
+    BadInputError
+        The scan holds no vessel, several, or is unreadable.
+    """
+    from .split import split_file
+
+    parts, frame = split_file(scan, units=options.units, up=options.up, **(split_options or {}))
+    decisions = dict(parts.decisions, units=frame.units, up=frame.up)
+    if not isinstance(scan, trimesh.Trimesh):
+        decisions["scan"] = str(scan)
+    return frame.to_input(parts.shell), frame.to_input(parts.inner), frame.to_input(parts.exterior), decisions
 
 
 def reconstruct_with(shell: Any, inner: Any, exterior: Any, options: ReconstructOptions, *,
-                     on_iteration: Callable[[Iteration], None] | None = None, check: bool = False) -> Result:
-    """:func:`reconstruct` with its options as one value (what the command line and the batch pass)."""
+                     on_iteration: Callable[[Iteration], None] | None = None, check: bool = False,
+                     scan: Any = None, split_options: dict | None = None) -> Result:
+    """:func:`reconstruct` with its options as one value (what the command line and the batch pass).
 
+    ``scan`` (with ``split_options``, the keywords of :func:`vesselcgal.split.split_file`) instead of
+    ``shell``, ``inner`` and ``exterior``: see :func:`split_inputs`.
+    """
+
+    if scan is not None:
+        if shell is not None or inner is not None or exterior is not None:
+            raise BadInputError("give either one scan or the shell S (with I and E), not both")
+        shell, inner, exterior, decisions = split_inputs(scan, options, split_options)
+        result = reconstruct_with(shell, inner, exterior, options, on_iteration=on_iteration, check=check)
+        result.report["split"] = decisions
+        return result
+    if shell is None:
+        raise BadInputError("no input: give the shell S (and I, E) or one scan")
     t_start = time.perf_counter()
     engine, resolution, epsilon, units, up = options.engine, options.resolution, options.epsilon, options.units, options.up
     scale = options.mm_per_unit

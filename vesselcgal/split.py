@@ -722,11 +722,19 @@ def split_from_parts(scan, parts: np.ndarray, *, what: str = "labelled scan") ->
         One of :data:`PART_NAMES` per face.
     """
 
-    mesh = scan if isinstance(scan, trimesh.Trimesh) else load_mesh(scan, what=what)
+    from .io import merged_vertices, nondegenerate_faces
+
     parts = np.asarray(parts).astype(np.int64)
-    if len(parts) != len(mesh.faces) or parts.min() < 0 or parts.max() >= len(PART_NAMES):
+    if len(parts) != len(scan.faces) or parts.min() < 0 or parts.max() >= len(PART_NAMES):
         raise BadInputError(f"{what}: its face property 'part' must hold one of 0..{len(PART_NAMES) - 1} "
                             f"({', '.join(PART_NAMES)}) per face")
+    # An editor may have unshared the vertices (one copy per face colour): weld them, face for face.
+    verts, faces = np.asarray(scan.vertices, dtype=np.float64), np.asarray(scan.faces, dtype=np.int64)
+    keep_v, inverse = merged_vertices(verts, faces, digits=9)
+    verts, faces = verts[keep_v], inverse[faces]
+    good = nondegenerate_faces(verts, faces, height=1e-12)
+    mesh = trimesh.Trimesh(verts, faces[good], process=False)
+    parts = parts[good]
     clock = _Clock()
     notes: list[str] = []
     s_mask = np.isin(parts, (OUTSIDE, HANDLE, FOOT))
@@ -764,3 +772,144 @@ def split_from_parts(scan, parts: np.ndarray, *, what: str = "labelled scan") ->
                                "E": round(float(exterior.area), 3)},
                  "notes": notes, "seconds": clock.seconds}
     return ScanSplit(mesh, parts.astype(np.uint8), shell, inner, exterior, False, decisions)
+
+
+# --------------------------------------------------------------------------- the labelled scan, as a file
+def labelled_ply_bytes(mesh: trimesh.Trimesh, parts: np.ndarray, units: str | None = None) -> bytes:
+    """Binary PLY of the scan with the face properties ``part`` (uchar) and ``red``/``green``/``blue``.
+
+    Any editor that keeps face colours keeps the labels: a face repainted in
+    one of :data:`PART_COLOURS` counts as that part when ``part`` is gone
+    (:func:`read_labelled`).
+    """
+
+    v = np.ascontiguousarray(mesh.vertices, dtype="<f8")
+    f = np.asarray(mesh.faces, dtype="<i4")
+    parts = np.asarray(parts, dtype=np.uint8)
+    units_line = f"comment units {units}\n" if units else ""
+    header = (f"ply\nformat binary_little_endian 1.0\ncomment vesselcgal split: part "
+              + " ".join(f"{i}={n}" for i, n in enumerate(PART_NAMES)) + f"\n{units_line}"
+              f"element vertex {len(v)}\nproperty double x\nproperty double y\nproperty double z\n"
+              f"element face {len(f)}\nproperty list uchar int vertex_indices\nproperty uchar part\n"
+              "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n").encode()
+    rows = np.zeros(len(f), dtype=[("n", "u1"), ("idx", "<i4", (3,)), ("part", "u1"), ("rgb", "u1", (3,))])
+    rows["n"] = 3
+    rows["idx"] = f
+    rows["part"] = parts
+    rows["rgb"] = PART_COLOURS[parts, :3]
+    return header + v.tobytes() + rows.tobytes()
+
+
+def read_labelled(path) -> tuple[trimesh.Trimesh, np.ndarray | None]:
+    """A scan file and its face labels, if it has them: the PLY face property ``part``, or face colours
+    that are all :data:`PART_COLOURS` (a labelled PLY whose editor dropped ``part``). ``None``: no labels.
+
+    Raises
+    ------
+    BadInputError
+        Unreadable file, or ``part`` values outside :data:`PART_NAMES`.
+    """
+
+    from pathlib import Path
+
+    path = Path(path)
+    mesh = load_mesh(path, what="scan")
+    if path.suffix.lower() != ".ply":
+        return mesh, None
+    try:
+        raw = trimesh.load(path, force="mesh", process=False)
+    except Exception:  # load_mesh read it: this cannot fail differently
+        return mesh, None
+    elements = raw.metadata.get("_ply_raw", {}) if isinstance(raw.metadata, dict) else {}
+    face_data = elements.get("face", {}).get("data") if isinstance(elements, dict) else None
+    labels = None
+    if face_data is not None and getattr(face_data, "dtype", None) is not None and face_data.dtype.names \
+            and "part" in face_data.dtype.names:
+        labels = np.asarray(face_data["part"]).astype(np.int64).ravel()
+    elif raw.visual.kind == "face":
+        rgb = np.asarray(raw.visual.face_colors)[:, :3].astype(np.int64)
+        key = (rgb[:, 0] << 16) | (rgb[:, 1] << 8) | rgb[:, 2]
+        palette = PART_COLOURS[:, :3].astype(np.int64)
+        codes = (palette[:, 0] << 16) | (palette[:, 1] << 8) | palette[:, 2]
+        match = key[:, None] == codes[None, :]
+        if match.any(axis=1).all():
+            labels = np.argmax(match, axis=1)
+    if labels is None:
+        return mesh, None
+    if len(labels) != len(raw.faces):
+        raise BadInputError(f"scan ({path}): {len(labels)} part labels for {len(raw.faces)} faces")
+    if labels.min() < 0 or labels.max() >= len(PART_NAMES):
+        raise BadInputError(f"scan ({path}): face property 'part' must be 0..{len(PART_NAMES) - 1} "
+                            f"({', '.join(PART_NAMES)}); found {int(labels.max())}")
+    # The labels belong to the file's faces: keep them as read (no merging that could drop a face).
+    mesh = trimesh.Trimesh(np.asarray(raw.vertices, dtype=np.float64), np.asarray(raw.faces, dtype=np.int64),
+                           process=False)
+    return mesh, labels
+
+
+# --------------------------------------------------------------------------- the scan's own frame
+@dataclass(frozen=True)
+class ScanFrame:
+    """The scan's units and up axis: the split works in millimetres with +z up, its files keep the scan's frame."""
+
+    units: str = "mm"
+    up: str = "+z"
+
+    @property
+    def _scale_rotation(self) -> tuple[float, np.ndarray]:
+        from .capacity import up_axis_rotation
+        from .io import units_scale
+
+        return units_scale(self.units), up_axis_rotation(self.up)
+
+    def to_internal(self, mesh: trimesh.Trimesh) -> trimesh.Trimesh:
+        """The mesh in millimetres, +z up."""
+        scale, rot = self._scale_rotation
+        return trimesh.Trimesh((np.asarray(mesh.vertices, dtype=np.float64) * scale) @ rot.T,
+                               np.asarray(mesh.faces), process=False)
+
+    def to_input(self, mesh: trimesh.Trimesh | None) -> trimesh.Trimesh | None:
+        """A mesh of the split back in the scan's units and orientation."""
+        if mesh is None:
+            return None
+        scale, rot = self._scale_rotation
+        return trimesh.Trimesh((np.asarray(mesh.vertices, dtype=np.float64) @ rot) / scale,
+                               np.asarray(mesh.faces), process=False)
+
+
+def split_file(scan, *, units: str | None = None, up: str = "+z", mouth_mm: float | None = None,
+               keep_solid_parts: bool = False, solid_below_mm: float | None = None) -> tuple[ScanSplit, ScanFrame]:
+    """Read and split a scan (a path or a mesh) in its own frame; a labelled PLY's ``part`` is taken as given.
+
+    Parameters
+    ----------
+    scan : path or trimesh.Trimesh
+    units : str, optional
+        The scan's units (default: those a vesselcgal PLY records, else mm).
+    up : str
+        Its up axis.
+    mouth_mm, keep_solid_parts, solid_below_mm
+        See :func:`split_scan`; heights in mm along the up axis.
+
+    Returns
+    -------
+    split : ScanSplit
+        In millimetres, +z up.
+    frame : ScanFrame
+        To write its meshes in the scan's frame (:meth:`ScanFrame.to_input`).
+    """
+
+    from .io import mesh_units
+    from .options import normalised_up
+
+    frame = ScanFrame(mesh_units(scan, units)[0] if not isinstance(scan, trimesh.Trimesh) else (units or "mm"),
+                      normalised_up(up))
+    if isinstance(scan, trimesh.Trimesh):
+        mesh, labels = load_mesh(scan, what="scan"), None
+    else:
+        mesh, labels = read_labelled(scan)
+    mesh = frame.to_internal(mesh)
+    if labels is not None:
+        return split_from_parts(mesh, labels), frame
+    return split_scan(mesh, mouth_mm=mouth_mm, keep_solid_parts=keep_solid_parts,
+                      solid_below_mm=solid_below_mm), frame

@@ -9,6 +9,7 @@ from ..errors import BadInputError
 from ..formats import COLOURED_FORMATS, MESH_FORMATS
 from ..options import options_from_args
 from .common import EXIT_NOT_CONVERGED, EXIT_OK, add_reconstruction_options, iteration_printer
+from .split import add_split_options, split_kwargs
 
 
 def register(sub) -> None:
@@ -20,9 +21,12 @@ def register(sub) -> None:
         "and valid; 3 not converged or invalid (the outputs are written, the message says which check failed); "
         "2 bad input or an existing output without --force (nothing written).",
     )
-    r.add_argument("--shell", required=True, help="outer shell S, open at the mouth (any format trimesh reads)")
+    r.add_argument("--shell", help="outer shell S, open at the mouth (any format trimesh reads)")
     r.add_argument("--inner", help="known inner patches I, normals into the cavity")
     r.add_argument("--exterior", help="exterior E: S without solid parts (default: S)")
+    r.add_argument("--scan", help="instead of --shell/--inner/--exterior: ONE scanned mesh, split into S, I and E "
+                   "first (as vesselcgal split does; a labelled PLY's 'part' is taken as given)")
+    add_split_options(r, frame=False)
     add_reconstruction_options(r, target=True)
     r.add_argument("--out", required=True, help=f"output mesh, in mm (format by extension: {extensions(MESH_FORMATS)})")
     r.add_argument("--report", help="report JSON (default: OUT.json, e.g. vessel.ply.json)")
@@ -132,10 +136,26 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     if getattr(args, "coloured", None):
         option_of[str(Path(args.coloured))] = "--coloured"
     # Inputs are never outputs, existing outputs only with --force, and every folder must take files: all before any work.
-    prepare_outputs(outputs, force=force, inputs=[args.shell, args.inner, args.exterior], option_of=option_of)
+    scan = getattr(args, "scan", None)
+    if scan is not None and (args.shell or args.inner or args.exterior):
+        raise BadInputError("--scan replaces --shell, --inner and --exterior: give one or the others")
+    if scan is None and not args.shell:
+        raise BadInputError("give --shell (the outer shell S, with --inner and --exterior if known) or --scan")
+    splitting = split_kwargs(args) if scan is not None else None
+    prepare_outputs(outputs, force=force, inputs=[args.shell, args.inner, args.exterior, scan], option_of=option_of)
+    decisions = None
+    if scan is not None:
+        from ..pipeline import split_inputs
+        from .split import summary
+
+        args.shell, args.inner, args.exterior, decisions = split_inputs(scan, options, splitting)
+        if not args.quiet:
+            print(f"split {scan}:\n  " + summary(decisions).replace("\n", "\n  "), file=sys.stderr)
     if not args.quiet:
-        print(f"reconstructing {args.shell} (engine {args.engine}, r = {args.resolution})", file=sys.stderr)
+        print(f"reconstructing {scan or args.shell} (engine {args.engine}, r = {args.resolution})", file=sys.stderr)
     result = reconstruct_with(args.shell, args.inner, args.exterior, options, on_iteration=iteration_printer(args.quiet))
+    if decisions is not None:
+        result.report["split"] = decisions
     for note in result.report.get("cleaning", []):
         print(f"repaired: {note}", file=sys.stderr)
     for note in result.report.get("warnings", []):
