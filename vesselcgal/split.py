@@ -59,6 +59,10 @@ PART_COLOURS = np.array([[230, 190, 40, 255], [40, 110, 230, 255], [40, 170, 70,
 
 #: Cells along the longest side of the voxel solid that finds the solid parts (about 1 mm on a mug).
 SOLID_RESOLUTION = 128
+#: Tunnels that an opening of this many cells removes are pinholes of a thin plate, not handles.
+MIN_HANDLE_CELLS = 2.0
+#: A handle holds at least this share of the closed envelope's volume.
+MIN_HANDLE_SHARE = 0.001
 #: A piece smaller than this share of the vessel's area is noise wherever it lies (dropped).
 MIN_PIECE_SHARE = 0.002
 #: A second piece at least this share of the largest one's area, not inside it: a second vessel.
@@ -318,61 +322,26 @@ def solid_parts(hull: trimesh.Trimesh, *, floor_limit_mm: float, solid_below_mm:
 
     v = np.asarray(hull.vertices, dtype=np.float64)
     grid = Grid.around(v.min(axis=0), v.max(axis=0), resolution, pad_cells=2)
-    solid = ndimage.binary_fill_holes(parity_inside(v, np.asarray(hull.faces, dtype=np.int64), grid))
+    solid = parity_inside(v, np.asarray(hull.faces, dtype=np.int64), grid)
+    # A closing by one cell first: a plate a few cells thin can miss a node here and there, and each such
+    # pinhole would count as a tunnel (the grid is padded: the closing cannot reach its border).
+    solid = ndimage.binary_fill_holes(ndimage.binary_closing(solid, structure=_FULL))
     why: list[dict] = []
     h = grid.spacing
     handles: list[np.ndarray] = []
     tunnels = genus(solid)
     if tunnels > 0:
         depth = ndimage.distance_transform_edt(solid)
-        # The smallest opening radius (in cells) that leaves no tunnel: bisection over half-cell steps.
-        lo, hi = 0.5, max(1.0, 0.5 * float(depth.max()))
-        if genus(_opened(depth, hi)) > 0:
+        radius = _untunnelling_radius(depth)
+        if radius is None:
             why.append({"kind": "tunnels", "count": tunnels, "why": "tunnels of the closed envelope that no opening "
-                        f"up to {hi * h:.1f} mm removes: no handle taken (a scan gap? see --keep-solid-parts)"})
+                        f"up to half its thickest part removes: no handle taken (a scan gap?)"})
+        elif radius <= MIN_HANDLE_CELLS:
+            why.append({"kind": "tunnels", "count": tunnels, "why": f"tunnels of the closed envelope that an opening "
+                        f"of {radius * h:.1f} mm removes: pinholes in a plate a few cells thin, no handle"})
         else:
-            while hi - lo > 0.5:
-                mid = 0.5 * (lo + hi)
-                if genus(_opened(depth, mid)) > 0:
-                    lo = mid
-                else:
-                    hi = mid
-            radius = hi + 0.5
-            body = _opened(depth, radius)
-            thin = solid & ~body
-            far = ndimage.distance_transform_edt(~body) > max(0.6 * radius, 1.5)
-            cores, n_cores = ndimage.label(thin & far, structure=_FULL)
-            grow = int(math.ceil(0.6 * radius)) + 2
-            sizes = ndimage.sum_labels(np.ones_like(cores), cores, index=np.arange(1, n_cores + 1))
-            removed = np.zeros_like(solid)
-            left = tunnels
-            # Largest cores first; a core whose removal takes no further tunnel away but that lies
-            # against a handle found is a piece of that handle (its middle can come close to the body).
-            boxes = ndimage.find_objects(cores)
-            for c in (np.argsort(-sizes, kind="stable") + 1).tolist():
-                if sizes[c - 1] < max(27, 0.02 * sizes.max()):
-                    break  # specks of rough scan surface, no handle
-                box = tuple(slice(max(b.start - grow - 1, 0), b.stop + grow + 1) for b in boxes[c - 1])
-                region = np.zeros_like(solid)
-                region[box] = ndimage.binary_dilation(cores[box] == c, structure=_FULL, iterations=grow,
-                                                      mask=thin[box])
-                now = genus(solid & ~(removed | region))
-                if now < left:
-                    handles.append(region)
-                    why.append({"kind": "handle", "why": f"a tunnel of the closed envelope (genus {left} → {now} "
-                                f"without it), thinner than {2 * radius * h:.1f} mm (the smallest opening that "
-                                "leaves no tunnel)"})
-                    removed |= region
-                    left = now
-                    continue
-                near = ndimage.binary_dilation(region, structure=_FULL, iterations=2)
-                for i, found in enumerate(handles):
-                    if (near & found).any():
-                        handles[i] = found | region
-                        removed |= region
-                        break
-            for record, region in zip(why[-len(handles):] if handles else [], handles):
-                record["volume_cm3"] = round(float(region.sum()) * h ** 3 / 1000.0, 3)
+            handles, found_why = _handles(solid, depth, radius + 0.5, tunnels, h)
+            why += found_why
     foot = None
     rest = solid.copy()
     for region in handles:
@@ -401,6 +370,69 @@ def solid_parts(hull: trimesh.Trimesh, *, floor_limit_mm: float, solid_below_mm:
     return SolidParts(grid, handles, foot, why)
 
 
+def _untunnelling_radius(depth: np.ndarray) -> float | None:
+    """The smallest radius (cells, to half a cell) of an opening that leaves the solid no tunnel
+    (None: none up to half its thickest part). Bisection: the tunnels go as the radius grows."""
+
+    lo, hi = 0.5, max(1.0, 0.5 * float(depth.max()))
+    if genus(_opened(depth, hi)) > 0:
+        return None
+    while hi - lo > 0.5:
+        mid = 0.5 * (lo + hi)
+        if genus(_opened(depth, mid)) > 0:
+            lo = mid
+        else:
+            hi = mid
+    return hi
+
+
+def _handles(solid: np.ndarray, depth: np.ndarray, radius: float, tunnels: int, h: float) -> tuple[list, list]:
+    """The handles: what the opening of ``radius`` removes, far from what stays, whose removal takes a tunnel away.
+
+    Each piece of the removed part that reaches farther than 0.6 radius from
+    the opened body (a corner's sliver does not: at most 0.41 radius off a
+    right angle) is grown back within the removed part to where it meets the
+    body; it is a handle when the solid without it has fewer tunnels.
+    """
+
+    body = _opened(depth, radius)
+    thin = solid & ~body
+    far = ndimage.distance_transform_edt(~body) > max(0.6 * radius, 1.5)
+    cores, n_cores = ndimage.label(thin & far, structure=_FULL)
+    grow = int(math.ceil(0.6 * radius)) + 2
+    sizes = ndimage.sum_labels(np.ones_like(cores), cores, index=np.arange(1, n_cores + 1))
+    boxes = ndimage.find_objects(cores)
+    handles: list[np.ndarray] = []
+    why: list[dict] = []
+    removed = np.zeros_like(solid)
+    left = tunnels
+    # Largest cores first; a core whose removal takes no further tunnel away but that lies
+    # against a handle found is a piece of that handle (its middle can come close to the body).
+    for c in (np.argsort(-sizes, kind="stable") + 1).tolist():
+        if sizes[c - 1] < max(27, 0.02 * sizes.max()):
+            break  # specks of rough scan surface, no handle
+        box = tuple(slice(max(b.start - grow - 1, 0), b.stop + grow + 1) for b in boxes[c - 1])
+        region = np.zeros_like(solid)
+        region[box] = ndimage.binary_dilation(cores[box] == c, structure=_FULL, iterations=grow, mask=thin[box])
+        now = genus(solid & ~(removed | region))
+        if now < left and region.sum() >= MIN_HANDLE_SHARE * solid.sum():
+            handles.append(region)
+            why.append({"kind": "handle", "why": f"a tunnel of the closed envelope (genus {left} → {now} without "
+                        f"it), thinner than {2 * radius * h:.1f} mm (the smallest opening that leaves no tunnel)"})
+            removed |= region
+            left = now
+            continue
+        near = ndimage.binary_dilation(region, structure=_FULL, iterations=2)
+        for i, found in enumerate(handles):
+            if (near & found).any():
+                handles[i] = found | region
+                removed |= region
+                break
+    for record, region in zip(why, handles):
+        record["volume_cm3"] = round(float(region.sum()) * h ** 3 / 1000.0, 3)
+    return handles, why
+
+
 def _foot_top(area: np.ndarray, z_nodes: np.ndarray, h: float, limit_mm: float) -> int | None:
     """The first node layer above a foot (None: no foot), from the solid's section area per layer.
 
@@ -424,7 +456,7 @@ def _foot_top(area: np.ndarray, z_nodes: np.ndarray, h: float, limit_mm: float) 
             break
         if area[k] <= 0 or grow[k] < (FOOT_JUMP - 1.0) * area[k]:
             continue
-        below = float(max(grow[k - m:k - 1].max(), 0.0))
+        below = float(max(grow[max(k - m, first + 1):k - 1].max(initial=0.0), 0.0))  # not the cut bottom layer
         if grow[k] < FOOT_SPIKE * below:
             continue
         # The jump's own layer: the first above k past the middle of the jump.
@@ -526,11 +558,11 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
     mouth_records = [_loop_record(ov, s_loops[i]) for i in mouth_ids]
     clock.step("inside and outside")
 
-    # Every loop of S but the mouths is closed; several mouths: each but the longest is kept open too.
+    # Every loop of S but the mouths is closed: first without its ears (see _without_ears).
+    outside, s_loops, mouth_ids, out_index = _without_ears(outside, s_loops, mouth_ids, np.nonzero(~inside)[0], notes)
     scan_outside, shell = _closed_but_mouths(outside, s_loops, mouth_ids, notes)
     holes = _fill_records(shell, len(scan_outside.faces))
     # Faces the fill dropped (a curled edge) leave the outside: map the kept ones back.
-    out_index = np.nonzero(~inside)[0]
     kept_outside = _surviving(outside, scan_outside, out_index)
     clock.step("holes")
 
@@ -548,9 +580,12 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
             pts = np.asarray(piece.vertices)[:: max(1, len(piece.vertices) // 200)]
             share_in = float(np.mean(_native.points_inside(np.asarray(envelope.vertices, dtype=np.float64),
                                                            np.asarray(envelope.faces, dtype=np.int64), pts)))
-            if share_in >= 0.5:
+            if share_in >= 0.5 and not _cut_off_by_a_fill(piece, shell, n_fill_from=len(scan_outside.faces)):
                 inner_pieces.append((p, piece))
                 continue
+            if share_in >= 0.5:
+                rec["why"] = "inside the envelope, but its edge lies on the fill of a hole: a part of the outside " \
+                             "that the hole cut off (e.g. the recess under a ring foot whose bottom is missing)"
             if area[p] >= SECOND_VESSEL_SHARE * area[main]:
                 raise BadInputError(f"{what}: holds several vessels (a second piece of {area[p]:.0f} mm² beside the "
                                     f"largest of {area[main]:.0f} mm², outside it): split the file into one per vessel")
@@ -649,6 +684,75 @@ def _closed_but_mouths(outside: trimesh.Trimesh, loops: list, mouth_ids: list,
     if others:
         notes.append(f"closed {len(others)} holes (open base, scan gaps) by CGAL hole filling")
     return outside, shell
+
+
+#: Most rounds of taking the ears off a hole's edge.
+MAX_EAR_ROUNDS = 12
+
+
+def _without_ears(outside: trimesh.Trimesh, loops: list, mouth_ids: list, index: np.ndarray,
+                  notes: list[str]) -> tuple:
+    """S without the triangles that stick out into a hole (two of their edges on its edge), round by round.
+
+    A ragged hole edge (an open base, the edge left by dropped pinches) is full
+    of such ears; the chord across an ear is a mesh edge already, so CGAL's cap
+    of the hole would repeat it and is refused for a fan from the centroid,
+    which spans a ragged, non-planar edge badly (a cone: 6.5 k instead of 3.9 k
+    mm² on a lobed vase's cut-off base). The mouths keep every triangle.
+
+    Returns
+    -------
+    outside, loops, mouth_ids, index
+        The new S, its loops, which are mouths, and each face's index in the scan.
+    """
+
+    mouth_vertex = np.zeros(len(outside.vertices), dtype=bool)
+    for i in mouth_ids:
+        mouth_vertex[loops[i]] = True
+    dropped = 0
+    for _ in range(MAX_EAR_ROUNDS):
+        topo = mesh_topology(outside)
+        f = np.asarray(outside.faces)
+        edges = np.sort(np.stack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]], axis=1), axis=2).reshape(-1, 2)
+        key = edges[:, 0] * len(outside.vertices) + edges[:, 1]
+        unique, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+        on_edge = (counts[inverse] == 1).reshape(-1, 3)
+        ears = (on_edge.sum(axis=1) >= 2) & ~mouth_vertex[f].any(axis=1)
+        del topo
+        if not ears.any():
+            break
+        dropped += int(ears.sum())
+        outside, used = mesh_part(outside, ~ears)
+        index = index[~ears]
+        mouth_vertex = mouth_vertex[used]
+    if not dropped:
+        return outside, loops, mouth_ids, index
+    notes.append(f"took {dropped} triangles off the ragged edges of holes (two of their edges on the hole's) "
+                 "before filling them")
+    loops = boundary_loops(outside)
+    mouth_ids = [i for i, l in enumerate(loops) if mouth_vertex[l].mean() >= 0.5]
+    return outside, loops, mouth_ids, index
+
+
+def _cut_off_by_a_fill(piece: trimesh.Trimesh, shell: trimesh.Trimesh, n_fill_from: int) -> bool:
+    """Whether most of a piece's boundary lies on the fill of one of S's holes (``shell``'s faces from
+    ``n_fill_from``): then the hole cut it off from the outside (a ring foot's recess when the ring's
+    bottom is missing), and it is no scanned part of the cavity, which lies a wall away from any fill."""
+
+    from .surface import exact_distance
+
+    fill = np.asarray(shell.faces)[n_fill_from:]
+    edge = np.unique(mesh_topology(piece).boundary_edges)
+    if len(fill) == 0 or len(edge) == 0:
+        return False
+    pv = np.asarray(piece.vertices)
+    e = np.asarray(piece.edges_unique_length)
+    tol = max(0.25, 0.5 * float(np.median(e)))
+    used = np.unique(fill)
+    index = np.full(len(shell.vertices), -1, dtype=np.int64)
+    index[used] = np.arange(len(used))
+    d = exact_distance(np.asarray(shell.vertices)[used], index[fill], pv[edge])
+    return float(np.mean(d <= tol)) >= 0.5
 
 
 def _surviving(before: trimesh.Trimesh, after: trimesh.Trimesh, index: np.ndarray) -> np.ndarray:
