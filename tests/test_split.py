@@ -193,9 +193,11 @@ def _envelope_below(shell: trimesh.Trimesh, height_mm: float) -> float:
     """cm³ inside S (its mouth capped by a fan) below a height: an independent bound on what it holds."""
     from vesselcgal.topology import capped
 
+    from vesselcgal.volume import to_manifold
+
     hull = capped(shell, boundary_loops(shell), "fan")[0]
-    part = hull.slice_plane([0, 0, height_mm], [0, 0, -1], cap=True)
-    return abs(float(part.volume)) / 1000.0
+    below = to_manifold(hull, what="the capped shell").trim_by_plane((0.0, 0.0, -1.0), -float(height_mm))
+    return float(below.volume()) / 1000.0
 
 
 @pytest.mark.slow

@@ -20,7 +20,7 @@ from .checks import crossing_faces
 from .errors import BadInputError
 from .io import drop_stray_pieces
 from .surface import exact_distance
-from .topology import boundary_edges, boundary_loops, capped, loop_length, mesh_part
+from .topology import boundary_edges, boundary_loops, capped, edge_topology, loop_length, mesh_part
 from .volume import to_manifold
 
 
@@ -130,19 +130,29 @@ def pass_heights(vertices: np.ndarray, faces: np.ndarray, source: int) -> np.nda
 
     z = np.asarray(vertices, dtype=np.float64)[:, 2]
     f = np.asarray(faces, dtype=np.int64)
-    edges = np.unique(np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1), axis=0)
+    n = len(z)
+    # The undirected edges, sorted by (lower, higher) vertex: the native edge sort's unique keys.
+    edges = np.stack(np.divmod(edge_topology(f, n).unique_keys, n), axis=1)
     # Weights must be positive: csgraph reads a zero as no edge.
     weight = np.maximum(z[edges[:, 0]], z[edges[:, 1]]) - z.min() + 1.0
-    n = len(z)
     tree = minimum_spanning_tree(coo_matrix((weight, (edges[:, 0], edges[:, 1])), shape=(n, n)).tocsr())
     order, parent = breadth_first_order(tree, int(source), directed=False, return_predecessors=True)
-    climb = np.full(n, np.inf)
-    climb[source] = z[source]
-    # Parents come before their children in breadth-first order.
-    zl, cl, pl = z.tolist(), climb.tolist(), parent.tolist()
-    for v in order[1:].tolist():
-        cl[v] = max(cl[pl[v]], zl[v])
-    return np.asarray(cl)
+    # The highest point of each vertex's path to the source along the tree, by pointer jumping: each
+    # round doubles the stretch of path whose highest point ``top`` holds (log2 of the tree's depth rounds).
+    reached = np.zeros(n, dtype=bool)
+    reached[order] = True
+    up = np.where(reached & (parent >= 0), parent, source).astype(np.int64)
+    up[source] = source
+    top = z.copy()
+    while True:
+        top = np.maximum(top, top[up])
+        nxt = up[up]
+        if np.array_equal(nxt, up):
+            break
+        up = nxt
+    top = np.maximum(top, z[source])
+    top[~reached] = np.inf
+    return top
 
 
 @dataclass(frozen=True)

@@ -42,8 +42,7 @@ from . import _native
 from .errors import BadInputError
 from .grid import Grid
 from .io import load_mesh
-from .prepare import _pinched_vertices, pass_heights, MAX_FILL_ROUNDS  # noqa: F401  (MAX_FILL_ROUNDS: the fill's rounds)
-from .prepare import _closed_but_mouth
+from .prepare import MAX_FILL_ROUNDS, _pinched_vertices, pass_heights
 from .stages.inside import parity_inside
 from .topology import boundary_loops, capped, loop_length, mesh_part, mesh_topology
 
@@ -129,7 +128,8 @@ def _face_components(faces: np.ndarray, n_vertices: int) -> tuple[int, np.ndarra
 
 
 def _areas(mesh: trimesh.Trimesh) -> np.ndarray:
-    return np.asarray(mesh.area_faces, dtype=np.float64)
+    return np.asarray(_native.face_areas(np.asarray(mesh.vertices, dtype=np.float64),
+                                         np.asarray(mesh.faces, dtype=np.int64)), dtype=np.float64)
 
 
 def _opened_pinches(mesh: trimesh.Trimesh, keep: np.ndarray, notes: list[str]) -> np.ndarray:
@@ -560,10 +560,8 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
 
     # Every loop of S but the mouths is closed: first without its ears (see _without_ears).
     outside, s_loops, mouth_ids, out_index = _without_ears(outside, s_loops, mouth_ids, np.nonzero(~inside)[0], notes)
-    scan_outside, shell = _closed_but_mouths(outside, s_loops, mouth_ids, notes)
+    scan_outside, shell, out_index = _filled(outside, s_loops, mouth_ids, out_index, notes)
     holes = _fill_records(shell, len(scan_outside.faces))
-    # Faces the fill dropped (a curled edge) leave the outside: map the kept ones back.
-    kept_outside = _surviving(outside, scan_outside, out_index)
     clock.step("holes")
 
     # Pieces besides the vessel: inside its envelope (a scanned floor patch) they are I, else stray.
@@ -594,7 +592,7 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
 
     # The labelled scan: the vessel's faces (outside as kept, inside), the inner pieces oriented, the dropped.
     vf = np.asarray(vessel.faces)
-    out_faces_kept = out_index[kept_outside]
+    out_faces_kept = out_index
     parts_v = np.full(len(vf), DROPPED, dtype=np.uint8)
     parts_v[out_faces_kept] = OUTSIDE
     parts_v[inside] = INSIDE
@@ -673,17 +671,66 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
     return ScanSplit(labelled, parts, shell, inner, exterior, complete, decisions)
 
 
-def _closed_but_mouths(outside: trimesh.Trimesh, loops: list, mouth_ids: list,
-                       notes: list[str]) -> tuple[trimesh.Trimesh, trimesh.Trimesh]:
-    """``prepare._closed_but_mouth`` keeping every mouth open: the mesh it filled and S."""
+def _filled(outside: trimesh.Trimesh, loops: list, mouth_ids: list, index: np.ndarray,
+            notes: list[str]) -> tuple[trimesh.Trimesh, trimesh.Trimesh, np.ndarray]:
+    """S: the outside with every loop but the mouths closed by CGAL hole filling.
 
-    if len(mouth_ids) == 1:
-        return _closed_but_mouth(outside, loops, mouth_ids[0], notes)
-    others = [l for i, l in enumerate(loops) if i not in mouth_ids]
-    shell, _ = capped(outside, others, "cgal") if others else (outside, None)
-    if others:
-        notes.append(f"closed {len(others)} holes (open base, scan gaps) by CGAL hole filling")
-    return outside, shell
+    As :func:`vesselcgal.prepare._closed_but_mouth` (whose reasons hold): the
+    scan's faces that a fill crosses (a curled edge) are dropped, with what
+    they cut off, and the holes filled again, at most ``MAX_FILL_ROUNDS`` times;
+    here each face keeps its index in the scan.
+
+    Returns
+    -------
+    mesh : trimesh.Trimesh
+        The outside's faces that stay (``shell``'s first faces).
+    shell : trimesh.Trimesh
+        S.
+    index : (len(mesh.faces),) int
+        Each of them, as ``index`` numbered the outside's faces.
+    """
+
+    from .checks import crossing_faces
+
+    at_mouth = np.zeros(len(outside.vertices), dtype=bool)
+    for i in mouth_ids:
+        at_mouth[loops[i]] = True
+    mesh, dropped, rounds, closed = outside, 0, 0, 0
+    while True:
+        others = [l for l in loops if at_mouth[l].mean() < 0.5]
+        if not others:
+            shell = mesh
+            break
+        shell, owner = capped(mesh, others, "cgal")
+        closed = len(others)
+        n = len(mesh.faces)
+        try:
+            crossing = crossing_faces(shell.vertices, shell.faces, tested=np.arange(len(shell.faces)) >= n)
+        except ValueError:
+            crossing = np.zeros(0, dtype=np.int64)  # left to the reconstruction's test and repair
+        if not (crossing >= n).any() or rounds == MAX_FILL_ROUNDS:
+            break
+        drop = np.zeros(n, dtype=bool)
+        drop[crossing[crossing < n]] = True
+        drop &= ~at_mouth[np.asarray(mesh.faces)].any(axis=1)
+        for _ in range(20):  # what the dropped faces cut off goes too, and the new edge's pinches
+            if not drop.any():
+                break
+            mesh, used = mesh_part(mesh, ~drop)
+            index, at_mouth = index[~drop], at_mouth[used]
+            dropped += int(drop.sum())
+            n_parts, labels = mesh_topology(mesh).face_components
+            drop = labels != int(np.argmax(np.bincount(labels, weights=_areas(mesh), minlength=n_parts)))
+            if not drop.any():
+                drop = np.isin(np.asarray(mesh.faces), _pinched_vertices(mesh)).any(axis=1)
+        rounds += 1
+        loops = boundary_loops(mesh)
+    if dropped:
+        notes.append(f"dropped {dropped} faces that the fill of a hole crossed, and what they cut off (a curled "
+                     f"edge, e.g. an open base scanned round its bottom edge; {rounds} rounds)")
+    if closed:
+        notes.append(f"closed {closed} holes (open base, scan gaps) by CGAL hole filling")
+    return mesh, shell, index
 
 
 #: Most rounds of taking the ears off a hole's edge.
@@ -706,27 +753,45 @@ def _without_ears(outside: trimesh.Trimesh, loops: list, mouth_ids: list, index:
         The new S, its loops, which are mouths, and each face's index in the scan.
     """
 
-    mouth_vertex = np.zeros(len(outside.vertices), dtype=bool)
-    for i in mouth_ids:
-        mouth_vertex[loops[i]] = True
-    dropped = 0
+    n_v = len(outside.vertices)
+    f = np.asarray(outside.faces)
+    mouth_vertex = np.zeros(n_v, dtype=bool)
+    hole_vertex = np.zeros(n_v, dtype=bool)
+    for i, loop in enumerate(loops):
+        (mouth_vertex if i in mouth_ids else hole_vertex)[loop] = True
+    if not hole_vertex.any():
+        return outside, loops, mouth_ids, index
+    # Only the faces within MAX_EAR_ROUNDS rings of a hole can become ears; with one ring more their edges
+    # are counted right (a dense scan's other faces are not looked at again).
+    near = hole_vertex.copy()
+    band = np.zeros(len(f), dtype=bool)
+    for ring in range(MAX_EAR_ROUNDS + 1):
+        touching = near[f].any(axis=1)
+        if ring == MAX_EAR_ROUNDS - 1:
+            band = touching.copy()
+        near[f[touching].ravel()] = True
+    work = np.flatnonzero(touching)
+    eligible = band[work] & ~mouth_vertex[f[work]].any(axis=1)
+    gone = np.zeros(len(work), dtype=bool)
+    local = f[work]
     for _ in range(MAX_EAR_ROUNDS):
-        topo = mesh_topology(outside)
-        f = np.asarray(outside.faces)
-        edges = np.sort(np.stack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]], axis=1), axis=2).reshape(-1, 2)
-        key = edges[:, 0] * len(outside.vertices) + edges[:, 1]
-        unique, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
-        on_edge = (counts[inverse] == 1).reshape(-1, 3)
-        ears = (on_edge.sum(axis=1) >= 2) & ~mouth_vertex[f].any(axis=1)
-        del topo
+        alive = np.flatnonzero(~gone)
+        tri = local[alive]
+        edges = np.sort(np.stack([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]], axis=1), axis=2).reshape(-1, 2)
+        _, inverse, counts = np.unique(edges[:, 0] * n_v + edges[:, 1], return_inverse=True, return_counts=True)
+        on_edge = (counts[inverse.ravel()] == 1).reshape(-1, 3)
+        ears = (on_edge.sum(axis=1) >= 2) & eligible[alive]
         if not ears.any():
             break
-        dropped += int(ears.sum())
-        outside, used = mesh_part(outside, ~ears)
-        index = index[~ears]
-        mouth_vertex = mouth_vertex[used]
+        gone[alive[ears]] = True
+    dropped = int(gone.sum())
     if not dropped:
         return outside, loops, mouth_ids, index
+    keep = np.ones(len(f), dtype=bool)
+    keep[work[gone]] = False
+    outside, used = mesh_part(outside, keep)
+    index = index[keep]
+    mouth_vertex = mouth_vertex[used]
     notes.append(f"took {dropped} triangles off the ragged edges of holes (two of their edges on the hole's) "
                  "before filling them")
     loops = boundary_loops(outside)
@@ -753,17 +818,6 @@ def _cut_off_by_a_fill(piece: trimesh.Trimesh, shell: trimesh.Trimesh, n_fill_fr
     index[used] = np.arange(len(used))
     d = exact_distance(np.asarray(shell.vertices)[used], index[fill], pv[edge])
     return float(np.mean(d <= tol)) >= 0.5
-
-
-def _surviving(before: trimesh.Trimesh, after: trimesh.Trimesh, index: np.ndarray) -> np.ndarray:
-    """Which faces of ``before`` are still in ``after`` (the fill may drop a curled edge), as a mask."""
-
-    if len(after.faces) == len(before.faces):
-        return np.ones(len(before.faces), dtype=bool)
-    a = np.asarray(after.vertices)[np.asarray(after.faces)].reshape(len(after.faces), -1)
-    b = np.asarray(before.vertices)[np.asarray(before.faces)].reshape(len(before.faces), -1)
-    keys_a = {row.tobytes() for row in np.ascontiguousarray(a)}
-    return np.array([row.tobytes() in keys_a for row in np.ascontiguousarray(b)], dtype=bool)
 
 
 def _facing_away_from(piece: trimesh.Trimesh, shell: trimesh.Trimesh) -> trimesh.Trimesh:
@@ -858,9 +912,8 @@ def split_from_parts(scan, parts: np.ndarray, *, what: str = "labelled scan") ->
         mouth_ids = [i for i, a in enumerate(along) if a >= 0.5] or [int(np.argmax(along))]
     else:
         mouth_ids = [int(np.argmax([ov[l][:, 2].mean() for l in loops]))]
-    scan_outside, shell = _closed_but_mouths(outside, loops, mouth_ids, notes)
+    scan_outside, shell, kept = _filled(outside, loops, mouth_ids, np.arange(len(outside.faces)), notes)
     solid = np.isin(parts[s_mask], (HANDLE, FOOT))
-    kept = _surviving(outside, scan_outside, np.arange(len(outside.faces)))
     in_e = np.ones(len(shell.faces), dtype=bool)
     in_e[: len(scan_outside.faces)] = ~solid[kept]
     exterior = mesh_part(shell, in_e)[0]

@@ -352,6 +352,25 @@ class FaceCells:
         self.start = np.ravel_multi_index(tuple(first.T), self.shape)
         self.large = np.any(last - first > 1, axis=1)
 
+    def indices_near_box(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        """The faces (sorted indices) whose bounding boxes may meet the box ``[lo, hi]`` (and some more),
+        looked up in the few cells it covers: for many small boxes (the holes of a dense scan) instead of
+        one pass over every face per box."""
+        if not hasattr(self, "_order"):
+            self._order = np.argsort(self.start, kind="stable")
+            self._sorted = self.start[self._order]
+            self._large = np.flatnonzero(self.large)
+        a = np.maximum(self._cell(np.atleast_2d(lo))[0] - 1, 0)  # a face starting a cell below reaches in
+        b = self._cell(np.atleast_2d(hi))[0]
+        if int(np.prod(b - a + 1)) > 4096:
+            return np.flatnonzero(self.faces_near(self.cells_near(lo, hi)))
+        grid = np.meshgrid(*[np.arange(a[j], b[j] + 1) for j in range(3)], indexing="ij")
+        flat = np.ravel_multi_index(tuple(g.ravel() for g in grid), self.shape)
+        first = np.searchsorted(self._sorted, flat, side="left")
+        last = np.searchsorted(self._sorted, flat, side="right")
+        parts = [self._order[i:j] for i, j in zip(first.tolist(), last.tolist()) if j > i] + [self._large]
+        return np.unique(np.concatenate(parts))
+
     def _cell(self, points: np.ndarray) -> np.ndarray:
         return np.clip(np.floor((points - self.origin) / self.size).astype(np.int64), 0, np.asarray(self.shape) - 1)
 
@@ -516,7 +535,7 @@ def cgal_cap_loop(vertices: np.ndarray, loop: np.ndarray) -> np.ndarray:
 
 
 def _uncrossed_cap(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarray,
-                   rounds: int = 3) -> tuple[np.ndarray | None, np.ndarray]:
+                   rounds: int = 3, cells: "FaceCells | None" = None) -> tuple[np.ndarray | None, np.ndarray]:
     """A cap that does not cross the mesh: ``tris`` with its crossing triangles replaced by fans.
 
     The crossing cap triangles and, each round, one more ring of cap triangles
@@ -532,7 +551,7 @@ def _uncrossed_cap(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarra
     tris : (T, 3) int or None
     centres : (m, 3) float
     """
-    crossing = cap_crossings(vertices, mesh_faces, tris)
+    crossing = cap_crossings(vertices, mesh_faces, tris, cells=cells)
     if crossing is None:
         return None, np.zeros((0, 3))
     if len(crossing) == 0:
@@ -556,14 +575,14 @@ def _uncrossed_cap(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarra
         patched = np.concatenate(kept)
         points = np.concatenate([vertices, np.asarray(centres)])
         on_points = np.where(patched < 0, len(vertices) - 1 - patched, patched)
-        left = cap_crossings(points, mesh_faces, on_points)
+        left = cap_crossings(points, mesh_faces, on_points, cells=cells)
         if left is not None and len(left) == 0:
             return patched, np.asarray(centres)
     return None, np.zeros((0, 3))
 
 
 def cap_crossings(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarray, *,
-                  limit: int = 0) -> np.ndarray | None:
+                  limit: int = 0, cells: FaceCells | None = None) -> np.ndarray | None:
     """The cap triangles (indices into ``tris``) that cross the mesh's faces or each other; None: not testable.
 
     Only the mesh faces whose bounding box meets the cap's can cross it: those
@@ -571,7 +590,12 @@ def cap_crossings(vertices: np.ndarray, mesh_faces: np.ndarray, tris: np.ndarray
     ``limit``: stop after this many crossing pairs (0: all).
     """
     corners = vertices[np.unique(tris)]
-    near = mesh_faces[faces_meeting_box(vertices, mesh_faces, corners.min(axis=0), corners.max(axis=0))]
+    lo, hi = corners.min(axis=0), corners.max(axis=0)
+    if cells is None:
+        near = mesh_faces[faces_meeting_box(vertices, mesh_faces, lo, hi)]
+    else:  # the cells' lookup, then the exact box test on what it found
+        candidates = mesh_faces[cells.indices_near_box(lo, hi)]
+        near = candidates[faces_meeting_box(vertices, candidates, lo, hi)]
     tested = np.r_[np.zeros(len(near), dtype=bool), np.ones(len(tris), dtype=bool)]
     try:
         found = crossing_faces(vertices, np.concatenate([near, tris]), limit=limit, tested=tested)
@@ -608,6 +632,8 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
     faces = [np.asarray(mesh.faces, dtype=np.int64)]
     owner = []
     n = len(mesh.vertices)
+    # Many holes (a ragged scan): each cap's crossing test looks up its neighbourhood in cells, not every face.
+    cells = FaceCells(verts[0], faces[0]) if method == "cgal" and len(loops) > 4 else None
     for li, loop in enumerate(loops):
         tris, centres = None, np.zeros((0, 3))
         if method == "cgal":
@@ -625,7 +651,7 @@ def capped(mesh: trimesh.Trimesh, loops: list[np.ndarray], method: str = "fan",
                     # Across a ragged rim, CGAL's minimal-area cap can cut through the faces next
                     # to it: the capped mesh would cross itself, which corefinement does not take
                     # and the output would inherit. Those cap triangles are replaced by fans.
-                    tris, centres = _uncrossed_cap(verts[0], faces[0], tris)
+                    tris, centres = _uncrossed_cap(verts[0], faces[0], tris, cells=cells)
                 if cgal_caps is not None:
                     cgal_caps[key] = (tris, centres)
         if tris is None:
