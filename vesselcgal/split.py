@@ -117,6 +117,15 @@ class _Clock:
         self._t = time.perf_counter()
 
     def step(self, name: str) -> None:
+        import os, resource
+        if os.environ.get("VESSELCGAL_SPLIT_MEMORY"):
+            import tracemalloc
+            cur, peak = tracemalloc.get_traced_memory()
+            print(name, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024, "MB", cur >> 20, peak >> 20)
+            snap = tracemalloc.take_snapshot()
+            for st in snap.statistics("lineno")[:6]:
+                print("    ", st)
+            tracemalloc.reset_peak()
         now = time.perf_counter()
         self.seconds[name] = round(self.seconds.get(name, 0.0) + now - self._t, 4)
         self._t = now
@@ -525,6 +534,11 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
         vessel, used2 = mesh_part(vessel, lab_v == big)
         kept_faces = kept_faces[lab_v == big]
     vessel = _oriented_outwards(vessel, notes)
+    # The other pieces on their own (the scan as read is not kept: a dense scan's copies add up).
+    n_faces = len(mesh.faces)
+    others, _ = mesh_part(mesh, labels != main)
+    other_labels = labels[labels != main]
+    del mesh, keep, kept_faces
     clock.step("pieces and orientation")
 
     found = _depression(vessel)
@@ -561,7 +575,9 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
     # Every loop of S but the mouths is closed: first without its ears (see _without_ears).
     outside, s_loops, mouth_ids, out_index = _without_ears(outside, s_loops, mouth_ids, np.nonzero(~inside)[0], notes)
     scan_outside, shell, out_index = _filled(outside, s_loops, mouth_ids, out_index, notes)
-    holes = _fill_records(shell, len(scan_outside.faces))
+    n_scan = len(scan_outside.faces)
+    del outside, scan_outside
+    holes = _fill_records(shell, n_scan)
     clock.step("holes")
 
     # Pieces besides the vessel: inside its envelope (a scanned floor patch) they are I, else stray.
@@ -571,14 +587,13 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
     for p in range(n_pieces):
         if p == main:
             continue
-        faces_p = np.nonzero(labels == p)[0]
-        rec = {"faces": int(len(faces_p)), "area_mm2": round(float(area[p]), 3)}
+        rec = {"faces": int(np.count_nonzero(other_labels == p)), "area_mm2": round(float(area[p]), 3)}
         if area[p] >= MIN_PIECE_SHARE * total_area:
-            piece, _ = mesh_part(mesh, labels == p)
+            piece, _ = mesh_part(others, other_labels == p)
             pts = np.asarray(piece.vertices)[:: max(1, len(piece.vertices) // 200)]
             share_in = float(np.mean(_native.points_inside(np.asarray(envelope.vertices, dtype=np.float64),
                                                            np.asarray(envelope.faces, dtype=np.int64), pts)))
-            if share_in >= 0.5 and not _cut_off_by_a_fill(piece, shell, n_fill_from=len(scan_outside.faces)):
+            if share_in >= 0.5 and not _cut_off_by_a_fill(piece, shell, n_fill_from=n_scan):
                 inner_pieces.append((p, piece))
                 continue
             if share_in >= 0.5:
@@ -603,21 +618,27 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
         inner_meshes.append(_facing_away_from(piece, shell))
 
     # Solid parts on S's closed envelope: handles and a foot are S's faces whose material is theirs.
-    hull = envelope
     solid_why: list[dict] = []
     handle_faces = np.zeros(len(shell.faces), dtype=bool)
     foot_faces = np.zeros(len(shell.faces), dtype=bool)
     if not keep_solid_parts:
         zi = [float(np.asarray(m.vertices)[:, 2].min()) for m in inner_meshes]
         limit = min(zi) if zi else float(v[:, 2].min() + 0.5 * np.ptp(v[:, 2]))
-        found_parts = solid_parts(hull, floor_limit_mm=limit, solid_below_mm=solid_below_mm)
-        probe = np.asarray(shell.triangles_center) - 0.5 * found_parts.grid.spacing * np.asarray(shell.face_normals)
+        found_parts = solid_parts(envelope, floor_limit_mm=limit, solid_below_mm=solid_below_mm)
+        del envelope
+        centres, normals = _centres_and_normals(shell)
+        probe = centres - 0.5 * found_parts.grid.spacing * normals
+        del normals
         for region in found_parts.handles:
             handle_faces |= _faces_in(region, found_parts.grid, probe)
         if found_parts.foot is not None:
             foot_faces = _faces_in(found_parts.foot, found_parts.grid, probe) & ~handle_faces
+        del probe, found_parts.handles[:]
         solid_why = found_parts.why
-        handle_faces, foot_faces = _tidied(shell, handle_faces, foot_faces)
+        handle_faces, foot_faces = _tidied(shell, handle_faces, foot_faces, centres[:, 2])
+        del centres
+    else:
+        del envelope
     clock.step("solid parts")
 
     in_e = ~(handle_faces | foot_faces)
@@ -625,7 +646,6 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
     n_e, lab_e = mesh_topology(exterior).face_components
     if n_e > 1:
         exterior = mesh_part(exterior, lab_e == int(np.argmax(np.bincount(lab_e, weights=_areas(exterior)))))[0]
-    n_scan = len(scan_outside.faces)
     parts_v[out_faces_kept[handle_faces[:n_scan]]] = HANDLE
     parts_v[out_faces_kept[foot_faces[:n_scan]]] = FOOT
     # The labelled scan: the vessel's faces, then the pieces kept as I, then the dropped pieces.
@@ -636,32 +656,32 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
         extra_f.append(np.asarray(m.faces) + offset)
         extra_p.append(np.full(len(m.faces), INSIDE, dtype=np.uint8))
         offset += len(m.vertices)
-    stray = ~np.isin(labels, [piece_label for piece_label, _ in inner_pieces] + [main])
+    stray = ~np.isin(other_labels, [piece_label for piece_label, _ in inner_pieces])
     if stray.any():
-        sm = mesh_part(mesh, stray)[0]
+        sm = mesh_part(others, stray)[0]
         extra_v.append(np.asarray(sm.vertices))
         extra_f.append(np.asarray(sm.faces) + offset)
         extra_p.append(np.full(len(sm.faces), DROPPED, dtype=np.uint8))
-    labelled = trimesh.Trimesh(np.concatenate([v] + extra_v), np.concatenate([vf] + extra_f), process=False)
+    labelled = trimesh.Trimesh(np.concatenate([v] + extra_v) if extra_v else v,
+                               np.concatenate([vf] + extra_f) if extra_f else vf, process=False)
     parts = np.concatenate([parts_v] + extra_p)
     inner = trimesh.util.concatenate(inner_meshes) if inner_meshes else None
     complete = bool(not boundary_loops(vessel) and inside.any())
     counts = {name: int((parts == code).sum()) for code, name in enumerate(PART_NAMES)}
     decisions = {
-        "faces": int(len(mesh.faces)),
+        "faces": n_faces,
         "faces_per_part": counts,
         "mouths": mouth_records,
         "holes_filled": holes,
         "pieces_dropped": dropped,
-        "pieces_inside": [{"faces": int(len(m.faces)), "area_mm2": round(float(m.area), 3)}
+        "pieces_inside": [{"faces": int(len(m.faces)), "area_mm2": round(float(_areas(m).sum()), 3)}
                           for m in inner_meshes[1 if inside.any() else 0:]],
         "solid_parts": solid_why if not keep_solid_parts else [{"kind": "none", "why": "--keep-solid-parts"}],
         "handles": sum(1 for w in solid_why if w["kind"] == "handle"),
         "foot": any(w["kind"] == "foot" for w in solid_why) and bool(foot_faces.any()),
         "complete": complete,
         "inside_depth_mm": round(float(found[2]), 3) if found is not None else 0.0,
-        "areas_mm2": {"S": round(float(shell.area), 3), "I": round(float(inner.area), 3) if inner is not None else 0.0,
-                      "E": round(float(exterior.area), 3)},
+        "areas_mm2": _part_areas(shell, inner, exterior),
         "notes": notes,
         "seconds": clock.seconds,
     }
@@ -836,7 +856,26 @@ def _facing_away_from(piece: trimesh.Trimesh, shell: trimesh.Trimesh) -> trimesh
     return piece
 
 
-def _tidied(shell: trimesh.Trimesh, handle: np.ndarray, foot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _part_areas(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, exterior: trimesh.Trimesh) -> dict:
+    return {name: round(float(_areas(m).sum()), 3) if m is not None else 0.0
+            for name, m in (("S", shell), ("I", inner), ("E", exterior))}
+
+
+def _centres_and_normals(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]:
+    """Each face's centroid and unit normal, without trimesh's cached (F, 3, 3) triangles."""
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    f = np.asarray(mesh.faces, dtype=np.int64)
+    a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
+    normals = np.cross(b - a, c - a)
+    normals /= np.maximum(np.linalg.norm(normals, axis=1), 1e-300)[:, None]
+    a += b
+    a += c
+    a /= 3.0
+    return a, normals
+
+
+def _tidied(shell: trimesh.Trimesh, handle: np.ndarray, foot: np.ndarray,
+            heights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Solid-part labels without specks: small islands of one label inside another take their neighbours'."""
 
     def islands(mask: np.ndarray) -> tuple[int, np.ndarray]:
@@ -860,8 +899,8 @@ def _tidied(shell: trimesh.Trimesh, handle: np.ndarray, foot: np.ndarray) -> tup
         lost = idx[lab != int(np.argmax(sizes))]
         # An island of the exterior inside a solid part belongs to it (below the foot's top: the foot's).
         if foot.any():
-            top = float(np.asarray(shell.triangles_center)[foot, 2].max())
-            low = np.asarray(shell.triangles_center)[lost, 2] <= top
+            top = float(heights[foot].max())
+            low = heights[lost] <= top
             foot[lost[low | ~handle.any()]] = True
             handle[lost[~low & handle.any()]] = True
         else:
@@ -924,9 +963,7 @@ def split_from_parts(scan, parts: np.ndarray, *, what: str = "labelled scan") ->
                  "holes_filled": _fill_records(shell, len(scan_outside.faces)), "pieces_dropped": [],
                  "solid_parts": [{"kind": "labelled", "why": "the scan's face property 'part'"}],
                  "handles": None, "foot": bool(counts["foot"]), "complete": False,
-                 "areas_mm2": {"S": round(float(shell.area), 3),
-                               "I": round(float(inner.area), 3) if inner is not None else 0.0,
-                               "E": round(float(exterior.area), 3)},
+                 "areas_mm2": _part_areas(shell, inner, exterior),
                  "notes": notes, "seconds": clock.seconds}
     return ScanSplit(mesh, parts.astype(np.uint8), shell, inner, exterior, False, decisions)
 
@@ -957,6 +994,25 @@ def labelled_ply_bytes(mesh: trimesh.Trimesh, parts: np.ndarray, units: str | No
     return header + v.tobytes() + rows.tobytes()
 
 
+def _ply_face_has(path, names: tuple) -> bool:
+    """Whether a PLY's face element declares one of the properties ``names`` (its header only is read)."""
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(65536)
+    except OSError:
+        return False
+    if not head.startswith(b"ply"):
+        return False
+    in_face = False
+    for line in head.split(b"end_header")[0].splitlines():
+        words = line.split()
+        if words[:1] == [b"element"]:
+            in_face = words[1:2] == [b"face"]
+        elif in_face and words[:1] == [b"property"] and words[-1] in names:
+            return True
+    return False
+
+
 def read_labelled(path) -> tuple[trimesh.Trimesh, np.ndarray | None]:
     """A scan file and its face labels, if it has them: the PLY face property ``part``, or face colours
     that are all :data:`PART_COLOURS` (a labelled PLY whose editor dropped ``part``). ``None``: no labels.
@@ -970,13 +1026,10 @@ def read_labelled(path) -> tuple[trimesh.Trimesh, np.ndarray | None]:
     from pathlib import Path
 
     path = Path(path)
-    mesh = load_mesh(path, what="scan")
-    if path.suffix.lower() != ".ply":
-        return mesh, None
-    try:
-        raw = trimesh.load(path, force="mesh", process=False)
-    except Exception:  # load_mesh read it: this cannot fail differently
-        return mesh, None
+    if path.suffix.lower() != ".ply" or not _ply_face_has(path, (b"part", b"red")):
+        return load_mesh(path, what="scan"), None
+    mesh = load_mesh(path, what="scan")  # its checks and messages first
+    raw = trimesh.load(path, force="mesh", process=False)
     elements = raw.metadata.get("_ply_raw", {}) if isinstance(raw.metadata, dict) else {}
     face_data = elements.get("face", {}).get("data") if isinstance(elements, dict) else None
     labels = None
