@@ -524,7 +524,7 @@ def _splatted_view(mesh: trimesh.Trimesh, colours: np.ndarray, view: np.ndarray,
     tri = np.asarray(mesh.triangles, dtype=np.float64)
     area = np.asarray(mesh.area_faces)
     pixel_area = (size / pixels) ** 2
-    per_face = np.clip(np.ceil(5.0 * area / pixel_area), 1, 256).astype(np.int64)
+    per_face = np.clip(np.ceil(2.5 * area / pixel_area), 1, 256).astype(np.int64)
     face = np.repeat(np.arange(len(tri)), per_face)
     # A low-discrepancy pattern of barycentric points (the same for every run).
     k = np.arange(len(face)) - np.repeat(np.cumsum(per_face) - per_face, per_face)

@@ -281,10 +281,11 @@ def _euler_characteristic(x: np.ndarray) -> int:
 _FULL = np.ones((3, 3, 3), dtype=bool)
 
 
-def genus(solid: np.ndarray) -> int:
-    """Tunnels of a voxel solid (26-connected, no enclosed voids): components − χ."""
+def genus(solid: np.ndarray, *, fill: bool = False) -> int:
+    """Tunnels of a voxel solid (26-connected): components − χ; ``fill``: close its enclosed voids first
+    (without, it must have none: a part of a solid without voids has none where it opens to the outside)."""
 
-    filled = ndimage.binary_fill_holes(solid)
+    filled = ndimage.binary_fill_holes(solid) if fill else solid
     components = int(ndimage.label(filled, structure=_FULL)[1])
     return components - _euler_characteristic(filled)
 
@@ -338,7 +339,7 @@ def solid_parts(hull: trimesh.Trimesh, *, floor_limit_mm: float, solid_below_mm:
     why: list[dict] = []
     h = grid.spacing
     handles: list[np.ndarray] = []
-    tunnels = genus(solid)
+    tunnels = genus(solid)  # filled above
     if tunnels > 0:
         depth = ndimage.distance_transform_edt(solid)
         radius = _untunnelling_radius(depth)

@@ -357,7 +357,8 @@ class FaceCells:
         looked up in the few cells it covers: for many small boxes (the holes of a dense scan) instead of
         one pass over every face per box."""
         if not hasattr(self, "_order"):
-            self._order = np.argsort(self.start, kind="stable")
+            small = np.flatnonzero(~self.large)  # the large faces are always near: listed once, apart
+            self._order = small[np.argsort(self.start[small], kind="stable")]
             self._sorted = self.start[self._order]
             self._large = np.flatnonzero(self.large)
         a = np.maximum(self._cell(np.atleast_2d(lo))[0] - 1, 0)  # a face starting a cell below reaches in
@@ -369,7 +370,7 @@ class FaceCells:
         first = np.searchsorted(self._sorted, flat, side="left")
         last = np.searchsorted(self._sorted, flat, side="right")
         parts = [self._order[i:j] for i, j in zip(first.tolist(), last.tolist()) if j > i] + [self._large]
-        return np.unique(np.concatenate(parts))
+        return np.sort(np.concatenate(parts))  # each face once: in one cell's run or among the large
 
     def _cell(self, points: np.ndarray) -> np.ndarray:
         return np.clip(np.floor((points - self.origin) / self.size).astype(np.int64), 0, np.asarray(self.shape) - 1)
