@@ -60,7 +60,7 @@ def test_the_command_line_defaults_are_the_declared_ones(command):
 def test_the_manifest_columns_are_the_declared_ones():
     from vesselcgal.batch import MANIFEST_COLUMNS
 
-    files = {"id", "shell", "inner", "exterior"}
+    files = {"id", "shell", "inner", "exterior", "scan"}
     assert set(MANIFEST_COLUMNS) - files == set(option_fields("manifest").values())
 
 

@@ -351,3 +351,33 @@ def test_bad_scans_are_clear_errors(tmp_path, capsys):
         assert not (tmp_path / f"out_{name}").exists() or not any((tmp_path / f"out_{name}").iterdir())
     assert main(["split", str(tmp_path / "nope.ply"), "--out", str(tmp_path / "x")]) == 2
     assert "file not found" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_batch_manifest_takes_a_scan_column(tmp_path):
+    """A manifest row with ``scan`` (and no shell) is split and reconstructed; the report says how; a row
+    with both a scan and a shell is refused before anything runs."""
+    import csv
+
+    from vesselcgal.batch import load_manifest, run_batch
+
+    v, scan, _ = _generated("cylinder_cup")
+    scan.export(tmp_path / "cup_scan.ply")
+    manifest = tmp_path / "m.csv"
+    with open(manifest, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["id", "scan", "target_volume"])
+        w.writerow(["cup", "cup_scan.ply", f"{v.info['material_volume_cm3']:.4f}"])
+    items = load_manifest(manifest)
+    assert items[0].scan == (tmp_path / "cup_scan.ply").resolve() and items[0].shell is None
+    summary = run_batch(items, tmp_path / "out", workers=1, progress=False, engine="voxel", resolution=48,
+                        epsilon=1e-3)
+    assert summary.rows[0]["status"] == "ok", summary.rows
+    report = json.loads((tmp_path / "out" / "cup" / "report.json").read_text())
+    assert report["split"]["faces_per_part"]["inside"] > 0 and report["inputs"]["scan"].endswith("cup_scan.ply")
+    with open(manifest, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["id", "shell", "scan", "target_volume"])
+        w.writerow(["cup", "cup_scan.ply", "cup_scan.ply", "100"])
+    with pytest.raises(BadInputError, match="not both"):
+        load_manifest(manifest)

@@ -6,7 +6,8 @@ A manifest is a CSV file with a header row and one row per vessel::
     cup01,scans/cup01_S.ply,scans/cup01_I.ply,,412,1.83,,,,,
     jar07,scans/jar07_S.ply,,scans/jar07_E.ply,,,225.1,200,,-y,cm
 
-``id`` and ``shell`` are required, and either ``target_volume`` (cm³) or both
+``id`` and ``shell`` are required (or, instead of ``shell``, ``inner`` and ``exterior``,
+a ``scan``: one scanned mesh, split into S, I and E as ``vesselcgal split`` does), and either ``target_volume`` (cm³) or both
 ``weight`` (g) and ``density`` (g/cm³); the other cells may be empty (the batch
 defaults apply).  Relative paths resolve against the manifest's folder.
 
@@ -60,7 +61,7 @@ from .figures import figure_paths, write_figures
 from .io import (UNITS_TO_MM, atomic_write_bytes, check_writable, load_mesh, write_filling_curve, write_json,
                  write_mesh)
 from .options import TARGET_FIELDS, ReconstructOptions, option_fields, options_with
-from .pipeline import check_inputs, reconstruct_with
+from .pipeline import check_inputs, reconstruct_with, split_inputs
 
 __all__ = [
     "MANIFEST_COLUMNS",
@@ -77,7 +78,7 @@ __all__ = [
 
 #: Columns a manifest may have (case-insensitive); ``id`` and ``shell`` are required. The files, then the
 #: options a row may set (declared in :class:`vesselcgal.options.ReconstructOptions`).
-MANIFEST_COLUMNS: tuple[str, ...] = ("id", "shell", "inner", "exterior", *option_fields("manifest").values())
+MANIFEST_COLUMNS: tuple[str, ...] = ("id", "shell", "inner", "exterior", "scan", *option_fields("manifest").values())
 
 #: Columns of ``summary.csv``, in order.
 SUMMARY_COLUMNS: tuple[str, ...] = (
@@ -119,6 +120,8 @@ class BatchItem:
         Unique name; also the name of its output folder.
     shell, inner, exterior : Path or None
         Absolute paths of S, I (optional) and E (optional).
+    scan : Path or None
+        Instead of them: one scanned mesh, split into S, I and E first.
     weight_g, density_g_cm3, target_volume_cm3 : float or None
         Either ``target_volume_cm3`` or both ``weight_g`` and ``density_g_cm3``.
     resolution, epsilon, up, units : optional
@@ -128,7 +131,7 @@ class BatchItem:
     """
 
     id: str
-    shell: Path
+    shell: Path | None
     inner: Path | None = None
     exterior: Path | None = None
     weight_g: float | None = None
@@ -138,6 +141,7 @@ class BatchItem:
     epsilon: float | None = None
     up: str | None = None
     units: str | None = None
+    scan: Path | None = None
     line: int = 0
 
     def parameters(self, defaults: ReconstructOptions | None = None, **option_values: Any) -> dict:
@@ -246,11 +250,14 @@ def _parse_row(row: dict[str, str], base: Path) -> tuple[dict[str, Any], list[st
     elif not _ID_RE.match(rid) or rid.lower() in _RESERVED_IDS:
         errs.append(f"id {rid!r} is not a usable folder name (letters, digits, '.', '_', '-'; at most 100)")
     vals["id"] = rid
-    for col in ("shell", "inner", "exterior"):
+    scanned = bool(row.get("scan", ""))
+    if scanned and any(row.get(c, "") for c in ("shell", "inner", "exterior")):
+        errs.append("give a scan or shell (with inner and exterior), not both")
+    for col in ("shell", "inner", "exterior", "scan"):
         text = row.get(col, "")
         if not text:
-            if col == "shell":
-                errs.append("shell is empty")
+            if col == "shell" and not scanned:
+                errs.append("shell is empty (give shell, or scan)")
             vals[col] = None
             continue
         p = Path(os.path.expanduser(text))
@@ -347,7 +354,7 @@ def load_manifest(path: str | os.PathLike) -> list[BatchItem]:
     repeated = sorted({c for c in cols if cols.count(c) > 1})
     if repeated:
         problems.append(f"line 1: repeated column(s) {', '.join(repr(c) for c in repeated)}")
-    missing = [c for c in ("id", "shell") if c not in cols]
+    missing = [c for c in ("id", "shell") if c not in cols and not (c == "shell" and "scan" in cols)]
     if missing:
         problems.append(f"line 1: missing required column(s) {', '.join(missing)}")
     if not any(c in cols for c in ("target_volume", "weight")):
@@ -406,7 +413,8 @@ def input_sha256(item: BatchItem, parameters: dict) -> str:
         Hex digest; equal digests mean the same computation.
     """
     h = hashlib.sha256(b"vesselcgal-batch-v1\0")
-    for role in ("shell", "inner", "exterior"):
+    # A scan's role is hashed only when there is one: the digests of S/I/E rows stay what they were.
+    for role in ("shell", "inner", "exterior") + (("scan",) if item.scan is not None else ()):
         p = getattr(item, role)
         h.update(role.encode() + b"\0")
         if p is None:
@@ -446,7 +454,7 @@ def reconstruct_item(item: BatchItem, parameters: dict) -> dict:
     """
     t = time.perf_counter()
     try:
-        res = reconstruct_with(item.shell, item.inner, item.exterior, ReconstructOptions(**parameters))
+        res = reconstruct_with(item.shell, item.inner, item.exterior, ReconstructOptions(**parameters), scan=item.scan)
     except Exception as exc:  # one vessel's failure must not stop the batch
         return {"status": "error", "error": f"{type(exc).__name__}: {exc}", "seconds": time.perf_counter() - t}
     return {"status": _status_of(res.report), "mesh": res.mesh, "report": res.report,
@@ -536,8 +544,13 @@ def _draw_figures(item: BatchItem, parameters: dict, mesh_mm, report: dict, vdir
         m.vertices = m.vertices * scale
         return m
 
-    written = write_figures(mesh_mm, report, in_mm(item.shell, "shell S"), in_mm(item.inner, "inner I"),
-                            vdir / FIGURES_DIR, units="mm", overwrite=True)
+    if item.scan is not None:  # the split again (it is deterministic) for the figures' S and I
+        shell, inner, _, _ = split_inputs(item.scan, ReconstructOptions(**parameters))
+        shell_mm, inner_mm = (None if m is None else in_mm(m, what) for m, what in ((shell, "shell S"),
+                                                                                    (inner, "inner I")))
+    else:
+        shell_mm, inner_mm = in_mm(item.shell, "shell S"), in_mm(item.inner, "inner I")
+    written = write_figures(mesh_mm, report, shell_mm, inner_mm, vdir / FIGURES_DIR, units="mm", overwrite=True)
     for p in set(figure_paths(vdir / FIGURES_DIR)) - set(written.values()):
         p.unlink(missing_ok=True)  # e.g. a filling curve of an earlier computation that had a capacity
     return [str(p) for p in written.values()]
@@ -901,7 +914,7 @@ def _finisher(out: Path, digests: dict, params: dict, rows: dict, reports: dict,
                 input_sha256=digests[it.id],
                 seconds=seconds,
                 inputs={r: (None if getattr(it, r) is None else str(getattr(it, r)))
-                        for r in ("shell", "inner", "exterior")},
+                        for r in ("shell", "inner", "exterior", "scan")},
                 parameters=params[it.id],
                 output_units="mm",
             )
@@ -1073,7 +1086,11 @@ def check_items(items: Sequence[BatchItem], parameters: dict[str, dict], *, memo
     for it in items:
         prm = parameters[it.id]
         try:
-            check_inputs(it.shell, it.inner, it.exterior, ReconstructOptions(**prm), memory_bytes=memory_bytes)
+            options = ReconstructOptions(**prm)
+            shell, inner, exterior = it.shell, it.inner, it.exterior
+            if it.scan is not None:  # split as the run will (the split's own errors are the row's)
+                shell, inner, exterior, _ = split_inputs(it.scan, options)
+            check_inputs(shell, inner, exterior, options, memory_bytes=memory_bytes)
         except BadInputError as exc:
             where = f"line {it.line} ({it.id})" if it.line else it.id
             problems.append(f"{where}: {exc}")

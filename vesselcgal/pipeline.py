@@ -32,6 +32,7 @@ from .repair import carried_repair, repair_self_intersections, repaired_face_ind
 from .report import build_report, failed_checks
 from .sanity import check_up_axis, enclosed_volume_warning, input_warnings, longest_side_mm, repair_warnings, units_hint
 from .solver import Iteration, first_guess, solve_for_target
+from .split import split_file
 from .stages.connect import shell_provenance
 from .stages.mouth import PAD_CELLS
 from .surface import default_threads, in_background, wait_for_background
@@ -598,8 +599,6 @@ def split_inputs(scan: Any, options: ReconstructOptions, split_options: dict | N
     BadInputError
         The scan holds no vessel, several, or is unreadable.
     """
-    from .split import split_file
-
     parts, frame = split_file(scan, units=options.units, up=options.up, **(split_options or {}))
     decisions = dict(parts.decisions, units=frame.units, up=frame.up)
     if not isinstance(scan, trimesh.Trimesh):

@@ -33,17 +33,23 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import trimesh
 from scipy import ndimage
+from scipy.spatial import cKDTree
 
 from . import _native
+from .capacity import up_axis_rotation
+from .checks import crossing_faces
 from .errors import BadInputError
 from .grid import Grid
-from .io import load_mesh
+from .io import load_mesh, merged_vertices, mesh_units, nondegenerate_faces, units_scale
+from .options import normalised_up
 from .prepare import MAX_FILL_ROUNDS, _pinched_vertices, pass_heights
 from .stages.inside import parity_inside
+from .surface import exact_distance
 from .topology import boundary_loops, capped, loop_length, mesh_part, mesh_topology
 
 __all__ = ["PART_NAMES", "PART_COLOURS", "OUTSIDE", "INSIDE", "HANDLE", "FOOT", "DROPPED", "ScanSplit",
@@ -117,15 +123,6 @@ class _Clock:
         self._t = time.perf_counter()
 
     def step(self, name: str) -> None:
-        import os, resource
-        if os.environ.get("VESSELCGAL_SPLIT_MEMORY"):
-            import tracemalloc
-            cur, peak = tracemalloc.get_traced_memory()
-            print(name, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024, "MB", cur >> 20, peak >> 20)
-            snap = tracemalloc.take_snapshot()
-            for st in snap.statistics("lineno")[:6]:
-                print("    ", st)
-            tracemalloc.reset_peak()
         now = time.perf_counter()
         self.seconds[name] = round(self.seconds.get(name, 0.0) + now - self._t, 4)
         self._t = now
@@ -711,8 +708,6 @@ def _filled(outside: trimesh.Trimesh, loops: list, mouth_ids: list, index: np.nd
         Each of them, as ``index`` numbered the outside's faces.
     """
 
-    from .checks import crossing_faces
-
     at_mouth = np.zeros(len(outside.vertices), dtype=bool)
     for i in mouth_ids:
         at_mouth[loops[i]] = True
@@ -825,8 +820,6 @@ def _cut_off_by_a_fill(piece: trimesh.Trimesh, shell: trimesh.Trimesh, n_fill_fr
     ``n_fill_from``): then the hole cut it off from the outside (a ring foot's recess when the ring's
     bottom is missing), and it is no scanned part of the cavity, which lies a wall away from any fill."""
 
-    from .surface import exact_distance
-
     fill = np.asarray(shell.faces)[n_fill_from:]
     edge = np.unique(mesh_topology(piece).boundary_edges)
     if len(fill) == 0 or len(edge) == 0:
@@ -847,8 +840,6 @@ def _facing_away_from(piece: trimesh.Trimesh, shell: trimesh.Trimesh) -> trimesh
     piece = piece.copy()
     if not mesh_topology(piece).winding_consistent:
         trimesh.repair.fix_winding(piece)
-    from scipy.spatial import cKDTree
-
     centres = np.asarray(piece.triangles_center)
     _, nearest = cKDTree(np.asarray(shell.vertices)).query(centres)
     away = centres - np.asarray(shell.vertices)[nearest]
@@ -919,8 +910,6 @@ def split_from_parts(scan, parts: np.ndarray, *, what: str = "labelled scan") ->
     parts : (F,) int
         One of :data:`PART_NAMES` per face.
     """
-
-    from .io import merged_vertices, nondegenerate_faces
 
     parts = np.asarray(parts).astype(np.int64)
     if len(parts) != len(scan.faces) or parts.min() < 0 or parts.max() >= len(PART_NAMES):
@@ -1024,8 +1013,6 @@ def read_labelled(path) -> tuple[trimesh.Trimesh, np.ndarray | None]:
         Unreadable file, or ``part`` values outside :data:`PART_NAMES`.
     """
 
-    from pathlib import Path
-
     path = Path(path)
     if path.suffix.lower() != ".ply" or not _ply_face_has(path, (b"part", b"red")):
         return load_mesh(path, what="scan"), None
@@ -1068,9 +1055,6 @@ class ScanFrame:
 
     @property
     def _scale_rotation(self) -> tuple[float, np.ndarray]:
-        from .capacity import up_axis_rotation
-        from .io import units_scale
-
         return units_scale(self.units), up_axis_rotation(self.up)
 
     def to_internal(self, mesh: trimesh.Trimesh) -> trimesh.Trimesh:
@@ -1109,9 +1093,6 @@ def split_file(scan, *, units: str | None = None, up: str = "+z", mouth_mm: floa
     frame : ScanFrame
         To write its meshes in the scan's frame (:meth:`ScanFrame.to_input`).
     """
-
-    from .io import mesh_units
-    from .options import normalised_up
 
     frame = ScanFrame(mesh_units(scan, units)[0] if not isinstance(scan, trimesh.Trimesh) else (units or "mm"),
                       normalised_up(up))
