@@ -95,7 +95,6 @@ CAPACITY_CASES = ("mug_handle", "goblet_stem", "amphora_two_handles", "coffeemug
 
 
 def capacity_row(name: str) -> dict:
-    import numpy as np
     import trimesh
 
     import vesselcgal

@@ -130,9 +130,10 @@ def test_round_trip_of_every_closed_scan_cut_open(name, rough, cut_open):
     inside_right, _ = _labels_right(result, scan, truth)
     assert inside_right >= 0.98, inside_right
     assert result.decisions["handles"] == SCAN_HANDLES[name], result.decisions["solid_parts"]
-    if name.startswith("yellow_bowl") and not rough:  # its ring foot is a solid part (cut off its base,
-        # the ring's recess is cut off from the outside: dropped, and the section no longer jumps)
-        assert result.decisions["foot"]
+    if name.startswith("yellow_bowl") and not rough:  # its ring foot is found, and kept in E: the recess's
+        # ceiling would be apart from E without it (cut off its base, the recess is cut off from the outside:
+        # dropped, and the section no longer jumps)
+        assert result.decisions["foot"] and result.decisions["foot_in_E"]
 
 
 @pytest.mark.parametrize("name", CLOSED_SCANS)
@@ -169,7 +170,6 @@ def test_open_scan_splits_at_its_rim_and_keeps_its_outside(name, scans_dir):
     mouth there), the whole outer surface kept, I below the mouth."""
     scan = load_mesh(scans_dir / f"{name}.ply", what=name)
     result = sp.split_scan(scan)
-    n, labels = trimesh.graph.connected_component_labels(scan.face_adjacency, node_count=len(scan.faces)), None
     pieces = trimesh.graph.connected_component_labels(scan.face_adjacency, node_count=len(scan.faces))
     biggest = np.argmax(np.bincount(pieces, weights=scan.area_faces))
     vessel = scan.vertices[np.unique(scan.faces[pieces == biggest])]
@@ -238,10 +238,19 @@ def test_reconstruct_from_the_scan_matches_the_s_i_e_route(name):
 
 
 @pytest.mark.slow
-def test_reconstruct_from_a_cut_open_scan_matches_the_s_i_route(cut_open):
-    """A real mug cut open, glued and reconstructed with --scan: the capacity of the S/I route within 0.5 %."""
+@pytest.mark.parametrize("wall", [None, 4.0], ids=["scan-material", "wall-4mm"])
+def test_reconstruct_from_a_cut_open_scan_matches_the_s_i_route(cut_open, wall):
+    """A real mug cut open, glued and reconstructed with --scan: the capacity of the S/I route within 0.5 %,
+    at the scan's own material and at a 4 mm wall's (the mug's shallow foot ring around a recess stays in
+    E: taken out, the floor was computed from the fill at the ring's top and the cavity leaked, 0.06 ml)."""
     closed, cut, scan, _ = cut_open["coffeemug_closed_scan"]
-    target = 179.8
+    if wall is None:
+        target = 179.8
+    else:
+        from vesselcgal.engines import make_engine
+        from vesselcgal.pipeline import load_inputs
+
+        target = make_engine("cgal", load_inputs(cut.shell, cut.inner, None)[0], 150).build(wall).volume_mm3 / 1e3
     by_parts = vesselcgal.reconstruct(cut.shell, cut.inner, target_volume_cm3=target, resolution=150)
     by_scan = vesselcgal.reconstruct(scan=scan, target_volume_cm3=target, resolution=150)
     assert by_scan.report["valid"]

@@ -18,14 +18,21 @@ as future work (§IV, "Preprocessing"). The steps, each recorded in
    be measured directly.
 3. **Openings and holes**: S's boundary along I is the mouth (one loop per
    opening); with nothing scanned inside, the highest large loop. Every other
-   loop of S (an open base, scan gaps) is closed by CGAL hole filling.
+   loop of S (an open base, scan gaps) is closed by CGAL hole filling, once the
+   triangles sticking out into it are off (:func:`_without_ears`); a piece
+   whose edge lies on such a fill was cut off the outside by the hole (a ring
+   foot's recess) and is dropped, not taken for a scanned floor.
 4. **Solid parts** (:func:`solid_parts`), on the closed envelope of S as a voxel
    solid: a handle is a tunnel of it (its genus from the Euler characteristic),
    the thin part that an opening (erosion then dilation by a ball) of the
    smallest radius that leaves no tunnel removes and whose removal takes a
    tunnel away; a foot or stem is the bottom part of the envelope below a
    height where its horizontal section jumps outwards (the body overhangs it)
-   while below it the section does not grow. E is S without them.
+   much faster than it grows below. E is S without them.
+
+Each face keeps its index in the scan throughout, so that the labelled scan
+(:func:`labelled_ply_bytes`: the face property ``part``) says what became of
+it; a labelled scan corrected by hand is split as labelled (:func:`split_from_parts`).
 """
 
 from __future__ import annotations
@@ -342,7 +349,7 @@ def solid_parts(hull: trimesh.Trimesh, *, floor_limit_mm: float, solid_below_mm:
         radius = _untunnelling_radius(depth)
         if radius is None:
             why.append({"kind": "tunnels", "count": tunnels, "why": "tunnels of the closed envelope that no opening "
-                        f"up to half its thickest part removes: no handle taken (a scan gap?)"})
+                        "up to half its thickest part removes: no handle taken (a scan gap?)"})
         elif radius <= MIN_HANDLE_CELLS:
             why.append({"kind": "tunnels", "count": tunnels, "why": f"tunnels of the closed envelope that an opening "
                         f"of {radius * h:.1f} mm removes: pinholes in a plate a few cells thin, no handle"})
@@ -548,7 +555,6 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
         raise BadInputError(f"{what}: no vessel in it: the mesh is closed and holds no cavity (no opening and "
                             "nothing below a rim)")
     v = np.asarray(vessel.vertices, dtype=np.float64)
-    mouths: list[np.ndarray]
     if found is not None:
         inside = _one_outside(vessel, found[0].copy(), notes)
         outside, in_out = mesh_part(vessel, ~inside)
@@ -633,8 +639,13 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
             foot_faces = _faces_in(found_parts.foot, found_parts.grid, probe) & ~handle_faces
         del probe, found_parts.handles[:]
         solid_why = found_parts.why
-        handle_faces, foot_faces = _tidied(shell, handle_faces, foot_faces, centres[:, 2])
+        handle_faces, foot_faces, ring = _tidied(shell, handle_faces, foot_faces, centres[:, 2])
         del centres
+        for record in solid_why:
+            if record["kind"] == "foot" and ring:
+                record["kept_in_E"] = True
+                record["why"] += ("; a ring around a recess, kept in E (without it the recess's ceiling, the "
+                                  "vessel's underside, would be apart from E)")
     else:
         del envelope
     clock.step("solid parts")
@@ -676,7 +687,8 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
                           for m in inner_meshes[1 if inside.any() else 0:]],
         "solid_parts": solid_why if not keep_solid_parts else [{"kind": "none", "why": "--keep-solid-parts"}],
         "handles": sum(1 for w in solid_why if w["kind"] == "handle"),
-        "foot": any(w["kind"] == "foot" for w in solid_why) and bool(foot_faces.any()),
+        "foot": any(w["kind"] == "foot" for w in solid_why),
+        "foot_in_E": any(w["kind"] == "foot" and w.get("kept_in_E") for w in solid_why),
         "complete": complete,
         "inside_depth_mm": round(float(found[2]), 3) if found is not None else 0.0,
         "areas_mm2": _part_areas(shell, inner, exterior),
@@ -866,14 +878,25 @@ def _centres_and_normals(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray]
     return a, normals
 
 
+#: A piece of E apart from the rest once a foot is off, at least this share of E's area: the foot is a ring
+#: around a recess whose ceiling (the vessel's underside) is that piece. Such a foot stays in E.
+RING_CEILING_SHARE = 0.02
+
+
 def _tidied(shell: trimesh.Trimesh, handle: np.ndarray, foot: np.ndarray,
-            heights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Solid-part labels without specks: small islands of one label inside another take their neighbours'."""
+            heights: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
+    """Solid-part labels without specks: small islands of one label inside another take their neighbours'.
+
+    Returns the handle and foot masks and whether a foot found was a ring around a recess (then it is
+    not taken: E without it would fall apart into the body and the recess's ceiling, which is the
+    vessel's underside and belongs to E; the engines need E in one piece).
+    """
 
     def islands(mask: np.ndarray) -> tuple[int, np.ndarray]:
         part, _ = mesh_part(shell, mask)
         return mesh_topology(part).face_components
 
+    areas = _areas(shell)
     for mask in (handle, foot):
         if not mask.any():
             continue
@@ -883,6 +906,15 @@ def _tidied(shell: trimesh.Trimesh, handle: np.ndarray, foot: np.ndarray,
             tiny = sizes[lab] < 0.05 * sizes.max()
             idx = np.nonzero(mask)[0]
             mask[idx[tiny]] = False
+    ring = False
+    if foot.any():
+        rest = ~(handle | foot)
+        n, lab = islands(rest)
+        if n > 1:
+            area = np.sort(np.bincount(lab, weights=areas[rest], minlength=n))
+            if area[-2] >= RING_CEILING_SHARE * area[-1]:
+                ring = True
+                foot[:] = False
     rest = ~(handle | foot)
     n, lab = islands(rest)
     if n > 1:
@@ -897,7 +929,7 @@ def _tidied(shell: trimesh.Trimesh, handle: np.ndarray, foot: np.ndarray,
             handle[lost[~low & handle.any()]] = True
         else:
             handle[lost] = True
-    return handle, foot
+    return handle, foot, ring
 
 
 def split_from_parts(scan, parts: np.ndarray, *, what: str = "labelled scan") -> ScanSplit:
@@ -971,7 +1003,7 @@ def labelled_ply_bytes(mesh: trimesh.Trimesh, parts: np.ndarray, units: str | No
     f = np.asarray(mesh.faces, dtype="<i4")
     parts = np.asarray(parts, dtype=np.uint8)
     units_line = f"comment units {units}\n" if units else ""
-    header = (f"ply\nformat binary_little_endian 1.0\ncomment vesselcgal split: part "
+    header = ("ply\nformat binary_little_endian 1.0\ncomment vesselcgal split: part "
               + " ".join(f"{i}={n}" for i, n in enumerate(PART_NAMES)) + f"\n{units_line}"
               f"element vertex {len(v)}\nproperty double x\nproperty double y\nproperty double z\n"
               f"element face {len(f)}\nproperty list uchar int vertex_indices\nproperty uchar part\n"
