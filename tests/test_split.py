@@ -343,8 +343,17 @@ def test_bad_scans_are_clear_errors(tmp_path, capsys):
     _, scan, _ = _generated("cylinder_cup")
     twin = scan.copy()
     twin.vertices += [200.0, 0.0, 0.0]
+    upside_down = scan.copy()
+    upside_down.vertices = np.asarray(upside_down.vertices) * [1.0, 1.0, -1.0]
+    upside_down.faces = np.asarray(upside_down.faces)[:, ::-1]
+    sheet = trimesh.creation.box(extents=(100, 100, 1))
+    sheet = sheet.submesh([np.nonzero(sheet.face_normals[:, 2] > 0.5)[0]], append=True)
+    for _ in range(4):
+        sheet = sheet.subdivide()
     cases = {
         "ball.ply": (_sphere_scan(), "no vessel"),
+        "sheet.ply": (sheet, "no vessel"),
+        "upside_down.ply": (upside_down, "--up"),
         "two.ply": (trimesh.util.concatenate([scan, twin]), "several vessels"),
         "sparse.ply": (trimesh.creation.box(extents=(10, 10, 10)), "too few"),
     }
@@ -390,3 +399,24 @@ def test_batch_manifest_takes_a_scan_column(tmp_path):
         w.writerow(["cup", "cup_scan.ply", "cup_scan.ply", "100"])
     with pytest.raises(BadInputError, match="not both"):
         load_manifest(manifest)
+
+
+def test_a_scan_in_its_own_frame(tmp_path):
+    """A scan whose up axis is -y, in centimetres: split with --up -y --units cm finds the same parts as the
+    upright one in millimetres, and writes S, I and E in the scan's own frame (its coordinates, its units)."""
+    _, scan, _ = _generated("mug_handle")
+    upright = sp.split_scan(scan)
+    lying = scan.copy()
+    # +z up becomes -y up: (x, y, z) -> (x, -z, y), in cm.
+    v = np.asarray(lying.vertices)
+    lying.vertices = np.stack([v[:, 0], -v[:, 2], v[:, 1]], axis=1) / 10.0
+    path = tmp_path / "lying.ply"
+    lying.export(path)
+    assert main(["split", str(path), "--out", str(tmp_path / "o"), "--quiet"]) == 2  # upright it faces sideways
+    assert main(["split", str(path), "--out", str(tmp_path / "o"), "--up=-y", "--units", "cm", "--quiet"]) == 0
+    decisions = json.loads((tmp_path / "o" / "split.json").read_text())
+    assert decisions["faces_per_part"] == upright.decisions["faces_per_part"]
+    shell = trimesh.load(tmp_path / "o" / "S.ply", process=False)
+    expected = np.asarray(upright.shell.vertices)
+    expected = np.stack([expected[:, 0], -expected[:, 2], expected[:, 1]], axis=1) / 10.0
+    assert np.allclose(np.sort(shell.vertices, axis=0), np.sort(expected, axis=0), atol=1e-9)

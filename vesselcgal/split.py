@@ -45,7 +45,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 from scipy import ndimage
-from scipy.spatial import cKDTree
+from scipy.spatial import ConvexHull, QhullError, cKDTree
 
 from . import _native
 from .capacity import up_axis_rotation
@@ -55,6 +55,7 @@ from .grid import Grid
 from .io import load_mesh, merged_vertices, mesh_units, nondegenerate_faces, units_scale
 from .options import normalised_up
 from .prepare import MAX_FILL_ROUNDS, _pinched_vertices, pass_heights
+from .sanity import MAX_MOUTH_TILT_REFUSED_DEG, nearest_axis, opening_direction, tilt_deg
 from .stages.inside import parity_inside
 from .surface import exact_distance
 from .topology import boundary_loops, capped, loop_length, mesh_part, mesh_topology
@@ -492,7 +493,8 @@ def _pieces(mesh: trimesh.Trimesh) -> tuple[int, np.ndarray, np.ndarray]:
 
 
 def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = False,
-               solid_below_mm: float | None = None, what: str = "scan") -> ScanSplit:
+               solid_below_mm: float | None = None, what: str = "scan",
+               frame_rotation: np.ndarray | None = None) -> ScanSplit:
     """Split one scanned mesh of a vessel (mm, +z up) into S, I and E.
 
     Parameters
@@ -508,6 +510,8 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
         E is S (no handle or foot is looked for).
     solid_below_mm : float, optional
         Everything of S below this height is a foot or stem (not in E).
+    frame_rotation : (3, 3) float, optional
+        The rotation that turned the scan's own coordinates to these (+z up), to name its axes in messages.
 
     Returns
     -------
@@ -574,6 +578,8 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
         mouth_ids = [int(large[np.argmax([v[s_loops[i]][:, 2].mean() for i in large])])]
     ov = np.asarray(outside.vertices)
     mouth_records = [_loop_record(ov, s_loops[i]) for i in mouth_ids]
+    _check_mouth(ov, s_loops[max(mouth_ids, key=lambda i: len(s_loops[i]))], what, frame_rotation,
+                 scanned_inside=found is not None)
     clock.step("inside and outside")
 
     # Every loop of S but the mouths is closed: first without its ears (see _without_ears).
@@ -586,6 +592,7 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
 
     # Pieces besides the vessel: inside its envelope (a scanned floor patch) they are I, else stray.
     envelope = capped(shell, boundary_loops(shell), "fan")[0]
+    _check_encloses(envelope, what)
     inner_pieces, dropped = [], []
     total_area = float(area.sum())
     for p in range(n_pieces):
@@ -699,6 +706,49 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
         notes.append("the scan is complete (closed, its inside reaches the floor): its capacity can be measured "
                      "directly (vesselcgal capacity)")
     return ScanSplit(labelled, parts, shell, inner, exterior, complete, decisions)
+
+
+#: The mouth of a vessel with nothing scanned inside lies on its convex hull, within this share of its height.
+MOUTH_HULL_SHARE = 0.05
+#: A vessel's closed envelope holds at least this share of its bounding box.
+MIN_ENCLOSED_SHARE = 0.01
+
+
+def _check_mouth(vertices: np.ndarray, loop: np.ndarray, what: str, rotation: np.ndarray | None, *,
+                 scanned_inside: bool) -> None:
+    """Refuse a mouth that faces more than 75° away from up (the scan lies or stands upside down), and
+    with nothing scanned inside, a "highest loop" that is no opening at the vessel's top but the edge of
+    something inside it (an upside-down scan whose inside runs from the rim)."""
+
+    direction = opening_direction(vertices, loop, vertices.mean(axis=0))
+    rot = np.eye(3) if rotation is None else np.asarray(rotation)
+    if np.any(direction) and tilt_deg(direction) > MAX_MOUTH_TILT_REFUSED_DEG:
+        raise BadInputError(f"{what}: its mouth faces {nearest_axis(rot.T @ direction)} in the scan's coordinates, "
+                            f"{tilt_deg(direction):.0f}° away from up: the vessel lies or stands upside down; "
+                            "give its up axis (--up)")
+    if scanned_inside:
+        return
+    pts = vertices[:: max(1, len(vertices) // 20000)]
+    try:
+        planes = ConvexHull(pts).equations
+    except QhullError:  # flat: no hull (and no vessel, which the enclosed volume's check says)
+        return
+    depth = -(vertices[loop] @ planes[:, :3].T + planes[:, 3]).max(axis=1)
+    height = float(np.ptp(vertices[:, 2]))
+    if float(np.median(depth)) > MOUTH_HULL_SHARE * height:
+        raise BadInputError(f"{what}: its highest opening lies {float(np.median(depth)):.0f} mm inside the vessel, not at "
+                            "its top: no mouth (is the scan upside down? give its up axis, --up; or --mouth Z)")
+
+
+def _check_encloses(envelope: trimesh.Trimesh, what: str) -> None:
+    """Refuse a scan whose closed envelope holds (almost) nothing: a sheet or a plate, no vessel."""
+
+    v = np.asarray(envelope.vertices, dtype=np.float64)
+    volume = abs(float(_native.signed_volume(v, np.asarray(envelope.faces, dtype=np.int64))))
+    box = float(np.prod(np.maximum(np.ptp(v, axis=0), 1e-9)))
+    if volume < MIN_ENCLOSED_SHARE * box:
+        raise BadInputError(f"{what}: no vessel in it: closed at its openings it encloses {volume / 1000.0:.3g} cm³, "
+                            f"{100.0 * volume / box:.2g} % of its bounding box (a sheet or a plate?)")
 
 
 def _filled(outside: trimesh.Trimesh, loops: list, mouth_ids: list, index: np.ndarray,
@@ -1135,5 +1185,5 @@ def split_file(scan, *, units: str | None = None, up: str = "+z", mouth_mm: floa
     mesh = frame.to_internal(mesh)
     if labels is not None:
         return split_from_parts(mesh, labels), frame
-    return split_scan(mesh, mouth_mm=mouth_mm, keep_solid_parts=keep_solid_parts,
-                      solid_below_mm=solid_below_mm), frame
+    return split_scan(mesh, mouth_mm=mouth_mm, keep_solid_parts=keep_solid_parts, solid_below_mm=solid_below_mm,
+                      frame_rotation=up_axis_rotation(frame.up)), frame
