@@ -305,10 +305,23 @@ def prepare_open_scan(scan: trimesh.Trimesh, *, min_mouth_fraction: float = 0.2)
 MAX_FILL_ROUNDS = 6
 
 
-def _closed_but_mouth(mesh: trimesh.Trimesh, loops: list[np.ndarray], mouth: int,
-                      notes: list[str]) -> tuple[trimesh.Trimesh, trimesh.Trimesh]:
-    """``mesh`` with every loop but the mouth closed by CGAL hole filling: ``(mesh, shell)``, the mesh
-    that was filled (the scan's faces, first in ``shell``) and S, stray pieces dropped.
+@dataclass(frozen=True)
+class FilledShell:
+    """S made from an open scan's outside: its holes closed, the mouths kept (:func:`closed_but_mouths`)."""
+
+    mesh: trimesh.Trimesh  # the outside's faces that stay, in their order: shell's first faces
+    shell: trimesh.Trimesh  # S
+    index: np.ndarray  # each of mesh's faces, as the caller's index numbered the outside's
+    holes_closed: int
+    dropped: int  # faces dropped because a fill crossed them, with what they cut off
+    rounds: int
+    removed_points: np.ndarray  # the vertices of the dropped faces
+    mouths: list  # mesh's loops that are mouths
+
+
+def closed_but_mouths(mesh: trimesh.Trimesh, loops: list[np.ndarray], mouth_ids: list[int],
+                      index: np.ndarray | None = None) -> FilledShell:
+    """``mesh`` with every loop but the mouths closed by CGAL hole filling.
 
     A scan's edge that curls back (an open base scanned a little round its
     bottom edge) gets a fill that cuts through the faces next to it; the
@@ -316,57 +329,75 @@ def _closed_but_mouth(mesh: trimesh.Trimesh, loops: list[np.ndarray], mouth: int
     them, by tens of millimetres at a wide base (plasticVase: 42 mm). Instead
     the scan's faces that a fill crosses are dropped (never at the mouth),
     with the pieces they cut off, and the holes filled again, until no fill
-    crosses the scan: the curl goes, the wall above it stays.
+    crosses the scan (at most :data:`MAX_FILL_ROUNDS` times): the curl goes,
+    the wall above it stays. ``index`` (default: 0, 1, ...) numbers the
+    faces; the result says which stay.
     """
 
+    index = np.arange(len(mesh.faces)) if index is None else np.asarray(index)
     at_mouth = np.zeros(len(mesh.vertices), dtype=bool)
-    at_mouth[loops[mouth]] = True
-    dropped, rounds, removed = 0, 0, []
+    for i in mouth_ids:
+        at_mouth[loops[i]] = True
+    dropped, rounds, closed, removed = 0, 0, 0, []
     while True:
-        mouth = int(np.argmax([at_mouth[l].mean() for l in loops]))
-        others = [l for i, l in enumerate(loops) if i != mouth]
+        others = [l for l in loops if at_mouth[l].mean() < 0.5]
         if not others:
             shell = mesh
             break
-        shell, owner = capped(mesh, others, "cgal")
+        shell, _ = capped(mesh, others, "cgal")
+        closed = len(others)
         n = len(mesh.faces)
         try:
             crossing = crossing_faces(shell.vertices, shell.faces, tested=np.arange(len(shell.faces)) >= n)
         except ValueError:
             crossing = np.zeros(0, dtype=np.int64)  # left to the reconstruction's test and repair
-        crossing_caps = np.unique(owner[crossing[crossing >= n] - n])
-        if len(crossing_caps) == 0 or rounds == MAX_FILL_ROUNDS:
+        if not (crossing >= n).any() or rounds == MAX_FILL_ROUNDS:
             break
         # The faces a fill crosses are the curled edge: they go, and what they cut off with them.
-        drop = np.zeros(len(mesh.faces), dtype=bool)
+        drop = np.zeros(n, dtype=bool)
         drop[crossing[crossing < n]] = True
         drop &= ~at_mouth[mesh.faces].any(axis=1)
         for _ in range(20):  # the new edge as simple loops, as in prepare_open_scan
+            if not drop.any():
+                break
             removed.append(np.asarray(mesh.vertices)[np.unique(mesh.faces[drop])])
             mesh, used = mesh_part(mesh, ~drop)
-            at_mouth = at_mouth[used]
+            index, at_mouth = index[~drop], at_mouth[used]
             dropped += int(drop.sum())
             labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
             drop = labels != np.argmax(np.bincount(labels))
             if not drop.any():
                 drop = np.isin(mesh.faces, _pinched_vertices(mesh)).any(axis=1)
-            if not drop.any():
-                break
         rounds += 1
         loops = boundary_loops(mesh)
-    if dropped:
+    points = np.concatenate(removed) if removed else np.zeros((0, 3))
+    mouths = [l for l in loops if at_mouth[l].mean() >= 0.5]
+    return FilledShell(mesh, shell, index, closed, dropped, rounds, points, mouths)
 
-        points = np.concatenate(removed)
-        shift = float(exact_distance(np.asarray(shell.vertices, dtype=np.float64),
-                                     np.asarray(shell.faces, dtype=np.int64), points).max())
-        notes.append(f"dropped {dropped} faces that the fill of a hole crossed, and what they cut off (a curled "
-                     f"edge, e.g. an open base scanned round its bottom edge; {rounds} rounds; the dropped points "
-                     f"lay up to {shift:.3g} mm from the filled shell)")
-    if others:
-        notes.append(f"closed {len(others)} holes (open base, scan gaps) by CGAL hole filling")
-    z = np.asarray(mesh.vertices)[loops[mouth]][:, 2]
-    notes.append(f"the mouth: S's boundary at z {z.min():.1f}–{z.max():.1f} mm")
-    return mesh, drop_stray_pieces(shell, what="prepared shell", cleaning=notes)
+
+def fill_notes(filled: FilledShell, notes: list[str]) -> None:
+    """What :func:`closed_but_mouths` did, in words, appended to ``notes``."""
+    if filled.dropped:
+        shift = float(exact_distance(np.asarray(filled.shell.vertices, dtype=np.float64),
+                                     np.asarray(filled.shell.faces, dtype=np.int64), filled.removed_points).max())
+        notes.append(f"dropped {filled.dropped} faces that the fill of a hole crossed, and what they cut off (a "
+                     f"curled edge, e.g. an open base scanned round its bottom edge; {filled.rounds} rounds; the "
+                     f"dropped points lay up to {shift:.3g} mm from the filled shell)")
+    if filled.holes_closed:
+        notes.append(f"closed {filled.holes_closed} holes (open base, scan gaps) by CGAL hole filling")
+
+
+def _closed_but_mouth(mesh: trimesh.Trimesh, loops: list[np.ndarray], mouth: int,
+                      notes: list[str]) -> tuple[trimesh.Trimesh, trimesh.Trimesh]:
+    """``mesh`` with every loop but the mouth closed (:func:`closed_but_mouths`): ``(mesh, shell)``, the
+    mesh that was filled (the scan's faces, first in ``shell``) and S, stray pieces dropped."""
+
+    filled = closed_but_mouths(mesh, loops, [mouth])
+    fill_notes(filled, notes)
+    for loop in filled.mouths:
+        z = np.asarray(filled.mesh.vertices)[loop][:, 2]
+        notes.append(f"the mouth: S's boundary at z {z.min():.1f}–{z.max():.1f} mm")
+    return filled.mesh, drop_stray_pieces(filled.shell, what="prepared shell", cleaning=notes)
 
 
 def _split_at_highest_loop(mesh: trimesh.Trimesh, loops: list[np.ndarray], large: np.ndarray,

@@ -49,12 +49,11 @@ from scipy.spatial import ConvexHull, QhullError, cKDTree
 
 from . import _native
 from .capacity import up_axis_rotation
-from .checks import crossing_faces
 from .errors import BadInputError
 from .grid import Grid
 from .io import load_mesh, merged_vertices, mesh_units, nondegenerate_faces, units_scale
 from .options import normalised_up
-from .prepare import MAX_FILL_ROUNDS, _pinched_vertices, pass_heights
+from .prepare import _pinched_vertices, closed_but_mouths, fill_notes, pass_heights
 from .sanity import MAX_MOUTH_TILT_REFUSED_DEG, nearest_axis, opening_direction, tilt_deg
 from .stages.inside import parity_inside
 from .surface import exact_distance
@@ -584,9 +583,10 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
 
     # Every loop of S but the mouths is closed: first without its ears (see _without_ears).
     outside, s_loops, mouth_ids, out_index = _without_ears(outside, s_loops, mouth_ids, np.nonzero(~inside)[0], notes)
-    scan_outside, shell, out_index = _filled(outside, s_loops, mouth_ids, out_index, notes)
-    n_scan = len(scan_outside.faces)
-    del outside, scan_outside
+    filled = closed_but_mouths(outside, s_loops, mouth_ids, out_index)
+    fill_notes(filled, notes)
+    shell, out_index, n_scan = filled.shell, filled.index, len(filled.mesh.faces)
+    del outside, filled
     holes = _fill_records(shell, n_scan)
     clock.step("holes")
 
@@ -749,66 +749,6 @@ def _check_encloses(envelope: trimesh.Trimesh, what: str) -> None:
     if volume < MIN_ENCLOSED_SHARE * box:
         raise BadInputError(f"{what}: no vessel in it: closed at its openings it encloses {volume / 1000.0:.3g} cm³, "
                             f"{100.0 * volume / box:.2g} % of its bounding box (a sheet or a plate?)")
-
-
-def _filled(outside: trimesh.Trimesh, loops: list, mouth_ids: list, index: np.ndarray,
-            notes: list[str]) -> tuple[trimesh.Trimesh, trimesh.Trimesh, np.ndarray]:
-    """S: the outside with every loop but the mouths closed by CGAL hole filling.
-
-    As :func:`vesselcgal.prepare._closed_but_mouth` (whose reasons hold): the
-    scan's faces that a fill crosses (a curled edge) are dropped, with what
-    they cut off, and the holes filled again, at most ``MAX_FILL_ROUNDS`` times;
-    here each face keeps its index in the scan.
-
-    Returns
-    -------
-    mesh : trimesh.Trimesh
-        The outside's faces that stay (``shell``'s first faces).
-    shell : trimesh.Trimesh
-        S.
-    index : (len(mesh.faces),) int
-        Each of them, as ``index`` numbered the outside's faces.
-    """
-
-    at_mouth = np.zeros(len(outside.vertices), dtype=bool)
-    for i in mouth_ids:
-        at_mouth[loops[i]] = True
-    mesh, dropped, rounds, closed = outside, 0, 0, 0
-    while True:
-        others = [l for l in loops if at_mouth[l].mean() < 0.5]
-        if not others:
-            shell = mesh
-            break
-        shell, owner = capped(mesh, others, "cgal")
-        closed = len(others)
-        n = len(mesh.faces)
-        try:
-            crossing = crossing_faces(shell.vertices, shell.faces, tested=np.arange(len(shell.faces)) >= n)
-        except ValueError:
-            crossing = np.zeros(0, dtype=np.int64)  # left to the reconstruction's test and repair
-        if not (crossing >= n).any() or rounds == MAX_FILL_ROUNDS:
-            break
-        drop = np.zeros(n, dtype=bool)
-        drop[crossing[crossing < n]] = True
-        drop &= ~at_mouth[np.asarray(mesh.faces)].any(axis=1)
-        for _ in range(20):  # what the dropped faces cut off goes too, and the new edge's pinches
-            if not drop.any():
-                break
-            mesh, used = mesh_part(mesh, ~drop)
-            index, at_mouth = index[~drop], at_mouth[used]
-            dropped += int(drop.sum())
-            n_parts, labels = mesh_topology(mesh).face_components
-            drop = labels != int(np.argmax(np.bincount(labels, weights=_areas(mesh), minlength=n_parts)))
-            if not drop.any():
-                drop = np.isin(np.asarray(mesh.faces), _pinched_vertices(mesh)).any(axis=1)
-        rounds += 1
-        loops = boundary_loops(mesh)
-    if dropped:
-        notes.append(f"dropped {dropped} faces that the fill of a hole crossed, and what they cut off (a curled "
-                     f"edge, e.g. an open base scanned round its bottom edge; {rounds} rounds)")
-    if closed:
-        notes.append(f"closed {closed} holes (open base, scan gaps) by CGAL hole filling")
-    return mesh, shell, index
 
 
 #: Most rounds of taking the ears off a hole's edge.
@@ -1023,16 +963,18 @@ def split_from_parts(scan, parts: np.ndarray, *, what: str = "labelled scan") ->
         mouth_ids = [i for i, a in enumerate(along) if a >= 0.5] or [int(np.argmax(along))]
     else:
         mouth_ids = [int(np.argmax([ov[l][:, 2].mean() for l in loops]))]
-    scan_outside, shell, kept = _filled(outside, loops, mouth_ids, np.arange(len(outside.faces)), notes)
+    filled = closed_but_mouths(outside, loops, mouth_ids)
+    fill_notes(filled, notes)
+    shell, kept, n_scan = filled.shell, filled.index, len(filled.mesh.faces)
     solid = np.isin(parts[s_mask], (HANDLE, FOOT))
     in_e = np.ones(len(shell.faces), dtype=bool)
-    in_e[: len(scan_outside.faces)] = ~solid[kept]
+    in_e[:n_scan] = ~solid[kept]
     exterior = mesh_part(shell, in_e)[0]
     clock.step("from labels")
     counts = {name: int((parts == code).sum()) for code, name in enumerate(PART_NAMES)}
     decisions = {"faces": int(len(mesh.faces)), "faces_per_part": counts, "from_labels": True,
                  "mouths": [_loop_record(ov, loops[i]) for i in mouth_ids],
-                 "holes_filled": _fill_records(shell, len(scan_outside.faces)), "pieces_dropped": [],
+                 "holes_filled": _fill_records(shell, n_scan), "pieces_dropped": [],
                  "solid_parts": [{"kind": "labelled", "why": "the scan's face property 'part'"}],
                  "handles": None, "foot": bool(counts["foot"]), "complete": False,
                  "areas_mm2": _part_areas(shell, inner, exterior),
