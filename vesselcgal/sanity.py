@@ -158,7 +158,7 @@ def enclosed_volume_warning(capacity_ml: float | None, material_cm3: float, encl
         return None
     return (f"the vessel holds {capacity_ml:.4g} ml with {material_cm3:.4g} cm³ of material, more than the "
             f"{enclosed_cm3:.4g} cm³ the shell encloses with its openings capped: S's opening is probably not "
-            "the mouth at the rim (for a raw scan see vesselcgal.prepare.prepare_open_scan)")
+            "the mouth at the rim (for a raw scan see vesselcgal split)")
 
 
 def longest_side_mm(mesh) -> float:

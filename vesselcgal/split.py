@@ -11,7 +11,7 @@ as future work (§IV, "Preprocessing"). The steps, each recorded in
    touching) lose their triangles until every boundary is a simple loop.
 2. **Inside and outside**: a path along the surface from the vessel's lowest
    point reaches the outer wall climbing no higher than each point, the inner
-   wall only over the rim (:func:`vesselcgal.prepare.pass_heights`): the deepest
+   wall only over the rim (:func:`pass_heights`): the deepest
    depression below the rim is the inside I (normals into the cavity, as the
    outside's normals point out), the rest is the outside. A closed scan whose
    inside is one depression down to its floor is *complete*: its capacity can
@@ -45,19 +45,21 @@ from pathlib import Path
 import numpy as np
 import trimesh
 from scipy import ndimage
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import breadth_first_order, minimum_spanning_tree
 from scipy.spatial import ConvexHull, QhullError, cKDTree
 
 from . import _native
 from .capacity import up_axis_rotation
+from .checks import crossing_faces
 from .errors import BadInputError
 from .grid import Grid
 from .io import load_mesh, merged_vertices, mesh_units, nondegenerate_faces, units_scale
 from .options import normalised_up
-from .prepare import _pinched_vertices, closed_but_mouths, fill_notes, pass_heights
 from .sanity import MAX_MOUTH_TILT_REFUSED_DEG, nearest_axis, opening_direction, tilt_deg
 from .stages.inside import parity_inside
 from .surface import exact_distance
-from .topology import boundary_loops, capped, loop_length, mesh_part, mesh_topology
+from .topology import boundary_edges, boundary_loops, capped, edge_topology, loop_length, mesh_part, mesh_topology
 
 __all__ = ["PART_NAMES", "PART_COLOURS", "OUTSIDE", "INSIDE", "HANDLE", "FOOT", "DROPPED", "ScanSplit",
            "split_scan", "split_from_parts", "solid_parts"]
@@ -264,6 +266,149 @@ def _fill_records(shell: trimesh.Trimesh, n_scan_faces: int) -> list[dict]:
     out = [{"faces": int((lab == i).sum()), "area_mm2": round(float(area[i]), 3),
             "z_mean_mm": round(float(zc[lab == i].mean()), 3)} for i in range(n)]
     return sorted(out, key=lambda r: -r["area_mm2"])
+
+
+def _pinched_vertices(mesh: trimesh.Trimesh) -> np.ndarray:
+
+    edges = boundary_edges(mesh.faces)
+    counts = np.bincount(edges[:, 0], minlength=len(mesh.vertices))
+    return np.nonzero(counts > 1)[0]
+
+
+def pass_heights(vertices: np.ndarray, faces: np.ndarray, source: int) -> np.ndarray:
+    """For each vertex, the lowest height a path along the surface from ``source`` must climb to reach it.
+
+    Water poured on a vertex whose pass height is above its own height stays
+    there: seen from the vessel's lowest point, those vertices lie in a
+    depression, and the deepest depression of a scan is its cavity. The path
+    that climbs least runs along the minimum spanning tree of the edges
+    weighted by their higher end.
+
+    Parameters
+    ----------
+    vertices : (V, 3) float
+    faces : (F, 3) int
+        One connected surface.
+    source : int
+        The vertex the paths start from.
+
+    Returns
+    -------
+    (V,) float
+        At least each vertex's own z; +inf for a vertex ``source`` does not reach.
+    """
+
+    z = np.asarray(vertices, dtype=np.float64)[:, 2]
+    f = np.asarray(faces, dtype=np.int64)
+    n = len(z)
+    # The undirected edges, sorted by (lower, higher) vertex: the native edge sort's unique keys.
+    edges = np.stack(np.divmod(edge_topology(f, n).unique_keys, n), axis=1)
+    # Weights must be positive: csgraph reads a zero as no edge.
+    weight = np.maximum(z[edges[:, 0]], z[edges[:, 1]]) - z.min() + 1.0
+    tree = minimum_spanning_tree(coo_matrix((weight, (edges[:, 0], edges[:, 1])), shape=(n, n)).tocsr())
+    order, parent = breadth_first_order(tree, int(source), directed=False, return_predecessors=True)
+    # The highest point of each vertex's path to the source along the tree, by pointer jumping: each
+    # round doubles the stretch of path whose highest point ``top`` holds (log2 of the tree's depth rounds).
+    reached = np.zeros(n, dtype=bool)
+    reached[order] = True
+    up = np.where(reached & (parent >= 0), parent, source).astype(np.int64)
+    up[source] = source
+    top = z.copy()
+    while True:
+        top = np.maximum(top, top[up])
+        nxt = up[up]
+        if np.array_equal(nxt, up):
+            break
+        up = nxt
+    top = np.maximum(top, z[source])
+    top[~reached] = np.inf
+    return top
+
+
+#: Most rounds of dropping the faces that the hole fills cross (a curled or frayed edge).
+MAX_FILL_ROUNDS = 6
+
+
+@dataclass(frozen=True)
+class FilledShell:
+    """S made from an open scan's outside: its holes closed, the mouths kept (:func:`closed_but_mouths`)."""
+
+    mesh: trimesh.Trimesh  # the outside's faces that stay, in their order: shell's first faces
+    shell: trimesh.Trimesh  # S
+    index: np.ndarray  # each of mesh's faces, as the caller's index numbered the outside's
+    holes_closed: int
+    dropped: int  # faces dropped because a fill crossed them, with what they cut off
+    rounds: int
+    removed_points: np.ndarray  # the vertices of the dropped faces
+    mouths: list  # mesh's loops that are mouths
+
+
+def closed_but_mouths(mesh: trimesh.Trimesh, loops: list[np.ndarray], mouth_ids: list[int],
+                      index: np.ndarray | None = None) -> FilledShell:
+    """``mesh`` with every loop but the mouths closed by CGAL hole filling.
+
+    A scan's edge that curls back (an open base scanned a little round its
+    bottom edge) gets a fill that cuts through the faces next to it; the
+    reconstruction's repair of those crossings removes the surface around
+    them, by tens of millimetres at a wide base (plasticVase: 42 mm). Instead
+    the scan's faces that a fill crosses are dropped (never at the mouth),
+    with the pieces they cut off, and the holes filled again, until no fill
+    crosses the scan (at most :data:`MAX_FILL_ROUNDS` times): the curl goes,
+    the wall above it stays. ``index`` (default: 0, 1, ...) numbers the
+    faces; the result says which stay.
+    """
+
+    index = np.arange(len(mesh.faces)) if index is None else np.asarray(index)
+    at_mouth = np.zeros(len(mesh.vertices), dtype=bool)
+    for i in mouth_ids:
+        at_mouth[loops[i]] = True
+    dropped, rounds, closed, removed = 0, 0, 0, []
+    while True:
+        others = [l for l in loops if at_mouth[l].mean() < 0.5]
+        if not others:
+            shell = mesh
+            break
+        shell, _ = capped(mesh, others, "cgal")
+        closed = len(others)
+        n = len(mesh.faces)
+        try:
+            crossing = crossing_faces(shell.vertices, shell.faces, tested=np.arange(len(shell.faces)) >= n)
+        except ValueError:
+            crossing = np.zeros(0, dtype=np.int64)  # left to the reconstruction's test and repair
+        if not (crossing >= n).any() or rounds == MAX_FILL_ROUNDS:
+            break
+        # The faces a fill crosses are the curled edge: they go, and what they cut off with them.
+        drop = np.zeros(n, dtype=bool)
+        drop[crossing[crossing < n]] = True
+        drop &= ~at_mouth[mesh.faces].any(axis=1)
+        for _ in range(20):  # the new edge as simple loops, as in prepare_open_scan
+            if not drop.any():
+                break
+            removed.append(np.asarray(mesh.vertices)[np.unique(mesh.faces[drop])])
+            mesh, used = mesh_part(mesh, ~drop)
+            index, at_mouth = index[~drop], at_mouth[used]
+            dropped += int(drop.sum())
+            labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
+            drop = labels != np.argmax(np.bincount(labels))
+            if not drop.any():
+                drop = np.isin(mesh.faces, _pinched_vertices(mesh)).any(axis=1)
+        rounds += 1
+        loops = boundary_loops(mesh)
+    points = np.concatenate(removed) if removed else np.zeros((0, 3))
+    mouths = [l for l in loops if at_mouth[l].mean() >= 0.5]
+    return FilledShell(mesh, shell, index, closed, dropped, rounds, points, mouths)
+
+
+def fill_notes(filled: FilledShell, notes: list[str]) -> None:
+    """What :func:`closed_but_mouths` did, in words, appended to ``notes``."""
+    if filled.dropped:
+        shift = float(exact_distance(np.asarray(filled.shell.vertices, dtype=np.float64),
+                                     np.asarray(filled.shell.faces, dtype=np.int64), filled.removed_points).max())
+        notes.append(f"dropped {filled.dropped} faces that the fill of a hole crossed, and what they cut off (a "
+                     f"curled edge, e.g. an open base scanned round its bottom edge; {filled.rounds} rounds; the "
+                     f"dropped points lay up to {shift:.3g} mm from the filled shell)")
+    if filled.holes_closed:
+        notes.append(f"closed {filled.holes_closed} holes (open base, scan gaps) by CGAL hole filling")
 
 
 # --------------------------------------------------------------------------- solid parts
@@ -493,7 +638,7 @@ def _pieces(mesh: trimesh.Trimesh) -> tuple[int, np.ndarray, np.ndarray]:
 
 def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = False,
                solid_below_mm: float | None = None, what: str = "scan",
-               frame_rotation: np.ndarray | None = None) -> ScanSplit:
+               frame_rotation: np.ndarray | None = None, min_mouth_fraction: float = 0.2) -> ScanSplit:
     """Split one scanned mesh of a vessel (mm, +z up) into S, I and E.
 
     Parameters
@@ -511,6 +656,8 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
         Everything of S below this height is a foot or stem (not in E).
     frame_rotation : (3, 3) float, optional
         The rotation that turned the scan's own coordinates to these (+z up), to name its axes in messages.
+    min_mouth_fraction : float
+        With nothing scanned inside, the mouth is the highest loop at least this share of the longest long.
 
     Returns
     -------
@@ -573,7 +720,7 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
         outside, in_out = vessel, np.ones(len(v), dtype=bool)
         s_loops = loops
         lengths = np.array([loop_length(v, l) for l in s_loops])
-        large = np.nonzero(lengths >= 0.2 * lengths.max())[0]
+        large = np.nonzero(lengths >= min_mouth_fraction * lengths.max())[0]
         mouth_ids = [int(large[np.argmax([v[s_loops[i]][:, 2].mean() for i in large])])]
     ov = np.asarray(outside.vertices)
     mouth_records = [_loop_record(ov, s_loops[i]) for i in mouth_ids]
