@@ -88,6 +88,8 @@ FOOT_SPIKE = 2.5
 FOOT_STEP_MM = 3.0
 #: A foot holds at most this share of the closed envelope's volume (a ledge halfway up is no foot).
 FOOT_MAX_SHARE = 0.3
+#: A rim is flat when at least this share of the inside's outline lies on it at the brim-full level.
+FLAT_RIM_SHARE = 0.5
 #: Fewest faces a scan needs to have a mouth one can find.
 MIN_FACES = 200
 
@@ -184,9 +186,9 @@ def _oriented_outwards(mesh: trimesh.Trimesh, notes: list[str]) -> trimesh.Trime
 def _depression(mesh: trimesh.Trimesh) -> tuple[np.ndarray, float, float] | None:
     """The inside: faces in the deepest depression of the pass heights, the rim's level and the depth below it.
 
-    A face is in it when a corner lies below its pass and none above the
-    brim-full level (the row along a flat rim top belongs to the inner wall it
-    turns into; a face across the fill line of an uneven rim does not). Puddles (a handle's crook, a
+    A face is in it when its corners lie below their pass and not above the
+    brim-full level (a face across the fill line of an uneven rim is outside);
+    along a flat rim also the row of faces that touch it. Puddles (a handle's crook, a
     groove) hold less water (area times depth) than the cavity; a depression
     shallower than a twentieth of the scan's height is no cavity.
     """
@@ -198,7 +200,10 @@ def _depression(mesh: trimesh.Trimesh) -> tuple[np.ndarray, float, float] | None
     depth = climb - z
     tol = 1e-6 * float(np.ptp(v, axis=0).max())
     wet_vertex = depth > tol
-    wet = wet_vertex[f].any(axis=1)
+    # Every corner below its pass: a face touching the rim's lowest level stays outside. (Any corner would
+    # give I the row along a flat rim too, as the generated vessels' truth does, but on seaVase's uneven rim
+    # I then touched the rim at its lowest point and the voxel engine's inner surface crossed S there.)
+    wet = wet_vertex[f].all(axis=1)
     if not wet.any():
         return None
     n, labels = _face_components(f[wet], len(v))
@@ -214,6 +219,16 @@ def _depression(mesh: trimesh.Trimesh) -> tuple[np.ndarray, float, float] | None
     # The brim-full level: a face reaching above it (across the fill line of an uneven rim) is outside.
     spill = float(climb[corners].max())
     inside &= z[f].max(axis=1) <= spill + tol
+    # A flat rim, its whole inner edge at the brim-full level (a turned or generated vessel): the row of
+    # faces from that edge down to the inner wall is the inner wall's, as it would be a hair lower.
+    in_vertex = np.zeros(len(v), dtype=bool)
+    in_vertex[f[inside].ravel()] = True
+    out_vertex = np.zeros(len(v), dtype=bool)
+    out_vertex[f[~inside].ravel()] = True
+    row = ~inside & in_vertex[f].any(axis=1) & wet_vertex[f].any(axis=1) & (z[f].max(axis=1) <= spill + tol)
+    on_rim = np.unique(f[row][~wet_vertex[f[row]]])
+    if len(on_rim) >= FLAT_RIM_SHARE * np.count_nonzero(in_vertex & out_vertex):
+        inside |= row
     return inside, spill, deepest
 
 
