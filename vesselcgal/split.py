@@ -403,7 +403,7 @@ def closed_but_mouths(mesh: trimesh.Trimesh, loops: list[np.ndarray], mouth_ids:
             mesh, used = mesh_part(mesh, ~drop)
             index, at_mouth = index[~drop], at_mouth[used]
             dropped += int(drop.sum())
-            labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(mesh.faces))
+            _, labels = mesh_topology(mesh).face_components  # scipy's labels, natively: no face adjacency
             drop = labels != np.argmax(np.bincount(labels))
             if not drop.any():
                 drop = np.isin(mesh.faces, _pinched_vertices(mesh)).any(axis=1)
