@@ -604,23 +604,32 @@ def keep_written_order(mesh: trimesh.Trimesh, order: tuple[np.ndarray, np.ndarra
     keep_on(mesh, "written_order", order)
 
 
-def _binary_ply_double(mesh: trimesh.Trimesh, units: str | None = None) -> bytes:
+def binary_ply_double(mesh: trimesh.Trimesh, units: str | None = None, *, comment: str | None = None,
+                      face_uchar: dict[str, np.ndarray] | None = None) -> bytes:
     """Binary little-endian PLY with float64 vertices (and the units in a comment, if given).
 
     trimesh's PLY writer stores float32 coordinates; a measuring tool keeps
     the vertices it computed (a volume to 1e-4 and S's vertices exactly).
+    ``comment``: one more header comment; ``face_uchar``: per-face uchar
+    properties after the vertex indices, by name (e.g. a split's ``part`` and
+    colours), in the faces' order as given.
     """
     v = np.ascontiguousarray(mesh.vertices, dtype="<f8")
     f = np.asarray(mesh.faces, dtype="<i4")
+    extra = dict(face_uchar or {})
     units_line = f"{_PLY_UNITS_COMMENT}{units}\n" if units else ""
+    comment_line = f"comment {comment}\n" if comment else ""
     header = (
-        f"ply\nformat binary_little_endian 1.0\ncomment vesselcgal\n{units_line}"
+        f"ply\nformat binary_little_endian 1.0\ncomment vesselcgal\n{comment_line}{units_line}"
         f"element vertex {len(v)}\nproperty double x\nproperty double y\nproperty double z\n"
-        f"element face {len(f)}\nproperty list uchar int vertex_indices\nend_header\n"
+        f"element face {len(f)}\nproperty list uchar int vertex_indices\n"
+        + "".join(f"property uchar {name}\n" for name in extra) + "end_header\n"
     ).encode()
-    faces = np.zeros(len(f), dtype=[("n", "u1"), ("idx", "<i4", (3,))])
+    faces = np.zeros(len(f), dtype=[("n", "u1"), ("idx", "<i4", (3,))] + [(name, "u1") for name in extra])
     faces["n"] = 3
     faces["idx"] = f
+    for name, values in extra.items():
+        faces[name] = values
     return header + v.tobytes() + faces.tobytes()
 
 
@@ -647,7 +656,7 @@ def write_mesh(mesh: trimesh.Trimesh, path: str | os.PathLike, *, overwrite: boo
     ext = path.suffix.lower().lstrip(".")
     plain = not export_kwargs and mesh.visual.kind is None
     if ext == "ply" and plain:
-        atomic_write_bytes(path, _binary_ply_double(canonical_order(mesh), units), overwrite=overwrite)
+        atomic_write_bytes(path, binary_ply_double(canonical_order(mesh), units), overwrite=overwrite)
         return path
     if plain:
         mesh = canonical_order(mesh)

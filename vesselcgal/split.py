@@ -54,12 +54,13 @@ from .capacity import up_axis_rotation
 from .checks import crossing_faces
 from .errors import BadInputError
 from .grid import Grid
-from .io import load_mesh, merged_vertices, mesh_units, nondegenerate_faces, units_scale
+from .io import binary_ply_double, load_mesh, merged_vertices, mesh_units, nondegenerate_faces, units_scale
 from .options import normalised_up
 from .sanity import MAX_MOUTH_TILT_REFUSED_DEG, nearest_axis, opening_direction, tilt_deg
 from .stages.inside import parity_inside
 from .surface import exact_distance
 from .topology import boundary_edges, boundary_loops, capped, edge_topology, loop_length, mesh_part, mesh_topology
+from .volume import face_areas
 
 __all__ = ["PART_NAMES", "PART_COLOURS", "OUTSIDE", "INSIDE", "HANDLE", "FOOT", "DROPPED", "ScanSplit",
            "split_scan", "split_from_parts", "solid_parts"]
@@ -140,13 +141,11 @@ class _Clock:
 
 
 def _face_components(faces: np.ndarray, n_vertices: int) -> tuple[int, np.ndarray]:
-    topo = mesh_topology(trimesh.Trimesh(np.zeros((n_vertices, 3)), faces, process=False))
-    return topo.face_components
+    return edge_topology(faces, n_vertices).face_components
 
 
 def _areas(mesh: trimesh.Trimesh) -> np.ndarray:
-    return np.asarray(_native.face_areas(np.asarray(mesh.vertices, dtype=np.float64),
-                                         np.asarray(mesh.faces, dtype=np.int64)), dtype=np.float64)
+    return face_areas(mesh.vertices, mesh.faces)
 
 
 def _opened_pinches(mesh: trimesh.Trimesh, keep: np.ndarray, notes: list[str]) -> np.ndarray:
@@ -695,20 +694,18 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
     main = int(np.argmax(area))
     keep = labels == main
     keep = _opened_pinches(mesh, keep, notes)
-    vessel, used = mesh_part(mesh, keep)
-    kept_faces = np.nonzero(keep)[0]
+    vessel, _ = mesh_part(mesh, keep)
     # The largest piece may have lost faces at pinches: its biggest remaining part is the vessel.
     n_v, lab_v = mesh_topology(vessel).face_components
     if n_v > 1:
         big = int(np.argmax(np.bincount(lab_v, weights=_areas(vessel), minlength=n_v)))
-        vessel, used2 = mesh_part(vessel, lab_v == big)
-        kept_faces = kept_faces[lab_v == big]
+        vessel, _ = mesh_part(vessel, lab_v == big)
     vessel = _oriented_outwards(vessel, notes)
     # The other pieces on their own (the scan as read is not kept: a dense scan's copies add up).
     n_faces = len(mesh.faces)
     others, _ = mesh_part(mesh, labels != main)
     other_labels = labels[labels != main]
-    del mesh, keep, kept_faces
+    del mesh, keep
     clock.step("pieces and orientation")
 
     found = _depression(vessel)
@@ -780,9 +777,8 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
 
     # The labelled scan: the vessel's faces (outside as kept, inside), the inner pieces oriented, the dropped.
     vf = np.asarray(vessel.faces)
-    out_faces_kept = out_index
     parts_v = np.full(len(vf), DROPPED, dtype=np.uint8)
-    parts_v[out_faces_kept] = OUTSIDE
+    parts_v[out_index] = OUTSIDE
     parts_v[inside] = INSIDE
     inner_meshes = []
     if inside.any():
@@ -824,8 +820,8 @@ def split_scan(scan, *, mouth_mm: float | None = None, keep_solid_parts: bool = 
     n_e, lab_e = mesh_topology(exterior).face_components
     if n_e > 1:
         exterior = mesh_part(exterior, lab_e == int(np.argmax(np.bincount(lab_e, weights=_areas(exterior)))))[0]
-    parts_v[out_faces_kept[handle_faces[:n_scan]]] = HANDLE
-    parts_v[out_faces_kept[foot_faces[:n_scan]]] = FOOT
+    parts_v[out_index[handle_faces[:n_scan]]] = HANDLE
+    parts_v[out_index[foot_faces[:n_scan]]] = FOOT
     # The labelled scan: the vessel's faces, then the pieces kept as I, then the dropped pieces.
     extra_v, extra_f, extra_p = [], [], []
     offset = len(vessel.vertices)
@@ -1153,21 +1149,11 @@ def labelled_ply_bytes(mesh: trimesh.Trimesh, parts: np.ndarray, units: str | No
     (:func:`read_labelled`).
     """
 
-    v = np.ascontiguousarray(mesh.vertices, dtype="<f8")
-    f = np.asarray(mesh.faces, dtype="<i4")
     parts = np.asarray(parts, dtype=np.uint8)
-    units_line = f"comment units {units}\n" if units else ""
-    header = ("ply\nformat binary_little_endian 1.0\ncomment vesselcgal split: part "
-              + " ".join(f"{i}={n}" for i, n in enumerate(PART_NAMES)) + f"\n{units_line}"
-              f"element vertex {len(v)}\nproperty double x\nproperty double y\nproperty double z\n"
-              f"element face {len(f)}\nproperty list uchar int vertex_indices\nproperty uchar part\n"
-              "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n").encode()
-    rows = np.zeros(len(f), dtype=[("n", "u1"), ("idx", "<i4", (3,)), ("part", "u1"), ("rgb", "u1", (3,))])
-    rows["n"] = 3
-    rows["idx"] = f
-    rows["part"] = parts
-    rows["rgb"] = PART_COLOURS[parts, :3]
-    return header + v.tobytes() + rows.tobytes()
+    rgb = PART_COLOURS[parts, :3]
+    return binary_ply_double(mesh, units, comment="split: part " + " ".join(f"{i}={n}" for i, n in
+                                                                           enumerate(PART_NAMES)),
+                             face_uchar={"part": parts, "red": rgb[:, 0], "green": rgb[:, 1], "blue": rgb[:, 2]})
 
 
 def _ply_face_has(path, names: tuple) -> bool:
@@ -1202,8 +1188,11 @@ def read_labelled(path) -> tuple[trimesh.Trimesh, np.ndarray | None]:
     path = Path(path)
     if path.suffix.lower() != ".ply" or not _ply_face_has(path, (b"part", b"red")):
         return load_mesh(path, what="scan"), None
-    mesh = load_mesh(path, what="scan")  # its checks and messages first
-    raw = trimesh.load(path, force="mesh", process=False)
+    try:
+        raw = trimesh.load(path, force="mesh", process=False)
+    except Exception as exc:  # trimesh raises many types for corrupt files
+        raise BadInputError(f"scan ({path}): cannot read mesh: {exc}") from exc
+    mesh = load_mesh(raw, what=f"scan ({path})")  # its checks and messages (empty, NaN) on the mesh read once
     elements = raw.metadata.get("_ply_raw", {}) if isinstance(raw.metadata, dict) else {}
     face_data = elements.get("face", {}).get("data") if isinstance(elements, dict) else None
     labels = None
