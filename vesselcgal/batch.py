@@ -126,6 +126,8 @@ class BatchItem:
         Either ``target_volume_cm3`` or both ``weight_g`` and ``density_g_cm3``.
     resolution, epsilon, up, units : optional
         Per-vessel overrides of the batch defaults (None: use the default).
+    thickness_model, base_thickness_mm, wall_thickness, inner_depth_mm : optional
+        The vessel's wall-thickness model and measurements (see :mod:`vesselcgal.stages.thickness`).
     line : int
         Line of the manifest the row came from (0 when built in code).
     """
@@ -142,6 +144,10 @@ class BatchItem:
     up: str | None = None
     units: str | None = None
     scan: Path | None = None
+    thickness_model: str | None = None
+    base_thickness_mm: float | None = None
+    wall_thickness: str | None = None
+    inner_depth_mm: float | None = None
     line: int = 0
 
     def parameters(self, defaults: ReconstructOptions | None = None, **option_values: Any) -> dict:
@@ -303,6 +309,24 @@ def _parse_row(row: dict[str, str], base: Path) -> tuple[dict[str, Any], list[st
         if text not in UNITS_TO_MM:
             errs.append(f"units must be one of {', '.join(UNITS_TO_MM)}, got {text!r}")
         vals["units"] = text
+    # The wall-thickness model and the measurements, checked together as a reconstruction checks them.
+    thickness: dict[str, Any] = {}
+    for col, key in (("base_thickness", "base_thickness_mm"), ("inner_depth", "inner_depth_mm")):
+        text = row.get(col, "")
+        if text:
+            try:
+                thickness[key] = _positive(text, col)
+            except ValueError as exc:
+                errs.append(str(exc))
+    for col in ("thickness_model", "wall_thickness"):
+        if row.get(col, ""):
+            thickness[col] = row[col]
+    try:
+        ReconstructOptions(**thickness)
+    except BadInputError as exc:
+        errs.append(str(exc))
+    for key in ("thickness_model", "base_thickness_mm", "wall_thickness", "inner_depth_mm"):
+        vals[key] = thickness.get(key)
     return vals, errs
 
 

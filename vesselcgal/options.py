@@ -19,8 +19,9 @@ from typing import Any
 
 from .errors import BadInputError
 
-__all__ = ["ENGINES", "RESOLUTION_MAX", "RESOLUTION_MIN", "TARGET_FIELDS", "UNITS_TO_MM", "UP_AXES",
-           "ReconstructOptions", "add_cli_options", "normalised_up", "option_fields", "options_from_args"]
+__all__ = ["ENGINES", "RESOLUTION_MAX", "RESOLUTION_MIN", "TARGET_FIELDS", "THICKNESS_MODELS", "UNITS_TO_MM",
+           "UP_AXES", "ReconstructOptions", "add_cli_options", "normalised_up", "option_fields", "options_from_args",
+           "parse_wall_thickness"]
 
 #: The engines: the paper-faithful voxel reference and the CGAL engine (the default).
 ENGINES = ("voxel", "cgal")
@@ -32,6 +33,36 @@ UNITS_TO_MM = {"mm": 1.0, "cm": 10.0, "m": 1000.0, "in": 25.4}
 UP_AXES = ("+z", "-z", "+x", "-x", "+y", "-y")
 #: The fields that give the target V_t (a volume, or weight and density).
 TARGET_FIELDS = ("target_volume_cm3", "weight_g", "density_g_cm3")
+#: The wall-thickness models (see vesselcgal.stages.thickness): the paper's one offset, and a fitted profile.
+THICKNESS_MODELS = ("uniform", "fitted")
+#: The measurements the fitted model takes (mm).
+MEASUREMENT_FIELDS = ("base_thickness_mm", "wall_thickness", "inner_depth_mm")
+
+
+def parse_wall_thickness(value: Any) -> tuple[tuple[float, float], ...]:
+    """Wall measurements as ((height_mm, thickness_mm), ...) sorted by height.
+
+    ``value``: ``"Z:MM[,Z:MM...]"`` (``;`` also separates, for a CSV cell), or pairs.
+
+    Raises
+    ------
+    BadInputError
+        Naming the piece that is not a height >= 0 and a thickness > 0.
+    """
+    if value is None:
+        return ()
+    pieces = str(value).replace(";", ",").split(",") if isinstance(value, str) else [
+        f"{p[0]}:{p[1]}" if isinstance(p, (tuple, list)) and len(p) == 2 else repr(p) for p in value]
+    out = []
+    for piece in (p for p in pieces if p.strip()):
+        z, sep, t = piece.partition(":")
+        zf, tf = (_number(z), _number(t)) if sep else (None, None)
+        if zf is None or tf is None or zf < 0 or tf <= 0:
+            raise BadInputError(f"wall thickness (--wall-thickness) must be HEIGHT:MM pairs, e.g. 20:4.5,60:3.8 "
+                                f"(mm; the height above the vessel's lowest point >= 0, the thickness > 0); "
+                                f"got {piece.strip()!r}")
+        out.append((zf, tf))
+    return tuple(sorted(out))
 
 
 def normalised_up(up: Any) -> str:
@@ -93,6 +124,13 @@ class ReconstructOptions:
         Most full builds of the solver.
     trust_up : bool
         Go on although the main opening faces more than 75° away from ``up``.
+    thickness_model : {"uniform", "fitted"}, optional
+        The wall-thickness model (:mod:`vesselcgal.stages.thickness`); default
+        ``uniform`` (the paper's one offset k), ``fitted`` when a measurement is given.
+    base_thickness_mm, inner_depth_mm : float, optional
+        The floor's thickness at the centre along up; the depth from the rim plane to the floor (mm).
+    wall_thickness : tuple of (height_mm, thickness_mm), optional
+        The wall's thickness at heights above the vessel's lowest point (also ``"Z:MM,Z:MM"``).
     """
 
     target_volume_cm3: float | None = _option(None, "material volume in cm³", cli="--target-volume",
@@ -110,6 +148,17 @@ class ReconstructOptions:
                                   cli="--max-iterations")
     trust_up: bool = _option(False, "go on although the main opening faces more than 75° away from --up (by default "
                              "that stops with exit 2: no capacity would be meaningful)", cli="--trust-up")
+    thickness_model: str | None = _option(None, "wall-thickness model: uniform (the paper's one offset) or fitted (a "
+                                          "profile fitted to the rim, the scanned inside and the measurements); "
+                                          "uniform unless a measurement is given", cli="--thickness-model",
+                                          manifest="thickness_model")
+    base_thickness_mm: float | None = _option(None, "measured thickness of the floor at the centre, along the up "
+                                              "axis, in mm", cli="--base-thickness", manifest="base_thickness")
+    wall_thickness: tuple | None = _option(None, "measured wall thickness HEIGHT:MM[,HEIGHT:MM...] in mm, the height "
+                                           "above the vessel's lowest point", cli="--wall-thickness",
+                                           manifest="wall_thickness")
+    inner_depth_mm: float | None = _option(None, "measured depth from the rim plane to the floor at the centre, in "
+                                           "mm", cli="--inner-depth", manifest="inner_depth")
 
     def __post_init__(self) -> None:
         problems = self.problems()
@@ -119,6 +168,10 @@ class ReconstructOptions:
         object.__setattr__(self, "resolution", int(self.resolution))
         object.__setattr__(self, "epsilon", float(self.epsilon))
         object.__setattr__(self, "max_iterations", int(self.max_iterations))
+        object.__setattr__(self, "wall_thickness", parse_wall_thickness(self.wall_thickness) or None)
+        for name in ("base_thickness_mm", "inner_depth_mm"):
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, float(getattr(self, name)))
 
     def problems(self) -> list[str]:
         """What is wrong with these options, one sentence each naming the option and the fix (empty: nothing)."""
@@ -143,7 +196,38 @@ class ReconstructOptions:
             if not isinstance(getattr(self, name), bool):
                 out.append(f"{name} must be True or False, got {getattr(self, name)!r}")
         out += self._target_problems()
+        out += self._thickness_problems()
         return out
+
+    def _thickness_problems(self) -> list[str]:
+        out = []
+        if self.thickness_model not in (None, *THICKNESS_MODELS):
+            out.append(f"thickness model (--thickness-model) must be one of {', '.join(THICKNESS_MODELS)}, got "
+                       f"{self.thickness_model!r}")
+        for name, flag in (("base_thickness_mm", "--base-thickness"), ("inner_depth_mm", "--inner-depth")):
+            value = getattr(self, name)
+            if value is not None and not ((_number(value) or 0.0) > 0):
+                out.append(f"{name} ({flag}) must be a positive number of mm, got {value!r}")
+        try:
+            parse_wall_thickness(self.wall_thickness)
+        except BadInputError as exc:
+            out.append(str(exc))
+        if self.thickness_model == "uniform" and self.has_measurements:
+            out.append("the uniform thickness model (--thickness-model uniform) uses no measurement: drop "
+                       "--base-thickness / --wall-thickness / --inner-depth, or use --thickness-model fitted")
+        return out
+
+    @property
+    def has_measurements(self) -> bool:
+        """Whether a wall or floor measurement was given."""
+        return any(getattr(self, name) not in (None, (), "") for name in MEASUREMENT_FIELDS)
+
+    @property
+    def thickness_model_name(self) -> str:
+        """The model run: the one asked, else ``fitted`` with a measurement and ``uniform`` without."""
+        if self.thickness_model is not None:
+            return self.thickness_model
+        return "fitted" if self.has_measurements else "uniform"
 
     def _target_problems(self) -> list[str]:
         given = {"target_volume_cm3": self.target_volume_cm3, "weight_g": self.weight_g,
@@ -239,9 +323,12 @@ def add_cli_options(p: argparse.ArgumentParser, *, exclude: tuple[str, ...] = ()
             target = target or p.add_argument_group("target (weight and density, or volume)")
             target.add_argument(flag, dest=f.name, type=_positive_float, default=None, help=helptext)
             continue
-        kind = {"resolution": int, "max_iterations": int, "epsilon": _positive_float}.get(f.name, str)
+        kind = {"resolution": int, "max_iterations": int, "epsilon": _positive_float,
+                "base_thickness_mm": _positive_float, "inner_depth_mm": _positive_float}.get(f.name, str)
         extra = {"choices": list(ENGINES)} if f.name == "engine" else {}
-        p.add_argument(flag, dest=f.name, type=kind, default=default, help=f"{helptext} (default {default})", **extra)
+        if f.name == "thickness_model":
+            extra = {"choices": list(THICKNESS_MODELS)}
+        p.add_argument(flag, dest=f.name, type=kind, default=default, help=helptext + ("" if default is None else f" (default {default})"), **extra)
 
 
 def options_from_args(args: argparse.Namespace, **changes: Any) -> ReconstructOptions:

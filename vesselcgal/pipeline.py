@@ -35,6 +35,7 @@ from .solver import Iteration, first_guess, solve_for_target
 from .split import split_file
 from .stages.connect import shell_provenance
 from .stages.mouth import PAD_CELLS
+from .stages.thickness import model_for, thickness_report, wall_profile
 from .surface import default_threads, in_background, wait_for_background
 from .topology import fan_hull_closed, fan_hull_volume, mesh_topology
 from .volume import face_areas
@@ -336,6 +337,8 @@ class CheckedInputs:
         check, I's orientation and the engine use it.
     options : ReconstructOptions
         What was checked.
+    thickness : ThicknessModel or None
+        The fitted wall-thickness model (:mod:`vesselcgal.stages.thickness`), None for the paper's one k.
     """
 
     inputs: Any
@@ -344,6 +347,7 @@ class CheckedInputs:
     hull: Any
     grid: Grid
     options: ReconstructOptions
+    thickness: Any = None
 
     @property
     def hull_cm3(self) -> float:
@@ -440,7 +444,9 @@ def check_inputs(
             f"(by {vt - hull_cm3:.4g} cm³).{units_hint(longest_side_mm(inputs.shell), units, vt, hull_cm3)}"
         )
     check_memory_budget(grid, engine, memory_bytes=memory_bytes)
-    return CheckedInputs(inputs, cleaning, vt, hull, grid, options)
+    # The thickness model's evidence and the user's measurements, checked against each other here.
+    thickness = model_for(options, inputs, hull.exterior_hull, grid.spacing)
+    return CheckedInputs(inputs, cleaning, vt, hull, grid, options, thickness)
 
 
 def result_geometry_in_background(mesh: trimesh.Trimesh, inputs, hull):
@@ -486,6 +492,8 @@ def _geometry(v: np.ndarray, f: np.ndarray, sv: np.ndarray, sf: np.ndarray, new_
             "median": float(np.median(wall)) if len(wall) else None,
             "max": float(wall.max()) if len(wall) else None,
         },
+        # Per height band (above S's lowest point, mm): how the wall runs from the floor to the rim.
+        "wall_thickness_profile": wall_profile(pts, wall, float(sv[:, 2].min())),
     }
 
 
@@ -522,6 +530,10 @@ def reconstruct(
     check: bool = False,
     repair: bool = True,
     trust_up: bool = False,
+    thickness_model: str | None = None,
+    base_thickness_mm: float | None = None,
+    wall_thickness: Any = None,
+    inner_depth_mm: float | None = None,
 ) -> Result:
     """Reconstruct the inner surface of a vessel so that its material volume is V_t.
 
@@ -569,6 +581,17 @@ def reconstruct(
         False (default): a main opening facing more than 75° away from ``up``
         (a vessel lying on its side or upside down) is a :class:`BadInputError`,
         since no capacity would be meaningful; True goes on (with a warning).
+    thickness_model : {"uniform", "fitted"}, optional
+        The wall-thickness model (:mod:`vesselcgal.stages.thickness`): ``uniform``, the
+        paper's one offset k (the default), or ``fitted``, a thickness along the height
+        fitted to the rim, I and the measurements below (the default when one is given),
+        with one free parameter solved for V_t. The report's ``thickness_model`` has it.
+    base_thickness_mm : float, optional
+        Measured thickness of the floor at the centre, along the up axis (mm).
+    wall_thickness : str or sequence of (height_mm, thickness_mm), optional
+        Measured wall thickness at heights above the vessel's lowest point (mm), e.g. ``"20:4.5,60:3.8"``.
+    inner_depth_mm : float, optional
+        Measured depth from the rim plane to the floor at the centre (mm).
 
     Returns
     -------
@@ -587,7 +610,8 @@ def reconstruct(
     options = ReconstructOptions(
         target_volume_cm3=target_volume_cm3, weight_g=weight_g, density_g_cm3=density_g_cm3, resolution=resolution,
         epsilon=epsilon, engine=engine, units=units, up=up, repair=repair, max_iterations=max_iterations,
-        trust_up=trust_up)
+        trust_up=trust_up, thickness_model=thickness_model, base_thickness_mm=base_thickness_mm,
+        wall_thickness=wall_thickness, inner_depth_mm=inner_depth_mm)
     return reconstruct_with(shell, inner, exterior, options, on_iteration=on_iteration, check=check, scan=scan)
 
 
@@ -636,17 +660,20 @@ def reconstruct_with(shell: Any, inner: Any, exterior: Any, options: Reconstruct
     warnings = input_warnings(inputs, rotation, up, units)
     timings["load"] = time.perf_counter() - t
 
-    eng = make_engine(engine, inputs, resolution, checked.hull, grid=checked.grid)
+    eng = make_engine(engine, inputs, resolution, checked.hull, grid=checked.grid, thickness=checked.thickness)
     h = eng.grid.spacing
 
     warnings += repair_warnings(inputs.repairs, h)  # a repair that moved S by more than a few cells
     # Steiner's parallel-body formula for the first k and dV/dk (the solid parts outside E's enclosure are fixed).
-    k_start, slope = first_guess(checked.hull, inputs.exterior, vt, h, eng.k_max)
+    k_start, slope = first_guess(checked.hull, inputs.exterior, vt, h, eng.k_max, checked.thickness)
     try:
         solve, builds, _ = solve_for_target(eng, vt, epsilon=epsilon, k_start=k_start, slope=slope,
                                             max_iterations=options.max_iterations, on_iteration=on_iteration)
     except InfeasibleTargetError as exc:
         hint = units_hint(longest_side_mm(inputs.shell), units, vt, hull_cm3)
+        if checked.thickness is not None:
+            hint += (" With the fitted thickness model the evidence fixes part of the wall (see the report's "
+                     "thickness_model): the measurements and the target disagree, or use --thickness-model uniform.")
         raise InfeasibleTargetError(f"{exc}.{hint}".replace("..", ".")) from None
     best = builds[solve.k_mm]
     mesh = best.mesh(keep=False)  # the CGAL engine's corefinement runs here, for this build only
@@ -739,6 +766,8 @@ def _checked_result(mesh, out, inputs, checked, solve, built, written_order, geo
     if capacity is None:  # a missing capacity always says why
         report["capacity_missing_reason"] = checks.get("capacity_error") or "the capacity could not be measured"
     report.update({key: int(n) for key, n in built["counters"].items()})
+    report["thickness_model"] = thickness_report(checked.thickness, solve.k_mm, float(inputs.shell.vertices[:, 2].min()),
+                                                 checked.options)
     proxies = checked.hull.proxy_report()
     if proxies:  # dense inputs only: the fields measured simplified surfaces (see vesselcgal.proxy)
         report["field_proxies"] = proxies

@@ -337,7 +337,8 @@ class _DensitySweep:
             return SensitivityRow(rho, vt, nan, nan, False, nan, nan, nan, 0, 0.0,
                                   f"target exceeds the shell's enclosed volume {hull_cm3:.4g} cm³")
         eng, options = self.eng, self.options
-        cold, slope = first_guess(self.checked.hull, self.checked.inputs.exterior, vt, self.h, eng.k_max)
+        cold, slope = first_guess(self.checked.hull, self.checked.inputs.exterior, vt, self.h, eng.k_max,
+                                  self.checked.thickness)
         k_start = min(max(_k_guess(self.history, vt, cold), 0.5 * self.h), eng.k_max)
         try:
             # The surrogate shifted by the bias V(k) − S(k) measured at the previous
@@ -465,7 +466,7 @@ def density_sensitivity(
             f"units {options.units}, the weight and the densities right?") from None
     inputs, hull, hull_cm3 = checked.inputs, checked.hull, checked.hull_cm3
     engine, epsilon, max_iterations = options.engine, options.epsilon, options.max_iterations
-    eng = make_engine(engine, inputs, options.resolution, hull, grid=checked.grid)
+    eng = make_engine(engine, inputs, options.resolution, hull, grid=checked.grid, thickness=checked.thickness)
     h = eng.grid.spacing
     setup_s = time.perf_counter() - t_start
 

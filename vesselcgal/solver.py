@@ -19,9 +19,11 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Callable, NamedTuple
 
 import nlopt
+import numpy as np
 
 from .errors import InfeasibleTargetError
 from .stages.offset import steiner_offset
+from .volume import face_areas
 
 if TYPE_CHECKING:
     from .engines.base import Build, Engine
@@ -423,7 +425,8 @@ def _full_build_bracket(pairs: list[tuple[float, float]], target: float):
     return (lo, hi) if lo[0] < hi[0] else None
 
 
-def first_guess(hull: "CappedSurfaces", exterior, target_cm3: float, h: float, k_max: float) -> tuple[float, float]:
+def first_guess(hull: "CappedSurfaces", exterior, target_cm3: float, h: float, k_max: float,
+                thickness=None) -> tuple[float, float]:
     """The first wall offset k (mm) and dV/dk there (cm³/mm), from Steiner's parallel-body formula.
 
     The solid parts outside E's enclosure (hull minus B_inner) are fixed; k is
@@ -444,6 +447,11 @@ def first_guess(hull: "CappedSurfaces", exterior, target_cm3: float, h: float, k
         exterior = proxy.mesh
     fixed = hull.fan_hull_mm3[0] - hull.fan_hull_mm3[1]
     k_guess, slope = steiner_offset(exterior, target_cm3 * 1000.0, max(fixed, 0.0))
+    if thickness is not None:
+        # A thickness model: the free parameter whose mean k over E is that guess (V is about linear in it).
+        tri = np.asarray(exterior.vertices)[np.asarray(exterior.faces)]
+        k_guess, share = thickness.start(k_guess, tri[:, :, 2].mean(axis=1), face_areas(exterior.vertices, exterior.faces))
+        slope *= max(share, 0.05)
     return min(max(k_guess, 1.5 * h), 0.5 * k_max), slope / 1000.0
 
 

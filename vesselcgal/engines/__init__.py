@@ -22,7 +22,7 @@ CAP_METHODS = {"voxel": "fan", "cgal": "cgal"}
 __all__ = ["Build", "Engine", "EngineName", "ENGINES", "CAP_METHODS", "make_engine"]
 
 
-def make_engine(name: str, inputs, resolution: int, hull=None, grid: Grid | None = None) -> Engine:
+def make_engine(name: str, inputs, resolution: int, hull=None, grid: Grid | None = None, thickness=None) -> Engine:
     """The engine ``name`` with its k-independent work done.
 
     Parameters
@@ -36,6 +36,8 @@ def make_engine(name: str, inputs, resolution: int, hull=None, grid: Grid | None
     grid : Grid, optional
         The run's grid (:attr:`vesselcgal.pipeline.CheckedInputs.grid`), made for ``resolution``
         on S's bounds; made here when not given.
+    thickness : ThicknessModel, optional
+        A wall-thickness model (:mod:`vesselcgal.stages.thickness`); None: the paper's one k.
     """
     if hull is None:
         hull = capped_surfaces(inputs, CAP_METHODS[name])
@@ -43,5 +45,5 @@ def make_engine(name: str, inputs, resolution: int, hull=None, grid: Grid | None
         raise BadInputError(f"the {name} engine needs surfaces capped by {CAP_METHODS[name]!r}, got "
                             f"{hull.cap_method!r}: build them with capped_surfaces(inputs, {CAP_METHODS[name]!r})")
     if name == "voxel":
-        return voxel.VoxelEngine(inputs, resolution, hull, grid)
-    return cgal.CgalEngine(inputs, resolution, hull, grid)
+        return voxel.VoxelEngine(inputs, resolution, hull, grid, thickness)
+    return cgal.CgalEngine(inputs, resolution, hull, grid, thickness)

@@ -25,7 +25,7 @@ import numpy as np
 import trimesh
 
 from .._native_loader import load_native
-from ..blocks import BlockCentreDistance, BlockLattice
+from ..blocks import BLOCK, LOCAL, BlockCentreDistance, BlockLattice
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
 from ..stages.connect import Connected, CorefinedVessel, caps_clean_near_shell, corefine
@@ -35,6 +35,7 @@ from ..stages.inside import BandInside
 from ..stages.isosurface import BandIsosurface
 from ..stages.mouth import PAD_CELLS, BandMouth, mouth_parts
 from ..stages.surrogate import cavity_volume
+from ..stages.thickness import ThicknessModel
 from ..surface import Surface, build_concurrently, default_threads, mesh_arrays
 
 
@@ -54,15 +55,22 @@ class CgalEngine:
         The paper's r (cells along the longest side of S's bounding box); blocks are 8³ cells.
     hull : CappedSurfaces
         S and E capped by CGAL hole filling.
+    thickness : ThicknessModel, optional
+        k(z; p) instead of one k (:mod:`vesselcgal.stages.thickness`): ``build(p)`` and
+        ``surrogate(p)`` take its free parameter; the block tests take the model's
+        range of k over each block's heights, so they stay exact.
     """
 
     name = "cgal"
     cap_method = "cgal"
 
-    def __init__(self, inputs: VesselInputs, resolution: int, hull: CappedSurfaces, grid: Grid | None = None):
+    def __init__(self, inputs: VesselInputs, resolution: int, hull: CappedSurfaces, grid: Grid | None = None,
+                 thickness: ThicknessModel | None = None):
         self.timings: dict[str, float] = {}
         t = time.perf_counter()
         self.inputs, self.hull = inputs, hull
+        self.thickness = thickness
+        self._k_blocks_cache: tuple | None = None
         self.resolution = int(resolution)
         lo, hi = inputs.shell.bounds
         self.grid = grid = grid or Grid.around(lo, hi, resolution, PAD_CELLS)
@@ -104,13 +112,14 @@ class CgalEngine:
 
         t = time.perf_counter()
         self.mouth = BandMouth(inputs, hull, grid, lat, self.block_d, self.distance_surface, self.inside)
+        self.mouth.thickness = thickness
         self._tick("openings", t)
 
         t = time.perf_counter()
         self.constraints = None
         if inputs.inner is not None:
             self.constraints = BandConstraints(inner_mesh, lat, self.distance_surface, self.margin, self.mouth.proxy,
-                                               surface=inner)
+                                               surface=inner, thickness=thickness)
         self._tick("constraints_setup", t)
         self._connect_method = "cgal-corefinement"
         #: What every corefinement passes besides the cavity (see _corefine), found once.
@@ -124,20 +133,45 @@ class CgalEngine:
         self.timings[stage] = self.timings.get(stage, 0.0) + time.perf_counter() - t0
 
     # --- the cavity field on the active blocks --------------------------------------------------
+    def block_k(self, k: float):
+        """(least, greatest) wall offset over each block's heights: ``(k, k)`` for one k.
+
+        With a thickness model, its range over the block's nodes (exact, see
+        :meth:`ThicknessModel.range_over`): a node's field D_E - k lies within the
+        block's D_E interval less this one, so every block test stays exact.
+        """
+        if self.thickness is None:
+            return k, k
+        if self._k_blocks_cache is None or self._k_blocks_cache[0] != k:
+            lat = self.lattice
+            z0 = lat.grid.origin[2] + np.arange(lat.shape[2]) * BLOCK * self.h
+            lo, hi = self.thickness.range_over(k, z0, z0 + BLOCK * self.h)
+            column = np.arange(lat.n_blocks) % lat.shape[2]
+            self._k_blocks_cache = (k, lo[column], hi[column])
+        return self._k_blocks_cache[1], self._k_blocks_cache[2]
+
+    def node_k(self, k: float, blocks: np.ndarray) -> np.ndarray:
+        """The thickness model's k at every node of ``blocks``: (n, NODES³) float32."""
+        lat = self.lattice
+        z0 = lat.grid.origin[2] + np.arange(lat.shape[2]) * BLOCK * self.h
+        table = self.thickness.at(k, z0[:, None] + np.arange(BLOCK + 1)[None, :] * self.h).astype(np.float32)
+        return table[np.asarray(blocks) % lat.shape[2]][:, LOCAL[:, 2]]
+
     def active_blocks(self, k: float) -> np.ndarray:
         """Blocks the zero set of the cavity field can cross for wall offset k (plus the mouth's)."""
         lat, m = self.lattice, self.margin
         r = lat.radius
         self._exact_bounds(k)
         lo, hi = self.block_d.lower, self.block_d.upper
+        k_lo, k_hi = self.block_k(k)
         mixed = self.inside.block_mixed
         outside = ~self.inside.block_inside & ~mixed
         # Exact where the interval does not settle it (_exact_bounds), so these are
         # the tests on the exact centre distances.
-        near = (hi >= k - r - m) & (lo <= k + r + m)
-        near |= mixed & (hi + r >= k - m)
+        near = (hi >= k_lo - r - m) & (lo <= k_hi + r + m)
+        near |= mixed & (hi + r >= k_lo - m)
         if self.constraints is not None:
-            near |= self.constraints.near_blocks(k, hi)
+            near |= self.constraints.near_blocks(k, hi, None if self.thickness is None else k_lo)
         act = near & ~outside
         act[self.mouth.forced_blocks] = True
         return np.flatnonzero(act)
@@ -151,7 +185,8 @@ class CgalEngine:
         lat, m, h = self.lattice, self.margin, self.h
         r = lat.radius
         block_d = self.block_d
-        block_d.exact_where((block_d.upper >= k - r - m - h) & (block_d.lower <= k + r + m + h))
+        k_lo, k_hi = self.block_k(k)
+        block_d.exact_where((block_d.upper >= k_lo - r - m - h) & (block_d.lower <= k_hi + r + m + h))
         if self.constraints is not None:
             self.constraints.exact_bounds(k)
 
@@ -173,20 +208,29 @@ class CgalEngine:
         lat, h, m = self.lattice, self.h, self.margin
         t = time.perf_counter()
         blocks = self.active_blocks(k)
-        slots = self.band.ensure(blocks, k - m, k + m)
+        k_lo, k_hi = self.block_k(k)
+        model = self.thickness
+        slots = self.band.ensure(blocks, k - m, k + m) if model is None else \
+            self.band.ensure(blocks, k_lo[blocks] - m, k_hi[blocks] + m)
         self._tick("distance_field", t)
         t = time.perf_counter()
         # Below k - margin a node is wall whichever side of B_inner it is on (unless I_in reaches there).
-        floor = np.full(len(blocks), k - 2 * m)
+        floor = np.full(len(blocks), k - 2 * m) if model is None else k_lo[blocks] - 2 * m
         if self.constraints is not None:
-            self.constraints.inside_floor(floor, blocks, k)
+            self.constraints.inside_floor(floor, blocks, k, None if model is None else k_lo[blocks])
         self.inside.ensure(blocks, slots, floor)
         self._tick("inside_mask", t)
         t = time.perf_counter()
         # D(k), made D_new by the constraints and the mouth below; straight from the slot-stored D_E
         # and B_inner. One thread: writing a fresh
         # array is bound by page faults, which a second thread only contends for.
-        d_new = load_native().offset_values(self.band.values, self.inside.node, slots, k, -h, 1)
+        if model is None:
+            d_new = load_native().offset_values(self.band.values, self.inside.node, slots, k, -h, 1)
+        else:
+            # The same D(k), with k at each node's height (its inside-B_inner select as native's).
+            half = 0.5 * self.node_k(k, blocks)
+            d_new = np.where(self.inside.node[slots], (self.band.values[slots] - half) - half, np.float32(-h))
+            d_new = d_new.astype(np.float32, copy=False)
         self._tick("offset", t)
         t = time.perf_counter()
         row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
@@ -199,7 +243,7 @@ class CgalEngine:
         self.mouth.apply(d_new, proxy, row_of_block)
         constant = np.full(lat.n_blocks, -h, dtype=np.float32)
         inside = self.inside
-        deep = ~inside.block_mixed & inside.block_inside & (self.block_d.lower - lat.radius > k + m)
+        deep = ~inside.block_mixed & inside.block_inside & (self.block_d.lower - lat.radius > k_hi + m)
         constant[deep] = h
         self._tick("cavity_mask", t)
         out = self._fields[(k, exact)] = (blocks, d_new, constant, slots)

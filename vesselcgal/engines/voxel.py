@@ -23,6 +23,7 @@ from ..stages.inside import parity_inside
 from ..stages.isosurface import marching_cubes_surface
 from ..stages.mouth import PAD_CELLS, VoxelMouth
 from ..stages.offset import offset_field
+from ..stages.thickness import ThicknessModel, k_at
 
 
 class VoxelEngine:
@@ -35,6 +36,8 @@ class VoxelEngine:
         Cells along the longest side of S's bounding box (the paper's r).
     hull : CappedSurfaces
         S and E capped by fans.
+    thickness : ThicknessModel, optional
+        k(z; p) instead of one k (:mod:`vesselcgal.stages.thickness`); ``build(p)`` then takes its free parameter.
     """
 
     name = "voxel"
@@ -42,10 +45,12 @@ class VoxelEngine:
     #: No cheap V(k): the solver runs on full builds.
     surrogate = None
 
-    def __init__(self, inputs: VesselInputs, resolution: int, hull: CappedSurfaces, grid: Grid | None = None):
+    def __init__(self, inputs: VesselInputs, resolution: int, hull: CappedSurfaces, grid: Grid | None = None,
+                 thickness: ThicknessModel | None = None):
         self.timings: dict[str, float] = {}
         t = time.perf_counter()
         self.inputs = inputs
+        self.thickness = thickness
         lo, hi = inputs.shell.bounds
         self.grid = grid = grid or Grid.around(lo, hi, resolution, PAD_CELLS)
         self.h = h = grid.spacing
@@ -87,13 +92,15 @@ class VoxelEngine:
     def cavity_field(self, k: float) -> np.ndarray:
         """The field whose positive part is the cavity solid, incl. the chimney."""
         t = time.perf_counter()
-        field = offset_field(self.distance_e, k)
+        # One k (the paper's), or k per height of the nodes (broadcast along z).
+        field = offset_field(self.distance_e, k if self.thickness is None else self.thickness.at(k, self.grid.axes()[2]))
         self._tick("offset", t)
         t = time.perf_counter()
         if self.inner is not None:
-            # I_in: along the normals by k (paper); I_out: against them to the offset wall.
-            d_in = self._constraint(self.inner_normals * k)
-            d_out = self._constraint(self.inner_normals * -out_depth(self.inner_wall, k, self.h)[:, None])
+            # I_in: along the normals by k (paper); I_out: against them to the offset wall. k at I's vertices.
+            kv = k_at(self.thickness, k, np.asarray(self.inner.vertices)[:, 2])
+            d_in = self._constraint(self.inner_normals * (kv if self.thickness is None else kv[:, None]))
+            d_out = self._constraint(self.inner_normals * -out_depth(self.inner_wall, kv, self.h)[:, None])
             field = apply_constraints(field, d_out, d_in)
         self._tick("constraints", t)
         t = time.perf_counter()

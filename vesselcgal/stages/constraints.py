@@ -29,6 +29,7 @@ from ..topology import boundary_edges
 from ..volume import signed_volume
 from .distance import BandDistance, voxel_distance
 from .inside import parity_inside
+from .thickness import ThicknessModel, k_at
 
 
 def extrude_patch(vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray, depth: np.ndarray) -> trimesh.Trimesh:
@@ -107,7 +108,7 @@ def inner_patch_normals(inner: trimesh.Trimesh) -> np.ndarray:
     return n / np.where(norm > 0, norm, 1.0)
 
 
-def out_depth(wall: np.ndarray, k: float, h: float) -> np.ndarray:
+def out_depth(wall: np.ndarray, k: float | np.ndarray, h: float) -> np.ndarray:
     """Depth of I_out at local wall thicknesses ``wall``: to the offset wall, plus two cells.
 
     I_out reaches from I to the offset wall, else a floor patch thicker than k floats free.
@@ -262,6 +263,8 @@ class ConstraintWindow(NamedTuple):
     fixed_blocks: np.ndarray
     fixed_cols: np.ndarray
     fixed_values: np.ndarray
+    #: Heights of the near nodes (a thickness model's k is taken there), None for one k.
+    near_z: np.ndarray | None = None
 
 
 class BandConstraints:
@@ -280,11 +283,17 @@ class BandConstraints:
         The mouth's chimney proxies, which the constraints also reach.
     surface : Surface, optional
         I's own (open) surface, when the caller already holds its tree.
+    thickness : ThicknessModel, optional
+        k(z; p) instead of one k: the methods' ``k`` is then its free parameter p, and
+        every bound below takes the model's range (k moves by at most |Δp|, so the
+        windows in p hold as they did in k).
     """
 
     def __init__(self, inner: trimesh.Trimesh, lattice: BlockLattice, distance_surface: Surface, margin: float,
-                 proxy: np.ndarray, surface: Surface | None = None):
+                 proxy: np.ndarray, surface: Surface | None = None, thickness: ThicknessModel | None = None):
         self.inner, self.lattice, self.margin, self.h = inner, lattice, margin, lattice.h
+        self.thickness = thickness
+        self._vertex_z = np.asarray(inner.vertices, dtype=np.float64)[:, 2]
         self.normals = inner_patch_normals(inner)
         self._arrays = mesh_arrays(inner)
         # Exact local wall thickness at I, and as I_out's sweep meets it.
@@ -305,24 +314,41 @@ class BandConstraints:
         self.proxy_lower = self.block_d.lower[proxy_blocks] - centre_gap
         self._window: ConstraintWindow | None = None
 
-    def out_depth(self, k: float, wall: np.ndarray | None = None) -> np.ndarray:
+    def out_depth(self, k: float | np.ndarray, wall: np.ndarray | None = None) -> np.ndarray:
         """:func:`out_depth` at sweep walls ``wall`` (default: at I's vertices, :func:`sweep_walls`)."""
         return out_depth(self.sweep_wall if wall is None else wall, k, self.h)
 
-    def reach(self, k: float) -> float:
-        """How far from I the constraint solids reach for wall offset k."""
-        return max(k, float(self.out_depth(k).max()))
+    def k_extremes(self, k: float) -> tuple[float, float]:
+        """Least and greatest k anywhere (``(k, k)`` for one k)."""
+        return (k, k) if self.thickness is None else self.thickness.extremes(k)
 
-    def near_blocks(self, k: float, d_upper: np.ndarray) -> np.ndarray:
+    def vertex_k(self, k: float):
+        """k at I's vertices (a number for one k)."""
+        return k_at(self.thickness, k, self._vertex_z)
+
+    def reach(self, k: float) -> float:
+        """How far from I the constraint solids reach for wall offset k (a bound, under a model)."""
+        if self.thickness is None:
+            return max(k, float(self.out_depth(k).max()))
+        lo, hi = self.k_extremes(k)
+        return max(hi, float(self.out_depth(lo).max()))
+
+    def _node_k(self, k: float, z: np.ndarray | None):
+        return k if self.thickness is None else self.thickness.at(k, z)
+
+    def near_blocks(self, k: float, d_upper: np.ndarray, k_low: float | np.ndarray | None = None) -> np.ndarray:
         """Blocks whose nodes the constraints can reach, within the band (mask over the lattice).
 
         ``d_upper``: upper bounds of D_E at the blocks' centres. I_in reaches k
         from I; I_out, deeper, matters only where D(k) is at least -margin (a
-        block of wall deeper than that stays wall under its min).
+        block of wall deeper than that stays wall under its min). ``k_low``: the
+        least k over each block (a model's; default k).
         """
         r, m, lower = self.lattice.radius, self.margin, self.block_d.lower
-        near_in = lower <= r + k + m
-        near_out = (lower <= r + float(self.out_depth(k).max()) + m) & (d_upper + r >= k - m)
+        k_lo, k_hi = self.k_extremes(k)
+        k_low = k if k_low is None else k_low
+        near_in = lower <= r + k_hi + m
+        near_out = (lower <= r + float(self.out_depth(k_lo).max()) + m) & (d_upper + r >= k_low - m)
         return near_in | near_out
 
     def exact_bounds(self, k: float) -> None:
@@ -330,31 +356,36 @@ class BandConstraints:
         bi = self.block_d
         bi.exact_where(bi.lower <= self.lattice.radius + self.reach(k) + 2 * self.margin + self.h)
 
-    def inside_floor(self, floor: np.ndarray, blocks: np.ndarray, k: float) -> None:
+    def inside_floor(self, floor: np.ndarray, blocks: np.ndarray, k: float,
+                     k_low: float | np.ndarray | None = None) -> None:
         """Lower ``floor`` (per block, D_E below which B_inner needs no test) where I_in carves, in place.
 
         I_in carves from the thinnest wall at I on: walls at I of at least k - 2m put
         the floor at k - 4m; where a thinner one (e.g. at the rim) is within reach,
-        at the thinnest wall.
+        at the thinnest wall. ``k_low``: the least k over each of ``blocks`` (a model's; default k).
         """
         m = self.margin
         # I_in's reach: I_out only adds wall, which needs no side of B_inner.
-        reach = self.lattice.radius + k + 2 * m
+        reach = self.lattice.radius + self.k_extremes(k)[1] + 2 * m
         near_i = np.flatnonzero(self.block_d.lower[blocks] <= reach)
-        floor[near_i] = k - 4 * m
-        thin = self.wall < k - 2 * m
+        low = k if k_low is None else np.broadcast_to(k_low, floor.shape)[near_i]
+        floor[near_i] = low - 4 * m
+        thin = self.wall < self.vertex_k(k) - 2 * m
         if thin.any() and len(near_i):
 
             gap, _ = cKDTree(self.inner.vertices[thin]).query(
                 self.lattice.centres(blocks[near_i]), k=1, distance_upper_bound=reach
             )
-            floor[near_i[np.isfinite(gap)]] = min(k, float(self.wall[thin].min())) - 2 * m
+            hit = np.isfinite(gap)
+            floor[near_i[hit]] = np.minimum(low if np.ndim(low) == 0 else low[hit], float(self.wall[thin].min())) - 2 * m
 
     def solids(self, k: float) -> tuple[Surface, Surface]:
         """I_in(k) and I_out(k) as closed ``PMP::extrude_mesh`` solids."""
         v, f = self._arrays
         solids = []
-        for offsets in (self.normals * k, self.normals * -self.out_depth(k)[:, None]):
+        kv = self.vertex_k(k)
+        along = self.normals * (kv if self.thickness is None else kv[:, None])
+        for offsets in (along, self.normals * -self.out_depth(kv)[:, None]):
             sv, sf = load_native().extrude(v, f, np.ascontiguousarray(offsets, dtype=np.float64))
             solids.append(Surface(trimesh.Trimesh(sv, sf, process=False), closed=True))
         return solids[0], solids[1]
@@ -379,8 +410,9 @@ class BandConstraints:
         rows, cols, s_, l_, wall = rows[ok], win.near_cols[ok], win.near_s[ok], win.near_lateral[ok], win.near_wall[ok]
         if len(rows) == 0:
             return
-        sd_in = InnerPatchField.slab(s_, l_, 0.0, k)
-        sd_out = InnerPatchField.slab(s_, l_, -self.out_depth(k, wall), 0.0)
+        kn = self._node_k(k, None if win.near_z is None else win.near_z[ok])
+        sd_in = InnerPatchField.slab(s_, l_, 0.0, kn)
+        sd_out = InnerPatchField.slab(s_, l_, -self.out_depth(kn, wall), 0.0)
         if exact:
             # Near the solids' surfaces, exact distances to the PMP::extrude_mesh solids.
             i_in, i_out = self.solids(k)
@@ -419,19 +451,23 @@ class BandConstraints:
         lat, m, h = self.lattice, self.margin, self.h
         pad = 0.5 * h
         k_lo, k_hi = k - pad, k + pad
-        depth = float(self.out_depth(k_lo).max())
-        reach = max(k_hi, depth) + m
+        # Under a model, the least and greatest k anywhere over the window (bounds, as the tests below need).
+        kk_lo, kk_hi = self.k_extremes(k_lo)[0], self.k_extremes(k_hi)[1]
+        depth = float(self.out_depth(kk_lo).max())
+        reach = max(kk_hi, depth) + m
         sel = np.flatnonzero(self.block_d.lower[blocks] <= lat.radius + reach)
         # Outside B_inner the field is -h whatever the constraints say.
         st = slots[sel]
         node_inside = inside[st]
         v, rad = d_band.values[st], d_band.radius[st]
         d_lo, d_hi = np.where(node_inside, v - rad, -np.inf), np.where(node_inside, v + rad, -np.inf)
-        r_, c_, s_, l_, w_ = self.field.node_params(blocks[sel], d_lo, d_hi, k_lo, k_hi, k_hi + m, depth + m)
+        r_, c_, s_, l_, w_ = self.field.node_params(blocks[sel], d_lo, d_hi, kk_lo, kk_hi, kk_hi + m, depth + m)
         rows = sel[r_]
         g_k = g[rows, c_].astype(np.float64)
-        sd_in = InnerPatchField.slab(s_, l_, 0.0, k)
-        sd_out = InnerPatchField.slab(s_, l_, -self.out_depth(k, w_), 0.0)
+        z_ = None if self.thickness is None else lat.node_points(blocks[rows], c_)[:, 2]
+        kn = self._node_k(k, z_)
+        sd_in = InnerPatchField.slab(s_, l_, 0.0, kn)
+        sd_out = InnerPatchField.slab(s_, l_, -self.out_depth(kn, w_), 0.0)
         value = np.maximum(np.minimum(g_k, sd_out), -sd_in)
         # Each term moves by at most pad over the window.
         inactive = (sd_out - g_k >= 2 * pad) & (g_k + sd_in >= 2 * pad)
@@ -441,4 +477,5 @@ class BandConstraints:
         fixed = ~near & ~same & ~inactive
         nb = blocks[rows]
         return ConstraintWindow(k_lo, k_hi, nb[near], c_[near], s_[near], l_[near], w_[near],
-                                nb[fixed], c_[fixed], value[fixed].astype(np.float32))
+                                nb[fixed], c_[fixed], value[fixed].astype(np.float32),
+                                None if z_ is None else z_[near])

@@ -178,10 +178,16 @@ class BandDistance:
     def exact(self) -> np.ndarray:
         return self.radius == 0
 
-    def ensure(self, blocks: np.ndarray, lo: float, hi: float) -> np.ndarray:
-        """Make every node of ``blocks`` exact where its distance may lie in [lo, hi]; return their slots."""
+    def ensure(self, blocks: np.ndarray, lo: float | np.ndarray, hi: float | np.ndarray) -> np.ndarray:
+        """Make every node of ``blocks`` exact where its distance may lie in [lo, hi]; return their slots.
+
+        ``lo`` and ``hi``: one interval, or one per block (a thickness model's k varies with height).
+        """
         blocks = np.asarray(blocks, dtype=np.int64)
-        new = blocks[self.slot[blocks] < 0]
+        lo = np.broadcast_to(np.asarray(lo, dtype=np.float64), blocks.shape)
+        hi = np.broadcast_to(np.asarray(hi, dtype=np.float64), blocks.shape)
+        is_new = self.slot[blocks] < 0
+        new = blocks[is_new]
         if len(new):
             n0 = self.n_slots
             self._grow(len(new))
@@ -193,14 +199,14 @@ class BandDistance:
             self.covered[slots] = (np.inf, -np.inf)
             # With the headroom too: the solver's next k is usually a fraction of a cell away.
             pad = self.headroom
-            self._refine(slots, np.full(len(slots), lo - pad), np.full(len(slots), hi + pad))
+            self._refine(slots, lo[is_new] - pad, hi[is_new] + pad)
         slots = self.slot[blocks]
         cov = self.covered[slots]
         stale = (cov[:, 0] > lo) | (cov[:, 1] < hi)
         if stale.any():
             s = slots[stale]
             pad = self.headroom
-            self._refine(s, np.minimum(cov[stale, 0], lo - pad), np.maximum(cov[stale, 1], hi + pad))
+            self._refine(s, np.minimum(cov[stale, 0], lo[stale] - pad), np.maximum(cov[stale, 1], hi[stale] + pad))
         return slots
 
     def _refine(self, slots: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:

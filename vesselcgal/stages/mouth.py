@@ -31,6 +31,7 @@ from ..topology import faces_meeting_box
 from .distance import EXACT_BAND_CELLS, voxel_distance
 from .inside import BandInside, parity_inside
 from .offset import offset_field
+from .thickness import k_at
 
 #: Padding of the grid around S, in cells (room for the chimney and closure).
 PAD_CELLS = 6
@@ -242,6 +243,8 @@ class BandMouth:
         cavity, and the guard along S: everything of the mouth that does not depend on k, once."""
         lat, h = lattice, grid.spacing
         self.h, self.distance_surface = h, distance_surface
+        #: The thickness model (None: one k), set by the engine: k at the proxies' heights.
+        self.thickness = None
         caps = hull.opening_caps
         cv, cf = mesh_arrays(caps)
         box, sub = grid.sub_box(caps.bounds[0], caps.bounds[1], _BOX_CELLS)
@@ -309,12 +312,14 @@ class BandMouth:
         distance was queried (for an earlier, larger k) or not.
         """
         cap = CHIMNEY_CAP_CELLS * self.h
-        known = np.flatnonzero(self._proxy_lower <= k + cap)
+        # k at each proxy: one number, or the thickness model's at the proxy's height.
+        kp = k_at(self.thickness, k, self.proxy[:, 2])
+        known = np.flatnonzero(self._proxy_lower <= kp + cap)
         need = known[np.isnan(self._proxy_d[known])]
         if len(need):
             self._proxy_d[need] = self.distance_surface.distances(self.proxy[need])
         out = np.full(len(self._proxy_d), cap)
-        out[known] = np.minimum(offset_field(self._proxy_d[known], k), cap)
+        out[known] = np.minimum(offset_field(self._proxy_d[known], kp if self.thickness is None else kp[known]), cap)
         return out
 
     def apply(self, g: np.ndarray, proxy_values: np.ndarray, row_of_block: np.ndarray) -> None:

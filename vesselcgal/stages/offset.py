@@ -10,18 +10,19 @@ from ..errors import BadInputError
 from ..topology import prime_face_adjacency
 
 
-def offset_field(distance_e: np.ndarray, k: float) -> np.ndarray:
+def offset_field(distance_e: np.ndarray, k: float | np.ndarray) -> np.ndarray:
     """D(k) = |D_E - k/2| - k/2: negative inside a wall of thickness k around E.
 
     Parameters
     ----------
     distance_e : array of float
         Unsigned distance to the exterior E (mm), any shape.
-    k : float
-        Wall offset (mm), > 0.
+    k : float or array of float
+        Wall offset (mm), > 0: one number (the paper's), or one per point of
+        ``distance_e`` (broadcast; a thickness model, :mod:`.thickness`).
     """
-    if not k > 0:
-        raise BadInputError(f"wall offset k must be > 0, got {k}")
+    if not np.all(np.asarray(k) > 0):
+        raise BadInputError(f"wall offset k must be > 0, got {np.min(k)}")
     half = 0.5 * k
     return np.abs(distance_e - half) - half
 
