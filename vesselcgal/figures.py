@@ -47,7 +47,7 @@ __all__ = [
 ]
 
 #: The PNG files :func:`write_figures` writes into its folder (convergence and filling curve when the report has them).
-FIGURE_FILES = ("cross_section.png", "convergence.png", "filling_curve.png")
+FIGURE_FILES = ("cross_section.png", "convergence.png", "filling_curve.png", "thickness_profile.png")
 
 #: Face labels of :func:`face_origin`.
 RECONSTRUCTED, SHELL, INNER = 0, 1, 2
@@ -324,6 +324,101 @@ def plot_cross_section(
     return _save(fig, Path(path), overwrite)
 
 
+def plot_thickness_profile(mesh: trimesh.Trimesh, labels: np.ndarray, origin: np.ndarray, report: dict,
+                           path: str | Path, *, z_low: float | None = None, overwrite: bool = True) -> Path:
+    """The wall as a pottery drawing: half profile coloured by thickness, and thickness against height.
+
+    Left panel: the section through the axis, the left half as the outline
+    (grey), the right half as the section, the outer side black and the inner
+    side coloured by the wall's thickness there (its distance, in the section,
+    to the outer side). Right panel: the output's wall per height band
+    (``geometry.wall_thickness_profile``: median, min to max) and the thickness
+    model (the fitted profile, or the one k).
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        The vessel, mm, +z up.
+    labels : numpy.ndarray
+        (F,) face labels (:func:`face_origin`).
+    origin : numpy.ndarray
+        (3,) the centroid of the mouth (the axis).
+    report : dict
+        The reconstruction's report.
+    path : str or pathlib.Path
+    z_low : float, optional
+        S's lowest point, which the report's heights are above (default: the section's).
+
+    Raises
+    ------
+    BadInputError
+        When the plane misses the mesh.
+    """
+    from matplotlib.collections import LineCollection  # lazy: matplotlib (0.3 s) only for the figures
+
+    plt = _pyplot()
+    origin = np.asarray(origin, dtype=np.float64)
+    lines, face_index = trimesh.intersections.mesh_plane(mesh, [0.0, 1.0, 0.0], origin, return_faces=True)
+    if len(lines) == 0:
+        raise BadInputError(f"the plane y = {origin[1]:.3g} mm misses the mesh: nothing to draw")
+    seg = np.asarray(lines)[:, :, [0, 2]]
+    lab = np.asarray(labels)[face_index]
+    right = seg[:, :, 0].mean(axis=1) >= origin[0]
+    outer, inner = right & (lab == SHELL), right & (lab != SHELL)
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10.0, 5.6), dpi=120, gridspec_kw={"width_ratios": [1.25, 1.0]})
+    ax.add_collection(LineCollection(seg[~right], colors="0.6", linewidths=1.2))
+    ax.add_collection(LineCollection(seg[outer], colors="k", linewidths=1.6))
+    thickness = np.zeros(0)
+    if inner.any() and outer.any():
+        # The outer side sampled every 0.2 mm; each inner segment's thickness is its midpoint's distance to it.
+        a, b = seg[outer, 0], seg[outer, 1]
+        n = np.maximum(1, np.ceil(np.linalg.norm(b - a, axis=1) / 0.2)).astype(int)
+        t = np.concatenate([np.linspace(0.0, 1.0, k + 1) for k in n])
+        owner = np.repeat(np.arange(len(a)), n + 1)
+        samples = a[owner] + t[:, None] * (b - a)[owner]
+        thickness, _ = cKDTree(samples).query(seg[inner].mean(axis=1))
+        lc = LineCollection(seg[inner], array=thickness, cmap="viridis", linewidths=3.0)
+        ax.add_collection(lc)
+        fig.colorbar(lc, ax=ax, shrink=0.8, label="wall thickness in the section (mm)")
+    ax.axvline(origin[0], color="0.4", ls="-.", lw=0.8)
+    x0, x1 = float(seg[..., 0].min()), float(seg[..., 0].max())
+    z0, z1 = float(seg[..., 1].min()), float(seg[..., 1].max())
+    pad = 0.05 * max(x1 - x0, z1 - z0)
+    ax.set_xlim(x0 - pad, x1 + pad)
+    ax.set_ylim(z0 - pad, z1 + pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("z (mm, up)")
+    ax.set_title("Half profile (right: section)", fontsize=10)
+    bands = (report.get("geometry") or {}).get("wall_thickness_profile") or []
+    z_low = z0 if z_low is None else float(z_low)
+    if bands:
+        mid = [z_low + 0.5 * (b["from_mm"] + b["to_mm"]) for b in bands]
+        ax2.fill_betweenx(mid, [b["min_mm"] for b in bands], [b["max_mm"] for b in bands], color="tab:blue",
+                          alpha=0.2, label="output's wall, min to max")
+        ax2.plot([b["median_mm"] for b in bands], mid, "o-", color="tab:blue", label="output's wall, median")
+    model = report.get("thickness_model") or {}
+    if model.get("model") == "fitted" and model.get("profile"):
+        prof = model["profile"]
+        ax2.plot([p["thickness_mm"] for p in prof], [z_low + p["height_mm"] for p in prof], "s--", color="tab:red",
+                 label=f"fitted model k(z), p = {model['p_mm']:.2f} mm")
+        for e in model.get("wall_evidence") or []:
+            ax2.plot(e["thickness_mm"], z_low + e["height_mm"], "k^", ms=6)
+    elif model.get("k_mm") is not None or report.get("k_mm") is not None:
+        k = float(model.get("k_mm", report.get("k_mm")))
+        ax2.axvline(k, color="tab:red", ls="--", label=f"uniform model, k = {k:.2f} mm")
+    ax2.set_ylim(z0 - pad, z1 + pad)
+    ax2.set_xlim(left=0.0)
+    ax2.set_xlabel("wall thickness (mm, distance to E)")
+    ax2.set_ylabel("z (mm, up)")
+    ax2.set_title("Wall thickness against height", fontsize=10)
+    ax2.grid(True, alpha=0.25)
+    ax2.legend(fontsize=8, loc="best")
+    fig.suptitle(f"Wall thickness ({model.get('model', 'uniform')} model)", fontsize=11)
+    fig.tight_layout()
+    return _save(fig, Path(path), overwrite)
+
+
 def plot_convergence(report: dict, path: str | Path, *, overwrite: bool = True) -> Path:
     """|δ| = |V(k) − V_t| / V_t per full build, log scale, with the tolerance ε.
 
@@ -458,8 +553,8 @@ def write_figures(
     Returns
     -------
     dict of str to pathlib.Path
-        ``cross_section``, ``convergence``, ``filling_curve`` (when the report
-        has a capacity) and ``coloured_mesh`` (when asked).
+        ``cross_section``, ``thickness_profile``, ``convergence``, ``filling_curve``
+        (when the report has a capacity) and ``coloured_mesh`` (when asked).
 
     Raises
     ------
@@ -484,6 +579,9 @@ def write_figures(
         mesh_z, labels, _mouth_centroid(s_z), out_dir / "cross_section.png",
         fill_plane_mm=report.get("fill_plane_height_mm"), floor_mm=report.get("floor_height_mm"), overwrite=overwrite,
     )
+    out["thickness_profile"] = plot_thickness_profile(mesh_z, labels, _mouth_centroid(s_z), report,
+                                                      out_dir / "thickness_profile.png",
+                                                      z_low=float(np.asarray(s_z.vertices)[:, 2].min()), overwrite=overwrite)
     if report.get("iterations"):
         out["convergence"] = plot_convergence(report, out_dir / "convergence.png", overwrite=overwrite)
     if report.get("capacity"):

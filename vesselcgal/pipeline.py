@@ -445,7 +445,7 @@ def check_inputs(
         )
     check_memory_budget(grid, engine, memory_bytes=memory_bytes)
     # The thickness model's evidence and the user's measurements, checked against each other here.
-    thickness = model_for(options, inputs, hull.exterior_hull, grid.spacing)
+    thickness = model_for(options, inputs, hull, grid.spacing)
     return CheckedInputs(inputs, cleaning, vt, hull, grid, options, thickness)
 
 

@@ -35,7 +35,7 @@ Construction
    volume to second order, so the analytic capacity remains valid.
 6. **Split.**  ``truth`` is the material; the cavity faces (inner + floor) form
    ``inner_truth``; the rest is the scanned shell ``S``; ``E`` additionally
-   drops handle and foot faces; ``I`` is a band of inner wall below the rim plus
+   drops handle and foot faces (a ring foot around a recess stays); ``I`` is a band of inner wall below the rim plus
    an optional floor patch.
 
 Capacities (``info``) come from 1-D integration of ``A(z) = k*pi*r_i(z)**2``
@@ -105,6 +105,13 @@ class FootSpec:
         Length of the straight stem between the foot shoulder and the body.
     shoulder : float
         Rise of the sloped top of the foot disk, from its edge to the stem.
+    recess : float
+        Ring foot only: height of the underside at the centre above the ground
+        (0: a solid foot). A recessed base: the ring stands on the ground from
+        ``inner_radius`` to ``radius``, the underside inside it is ``recess`` up
+        (at most ``height``; below the body's base the centre is solid).
+    inner_radius : float or None
+        Ring foot only: inner radius of the ring on the ground (default ``radius - 6``).
     """
 
     radius: float
@@ -113,6 +120,8 @@ class FootSpec:
     stem_radius: float = 0.0
     stem_length: float = 0.0
     shoulder: float = 4.0
+    recess: float = 0.0
+    inner_radius: float | None = None
 
 
 @dataclass(frozen=True)
@@ -379,6 +388,38 @@ CATALOGUE: dict[str, VesselSpec] = {
             floor_patch_radius_mm=0.0,
             description="conical tumbler, no known interior (I is None)",
         ),
+        VesselSpec(
+            name="footed_bowl",
+            inner_profile=((0.0, 45.0), (25.0, 60.0), (50.0, 70.0)),
+            wall=5.0,
+            wall_base=6.5,
+            floor=8.0,
+            foot=FootSpec(radius=38.0, height=9.0, top_radius=36.0, recess=9.0, inner_radius=30.0),
+            inner_band_mm=12.0,
+            floor_patch_radius_mm=0.0,
+            description="flaring bowl on a recessed ring foot (the underside at the centre 9 mm above the ring's "
+                        "rim), wall thickening towards a thick floor",
+        ),
+        VesselSpec(
+            name="thin_cup_ring_foot",
+            inner_profile=((0.0, 32.0), (70.0, 38.0)),
+            wall=2.5,
+            floor=3.5,
+            foot=FootSpec(radius=30.0, height=10.0, top_radius=27.0, recess=10.0, inner_radius=20.0),
+            inner_band_mm=15.0,
+            floor_patch_radius_mm=0.0,
+            description="thin-walled cup on a thick ring foot (10 mm wide, 10 mm tall)",
+        ),
+        VesselSpec(
+            name="narrow_neck_jar",
+            inner_profile=((0.0, 35.0), (30.0, 55.0), (70.0, 58.0), (110.0, 40.0), (130.0, 24.0), (145.0, 22.0)),
+            wall=4.0,
+            wall_base=6.0,
+            floor=8.0,
+            inner_band_mm=15.0,
+            floor_patch_radius_mm=0.0,
+            description="closed form: a globular jar with a narrow neck; I covers only the neck",
+        ),
     )
 }
 
@@ -447,6 +488,8 @@ class _Profile:
             self.z_floor = self.z_wall - self.depth
         self.z_junction = z_junction
         self.H = self.z_floor + float(knots[-1, 0])
+        #: The lowest point of the vessel on its axis: a foot's underside (or its recess), else the body's.
+        self.underside_at_centre = self.base_z if foot is None else float(foot.recess if foot.stem_radius == 0 else 0.0)
         self.area_factor = _area_factor(spec)
 
     # radius functions (absolute z) -------------------------------------------------
@@ -523,6 +566,16 @@ class _Profile:
                 line((foot.radius, 0.0), (foot.radius, hf), FOOT)
                 line((foot.radius, hf), (rs, hf + foot.shoulder), FOOT)
                 line((rs, hf + foot.shoulder), (rs, self.z_junction), FOOT)
+            elif foot.recess > 0:
+                # A recessed base: the underside inside the ring is the body's (outer, kept in E).
+                r_in = float(foot.radius - 6.0 if foot.inner_radius is None else foot.inner_radius)
+                if not (0 < r_in < foot.radius and foot.recess <= foot.height):
+                    raise BadInputError(f"{spec.name}: a recessed ring foot needs 0 < inner_radius < radius and "
+                                        f"recess <= height")
+                line((0.0, foot.recess), (r_in, foot.recess), OUTER)
+                line((r_in, foot.recess), (r_in, 0.0), FOOT)
+                line((r_in, 0.0), (foot.radius, 0.0), FOOT)
+                line((foot.radius, 0.0), (self.r_junction, self.z_junction), FOOT)
             else:
                 line((0.0, 0.0), (foot.radius, 0.0), FOOT)
                 line((foot.radius, 0.0), (self.r_junction, self.z_junction), FOOT)
@@ -1224,6 +1277,11 @@ def _build_arrays(spec: VesselSpec) -> dict:
         "filling_curve": [[float(z), vol(float(z)) / 1000.0] for z in curve_z],
         "uniform_wall": bool(spec.uniform_wall),
         "wall_thickness_mm": {"rim": prof.wall, "base": prof.wall_base, "floor": prof.floor},
+        # What calipers measure through the centre: the inner floor above the underside there (a foot's
+        # or a recess's included), the inner depth below the rim plane (``vesselcgal reconstruct
+        # --base-thickness / --inner-depth``).
+        "base_thickness_mm": float(zf - prof.underside_at_centre),
+        "inner_depth_mm": float(H - zf),
         "wall_thickness_measured_mm": {"min": wmin, "max": wmax},
         "has_handle": bool(spec.handles),
         "n_handles": len(spec.handles),
@@ -1296,7 +1354,10 @@ def build_vessel(name_or_spec: str | VesselSpec, *, cache: bool = True) -> Gener
     labels = np.array(arr["labels"])
     cavity = np.asarray(arr["cavity"])
     known = np.asarray(arr["known"])
-    drop_ext = np.isin(labels, (HANDLE, FOOT))
+    # E drops the solid parts; a ring foot around a recess stays (as `vesselcgal split` keeps it): without
+    # it the recess's underside would be a piece of E of its own.
+    recessed = spec.foot is not None and spec.foot.stem_radius == 0 and spec.foot.recess > 0
+    drop_ext = np.isin(labels, (HANDLE,) if recessed else (HANDLE, FOOT))
     return GeneratedVessel(
         name=spec.name,
         spec=spec,

@@ -41,6 +41,8 @@ from ..surface import Surface, exact_distance
 #: I's vertices whose distance to E may be the rim top's, not the wall's, are left out: those within
 #: this many times their distance to E below the top.
 RIM_CLEARANCE = 1.5
+#: The lip: I's vertices this share of the vessel's height under the rim plane are no evidence of the wall.
+LIP_SHARE = 0.08
 #: A vertex of I whose normal (into the cavity) is this close to up lies on a floor.
 FLOOR_NORMAL_Z = 0.8
 #: A measurement contradicts the scan when it differs from the scan's own by more than this
@@ -155,16 +157,21 @@ class VesselFrame:
     z_low: float  # the vessel's lowest point (S): the user's heights are above it
     z_top: float  # the rim plane: E's highest point
     axis: np.ndarray  # (x, y) of the vessel's axis: the centre of its mouth
-    z_under: float  # the underside at the centre: where the floor's thickness is measured from
+    z_under: float  # the underside at the centre (S's, a foot's too): where the floor's thickness is measured from
+    z_bottom: float  # the bottom of E's enclosure at the centre (under a stem: where it meets the bowl)
 
 
-def vessel_frame(shell, exterior, exterior_hull, shell_loops) -> VesselFrame:
+def vessel_frame(shell, exterior, shell_hull, shell_loops, distance_surface=None) -> VesselFrame:
     """The heights and the axis the thickness model is laid out on.
+
+    The underside at the centre is the lowest point of S (capped) on the vertical
+    line through the mouth's centre: what calipers or a probe measure the floor
+    from, a foot's underside or a recess's included.
 
     Raises
     ------
     BadInputError
-        When the vertical line through the mouth's centre misses the closed exterior.
+        When the vertical line through the mouth's centre misses the vessel.
     """
     ev = np.asarray(exterior.vertices, dtype=np.float64)
     sv = np.asarray(shell.vertices, dtype=np.float64)
@@ -176,35 +183,43 @@ def vessel_frame(shell, exterior, exterior_hull, shell_loops) -> VesselFrame:
     seg = np.linalg.norm(np.roll(pts, -1, axis=0) - pts, axis=1)
     mid = 0.5 * (np.roll(pts, -1, axis=0) + pts)
     axis = (mid[:, :2] * seg[:, None]).sum(axis=0) / max(float(seg.sum()), 1e-12)
-    z_under = _lowest_crossing(np.asarray(exterior_hull.vertices), np.asarray(exterior_hull.faces), axis)
+    z_under = _lowest_crossing(np.asarray(shell_hull.vertices), np.asarray(shell_hull.faces), axis)
     if z_under is None:
         raise BadInputError("the thickness model: the vertical line through the mouth's centre misses the vessel "
                             "(is --up right?); use --thickness-model uniform")
-    return VesselFrame(float(sv[:, 2].min()), z_top, axis, z_under)
+    e = exterior if distance_surface is None else distance_surface
+    z_bottom = _lowest_crossing(np.asarray(e.vertices), np.asarray(e.faces), axis)
+    return VesselFrame(float(sv[:, 2].min()), z_top, axis, z_under, z_under if z_bottom is None else max(z_bottom, z_under))
 
 
 def _lowest_crossing(v: np.ndarray, f: np.ndarray, axis: np.ndarray) -> float | None:
     """Lowest z where the vertical line at ``axis`` (x, y) crosses the triangles (v, f)."""
-    tri = v[f]
-    d = tri[:, :, :2] - axis[None, None, :]
+    z = vertical_crossings(v, f, axis)
+    return float(z[0]) if len(z) else None
+
+
+def vertical_crossings(v: np.ndarray, f: np.ndarray, axis: np.ndarray) -> np.ndarray:
+    """Heights (sorted) where the vertical line at ``axis`` (x, y) crosses the triangles (v, f)."""
+    tri = np.asarray(v, dtype=np.float64)[np.asarray(f, dtype=np.int64)]
+    d = tri[:, :, :2] - np.asarray(axis, dtype=np.float64)[None, None, :2]
     lo, hi = d.min(axis=1), d.max(axis=1)
     cand = np.flatnonzero((lo[:, 0] <= 0) & (hi[:, 0] >= 0) & (lo[:, 1] <= 0) & (hi[:, 1] >= 0))
     if len(cand) == 0:
-        return None
+        return np.zeros(0)
     t, dd = tri[cand], d[cand]
     a, b, c = dd[:, 0], dd[:, 1], dd[:, 2]
     cross = lambda p, q: p[:, 0] * q[:, 1] - p[:, 1] * q[:, 0]  # noqa: E731
     w0, w1, w2 = cross(b, c), cross(c, a), cross(a, b)
     area = w0 + w1 + w2
     ok = (np.abs(area) > 1e-15) & (((w0 >= 0) & (w1 >= 0) & (w2 >= 0)) | ((w0 <= 0) & (w1 <= 0) & (w2 <= 0)))
-    if not ok.any():
-        return None
     z = (w0[ok] * t[ok, 0, 2] + w1[ok] * t[ok, 1, 2] + w2[ok] * t[ok, 2, 2]) / area[ok]
-    return float(z.min())
+    z = np.sort(z)
+    # A line through an edge or a vertex meets each of its triangles there: one crossing.
+    return z[np.concatenate([[True], np.diff(z) > 1e-9])] if len(z) else z
 
 
-def inner_evidence(inner, exterior, frame: VesselFrame, h: float) -> tuple[list[tuple[float, float]], float | None, dict]:
-    """The wall and floor thickness I shows: wall knots (z, t), the floor's thickness (or None), a summary.
+def inner_evidence(inner, exterior, frame: VesselFrame, h: float) -> tuple[list[tuple[float, float]], tuple | None, dict]:
+    """The wall and floor thickness I shows: wall knots (z, t), the floor's (height, thickness) or None, a summary.
 
     A vertex of I is on the floor when its normal is near up, else on the wall;
     its thickness is its exact distance to E. Wall vertices closer to the rim
@@ -218,12 +233,17 @@ def inner_evidence(inner, exterior, frame: VesselFrame, h: float) -> tuple[list[
     n = np.asarray(inner.vertex_normals, dtype=np.float64)  # unit, into the cavity (I's orientation)
     t = exact_distance(np.asarray(exterior.vertices), np.asarray(exterior.faces), v)
     floor = n[:, 2] >= FLOOR_NORMAL_Z
-    wall = ~floor & (frame.z_top - v[:, 2] > RIM_CLEARANCE * t) & (t > 0.25 * h)
+    # The lip (the top LIP_SHARE of the height, or where the rim top may be nearer than the outer wall)
+    # tapers or rolls: its thickness tells nothing of the wall below.
+    lip = max(LIP_SHARE * (frame.z_top - frame.z_low), 0.0)
+    depth = frame.z_top - v[:, 2]
+    wall = ~floor & (depth > RIM_CLEARANCE * t) & (depth > lip) & (t > 0.25 * h)
     knots: list[tuple[float, float]] = []
     summary: dict = {}
     if wall.sum() >= 8:
         z, tw = v[wall, 2], t[wall]
-        # Bands: heights with no gap wider than a tenth of the vessel's height between them.
+        # Bands: heights with no gap wider than a tenth of the vessel's height between them; each band's
+        # thickness as medians of slices at least four cells high (robust to the lip, a handle's root).
         order = np.argsort(z)
         gaps = np.flatnonzero(np.diff(z[order]) > 0.1 * (frame.z_top - frame.z_low))
         bands = []
@@ -232,21 +252,22 @@ def inner_evidence(inner, exterior, frame: VesselFrame, h: float) -> tuple[list[
                 continue
             zb, tb = z[idx], tw[idx]
             lo, hi = float(zb.min()), float(zb.max())
-            if hi - lo < 4.0 * h:  # too short a band for a trend: its median
-                knots.append((0.5 * (lo + hi), float(np.median(tb))))
-            else:
-                slope, icpt = np.polyfit(zb - lo, tb, 1)
-                # A band far shorter than the vessel tells little about the trend beyond it: clamp it.
-                slope = float(np.clip(slope, -0.25, 0.25))
-                knots += [(lo, float(icpt)), (hi, float(icpt + slope * (hi - lo)))]
+            slices = max(1, min(4, int((hi - lo) // (4.0 * h))))
+            edges = np.linspace(lo, hi, slices + 1)
+            which = np.clip(np.searchsorted(edges, zb, side="right") - 1, 0, slices - 1)
+            for k in range(slices):
+                sel = which == k
+                if sel.sum() >= 4:
+                    knots.append((float(np.median(zb[sel])), float(np.median(tb[sel]))))
             bands.append({"from_mm": lo - frame.z_low, "to_mm": hi - frame.z_low,
                           "thickness_mm": [float(np.percentile(tb, q)) for q in (5, 50, 95)]})
         summary["wall_bands"] = bands
-    floor_t = None
+    patch = None
     if floor.sum() >= 8:
-        floor_t = float(np.median(t[floor]))
-        summary["floor_patch_thickness_mm"] = floor_t
-    return knots, floor_t, summary
+        # The floor's centre: its lowest part (a round bottom's patch rises away from it), its median thickness.
+        patch = (float(np.percentile(v[floor, 2], 5)), float(np.median(t[floor])))
+        summary["floor_patch_thickness_mm"] = patch[1]
+    return knots, patch, summary
 
 
 def rim_thickness(shell, exterior_surface: Surface, shell_loops, frame: VesselFrame, h: float) -> float | None:
@@ -289,16 +310,20 @@ def rim_thickness(shell, exterior_surface: Surface, shell_loops, frame: VesselFr
     return float(np.median(at_edge * cos))
 
 
-def fit_thickness_model(inputs, exterior_hull, measurements: ThicknessMeasurements, h: float,
+def fit_thickness_model(inputs, hull, measurements: ThicknessMeasurements, h: float,
                         frame: VesselFrame | None = None) -> ThicknessModel:
     """The fitted model of this module's docstring, from I, the rim and the user's measurements.
+
+    Every thickness is a distance to D_E's surface (E with the holes of its solid
+    parts closed, as the engines measure it), so the model holds the zero set of
+    D(x) where the evidence is.
 
     Parameters
     ----------
     inputs : VesselInputs
         S, I, E in millimetres, +z up.
-    exterior_hull : trimesh.Trimesh
-        E with every hole closed.
+    hull : CappedSurfaces
+        S and E capped (``shell_hull``: the underside; ``distance_surface``: D_E's surface).
     measurements : ThicknessMeasurements
     h : float
         Grid spacing (mm).
@@ -309,13 +334,14 @@ def fit_thickness_model(inputs, exterior_hull, measurements: ThicknessMeasuremen
         A measurement that contradicts the scan or the vessel (a floor above the rim,
         a height outside the vessel, a thickness unlike I's where I was scanned).
     """
-    frame = frame or vessel_frame(inputs.shell, inputs.exterior, exterior_hull, inputs.shell_loops)
+    surface = hull.distance_surface
+    frame = frame or vessel_frame(inputs.shell, inputs.exterior, hull.shell_hull, inputs.shell_loops, surface)
     height = frame.z_top - frame.z_low
-    knots, floor_i, summary = inner_evidence(inputs.inner, inputs.exterior, frame, h)
+    knots, patch, summary = inner_evidence(inputs.inner, surface, frame, h)
     params: dict = {"model": "fitted", "underside_at_centre_mm": frame.z_under - frame.z_low,
                     "rim_plane_mm": frame.z_top - frame.z_low, **summary}
     if not knots and not measurements.walls:
-        rim = rim_thickness(inputs.shell, Surface(inputs.exterior, closed=False), inputs.shell_loops, frame, h)
+        rim = rim_thickness(inputs.shell, Surface(surface, closed=False), inputs.shell_loops, frame, h)
         if rim is not None:
             knots.append((frame.z_top - max(1.0, 2.0 * h), rim))
             params["rim_thickness_mm"] = rim
@@ -329,59 +355,68 @@ def fit_thickness_model(inputs, exterior_hull, measurements: ThicknessMeasuremen
             raise BadInputError(f"--wall-thickness {z_user:g}:{t_user:g} contradicts the scan: the scanned inside "
                                 f"(I) shows {scanned:.2f} mm there")
     knots = _merged(knots + [(frame.z_low + z, t) for z, t in measurements.walls], 1.0)
-    floor, source = _floor(measurements, floor_i, frame)
-    params.update({"floor_thickness_mm": floor, "floor_source": source,
+    z_floor, source = _floor(measurements, patch, frame)
+    floor = None
+    if z_floor is not None:
+        # The floor's k: the distance of the floor's centre to D_E's surface (the zero set passes there).
+        floor = float(patch[1]) if source == PATCH else float(exact_distance(
+            np.asarray(surface.vertices), np.asarray(surface.faces), np.array([[*frame.axis, z_floor]]))[0])
+    params.update({"floor_height_mm": None if z_floor is None else z_floor - frame.z_low,
+                   "floor_thickness_mm": floor, "floor_source": source,
                    "wall_evidence": [{"height_mm": z - frame.z_low, "thickness_mm": t} for z, t in knots]})
     if not knots:
-        # Nothing measured the wall: one free thickness, the paper's model.
+        # Nothing measured the wall: one free thickness, the paper's model (with the floor held if measured).
         params["free_parameter"] = "p_mm: the wall's thickness everywhere (nothing measured it)"
-        z = np.array([frame.z_low, frame.z_top])
-        fixed, free = np.zeros(2), np.ones(2)
-        if floor is not None:
-            z = np.array([frame.z_under + floor, frame.z_under + 2 * floor, frame.z_top])
-            fixed, free = np.array([floor, 0.0, 0.0]), np.array([0.0, 1.0, 1.0])
-        return ThicknessModel(z, fixed, free, params)
+        if z_floor is None:
+            return ThicknessModel(np.array([frame.z_low, frame.z_top]), np.zeros(2), np.ones(2), params)
+        top = max(z_floor + max(floor, 2.0 * h), rounded_bottom_top(surface, frame, h))
+        return ThicknessModel(np.array([z_floor, top]), np.array([floor, 0.0]), np.array([0.0, 1.0]), params)
     z_e, t_e = knots[0]
-    if floor is None:
-        bottom = frame.z_under
+    if z_floor is None:
+        bottom = frame.z_bottom
         params["free_parameter"] = "p_mm: the wall's thickness at the floor (the wall runs linearly to it below the evidence)"
         rows = [(bottom, 0.0, 1.0)]
     else:
         # The floor meets the wall in a 45° fillet (from the floor's thickness to the wall's evidence), or
         # along a rounded bottom as far up as its outside faces down (by more than DOWNWARD_DEG).
-        curve = rounded_bottom_height(inputs.exterior, frame, h)
-        bottom = frame.z_under + max(floor + max(abs(floor - t_e), 2.0 * h), curve)
-        params["rounded_bottom_mm"] = curve
+        curve = rounded_bottom_top(surface, frame, h)
+        bottom = max(z_floor + max(abs(floor - t_e), 2.0 * h), curve)
+        params["rounded_bottom_to_mm"] = curve - frame.z_low
         params["free_parameter"] = "p_mm: the wall's thickness where the floor has turned into the wall"
-        rows = [(frame.z_under + floor, floor, 0.0), (bottom, 0.0, 1.0)]
+        rows = [(z_floor, floor, 0.0), (bottom, 0.0, 1.0)]
     if z_e - bottom < MIN_FREE_SHARE * height:
         # The evidence reaches the floor: the lowest knots give way to the free part.
         keep = [(z, t) for z, t in knots if z - bottom >= MIN_FREE_SHARE * height]
-        if not keep:
+        if not keep and measurements.walls:
             raise BadInputError("the measurements fix the whole wall and the floor: nothing is left for the target "
                                 "volume to decide; give fewer measurements or use --thickness-model uniform")
-        params["evidence_left_out_mm"] = [z - frame.z_low for z, _ in knots if (z, _) not in keep]
+        params["evidence_left_out_mm"] = [z - frame.z_low for z, t in knots if (z, t) not in keep]
+        if not keep:
+            # The scan's own evidence all lies by the floor (a shallow bowl): the wall is the free thickness.
+            params["free_parameter"] = "p_mm: the wall's thickness above the floor (the evidence lies by the floor)"
+            return ThicknessModel(np.array([z_floor, bottom]), np.array([floor, 0.0]), np.array([0.0, 1.0]), params) \
+                if z_floor is not None else ThicknessModel(np.array([frame.z_low, frame.z_top]), np.zeros(2),
+                                                           np.ones(2), params)
         knots = keep
     rows += [(z, t, 0.0) for z, t in knots]
     arr = np.array(rows, dtype=np.float64)
     return ThicknessModel(arr[:, 0], arr[:, 1], arr[:, 2], params)
 
 
-def rounded_bottom_height(exterior, frame: VesselFrame, h: float) -> float:
-    """How high above the underside at the centre E's outside still faces down (by more than :data:`DOWNWARD_DEG`).
+def rounded_bottom_top(surface, frame: VesselFrame, h: float) -> float:
+    """How high E's outside still faces down (by more than :data:`DOWNWARD_DEG`), followed up from its bottom.
 
-    The downward faces are followed up from the bottom while no gap wider than
+    The downward faces are followed up from the lowest while no gap wider than
     two cells opens between their heights (an everted rim's underside, higher
-    up, is not the bottom's). 0 for a flat base.
+    up, is not the bottom's). The bottom itself for a flat base.
     """
-    n = np.asarray(exterior.face_normals, dtype=np.float64)
-    z = np.asarray(exterior.triangles_center, dtype=np.float64)[:, 2]
-    zs = np.sort(z[(n[:, 2] <= -math.sin(math.radians(DOWNWARD_DEG))) & (z >= frame.z_under - 2.0 * h)])
+    n = np.asarray(surface.face_normals, dtype=np.float64)
+    z = np.asarray(surface.triangles_center, dtype=np.float64)[:, 2]
+    zs = np.sort(z[(n[:, 2] <= -math.sin(math.radians(DOWNWARD_DEG))) & (z >= frame.z_bottom - 2.0 * h)])
     if len(zs) == 0:
-        return 0.0
+        return frame.z_bottom
     gap = np.flatnonzero(np.diff(zs) > max(2.0 * h, 1.0))
-    top = zs[gap[0]] if len(gap) else zs[-1]
-    return float(max(top - frame.z_under, 0.0))
+    return float(max(zs[gap[0]] if len(gap) else zs[-1], frame.z_bottom))
 
 
 def _at_knots(knots: list[tuple[float, float]], z: float, within: float) -> float | None:
@@ -401,8 +436,9 @@ def _at_knots(knots: list[tuple[float, float]], z: float, within: float) -> floa
     return None
 
 
-def _contradicts(given: float, scanned: float) -> bool:
-    return abs(given - scanned) > max(CONTRADICTION_MM, CONTRADICTION_SHARE * scanned)
+def _contradicts(given: float, scanned: float, scale: float | None = None) -> bool:
+    """Whether two values of one thing differ by more than the tolerance (relative to ``scale``, default ``scanned``)."""
+    return abs(given - scanned) > max(CONTRADICTION_MM, CONTRADICTION_SHARE * (scanned if scale is None else scale))
 
 
 def _merged(knots: list[tuple[float, float]], within: float) -> list[tuple[float, float]]:
@@ -416,32 +452,42 @@ def _merged(knots: list[tuple[float, float]], within: float) -> list[tuple[float
     return [(float(z), float(t)) for z, t in out]
 
 
-def _floor(m: ThicknessMeasurements, floor_i: float | None, frame: VesselFrame) -> tuple[float | None, str | None]:
-    """The floor's thickness at the centre and where it came from; checked against the vessel and each other."""
+#: Where a floor came from (the report's ``floor_source``).
+PATCH = "scanned floor (I)"
+
+
+def _floor(m: ThicknessMeasurements, patch: tuple[float, float] | None,
+           frame: VesselFrame) -> tuple[float | None, str | None]:
+    """The height of the floor's centre and where it came from; the sources checked against the vessel and
+    each other (``patch``: I's floor, its height and thickness)."""
     room = frame.z_top - frame.z_under
-    from_depth = None
+    from_depth = from_base = None
     if m.inner_depth_mm is not None:
-        from_depth = (frame.z_top - m.inner_depth_mm) - frame.z_under
-        if m.inner_depth_mm >= room or from_depth <= 0:
+        from_depth = frame.z_top - m.inner_depth_mm
+        if m.inner_depth_mm >= room:
             raise BadInputError(f"--inner-depth {m.inner_depth_mm:g} mm is deeper than the vessel: from its rim plane "
                                 f"to its underside at the centre it is {room:.1f} mm")
-    if m.base_mm is not None and m.base_mm >= room:
-        raise BadInputError(f"--base-thickness {m.base_mm:g} mm puts the floor above the rim: from the underside at "
-                            f"the centre to the rim plane it is {room:.1f} mm")
-    if m.base_mm is not None and from_depth is not None and _contradicts(m.base_mm, from_depth):
-        raise BadInputError(f"--base-thickness {m.base_mm:g} mm and --inner-depth {m.inner_depth_mm:g} mm disagree: "
-                            f"the depth puts the floor {from_depth:.2f} mm above the underside at the centre")
-    given = m.base_mm if m.base_mm is not None else from_depth
-    if given is not None and floor_i is not None and _contradicts(given, floor_i):
-        what = "--base-thickness" if m.base_mm is not None else "--inner-depth"
-        raise BadInputError(f"{what} contradicts the scan: the scanned floor (I) is {floor_i:.2f} mm thick, the "
-                            f"measurement gives {given:.2f} mm")
     if m.base_mm is not None:
-        return float(m.base_mm), "base thickness (measured)"
+        from_base = frame.z_under + m.base_mm
+        if m.base_mm >= room:
+            raise BadInputError(f"--base-thickness {m.base_mm:g} mm puts the floor above the rim: from the underside "
+                                f"at the centre to the rim plane it is {room:.1f} mm")
+    if from_base is not None and from_depth is not None and _contradicts(from_base, from_depth, m.base_mm):
+        raise BadInputError(f"--base-thickness {m.base_mm:g} mm and --inner-depth {m.inner_depth_mm:g} mm disagree: "
+                            f"the depth puts the floor {from_depth - frame.z_under:.2f} mm above the underside at "
+                            f"the centre")
+    given = from_base if from_base is not None else from_depth
+    if given is not None and patch is not None and _contradicts(given, patch[0], given - frame.z_under):
+        what = "--base-thickness" if from_base is not None else "--inner-depth"
+        raise BadInputError(f"{what} contradicts the scan: the scanned floor (I) lies {patch[0] - frame.z_under:.2f} "
+                            f"mm above the underside at the centre, the measurement puts it at "
+                            f"{given - frame.z_under:.2f} mm")
+    if from_base is not None:
+        return from_base, "base thickness (measured)"
     if from_depth is not None:
-        return float(from_depth), "inner depth (measured)"
-    if floor_i is not None:
-        return float(floor_i), "scanned floor (I)"
+        return from_depth, "inner depth (measured)"
+    if patch is not None:
+        return patch[0], PATCH
     return None, None
 
 
@@ -450,11 +496,11 @@ def measurements_of(options: ReconstructOptions) -> ThicknessMeasurements:
     return ThicknessMeasurements(options.base_thickness_mm, tuple(options.wall_thickness or ()), options.inner_depth_mm)
 
 
-def model_for(options: ReconstructOptions, inputs, exterior_hull, h: float) -> ThicknessModel | None:
+def model_for(options: ReconstructOptions, inputs, hull, h: float) -> ThicknessModel | None:
     """The model a reconstruction asked for: None for ``uniform`` (the paper's), else the fitted one."""
     if options.thickness_model_name == "uniform":
         return None
-    return fit_thickness_model(inputs, exterior_hull, measurements_of(options), h)
+    return fit_thickness_model(inputs, hull, measurements_of(options), h)
 
 
 def thickness_report(model: ThicknessModel | None, p: float, z_low: float, options: ReconstructOptions) -> dict:
