@@ -172,12 +172,16 @@ def test_a_measurement_selects_the_fitted_model_and_walls_parse_both_ways():
     assert ReconstructOptions(target_volume_cm3=100.0).thickness_model_name == "uniform"
 
 
-def test_uniform_asked_is_the_default_byte_for_byte():
+def test_uniform_asked_is_the_default_byte_for_byte(tmp_path):
+    """The written mesh (the reproducibility promise is about files; test_output_hashes holds the default's)."""
+    from vesselcgal.io import write_mesh
+
     v = build_vessel("beaker_thick_floor")
     kw = dict(target_volume_cm3=v.info["material_volume_cm3"], resolution=60)
     a = vesselcgal.reconstruct(v.shell, v.inner, v.exterior, **kw)
     b = vesselcgal.reconstruct(v.shell, v.inner, v.exterior, thickness_model="uniform", **kw)
-    assert np.array_equal(a.mesh.vertices, b.mesh.vertices) and np.array_equal(a.mesh.faces, b.mesh.faces)
+    assert write_mesh(a.mesh, tmp_path / "a.ply").read_bytes() == write_mesh(b.mesh, tmp_path / "b.ply").read_bytes()
+    assert a.report["k_mm"] == b.report["k_mm"]
 
 
 @pytest.mark.slow
@@ -222,3 +226,46 @@ def test_command_line_batch_and_figures(tmp_path):
         csv.writer(fh).writerow(["b", files["S"], 100, 60, "", "sixty:3"])
     with pytest.raises(BadInputError, match="line 3.*HEIGHT:MM"):
         load_manifest(manifest)
+
+
+@pytest.mark.slow
+def test_a_real_mug_cut_open_with_its_base_and_one_wall_measured(scans_dir):
+    """The coffee mug (slip-cast: a thick band under the rim, a thin middle, a thick floor) cut open 30 mm
+    under its rim: from the scan alone its band misleads the model (see #32's note); its base thickness
+    and the wall at 40 mm, as calipers give them, hold the filling curve within 1.5 % (1.26 % measured)."""
+    from vesselcgal.prepare import cut_interior
+    from vesselcgal.validate import closed_base_thickness, load_closed_scan
+
+    closed, truth = load_closed_scan(scans_dir / "coffeemug_closed_scan.ply")
+    base, _ = closed_base_thickness(closed, truth)
+    assert base == pytest.approx(5.65, abs=0.05)
+    cut = cut_interior(closed, band_mm=30.0)
+    floor, fill = truth.floor_height_mm, truth.fill_plane_height_mm
+    heights = [floor + f * (fill - floor) for f in (0.25, 0.5, 0.75, 1.0)]
+    want = [capacity_at(closed, z) for z in heights]
+    res = vesselcgal.reconstruct(cut.shell, cut.inner, target_volume_cm3=closed.volume / 1000.0, resolution=150,
+                                 base_thickness_mm=base, wall_thickness="40:4.0")
+    assert res.report["valid"] and res.report["converged"]
+    err = [abs(capacity_at(res.mesh, z) - w) / w for z, w in zip(heights, want)]
+    assert max(err) <= 0.015, err
+    tm = res.report["thickness_model"]
+    assert [e["height_mm"] for e in tm["wall_evidence"]][0] == pytest.approx(40.0)
+    # The band's own evidence: the wall under the lip, thick (6.3-6.7 mm), as the closed scan shows it.
+    assert all(5.5 < e["thickness_mm"] < 7.0 for e in tm["wall_evidence"][1:])
+
+
+@pytest.mark.slow
+def test_a_band_all_lip_is_no_evidence(scans_dir):
+    """Cut 5 mm under the rim, I is all lip (tapering to 1.5 mm): the fitted model takes none of it, and from
+    the scan alone it is the uniform model."""
+    from vesselcgal.prepare import cut_interior
+    from vesselcgal.validate import load_closed_scan
+
+    closed, _ = load_closed_scan(scans_dir / "coffeemug_closed_scan.ply")
+    cut = cut_interior(closed, band_mm=5.0)
+    kw = dict(target_volume_cm3=closed.volume / 1000.0, resolution=80)
+    fitted = vesselcgal.reconstruct(cut.shell, cut.inner, thickness_model="fitted", **kw)
+    uniform = vesselcgal.reconstruct(cut.shell, cut.inner, **kw)
+    assert fitted.report["thickness_model"]["wall_evidence"] == []
+    assert fitted.report["k_mm"] == pytest.approx(uniform.report["k_mm"], abs=1e-3)
+    assert fitted.report["capacity_ml"] == pytest.approx(uniform.report["capacity_ml"], rel=1e-4)

@@ -232,12 +232,13 @@ def inner_evidence(inner, exterior, frame: VesselFrame, h: float) -> tuple[list[
     v = np.asarray(inner.vertices, dtype=np.float64)
     n = np.asarray(inner.vertex_normals, dtype=np.float64)  # unit, into the cavity (I's orientation)
     t = exact_distance(np.asarray(exterior.vertices), np.asarray(exterior.faces), v)
-    floor = n[:, 2] >= FLOOR_NORMAL_Z
+    # A floor faces up in the vessel's lower half (a flat shoulder or rim top under the mouth is no floor).
+    floor = (n[:, 2] >= FLOOR_NORMAL_Z) & (v[:, 2] < 0.5 * (frame.z_bottom + frame.z_top)) & (t > 0.25 * h)
     # The lip (the top LIP_SHARE of the height, or where the rim top may be nearer than the outer wall)
     # tapers or rolls: its thickness tells nothing of the wall below.
     lip = max(LIP_SHARE * (frame.z_top - frame.z_low), 0.0)
     depth = frame.z_top - v[:, 2]
-    wall = ~floor & (depth > RIM_CLEARANCE * t) & (depth > lip) & (t > 0.25 * h)
+    wall = (n[:, 2] < FLOOR_NORMAL_Z) & (depth > RIM_CLEARANCE * t) & (depth > lip) & (t > 0.5 * h)
     knots: list[tuple[float, float]] = []
     summary: dict = {}
     if wall.sum() >= 8:
@@ -340,7 +341,9 @@ def fit_thickness_model(inputs, hull, measurements: ThicknessMeasurements, h: fl
     knots, patch, summary = inner_evidence(inputs.inner, surface, frame, h)
     params: dict = {"model": "fitted", "underside_at_centre_mm": frame.z_under - frame.z_low,
                     "rim_plane_mm": frame.z_top - frame.z_low, **summary}
-    if not knots and not measurements.walls:
+    if inputs.inner is None and not measurements.walls:
+        # Nothing inside was scanned: the rim's width is the one evidence of the wall. (With I, S's mouth is
+        # where I begins, often on the lip, whose taper tells nothing of the wall.)
         rim = rim_thickness(inputs.shell, Surface(surface, closed=False), inputs.shell_loops, frame, h)
         if rim is not None:
             knots.append((frame.z_top - max(1.0, 2.0 * h), rim))
@@ -364,43 +367,60 @@ def fit_thickness_model(inputs, hull, measurements: ThicknessMeasurements, h: fl
     params.update({"floor_height_mm": None if z_floor is None else z_floor - frame.z_low,
                    "floor_thickness_mm": floor, "floor_source": source,
                    "wall_evidence": [{"height_mm": z - frame.z_low, "thickness_mm": t} for z, t in knots]})
-    if not knots:
-        # Nothing measured the wall: one free thickness, the paper's model (with the floor held if measured).
-        params["free_parameter"] = "p_mm: the wall's thickness everywhere (nothing measured it)"
-        if z_floor is None:
-            return ThicknessModel(np.array([frame.z_low, frame.z_top]), np.zeros(2), np.ones(2), params)
-        top = max(z_floor + max(floor, 2.0 * h), rounded_bottom_top(surface, frame, h))
-        return ThicknessModel(np.array([z_floor, top]), np.array([floor, 0.0]), np.array([0.0, 1.0]), params)
-    z_e, t_e = knots[0]
-    if z_floor is None:
-        bottom = frame.z_bottom
-        params["free_parameter"] = "p_mm: the wall's thickness at the floor (the wall runs linearly to it below the evidence)"
-        rows = [(bottom, 0.0, 1.0)]
-    else:
-        # The floor meets the wall in a 45° fillet (from the floor's thickness to the wall's evidence), or
-        # along a rounded bottom as far up as its outside faces down (by more than DOWNWARD_DEG).
-        curve = rounded_bottom_top(surface, frame, h)
-        bottom = max(z_floor + max(abs(floor - t_e), 2.0 * h), curve)
-        params["rounded_bottom_to_mm"] = curve - frame.z_low
-        params["free_parameter"] = "p_mm: the wall's thickness where the floor has turned into the wall"
-        rows = [(z_floor, floor, 0.0), (bottom, 0.0, 1.0)]
-    if z_e - bottom < MIN_FREE_SHARE * height:
-        # The evidence reaches the floor: the lowest knots give way to the free part.
-        keep = [(z, t) for z, t in knots if z - bottom >= MIN_FREE_SHARE * height]
-        if not keep and measurements.walls:
+    curve = rounded_bottom_top(surface, frame, h)
+    params["rounded_bottom_to_mm"] = curve - frame.z_low
+    rows = _profile_rows(knots, z_floor, floor, frame, curve, MIN_FREE_SHARE * height, h)
+    if rows is None:
+        if measurements.walls:
             raise BadInputError("the measurements fix the whole wall and the floor: nothing is left for the target "
                                 "volume to decide; give fewer measurements or use --thickness-model uniform")
-        params["evidence_left_out_mm"] = [z - frame.z_low for z, t in knots if (z, t) not in keep]
-        if not keep:
-            # The scan's own evidence all lies by the floor (a shallow bowl): the wall is the free thickness.
-            params["free_parameter"] = "p_mm: the wall's thickness above the floor (the evidence lies by the floor)"
-            return ThicknessModel(np.array([z_floor, bottom]), np.array([floor, 0.0]), np.array([0.0, 1.0]), params) \
-                if z_floor is not None else ThicknessModel(np.array([frame.z_low, frame.z_top]), np.zeros(2),
-                                                           np.ones(2), params)
-        knots = keep
-    rows += [(z, t, 0.0) for z, t in knots]
+        # The scan's own evidence leaves no gap (a shallow bowl scanned down to its floor): the wall is free.
+        params["evidence_left_out_mm"] = [z - frame.z_low for z, _ in knots]
+        rows = _profile_rows([], z_floor, floor, frame, curve, MIN_FREE_SHARE * height, h)
+    params["free_parameter"] = ("p_mm: the wall's thickness where nothing measured it (between the evidence, and "
+                                + ("where the floor has turned into the wall)" if z_floor is not None else
+                                   "at the floor, the wall running linearly to it below the evidence)"))
     arr = np.array(rows, dtype=np.float64)
     return ThicknessModel(arr[:, 0], arr[:, 1], arr[:, 2], params)
+
+
+def _profile_rows(knots: list[tuple[float, float]], z_floor: float | None, floor: float | None, frame: VesselFrame,
+                  curve: float, min_gap: float, h: float) -> list[tuple[float, float, float]] | None:
+    """The model's knots (z, a, b): the evidence fixed (b = 0), the free thickness p (b = 1) in every gap.
+
+    Without a measured floor p is the wall's at the bottom of E (pottery thickens towards its base);
+    with one, the floor is held and meets the wall in a 45° fillet (or along a rounded bottom as far up
+    as it faces down) whose top is p. Between two pieces of evidence at least ``min_gap`` apart, p is
+    the wall's midway; above the highest, at the rim. None when no gap is left for p.
+    """
+    rows: list[tuple[float, float, float]] = []
+    if z_floor is None:
+        fixed = [(z, t) for z, t in knots if z > frame.z_bottom]
+        if not fixed:
+            return [(frame.z_low, 0.0, 1.0), (frame.z_top, 0.0, 1.0)]
+        rows.append((frame.z_bottom, 0.0, 1.0))
+    else:
+        fixed = [(z_floor, floor)] + [(z, t) for z, t in knots if z > z_floor + 2.0 * h]
+        if len(fixed) == 1:
+            top = max(z_floor + max(floor, 2.0 * h), curve)
+            return [(z_floor, floor, 0.0), (min(top, frame.z_top), 0.0, 1.0)]
+    free = z_floor is None
+    for i, (z, t) in enumerate(fixed):
+        rows.append((z, t, 0.0))
+        if i + 1 == len(fixed) or fixed[i + 1][0] - z < min_gap:
+            continue
+        z_next, t_next = fixed[i + 1]
+        if i == 0 and z_floor is not None:
+            top = max(z + max(abs(t - t_next), 2.0 * h), curve)  # the floor's fillet
+            rows.append((min(top, z_next - 0.5 * min_gap), 0.0, 1.0))
+        else:
+            rows.append((0.5 * (z + z_next), 0.0, 1.0))
+        free = True
+    if frame.z_top - fixed[-1][0] >= min_gap:
+        # Nothing measured the wall above the highest evidence (a lip's taper is no evidence): p up there too.
+        rows.append((frame.z_top, 0.0, 1.0))
+        free = True
+    return rows if free else None
 
 
 def rounded_bottom_top(surface, frame: VesselFrame, h: float) -> float:
