@@ -134,7 +134,8 @@ def test_split_counts_add_up(vessel):
     cavity = np.isin(vessel.labels, CAVITY)
     assert len(s.faces) + len(it.faces) == len(t.faces)
     assert len(it.faces) == cavity.sum()
-    dropped = np.isin(vessel.labels, (HANDLE, FOOT)).sum()
+    foot = vessel.spec.foot
+    dropped = np.isin(vessel.labels, (HANDLE,) if foot is not None and foot.recessed else (HANDLE, FOOT)).sum()
     assert len(e.faces) + dropped == len(s.faces)
     if vessel.inner is not None:
         assert 0 < len(vessel.inner.faces) < len(it.faces)
@@ -153,10 +154,11 @@ def test_shell_single_mouth_loop(vessel):
     assert len(vessel.shell.outline().entities) == 1
     e_loops = V.boundary_loops(vessel.exterior)
     spec = vessel.spec
-    expected = 1 + 2 * len(spec.handles) + (1 if spec.foot is not None else 0)
+    # A ring foot around a recess stays in E: no hole where it meets the body.
+    expected = 1 + 2 * len(spec.handles) + (1 if spec.foot is not None and not spec.foot.recessed else 0)
     assert len(e_loops) == expected
     assert len(e_loops) >= len(loops)
-    if spec.handles or spec.foot is not None:
+    if spec.handles or (spec.foot is not None and not spec.foot.recessed):
         assert len(e_loops) > len(loops)
     # the inner truth is open exactly at the same rim loop
     (it_loop,) = V.boundary_loops(vessel.inner_truth)

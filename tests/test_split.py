@@ -40,7 +40,7 @@ def _glued(shell: trimesh.Trimesh, inner: trimesh.Trimesh | None, shell_codes: n
 
 
 def _recessed(v) -> bool:
-    return v.spec.foot is not None and v.spec.foot.stem_radius == 0 and v.spec.foot.recess > 0
+    return v.spec.foot is not None and v.spec.foot.recessed
 
 
 def _generated(name: str):

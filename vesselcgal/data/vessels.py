@@ -123,6 +123,11 @@ class FootSpec:
     recess: float = 0.0
     inner_radius: float | None = None
 
+    @property
+    def recessed(self) -> bool:
+        """A ring foot around a recess (which E keeps, as `vesselcgal split` does)."""
+        return self.stem_radius == 0 and self.recess > 0
+
 
 @dataclass(frozen=True)
 class HandleSpec:
@@ -393,7 +398,7 @@ CATALOGUE: dict[str, VesselSpec] = {
             inner_profile=((0.0, 45.0), (25.0, 60.0), (50.0, 70.0)),
             wall=5.0,
             wall_base=6.5,
-            floor=8.0,
+            floor=7.5,
             foot=FootSpec(radius=38.0, height=9.0, top_radius=36.0, recess=9.0, inner_radius=30.0),
             inner_band_mm=12.0,
             floor_patch_radius_mm=0.0,
@@ -403,7 +408,7 @@ CATALOGUE: dict[str, VesselSpec] = {
         VesselSpec(
             name="thin_cup_ring_foot",
             inner_profile=((0.0, 32.0), (70.0, 38.0)),
-            wall=2.5,
+            wall=2.6,
             floor=3.5,
             foot=FootSpec(radius=30.0, height=10.0, top_radius=27.0, recess=10.0, inner_radius=20.0),
             inner_band_mm=15.0,
@@ -415,7 +420,7 @@ CATALOGUE: dict[str, VesselSpec] = {
             inner_profile=((0.0, 35.0), (30.0, 55.0), (70.0, 58.0), (110.0, 40.0), (130.0, 24.0), (145.0, 22.0)),
             wall=4.0,
             wall_base=6.0,
-            floor=8.0,
+            floor=7.5,
             inner_band_mm=15.0,
             floor_patch_radius_mm=0.0,
             description="closed form: a globular jar with a narrow neck; I covers only the neck",
@@ -1356,7 +1361,7 @@ def build_vessel(name_or_spec: str | VesselSpec, *, cache: bool = True) -> Gener
     known = np.asarray(arr["known"])
     # E drops the solid parts; a ring foot around a recess stays (as `vesselcgal split` keeps it): without
     # it the recess's underside would be a piece of E of its own.
-    recessed = spec.foot is not None and spec.foot.stem_radius == 0 and spec.foot.recess > 0
+    recessed = spec.foot is not None and spec.foot.recessed
     drop_ext = np.isin(labels, (HANDLE,) if recessed else (HANDLE, FOOT))
     return GeneratedVessel(
         name=spec.name,

@@ -25,7 +25,7 @@ import numpy as np
 import trimesh
 
 from .._native_loader import load_native
-from ..blocks import BLOCK, LOCAL, BlockCentreDistance, BlockLattice
+from ..blocks import BLOCK, NODES, BlockCentreDistance, BlockLattice
 from ..grid import Grid
 from ..inputs import CappedSurfaces, VesselInputs
 from ..stages.connect import Connected, CorefinedVessel, caps_clean_near_shell, corefine
@@ -151,11 +151,15 @@ class CgalEngine:
         return self._k_blocks_cache[1], self._k_blocks_cache[2]
 
     def node_k(self, k: float, blocks: np.ndarray) -> np.ndarray:
-        """The thickness model's k at every node of ``blocks``: (n, NODES³) float32."""
+        """The thickness model's k at the nodes of ``blocks`` by height: (n, 1, 1, NODES) float32.
+
+        A block's nodes are stored in C order (x, y, z), so viewed as (n, NODES, NODES, NODES) this
+        broadcasts over them without a k per node in memory.
+        """
         lat = self.lattice
         z0 = lat.grid.origin[2] + np.arange(lat.shape[2]) * BLOCK * self.h
         table = self.thickness.at(k, z0[:, None] + np.arange(BLOCK + 1)[None, :] * self.h).astype(np.float32)
-        return table[np.asarray(blocks) % lat.shape[2]][:, LOCAL[:, 2]]
+        return table[np.asarray(blocks) % lat.shape[2]][:, None, None, :]
 
     def active_blocks(self, k: float) -> np.ndarray:
         """Blocks the zero set of the cavity field can cross for wall offset k (plus the mouth's)."""
@@ -228,9 +232,13 @@ class CgalEngine:
             d_new = load_native().offset_values(self.band.values, self.inside.node, slots, k, -h, 1)
         else:
             # The same D(k), with k at each node's height (its inside-B_inner select as native's).
-            half = 0.5 * self.node_k(k, blocks)
-            d_new = np.where(self.inside.node[slots], (self.band.values[slots] - half) - half, np.float32(-h))
-            d_new = d_new.astype(np.float32, copy=False)
+            n = len(blocks)
+            half = np.float32(0.5) * self.node_k(k, blocks)
+            d_new = self.band.values[slots].reshape(n, NODES, NODES, NODES)
+            d_new -= half
+            d_new -= half
+            d_new = d_new.reshape(n, -1)
+            d_new[~self.inside.node[slots]] = np.float32(-h)
         self._tick("offset", t)
         t = time.perf_counter()
         row_of_block = np.full(lat.n_blocks, -1, dtype=np.int64)
