@@ -251,6 +251,20 @@ def _pyplot():
     return plt
 
 
+def _axis_section(mesh: trimesh.Trimesh, labels: np.ndarray, origin: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The section by the plane y = origin[1]: segments (n, 2, 2) in (x, z) and each one's face label.
+
+    Raises
+    ------
+    BadInputError
+        When the plane misses the mesh.
+    """
+    lines, face_index = trimesh.intersections.mesh_plane(mesh, [0.0, 1.0, 0.0], origin, return_faces=True)
+    if len(lines) == 0:
+        raise BadInputError(f"the plane y = {origin[1]:.3g} mm misses the mesh: nothing to draw")
+    return np.asarray(lines)[:, :, [0, 2]], np.asarray(labels)[face_index]
+
+
 def plot_cross_section(
     mesh: trimesh.Trimesh,
     labels: np.ndarray,
@@ -292,11 +306,7 @@ def plot_cross_section(
 
     plt = _pyplot()
     origin = np.asarray(origin, dtype=np.float64)
-    lines, face_index = trimesh.intersections.mesh_plane(mesh, [0.0, 1.0, 0.0], origin, return_faces=True)
-    if len(lines) == 0:
-        raise BadInputError(f"the plane y = {origin[1]:.3g} mm misses the mesh: nothing to draw")
-    seg = np.asarray(lines)[:, :, [0, 2]]
-    lab = np.asarray(labels)[face_index]
+    seg, lab = _axis_section(mesh, labels, origin)
     fig, ax = plt.subplots(figsize=(6.4, 6.4), dpi=130)
     colours = ORIGIN_COLORS[:, :3] / 255.0
     handles = []
@@ -358,11 +368,7 @@ def plot_thickness_profile(mesh: trimesh.Trimesh, labels: np.ndarray, origin: np
 
     plt = _pyplot()
     origin = np.asarray(origin, dtype=np.float64)
-    lines, face_index = trimesh.intersections.mesh_plane(mesh, [0.0, 1.0, 0.0], origin, return_faces=True)
-    if len(lines) == 0:
-        raise BadInputError(f"the plane y = {origin[1]:.3g} mm misses the mesh: nothing to draw")
-    seg = np.asarray(lines)[:, :, [0, 2]]
-    lab = np.asarray(labels)[face_index]
+    seg, lab = _axis_section(mesh, labels, origin)
     right = seg[:, :, 0].mean(axis=1) >= origin[0]
     outer, inner = right & (lab == SHELL), right & (lab != SHELL)
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10.0, 5.6), dpi=120, gridspec_kw={"width_ratios": [1.25, 1.0]})

@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import BadInputError
-from ..options import THICKNESS_MODELS, ReconstructOptions  # noqa: F401  (the models, re-exported)
+from ..options import ReconstructOptions
 from ..surface import Surface, exact_distance
 
 #: I's vertices whose distance to E may be the rim top's, not the wall's, are left out: those within
