@@ -394,7 +394,7 @@ def test_vessel_folders_hold_what_reconstruct_writes(collection, tmp_path):
     assert lines[0] == "height_mm,volume_ml" and len(lines) - 1 == len(rep["capacity"]["filling_curve"]) >= 50
     assert float(lines[-1].split(",")[1]) == pytest.approx(rep["capacity"]["filling_curve"][-1][1], abs=1e-6)
     assert sorted(p.name for p in (vdir / "figures").iterdir()) == [
-        "coloured.ply", "convergence.png", "cross_section.png", "filling_curve.png"]
+        "coloured.ply", "convergence.png", "cross_section.png", "filling_curve.png", "thickness_profile.png"]
     assert sorted(Path(p).name for p in rep["figures"]) == sorted(p.name for p in (vdir / "figures").iterdir())
     summary_png, timings_png = (out / "summary.png").read_bytes(), (out / "timings.png").read_bytes()
     assert summary_png[:8] == timings_png[:8] == b"\x89PNG\r\n\x1a\n" and summary_png != timings_png

@@ -79,8 +79,8 @@ def _png_pixels(path):
 def test_write_figures(reconstruction, tmp_path):
     v, res = reconstruction
     out = write_figures(res.mesh, res.report, v.shell, v.inner, tmp_path / "figs", coloured_mesh="vessel.glb")
-    assert set(out) == {"cross_section", "convergence", "filling_curve", "coloured_mesh"}
-    for key in ("cross_section", "convergence", "filling_curve"):
+    assert set(out) == {"cross_section", "thickness_profile", "convergence", "filling_curve", "coloured_mesh"}
+    for key in ("cross_section", "thickness_profile", "convergence", "filling_curve"):
         data = out[key].read_bytes()
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 20_000
         px = _png_pixels(out[key])

@@ -73,7 +73,7 @@ def test_reconstruct_keeps_every_existing_output(cup, tmp_path, capsys, which):
     assert main(reconstruct_args(d, c, out, *more, "--force")) == 0
     assert existing.read_bytes() != b"precious"
     assert sorted(p.name for p in (tmp_path / "figs").iterdir()) == [
-        "coloured.ply", "convergence.png", "cross_section.png", "filling_curve.png"]
+        "coloured.ply", "convergence.png", "cross_section.png", "filling_curve.png", "thickness_profile.png"]
 
 
 def test_measuring_commands_keep_existing_outputs(cup, tmp_path, capsys):
