@@ -144,11 +144,6 @@ def k_at(model: ThicknessModel | None, p: float, z):
     return p if model is None else model.at(p, z)
 
 
-def k_range(model: ThicknessModel | None, p: float, z0, z1):
-    """(least, greatest) k over each height interval; ``(p, p)`` when there is no model."""
-    return (p, p) if model is None else model.range_over(p, z0, z1)
-
-
 # --- the evidence --------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class VesselFrame:
