@@ -25,11 +25,10 @@ def run(name: str, resolution: int, model: str, engine: str = "cgal") -> dict:
     import vesselcgal
     from vesselcgal.capacity import capacity_at
     from vesselcgal.data import build_vessel
+    from vesselcgal.validate import model_options
 
     v = build_vessel(name)
-    extra = {} if model == "uniform" else {"thickness_model": "fitted"}
-    if model == "base":
-        extra["base_thickness_mm"] = v.info["base_thickness_mm"]
+    extra = model_options(model, v.info["base_thickness_mm"])
     t = time.perf_counter()
     res = vesselcgal.reconstruct(v.shell, v.inner, v.exterior, target_volume_cm3=v.info["material_volume_cm3"],
                                  resolution=resolution, engine=engine, **extra)

@@ -17,7 +17,7 @@ from vesselcgal.data import build_vessel, catalogue_names
 from vesselcgal.errors import BadInputError, InfeasibleTargetError
 from vesselcgal.options import ReconstructOptions
 from vesselcgal.stages.thickness import ThicknessModel, vertical_crossings
-from vesselcgal.validate import validate_generated
+from vesselcgal.validate import model_options, validate_generated
 
 NAMES = catalogue_names()
 _RUNS: dict = {}
@@ -38,9 +38,8 @@ def _run(name: str, model: str):
         if model == "uniform":
             res = catalogue_run(name)
         else:
-            extra = {"base_thickness_mm": v.info["base_thickness_mm"]} if model == "base" else {}
             res = vesselcgal.reconstruct(v.shell, v.inner, v.exterior, target_volume_cm3=v.info["material_volume_cm3"],
-                                         resolution=RESOLUTION, thickness_model="fitted", **extra)
+                                         resolution=RESOLUTION, **model_options(model, v.info["base_thickness_mm"]))
         errors = [(capacity_at(res.mesh, lv["height_mm"]) - lv["ml"]) / lv["ml"] for lv in v.info["levels"]]
         _RUNS[key] = (res.report, np.array(errors))
     return _RUNS[key]

@@ -76,6 +76,8 @@ class CgalEngine:
         self.grid = grid = grid or Grid.around(lo, hi, resolution, PAD_CELLS)
         self.lattice = lat = BlockLattice(grid)
         h = self.h = grid.spacing
+        #: Height of each layer of blocks' first nodes (a thickness model's k depends on height only).
+        self._block_z0 = grid.origin[2] + np.arange(lat.shape[2]) * BLOCK * h
         self.margin = EXACT_BAND_CELLS * h
         # The trees the stages below query for the whole run, built once and side by side (each CGAL
         # build is sequential). Not S's tree and its hull's inside test, which serve the mouth's set-up
@@ -143,8 +145,7 @@ class CgalEngine:
         if self.thickness is None:
             return k, k
         if self._k_blocks_cache is None or self._k_blocks_cache[0] != k:
-            lat = self.lattice
-            z0 = lat.grid.origin[2] + np.arange(lat.shape[2]) * BLOCK * self.h
+            lat, z0 = self.lattice, self._block_z0
             lo, hi = self.thickness.range_over(k, z0, z0 + BLOCK * self.h)
             column = np.arange(lat.n_blocks) % lat.shape[2]
             self._k_blocks_cache = (k, lo[column], hi[column])
@@ -156,10 +157,9 @@ class CgalEngine:
         A block's nodes are stored in C order (x, y, z), so viewed as (n, NODES, NODES, NODES) this
         broadcasts over them without a k per node in memory.
         """
-        lat = self.lattice
-        z0 = lat.grid.origin[2] + np.arange(lat.shape[2]) * BLOCK * self.h
-        table = self.thickness.at(k, z0[:, None] + np.arange(BLOCK + 1)[None, :] * self.h).astype(np.float32)
-        return table[np.asarray(blocks) % lat.shape[2]][:, None, None, :]
+        z0 = self._block_z0
+        table = self.thickness.at(k, z0[:, None] + np.arange(NODES)[None, :] * self.h).astype(np.float32)
+        return table[np.asarray(blocks) % len(z0)][:, None, None, :]
 
     def active_blocks(self, k: float) -> np.ndarray:
         """Blocks the zero set of the cavity field can cross for wall offset k (plus the mouth's)."""

@@ -9,15 +9,19 @@ drives to V_t::
 
     k(z; p) = a(z) + p b(z),   0 <= b(z) <= 1   (piecewise linear in z)
 
-* a(z), where b = 0, is the evidence: the wall at I (its distance to E, a
-  straight fit per scanned band), the rim (the wall's width just under the
-  mouth, when nothing inside was scanned), the user's wall measurements;
-* below the lowest evidence the wall runs linearly to p at the floor
-  (b from 0 to 1): pottery thickens towards the base, by how much is what V_t
-  decides;
+* a(z), where b = 0, is the evidence: the wall at I (its distance to E,
+  medians of slices of each scanned band, the lip left out), the rim (the
+  wall's width just under the mouth, when nothing inside was scanned), the
+  user's wall measurements;
+* p (b = 1) is the wall wherever the evidence leaves a gap: without a
+  measured floor at the bottom of E, the wall running linearly to it below
+  the evidence (pottery thickens towards the base, by how much is what V_t
+  decides); midway between two pieces of evidence; at the rim above the
+  highest;
 * a measured floor (the user's base thickness, the inner depth, or a scanned
   floor patch of I) holds the floor at that thickness (b = 0), joined to the
-  wall by a 45° fillet.
+  wall by a 45° fillet (along a rounded bottom as far up as it faces down)
+  whose top is p.
 
 Because b <= 1, k(x) moves by at most |Δp| when p does: every bound the
 engines keep for a change of k (the CGAL engine's band headroom, its
@@ -71,10 +75,6 @@ class ThicknessMeasurements:
     base_mm: float | None = None
     walls: tuple[tuple[float, float], ...] = ()
     inner_depth_mm: float | None = None
-
-    @property
-    def given(self) -> bool:
-        return self.base_mm is not None or bool(self.walls) or self.inner_depth_mm is not None
 
     def to_dict(self) -> dict:
         return {"base_thickness_mm": self.base_mm, "wall_thickness_mm": [list(w) for w in self.walls],
@@ -172,9 +172,9 @@ def vessel_frame(shell, exterior, shell_hull, shell_loops, distance_surface=None
     sv = np.asarray(shell.vertices, dtype=np.float64)
     z_top = float(ev[:, 2].max())
     # The axis: the centre of the highest opening (its loop's length-weighted mean).
-    loops = [np.asarray(l) for l in shell_loops] or [np.arange(len(sv))]
-    loop = max(loops, key=lambda l: float(sv[l][:, 2].mean()))
-    pts = sv[loop]
+    pts = _highest_opening(sv, shell_loops)
+    if pts is None:
+        pts = sv
     seg = np.linalg.norm(np.roll(pts, -1, axis=0) - pts, axis=1)
     mid = 0.5 * (np.roll(pts, -1, axis=0) + pts)
     axis = (mid[:, :2] * seg[:, None]).sum(axis=0) / max(float(seg.sum()), 1e-12)
@@ -185,6 +185,12 @@ def vessel_frame(shell, exterior, shell_hull, shell_loops, distance_surface=None
     e = exterior if distance_surface is None else distance_surface
     z_bottom = _lowest_crossing(np.asarray(e.vertices), np.asarray(e.faces), axis)
     return VesselFrame(float(sv[:, 2].min()), z_top, axis, z_under, z_under if z_bottom is None else max(z_bottom, z_under))
+
+
+def _highest_opening(vertices: np.ndarray, shell_loops) -> np.ndarray | None:
+    """The points of S's highest boundary loop (the mouth), None when S has none."""
+    loops = [np.asarray(l) for l in shell_loops]
+    return vertices[max(loops, key=lambda l: float(vertices[l][:, 2].mean()))] if loops else None
 
 
 def _lowest_crossing(v: np.ndarray, f: np.ndarray, axis: np.ndarray) -> float | None:
@@ -216,11 +222,13 @@ def vertical_crossings(v: np.ndarray, f: np.ndarray, axis: np.ndarray) -> np.nda
 def inner_evidence(inner, exterior, frame: VesselFrame, h: float) -> tuple[list[tuple[float, float]], tuple | None, dict]:
     """The wall and floor thickness I shows: wall knots (z, t), the floor's (height, thickness) or None, a summary.
 
-    A vertex of I is on the floor when its normal is near up, else on the wall;
-    its thickness is its exact distance to E. Wall vertices closer to the rim
-    top than :data:`RIM_CLEARANCE` times their distance to E are left out (the
-    distance there may be the rim top's). Each connected height range of wall
-    vertices (a band, the neck) gets a straight least-squares fit, two knots.
+    A vertex of I is on the floor when its normal is near up in the vessel's
+    lower half, on the wall when it is not near up; its thickness is its exact
+    distance to E. Wall vertices in the lip (:data:`LIP_SHARE` of the height
+    under the rim plane) or closer to the rim top than :data:`RIM_CLEARANCE`
+    times their distance to E are left out. Each connected height range of wall
+    vertices (a band, the neck) gives a knot per slice: the medians of its
+    heights and thicknesses.
     """
     if inner is None or len(inner.faces) == 0:
         return [], None, {}
@@ -275,12 +283,9 @@ def rim_thickness(shell, exterior_surface: Surface, shell_loops, frame: VesselFr
     normal) is the horizontal width times the cosine of the slope. The median
     over the loop; None when no ray meets the wall.
     """
-    sv = np.asarray(shell.vertices, dtype=np.float64)
-    loops = [np.asarray(l) for l in shell_loops]
-    if not loops:
+    p = _highest_opening(np.asarray(shell.vertices, dtype=np.float64), shell_loops)
+    if p is None:
         return None
-    loop = max(loops, key=lambda l: float(sv[l][:, 2].mean()))
-    p = sv[loop]
     radial = p[:, :2] - frame.axis[None, :]
     r = np.linalg.norm(radial, axis=1)
     ok = r > 1e-9
@@ -306,8 +311,7 @@ def rim_thickness(shell, exterior_surface: Surface, shell_loops, frame: VesselFr
     return float(np.median(at_edge * cos))
 
 
-def fit_thickness_model(inputs, hull, measurements: ThicknessMeasurements, h: float,
-                        frame: VesselFrame | None = None) -> ThicknessModel:
+def fit_thickness_model(inputs, hull, measurements: ThicknessMeasurements, h: float) -> ThicknessModel:
     """The fitted model of this module's docstring, from I, the rim and the user's measurements.
 
     Every thickness is a distance to D_E's surface (E with the holes of its solid
@@ -331,7 +335,7 @@ def fit_thickness_model(inputs, hull, measurements: ThicknessMeasurements, h: fl
         a height outside the vessel, a thickness unlike I's where I was scanned).
     """
     surface = hull.distance_surface
-    frame = frame or vessel_frame(inputs.shell, inputs.exterior, hull.shell_hull, inputs.shell_loops, surface)
+    frame = vessel_frame(inputs.shell, inputs.exterior, hull.shell_hull, inputs.shell_loops, surface)
     height = frame.z_top - frame.z_low
     knots, patch, summary = inner_evidence(inputs.inner, surface, frame, h)
     params: dict = {"model": "fitted", "underside_at_centre_mm": frame.z_under - frame.z_low,
