@@ -941,6 +941,7 @@ def _finisher(out: Path, digests: dict, params: dict, rows: dict, reports: dict,
                         for r in ("shell", "inner", "exterior", "scan")},
                 parameters=params[it.id],
                 output_units="mm",
+                mesh_file=MESH_NAME,
             )
             # In millimetres whatever the row's units (the PLY header says so), like `vesselcgal reconstruct`.
             mesh_mm = res["mesh"].copy()

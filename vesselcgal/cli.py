@@ -31,6 +31,8 @@ COMMANDS = (
     "compare",
     "batch",
     "validate",
+    "report",
+    "serve",
 )
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -113,8 +114,11 @@ def _in_mm(source, what: str, scale: float):
     return m
 
 
-def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int:
+def reconstruct_to_files(args, out: Path, report_path: Path, force: bool, on_iteration=None) -> int:
     """Reconstruct with the options in ``args`` and write the mesh, the report and the other outputs.
+
+    ``on_iteration`` (default: a line per iteration on stderr unless ``--quiet``) is called with
+    each full build's :class:`vesselcgal.solver.Iteration` (the web app's live progress).
 
     Every output is checked before any work (format, existence without
     ``force``), and written without replacing an existing file unless
@@ -153,7 +157,7 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
             print(f"split {scan}:\n  " + summary(decisions).replace("\n", "\n  "), file=sys.stderr)
     if not args.quiet:
         print(f"reconstructing {scan or args.shell} (engine {args.engine}, r = {args.resolution})", file=sys.stderr)
-    result = reconstruct_with(args.shell, args.inner, args.exterior, options, on_iteration=iteration_printer(args.quiet))
+    result = reconstruct_with(args.shell, args.inner, args.exterior, options, on_iteration=on_iteration or iteration_printer(args.quiet))
     if decisions is not None:
         result.report["split"] = decisions
     for note in result.report.get("cleaning", []):
@@ -170,6 +174,8 @@ def reconstruct_to_files(args, out: Path, report_path: Path, force: bool) -> int
     mesh_mm = result.mesh.copy()
     mesh_mm.vertices = mesh_mm.vertices * scale
     rep["output_units"] = "mm"
+    # The mesh by its path from the report's folder, so that the report finds it (vesselcgal report --html).
+    rep["mesh_file"] = os.path.relpath(out.resolve(), report_path.resolve().parent)
     # Every output appears at the end, together, or none does (a failed figure leaves no mesh without its report).
     with all_or_none():
         _write_outputs(args, rep, mesh_mm, out, report_path, scale, force)
