@@ -145,7 +145,13 @@ def test_a_corrupt_upload_shows_its_message_and_the_server_answers_next(browser,
     p = Page(browser, urlparse(server.url).netloc)
     try:
         p.page.goto(server.url + "/")
-        p.page.set_input_files("[data-testid=file-input]", [str(bad)])
+        # Dropped on the drop zone, as a user drags a file from the desktop.
+        p.page.evaluate("""async (text) => {
+            const dt = new DataTransfer();
+            dt.items.add(new File([text], "broken.ply"));
+            document.querySelector("[data-testid=drop]").dispatchEvent(new DragEvent("drop", {dataTransfer: dt}));
+        }""", bad.read_text())
+        assert p.page.locator("[data-testid=role-0]").input_value() == "scan"
         msg = p.page.locator("[data-testid=preview-message].error")
         msg.wait_for(timeout=30_000)
         assert "broken.ply" in msg.inner_text() and "cannot read mesh" in msg.inner_text()

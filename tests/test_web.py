@@ -10,10 +10,13 @@ from __future__ import annotations
 
 import io
 import json
+import os
+import signal
 import subprocess
 import sys
 import time
 import zipfile
+from pathlib import Path
 
 import pytest
 
@@ -137,6 +140,41 @@ def test_a_client_file_name_never_becomes_a_path(server, vessel, tmp_path):
     # An infeasible target fails the run with the command line's message; the server goes on.
     assert run["status"] == "failed" and "target" in run["error"] and "/inputs/" not in run["error"]
     assert server.client.get("/api/info").status_code == 200
+
+
+def _spawned_children(pid: int) -> list[int]:
+    """The server's child processes started by multiprocessing (a run's process and the upload checker)."""
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+            cmdline = (stat.parent / "cmdline").read_bytes()
+        except OSError:
+            continue
+        if int(fields[1]) == pid and b"multiprocessing" in cmdline:
+            out.append(int(stat.parent.name))
+    return out
+
+
+def test_a_run_whose_process_dies_fails_and_the_server_goes_on(server, vessel):
+    paths, truth = vessel
+    r = server.client.post("/api/runs", files=_files(paths), data={
+        "target_volume_cm3": str(truth["material_volume_cm3"]), "resolution": "400"})
+    rid = r.json()["id"]
+    deadline = time.monotonic() + 60
+    while server.client.get(f"/api/runs/{rid}").json()["status"] != "running":
+        assert time.monotonic() < deadline
+        time.sleep(0.1)
+    time.sleep(1.0)
+    for pid in _spawned_children(server.proc.pid):  # as the kernel's out-of-memory killer would
+        os.kill(pid, signal.SIGKILL)
+    run = server.wait(rid)
+    assert run["status"] == "failed" and "ended without a result" in run["error"]
+    # The server goes on: an upload is read (by a new checker) and the next run is computed.
+    r = server.client.post("/api/runs", files=_files(paths), data={
+        "target_volume_cm3": str(truth["material_volume_cm3"]), "resolution": str(RESOLUTION)})
+    assert r.status_code == 200, r.text
+    assert server.wait(r.json()["id"])["status"] == "done"
 
 
 def test_two_runs_at_once_are_queued_not_mixed(server, vessel):

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 from ._version import __version__
+
+#: The JSON Schema (draft 2020-12) every report follows; shipped in the package.
+SCHEMA_PATH = Path(__file__).parent / "schemas" / "report.schema.json"
 
 
 def build_report(

@@ -23,7 +23,7 @@ drives to V_t::
   wall by a 45° fillet (along a rounded bottom as far up as it faces down)
   whose top is p.
 
-Because b <= 1, k(x) moves by at most |Δp| when p does: every bound the
+Because b <= 1, k(x) moves by at most ``|Δp|`` when p does: every bound the
 engines keep for a change of k (the CGAL engine's band headroom, its
 constraint windows, its projection of the last mesh) holds for p unchanged,
 and block tests take the model's range over the block's heights
