@@ -133,6 +133,9 @@ def test_drop_run_and_read_the_result_in_the_page(browser, server, vessel):
         page.goto(f"{server.url}/runs/{run_id}")
         page.wait_for_selector("[data-testid=result-view][data-drawn]", timeout=60_000)
         assert page.locator("[data-testid=value-capacity]").inner_text() == shown
+        # The API's page (OpenAPI, Swagger UI) is served from the package too.
+        page.goto(f"{server.url}/docs")
+        page.wait_for_selector(".swagger-ui .opblock", timeout=30_000)
         assert not p.outside, f"requests that left loopback: {p.outside}"
         assert not p.errors, p.errors
     finally:
@@ -146,11 +149,12 @@ def test_a_corrupt_upload_shows_its_message_and_the_server_answers_next(browser,
     try:
         p.page.goto(server.url + "/")
         # Dropped on the drop zone, as a user drags a file from the desktop.
-        p.page.evaluate("""async (text) => {
+        dt = p.page.evaluate_handle("""(text) => {
             const dt = new DataTransfer();
             dt.items.add(new File([text], "broken.ply"));
-            document.querySelector("[data-testid=drop]").dispatchEvent(new DragEvent("drop", {dataTransfer: dt}));
+            return dt;
         }""", bad.read_text())
+        p.page.dispatch_event("[data-testid=drop]", "drop", {"dataTransfer": dt})
         assert p.page.locator("[data-testid=role-0]").input_value() == "scan"
         msg = p.page.locator("[data-testid=preview-message].error")
         msg.wait_for(timeout=30_000)
@@ -206,6 +210,31 @@ def test_the_html_report_opens_offline_from_disk(browser, server, vessel, tmp_pa
         assert share > 0.03 and colours > 20
         for img in p.page.locator(".figures img").all():
             assert img.evaluate("i => i.complete && i.naturalWidth > 0")
+        assert not p.outside and not p.errors, (p.outside, p.errors)
+    finally:
+        p.close()
+
+
+def test_a_collection_fills_its_table_in_the_page(browser, server, vessel, tmp_path):
+    paths, truth = vessel
+    manifest = tmp_path / "cups.csv"
+    manifest.write_text("id,shell,inner,exterior,target_volume\n"
+                        f"cup,S.ply,I.ply,E.ply,{truth['material_volume_cm3']}\n")
+    p = Page(browser, urlparse(server.url).netloc)
+    try:
+        p.page.goto(server.url + "/")
+        p.page.set_input_files("[data-testid=manifest]", str(manifest))
+        p.page.set_input_files("[data-testid=manifest-files]", [str(paths[k]) for k in "SIE"])
+        p.page.fill("#batch-form input[name=resolution]", str(RESOLUTION))
+        p.page.click("[data-testid=batch-run]")
+        p.page.wait_for_selector("[data-testid=status][data-status=done]", timeout=300_000)
+        row = p.page.locator("[data-testid=vessel-cup]")
+        row.wait_for(timeout=30_000)
+        cells = row.locator("td")
+        assert cells.nth(1).inner_text() == "ok"
+        assert float(cells.nth(2).inner_text()) == pytest.approx(truth["capacity_ml"], rel=0.01)
+        p.page.wait_for_function("() => { const i = document.querySelector('[data-testid=vessel-cup] img');"
+                                 " return i && i.complete && i.naturalWidth > 0; }", timeout=30_000)
         assert not p.outside and not p.errors, (p.outside, p.errors)
     finally:
         p.close()

@@ -36,8 +36,10 @@ def site(tmp_path_factory):
 
 
 def _text(site: Path, page: str) -> str:
-    html = (site / f"{page}.html").read_text(encoding="utf-8")
-    return re.sub(r"<[^>]+>", " ", html)
+    import html
+
+    page_html = (site / f"{page}.html").read_text(encoding="utf-8")
+    return " ".join(html.unescape(re.sub(r"<[^>]+>", " ", page_html)).split())
 
 
 def test_every_page_exists_with_content(site):
@@ -48,7 +50,8 @@ def test_every_page_exists_with_content(site):
 
 def test_the_tutorial_shows_the_numbers_and_pictures_the_code_made(site):
     text = _text(site, "tutorial/tutorial_real_scan")
-    assert re.search(r"capacity: reconstructed \d+\.\d ml, scan \d+\.\d ml", text)
+    assert re.search(r"brim-full: reconstructed \d+\.\d ml, scan \d+\.\d ml", text)
+    assert re.search(r"25%: uniform [+-]\d+\.\d+ %, measured [+-]\d+\.\d+ %", text)
     assert "converged: True, valid: True" in text
     images = re.findall(r'src="([^"]+\.png)"', (site / "tutorial/tutorial_real_scan.html").read_text())
     assert len(images) >= 2 and all((site / "tutorial" / i).exists() for i in images)
@@ -60,8 +63,9 @@ def test_the_reference_is_generated_from_the_code(site):
     import vesselcgal.errors as errors
 
     cli = _text(site, "reference/cli")
-    for name in COMMANDS:
-        assert f"vesselcgal {name}" in cli, name
+    for name in COMMANDS:  # each command's section, with its options' help
+        assert re.search(rf"\b{name}\b", cli), name
+    assert "--max-upload-mb" in cli and "--thickness-model" in cli
     api = _text(site, "reference/api")
     for name in ("reconstruct", "split_scan", "measure_capacity", "run_batch", "create_app"):
         assert name in api, name

@@ -75,7 +75,8 @@ def test_uniform_wall_vessels_keep_their_curve_under_the_fitted_model():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["beaker_thick_floor", "tapered_tumbler", "lobed_vase", "footed_bowl"])
+# Two vessels here (a wall from the rim alone, a recessed base); `vesselcgal validate` runs every one.
+@pytest.mark.parametrize("name", ["tapered_tumbler", "footed_bowl"])
 def test_voxel_engine_agrees_with_cgal_on_the_fitted_model(name):
     """As test_engine_validation does for the uniform model: a floor patch, no I, a band, a ring foot."""
     row = validate_generated(name, resolution=150, models=("fitted",))["models"]["fitted"]

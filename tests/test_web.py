@@ -127,6 +127,44 @@ def test_an_upload_over_the_limit_is_refused_before_it_is_read(server):
     assert server.client.get("/api/info").status_code == 200
 
 
+def test_a_chunked_upload_over_the_limit_is_413_too(server):
+    def chunks():
+        for _ in range(10):
+            yield b"\0" * (1000 * 1000)
+
+    r = server.client.post("/api/runs", content=chunks(),
+                           headers={"content-type": "multipart/form-data; boundary=x"})
+    assert r.status_code == 413 and "8 MB" in r.json()["error"]
+
+
+def test_another_sites_page_or_host_name_is_refused(server, vessel):
+    paths, truth = vessel
+    r = server.client.post("/api/runs", files=_files(paths, ("shell",)), data={"target_volume_cm3": "100"},
+                           headers={"origin": "http://evil.example"})
+    assert r.status_code == 403 and "another site" in r.json()["error"]
+    r = server.client.get("/api/runs", headers={"host": "evil.example"})  # DNS rebinding
+    assert r.status_code == 403
+    assert server.client.get("/api/runs", headers={"origin": "http://evil.example"}).status_code == 200  # reads: CORS
+
+
+def test_form_values_are_read_as_the_options_are_typed(server, vessel):
+    paths, _ = vessel
+    r = server.client.post("/api/runs", files=_files(paths, ("shell",)),
+                           data={"target_volume_cm3": "100", "wall_thickness": "4.5"})
+    assert r.status_code == 400 and "wall" in r.json()["error"].lower()
+    r = server.client.post("/api/nosuchthing")
+    assert r.status_code in (404, 405) and "error" in r.json()
+
+
+def test_a_manifest_may_name_only_uploaded_files_whatever_its_header_case(server, vessel):
+    bad = [("manifest", ("m.csv", b"id,SHELL,Target_Volume\nx,/etc/hostname,10\n", "text/csv"))]
+    r = server.client.post("/api/batches", files=bad)
+    assert r.status_code == 400 and "hostname" in r.json()["error"]
+    before = {p.name for p in server.workdir.iterdir()}
+    assert not any((server.workdir / n / "inputs" / "manifest.csv").exists() and
+                   b"hostname" in (server.workdir / n / "inputs" / "manifest.csv").read_bytes() for n in before)
+
+
 def test_a_client_file_name_never_becomes_a_path(server, vessel, tmp_path):
     paths, truth = vessel
     evil = "../../../../" + str(tmp_path / "escaped.ply").lstrip("/")
@@ -203,7 +241,9 @@ def test_the_api_is_documented_by_openapi(server):
     for path in ("/api/runs", "/api/runs/{run_id}", "/api/runs/{run_id}/files", "/api/runs/{run_id}/files/{name}",
                  "/api/runs/{run_id}/bundle.zip", "/api/batches", "/api/preview"):
         assert path in spec["paths"], path
-    assert server.client.get("/docs").status_code == 200
+    page = server.client.get("/docs")
+    assert page.status_code == 200 and "/static/swagger/swagger-ui-bundle.js" in page.text
+    assert "cdn." not in page.text and "https://" not in page.text.replace("https://fastapi", "")
 
 
 def test_a_restarted_server_shows_the_runs_it_finished(server, finished, tmp_path):

@@ -84,15 +84,36 @@ print("wall thickness (mm):", json.dumps(rep["geometry"]["wall_thickness_mm"]))
 # %%
 # 6. Against the truth
 # --------------------
-# The scan is complete, so its own capacity is the truth: measured the same way (brim-full, and at
-# a quarter, half and three quarters of the inner height).
+# The scan is complete, so its own capacity is the truth: measured the same way, brim-full and at the
+# heights where the scan is a quarter, half and three quarters full.
+from vesselcgal.capacity import capacity_at  # noqa: E402
+
 truth = measure_capacity(scan)
-print(f"capacity: reconstructed {rep['capacity_ml']:.1f} ml, scan {truth.capacity_ml:.1f} ml "
+print(f"brim-full: reconstructed {rep['capacity_ml']:.1f} ml, scan {truth.capacity_ml:.1f} ml "
       f"({(rep['capacity_ml'] / truth.capacity_ml - 1) * 100:+.2f} %)")
-for ours, (fraction, height, ml) in zip(rep["capacity"]["levels"], truth.levels):
-    print(f"  {fraction:.0%} of the inner height: {ours['ml']:.1f} ml vs {ml:.1f} ml")
+for fraction, height, ml in truth.levels[:-1]:
+    ours = capacity_at(result.mesh, height)
+    print(f"  at {height:5.1f} mm ({fraction:.0%} full): reconstructed {ours:6.1f} ml, scan {ml:6.1f} ml "
+          f"({(ours - ml) / truth.capacity_ml * 100:+.2f} % of the brim-full capacity)")
 
 # %%
-# The brim-full capacity matches because the material volume is met: what the wall does not hold,
-# the cavity does. At partial levels the uniform wall of the paper's method can differ from the
-# mug's real, uneven wall (see :doc:`/guide/thickness`, and a base-thickness measurement to fix it).
+# Brim-full matches because the material volume is met: what the wall does not hold, the cavity does.
+# Below the brim the paper's uniform wall differs from this mug's real one: it is slip-cast, thick
+# under the rim, thinner in the middle and thick at the floor, and no scan shows the middle or the floor.
+#
+# 7. Caliper measurements
+# -----------------------
+# A potter's calipers do: the base at the centre, and the wall at mid-height (40 mm above the lowest
+# point: 4.0 mm). With them the fitted thickness model (:doc:`/guide/thickness`) follows the real wall
+# where they were taken; how much that moves the levels depends on how the wall varies between them.
+from vesselcgal.validate import closed_base_thickness  # noqa: E402
+
+base_mm, _ = closed_base_thickness(scan, truth)  # what calipers would read on this mug
+fitted = vesselcgal.reconstruct(split.shell, split.inner, weight_g=weight, density_g_cm3=density, resolution=100,
+                                base_thickness_mm=base_mm, wall_thickness="40:4.0")
+print(f"base {base_mm:.1f} mm, wall 4.0 mm at 40 mm: model {fitted.report['thickness_model']['model']}, "
+      f"brim-full {fitted.report['capacity_ml']:.1f} ml")
+for fraction, height, ml in truth.levels[:-1]:
+    uniform, measured = capacity_at(result.mesh, height), capacity_at(fitted.mesh, height)
+    print(f"  {fraction:.0%}: uniform {(uniform - ml) / truth.capacity_ml * 100:+.2f} %, "
+          f"measured {(measured - ml) / truth.capacity_ml * 100:+.2f} % of the brim-full capacity")

@@ -123,10 +123,9 @@ WALL_RANGE = {"seaVase_open_scan.ply": (2.0, 10.0), "blackVase_open_scan.ply": (
 OPEN_CASES = (
     [(name, "cgal", 150, WALL_RANGE[name]) for name in OPEN_SCANS]
     + [(name, "voxel", 150, (6.0,)) for name in OPEN_SCANS]
-    # At r = 300 only seaVase (13 s with the cgal engine): blackVase (~3 min) and plasticVase (81 s, its
-    # 12 k-face scanned inside) would take the suite over its budget; both run here at r = 150.
+    # At r = 300 only seaVase with the cgal engine (13 s): blackVase (~3 min), plasticVase (81 s, its
+    # 12 k-face scanned inside) and the voxel reference (25 s) would take the suite over its budget.
     + [("seaVase_open_scan.ply", "cgal", 300, (6.0,))]
-    + [("seaVase_open_scan.ply", "voxel", 300, (6.0,))]
 )
 
 

@@ -39,6 +39,7 @@ def test_same_bytes_for_one_and_two_threads(inputs):
     reports = [strip_timings(json.loads((d / f"{n}.ply.json").read_text())) for n in ("one", "two", "again")]
     for r in reports:
         r.pop("filling_curve_csv")  # named after the output
+        assert r.pop("mesh_file").endswith(".ply")  # likewise
     assert reports[0] == reports[1] == reports[2]
     assert a == b == c
 

@@ -24,9 +24,11 @@ import csv
 import io as _stdio
 import json
 import multiprocessing
+import shutil
 import tempfile
 import threading
 from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import fields
 from pathlib import Path
@@ -34,16 +36,19 @@ from typing import Any
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
+from fastapi.openapi.docs import get_swagger_ui_html
 from fastapi.responses import FileResponse, HTMLResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
+from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
+from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from .._version import __version__
 from ..batch import load_manifest
 from ..errors import BadInputError
 from ..options import ReconstructOptions, option_fields
 from . import preview
-from .runs import MESH_FILE, REPORT_FILE, VIEW_FILE, RunQueue
+from .runs import MESH_FILE, REPORT_FILE, VIEW_FILE, RunQueue, scrub_paths
 from .uploads import checked_upload
 
 STATIC = Path(__file__).parent / "static"
@@ -56,6 +61,13 @@ INPUT_ROLES = ("shell", "inner", "exterior", "scan")
 RUN_OPTIONS = option_fields("cli")
 #: A web run's resolution unless the form says otherwise (the page's default: a result in seconds).
 WEB_RESOLUTION = 150
+#: Longest a reader may take over one upload before the checker is restarted and the upload refused, s.
+CHECK_TIMEOUT_S = 600
+#: Host names of a loopback server (a request naming another host is refused: DNS rebinding).
+LOOPBACK_HOSTS = ("127.0.0.1", "localhost", "::1")
+#: Option fields that are numbers (the others are text, e.g. wall_thickness "40:4.5").
+NUMBER_FIELDS = tuple(f.name for f in fields(ReconstructOptions)
+                      if any(t in str(f.type) for t in ("float", "int")) and f.name != "wall_thickness")
 
 
 class Checker:
@@ -67,38 +79,57 @@ class Checker:
         self._lock = threading.Lock()
         self._pool = ProcessPoolExecutor(max_workers=1, mp_context=self._ctx)
 
-    def call(self, fn, *args: Any) -> Any:
+    def call(self, fn, role: str, *args: Any) -> Any:
+        """``fn(*args)`` in the checker process; a crash or a hang is a :class:`BadInputError` naming ``role``."""
         for attempt in (0, 1):
             with self._lock:
                 pool = self._pool
             try:
-                return pool.submit(fn, *args).result()
-            except BrokenProcessPool:
-                with self._lock:
-                    if self._pool is pool:
-                        self._pool = ProcessPoolExecutor(max_workers=1, mp_context=self._ctx)
+                return pool.submit(fn, *args).result(timeout=CHECK_TIMEOUT_S)
+            except (BrokenProcessPool, FutureTimeout) as exc:
+                self._replace(pool)
+                if isinstance(exc, FutureTimeout):
+                    raise BadInputError(f"{role}: reading the file took longer than {CHECK_TIMEOUT_S} s") from None
                 if attempt:
-                    raise BadInputError(f"{args[-1] if args else 'upload'}: reading the file crashed the reader "
-                                        "(a corrupt or unsupported mesh)") from None
+                    raise BadInputError(f"{role}: reading the file crashed the reader (a corrupt or unsupported "
+                                        "mesh)") from None
         raise AssertionError("unreachable")
+
+    def _replace(self, pool: ProcessPoolExecutor) -> None:
+        with self._lock:
+            if self._pool is pool:
+                for proc in list(getattr(pool, "_processes", {}).values()):  # a hung reader: end it
+                    proc.kill()
+                pool.shutdown(wait=False, cancel_futures=True)
+                self._pool = ProcessPoolExecutor(max_workers=1, mp_context=self._ctx)
 
     def close(self) -> None:
         self._pool.shutdown(wait=False, cancel_futures=True)
 
 
 class UploadLimit:
-    """ASGI middleware: a request body over ``max_bytes`` is answered 413 before it is read whole."""
+    """ASGI middleware around the app: a request body over ``max_bytes`` is answered 413 before it is read
+    whole; on loopback only this computer's names are served (a page elsewhere whose name resolves to
+    127.0.0.1 is refused: DNS rebinding); a form posted by another site's page is refused (CSRF).
+
+    Pure ASGI (not Starlette's BaseHTTPMiddleware, which would wrap the size error of a chunked body in a
+    task group's exception group, past the app's handler for it)."""
 
     class _TooLarge(Exception):
         pass
 
-    def __init__(self, app, max_bytes: int) -> None:
-        self.app, self.max_bytes = app, max_bytes
+    def __init__(self, app, max_bytes: int, *, loopback: bool = True) -> None:
+        self.app, self.max_bytes, self.loopback = app, max_bytes, loopback
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
-        length = dict(scope.get("headers") or []).get(b"content-length")
+        headers = dict(scope.get("headers") or [])
+        refused = self._refused(scope["method"], headers.get(b"host", b"").decode("latin-1"),
+                                headers.get(b"origin", b"").decode("latin-1"))
+        if refused:
+            return await self._answer(send, 403, refused)
+        length = headers.get(b"content-length")
         if length is not None and length.isdigit() and int(length) > self.max_bytes:
             return await self._refuse(send)
         seen = 0
@@ -125,20 +156,34 @@ class UploadLimit:
             if not started:
                 await self._refuse(send)
 
+    @staticmethod
+    def message(max_bytes: int) -> str:
+        return f"the upload is larger than the server's limit of {max_bytes / 1e6:g} MB (vesselcgal serve --max-upload-mb)"
+
+    def _refused(self, method: str, host: str, origin: str) -> str | None:
+        name = host.rsplit(":", 1)[0].strip("[]") if not host.startswith("[") else host[1:].split("]")[0]
+        if self.loopback and name not in LOOPBACK_HOSTS:
+            return f"this server answers to this computer's own names only, not {name or 'no host'!r}"
+        if method not in ("GET", "HEAD") and origin not in ("", "null") and origin.split("://", 1)[-1] != host:
+            return "a page of another site may not start runs here"
+        return None
+
     async def _refuse(self, send) -> None:
-        mb = self.max_bytes / 1e6
-        body = json.dumps({"error": f"the upload is larger than the server's limit of {mb:g} MB "
-                                    "(vesselcgal serve --max-upload-mb)"}).encode()
-        await send({"type": "http.response.start", "status": 413,
+        await self._answer(send, 413, self.message(self.max_bytes))
+
+    async def _answer(self, send, status: int, message: str) -> None:
+        body = json.dumps({"error": message}).encode()
+        await send({"type": "http.response.start", "status": status,
                     "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]})
         await send({"type": "http.response.body", "body": body})
 
 
-def _client_named(checker: Checker, fn, path: Path, upload: Any, *args: Any) -> Any:
-    """``fn(path, *args)`` in the checker; its message names the client's file, not the server's path."""
+async def _client_named(checker: Checker, fn, path: Path, upload: Any, role: str, *args: Any) -> Any:
+    """``fn(path, role, *args)`` in the checker, off the event loop (the server answers meanwhile); its
+    message names the client's file, not the server's path."""
     name = Path(getattr(upload, "filename", "") or path.name).name
     try:
-        return checker.call(fn, str(path), *args)
+        return await run_in_threadpool(checker.call, fn, role, str(path), role, *args)
     except BadInputError as exc:
         raise BadInputError(str(exc).replace(f" ({path})", f" ({name})").replace(str(path), name)) from None
 
@@ -167,11 +212,12 @@ def form_options(form: dict[str, str]) -> ReconstructOptions:
                 raise BadInputError(f"{name} must be true or false, got {text!r}")
             values[name] = text.lower() in ("true", "1", "on", "yes")
             continue
-        values[name] = _number_or_text(text)
+        values[name] = _number_or_text(text) if name in NUMBER_FIELDS else text
     return ReconstructOptions(**values)
 
 
 def _number_or_text(text: str) -> Any:
+    """A number field's value: an int or a float, or the text itself (the options' check names it)."""
     for kind in (int, float):
         try:
             return kind(text)
@@ -221,20 +267,35 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
         runs.close()
         checker.close()
 
-    app = FastAPI(title="vesselcgal", version=__version__, lifespan=lifespan,
+    # /docs is served below with Swagger UI from the package (FastAPI's own page loads it from a CDN).
+    app = FastAPI(title="vesselcgal", version=__version__, lifespan=lifespan, docs_url=None, redoc_url=None,
                   description="Reconstruct the inner surface of 3D-scanned vessels to a target material volume, "
                               "and measure their capacity.")
     app.state.runs, app.state.checker, app.state.workdir = runs, checker, workdir
 
     @app.exception_handler(BadInputError)
     async def _bad_input(_: Request, exc: BadInputError) -> JSONResponse:
-        return _error(400, str(exc))
+        return _error(400, scrub_paths(str(exc), workdir))
 
-    @app.exception_handler(RequestValidationError)
-    async def _invalid(_: Request, exc: RequestValidationError) -> JSONResponse:
-        return _error(422, "; ".join(f"{'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in exc.errors()))
+    @app.exception_handler(UploadLimit._TooLarge)
+    async def _too_large(_: Request, exc: Exception) -> JSONResponse:  # a chunked body over the limit
+        return _error(413, UploadLimit.message(int(max_upload_mb * 1e6)))
+
+    @app.exception_handler(StarletteHTTPException)
+    async def _http(_: Request, exc: StarletteHTTPException) -> JSONResponse:  # the framework's 404, 405, bad forms
+        return _error(exc.status_code, str(exc.detail))
+
+    @app.exception_handler(Exception)
+    async def _internal(_: Request, exc: Exception) -> JSONResponse:  # a bug: one line, as the command line says it
+        return _error(500, f"internal error ({type(exc).__name__}); this is a bug, please report it")
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
+
+    @app.get("/docs", include_in_schema=False)
+    def api_docs() -> HTMLResponse:
+        return get_swagger_ui_html(openapi_url="/openapi.json", title="vesselcgal API",
+                                   swagger_js_url="/static/swagger/swagger-ui-bundle.js",
+                                   swagger_css_url="/static/swagger/swagger-ui.css", swagger_favicon_url="")
 
     def page() -> HTMLResponse:
         return HTMLResponse((STATIC / "index.html").read_text(encoding="utf-8"))
@@ -273,7 +334,7 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
         with tempfile.TemporaryDirectory() as tmp:
             path = Path(tmp) / f"{role}.{fmt}"
             path.write_bytes(data)
-            glb, view_up = _client_named(checker, preview.preview_glb, path, form.get("file"), role, units, up)
+            glb, view_up = await _client_named(checker, preview.preview_glb, path, form.get("file"), role, units, up)
         return Response(glb, media_type="model/gltf-binary", headers={"X-Up": view_up})
 
     @app.post("/api/runs")
@@ -291,16 +352,21 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
             raise BadInputError("give the file shell (the outer shell S, with inner and exterior if known) or scan")
         options = form_options(texts)
         options.target_cm3  # noqa: B018 - no target is said before anything is stored
-        run = runs.prepare("reconstruct", label=getattr(files.get("scan") or files.get("shell"), "filename", "") or "")
-        inputs = runs.run_dir(run.id) / "inputs"
-        argv = ["reconstruct"]
-        for role in INPUT_ROLES:
-            if role in files:
-                data, fmt = await read_upload(files[role], role)
-                path = inputs / f"{role}.{fmt}"
-                path.write_bytes(data)
-                _client_named(checker, preview.check_mesh, path, files[role], role)
-                argv += [f"--{role}", str(path)]
+        run = runs.prepare("reconstruct", label=Path(getattr(files.get("scan") or files.get("shell"), "filename", "")
+                                                    or "").name)
+        try:
+            inputs = runs.run_dir(run.id) / "inputs"
+            argv = ["reconstruct"]
+            for role in INPUT_ROLES:
+                if role in files:
+                    data, fmt = await read_upload(files[role], role)
+                    path = inputs / f"{role}.{fmt}"
+                    await run_in_threadpool(path.write_bytes, data)
+                    await _client_named(checker, preview.check_mesh, path, files[role], role)
+                    argv += [f"--{role}", str(path)]
+        except BaseException:
+            shutil.rmtree(runs.run_dir(run.id), ignore_errors=True)  # a refused request leaves nothing behind
+            raise
         out = runs.run_dir(run.id) / "outputs"
         argv += options_argv(options)
         argv += ["--out", str(out / MESH_FILE), "--report", str(out / REPORT_FILE), "--figures", str(out),
@@ -317,24 +383,28 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
         manifest_path = texts.pop("manifest_path", "").strip()
         options = form_options(texts)
         run = runs.prepare("batch")
-        inputs = runs.run_dir(run.id) / "inputs"
-        if manifest_path:
-            if not loopback:
-                raise BadInputError("manifest_path is for a server on this machine only; upload the manifest and "
-                                    "its files instead")
-            manifest = Path(manifest_path).expanduser()
-            if not manifest.is_file():
-                raise BadInputError(f"manifest {manifest}: file not found")
-            run.label = manifest.name
-        else:
-            upload = form.get("manifest")
-            if not isinstance(upload, UploadFile):
-                raise BadInputError("give the manifest (a CSV file) with its mesh files, or manifest_path")
-            meshes = [v for k, v in form.multi_items() if k == "files" and isinstance(v, UploadFile)]
-            manifest = inputs / "manifest.csv"
-            manifest.write_text(await _rewritten_manifest(await upload.read(), meshes, inputs), encoding="utf-8")
-            run.label = upload.filename or "manifest.csv"
-        load_manifest(manifest)  # a bad manifest is said now, not in the run
+        try:
+            inputs = runs.run_dir(run.id) / "inputs"
+            if manifest_path:
+                if not loopback:
+                    raise BadInputError("manifest_path is for a server on this machine only; upload the manifest "
+                                        "and its files instead")
+                manifest = Path(manifest_path).expanduser()
+                if not manifest.is_file():
+                    raise BadInputError(f"manifest {manifest}: file not found")
+                run.label = manifest.name
+            else:
+                upload = form.get("manifest")
+                if not isinstance(upload, UploadFile):
+                    raise BadInputError("give the manifest (a CSV file) with its mesh files, or manifest_path")
+                meshes = [v for k, v in form.multi_items() if k == "files" and isinstance(v, UploadFile)]
+                manifest = inputs / "manifest.csv"
+                manifest.write_text(await _rewritten_manifest(await upload.read(), meshes, inputs), encoding="utf-8")
+                run.label = Path(upload.filename or "manifest.csv").name
+            await run_in_threadpool(load_manifest, manifest)  # a bad manifest is said now, not in the run
+        except BaseException:
+            shutil.rmtree(runs.run_dir(run.id), ignore_errors=True)
+            raise
         out = runs.run_dir(run.id) / "outputs"
         argv = ["batch", str(manifest), "--out", str(out), "--figures", "--workers", "1", "--force"]
         argv += options_argv(options)
@@ -353,8 +423,8 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
 
     @app.get("/api/runs")
     def list_runs() -> list[dict]:
-        """Every run on this server, newest first."""
-        return [r.public() for r in runs.all()]
+        """Every run on this server, newest first (on a network, none: a run is seen by its address only)."""
+        return [r.public() for r in runs.all()] if loopback else []
 
     @app.get("/api/runs/{run_id}")
     def get_run(run_id: str) -> dict:
@@ -365,12 +435,10 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
         report = runs.run_dir(run_id) / "outputs" / REPORT_FILE
         out["report"] = json.loads(report.read_text(encoding="utf-8")) if run.kind == "reconstruct" and \
             run.status == "done" and report.exists() else None
-        if out["report"] is not None:
-            out["report"] = _public_report(out["report"])
         if run.kind == "batch":
             out["vessels"] = _batch_vessels(runs.run_dir(run_id))
         out["files"] = runs.files(run_id)
-        return out
+        return json.loads(scrub_paths(json.dumps(out, ensure_ascii=False), workdir))  # no server path leaves the server
 
     @app.get("/api/runs/{run_id}/files")
     def run_files(run_id: str) -> list[str]:
@@ -393,21 +461,11 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
         known_run(run_id)
         return FileResponse(runs.bundle(run_id), filename=f"vesselcgal-{run_id}.zip", media_type="application/zip")
 
-    return UploadLimit(app, int(max_upload_mb * 1e6))
+    return UploadLimit(app, int(max_upload_mb * 1e6), loopback=loopback)
 
 
 class _NotFound(Exception):
     pass
-
-
-def _public_report(report: dict) -> dict:
-    """The report without the server's paths (figures and curve by file name only)."""
-    rep = dict(report)
-    if "figures" in rep:
-        rep["figures"] = [Path(p).name for p in rep["figures"]]
-    if "filling_curve_csv" in rep:
-        rep["filling_curve_csv"] = Path(rep["filling_curve_csv"]).name
-    return rep
 
 
 def _batch_vessels(run_dir: Path) -> list[dict]:
@@ -440,11 +498,11 @@ async def _rewritten_manifest(text: bytes, meshes: list, inputs: Path) -> str:
     under a name the server makes); a cell naming no uploaded file is a :class:`BadInputError`."""
     try:
         rows = list(csv.reader(_stdio.StringIO(text.decode("utf-8-sig"))))
-    except UnicodeDecodeError:
-        raise BadInputError("manifest: not a UTF-8 CSV file") from None
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise BadInputError(f"manifest: not a UTF-8 CSV file ({exc})") from None
     if not rows:
         raise BadInputError("manifest: the file is empty")
-    header = [h.strip() for h in rows[0]]
+    header = [h.strip().lower() for h in rows[0]]  # as load_manifest reads it
     path_columns = [i for i, h in enumerate(header) if h in ("shell", "inner", "exterior", "scan")]
     by_name: dict[str, Any] = {}
     for m in meshes:

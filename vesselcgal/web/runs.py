@@ -14,6 +14,7 @@ import json
 import multiprocessing
 import os
 import queue
+import re
 import secrets
 import sys
 import tempfile
@@ -64,6 +65,12 @@ class Run:
         return {k: v for k, v in asdict(self).items() if k != "argv"}
 
 
+def scrub_paths(text: str, workdir: str | Path) -> str:
+    """``text`` without the server's folders: ``<workdir>/<run>/outputs/x.png`` → ``x.png`` (what a client
+    sees of a path: the name it downloads the file by)."""
+    return re.sub(re.escape(str(workdir)) + r"/[0-9a-f]+/(?:inputs/|outputs/)?", "", text)
+
+
 def new_run_id() -> str:
     """A run's name: random, so that one run's address does not lead to another's."""
     return secrets.token_hex(6)
@@ -83,6 +90,8 @@ def _child(kind: str, argv: list[str], run_dir: str, conn) -> None:
 
             status = reconstruct_to_files(args, Path(args.out), Path(args.report), False, on_iteration=sent)
             _extra_formats(outputs)
+            report = outputs / REPORT_FILE  # its paths as the names the files are downloaded by
+            report.write_text(scrub_paths(report.read_text(encoding="utf-8"), Path(run_dir).parent), encoding="utf-8")
         else:
             status = args.run(args)
         conn.send(("end", int(status), None if status == EXIT_OK else _last_warning(run_dir)))
@@ -117,6 +126,18 @@ def _extra_formats(outputs: Path) -> None:
         write_mesh(mesh, outputs / f"vessel.{ext}", overwrite=True, units="mm")
 
 
+def _stop(proc, *, grace_s: float) -> None:
+    """Wait ``grace_s`` for a run's process to end, then SIGTERM it (a batch shuts its Dask workers down on
+    it), then SIGKILL."""
+    proc.join(grace_s)
+    if proc.is_alive():
+        proc.terminate()
+        proc.join(10)
+    if proc.is_alive():
+        proc.kill()
+        proc.join(5)
+
+
 class RunQueue:
     """The runs of one server: kept in ``workdir``, computed one after the other by one worker thread.
 
@@ -128,12 +149,13 @@ class RunQueue:
     """
 
     def __init__(self, workdir: Path) -> None:
-        self.workdir = Path(workdir)
+        self.workdir = Path(workdir).resolve()
         self.workdir.mkdir(parents=True, exist_ok=True)
         self._runs: dict[str, Run] = {}
         self._lock = threading.Lock()
         self._queue: queue.Queue[str | None] = queue.Queue()
         self._current: Any = None
+        self._closing = False
         self._load_existing()
         self._worker = threading.Thread(target=self._work, name="vesselcgal-runs", daemon=True)
         self._worker.start()
@@ -193,39 +215,51 @@ class RunQueue:
         ctx = multiprocessing.get_context("spawn")  # a fresh interpreter: no server threads or sockets inherited
         while True:
             run_id = self._queue.get()
-            if run_id is None:
+            if run_id is None or self._closing:
                 return
             run = self.get(run_id)
             if run is None:
                 continue
             t0 = time.perf_counter()
-            self._update(run, status="running")
             try:
+                self._update(run, status="running")
                 self._execute(ctx, run)
             except Exception as exc:  # noqa: BLE001 - the queue goes on whatever one run does
-                self._update(run, status="failed", error=f"the run could not be started: {exc}")
+                try:
+                    self._update(run, status="failed", error=f"the run could not be completed: {exc}")
+                except Exception:  # noqa: BLE001 - its folder is gone: the run is gone with it
+                    pass
             run.seconds = time.perf_counter() - t0
-            self._update(run)
+            try:
+                self._update(run)
+            except Exception:  # noqa: BLE001
+                pass
 
     def _execute(self, ctx, run: Run) -> None:
         parent, child = ctx.Pipe(duplex=False)
         # Not a daemon: a batch's child starts Dask's worker processes (a daemon may have no children).
         proc = ctx.Process(target=_child, args=(run.kind, run.argv, str(self.run_dir(run.id)), child), daemon=False)
-        proc.start()
-        self._current = proc
+        with self._lock:
+            if self._closing:
+                return
+            proc.start()
+            self._current = proc
         child.close()
         end = None
-        while True:
-            try:
-                msg = parent.recv()
-            except EOFError:
-                break
-            if msg[0] == "iteration":
-                self._update(run, iterations=run.iterations + [msg[1]])
-            elif msg[0] == "end":
-                end = msg
-        proc.join()
-        self._current = None
+        try:
+            while True:
+                try:
+                    msg = parent.recv()
+                except (EOFError, OSError):
+                    break
+                if msg[0] == "iteration":
+                    self._update(run, iterations=run.iterations + [msg[1]])
+                elif msg[0] == "end":
+                    end = msg
+        finally:
+            _stop(proc, grace_s=30 if end is not None else 0)  # never two runs at once, never a run left over
+            self._current = None
+            parent.close()
         if end is None:
             self._update(run, status="failed", exit_status=proc.exitcode,
                          error=f"the run's process ended without a result (exit code {proc.exitcode}: killed, "
@@ -233,8 +267,7 @@ class RunQueue:
             return
         _, status, message = end
         if message:  # the command line's message, without the server's folders
-            message = message.replace(str(self.run_dir(run.id) / "inputs") + os.sep, "").replace(
-                str(self.run_dir(run.id) / "outputs") + os.sep, "")
+            message = scrub_paths(message, self.workdir)
         finished = status in (0, 3) and (run.kind == "batch" or
                                          (self.run_dir(run.id) / "outputs" / REPORT_FILE).exists())
         if finished:  # 3: written, but not converged or not valid; the warning says which check failed
@@ -243,11 +276,19 @@ class RunQueue:
             self._update(run, status="failed", exit_status=status, error=message or f"exit status {status}")
 
     def close(self) -> None:
-        """Stop: the running run's process is ended (its run is failed, as a restart finds it); the queue stops."""
+        """Stop: no run starts any more, the running one's process is ended (a restart finds its run failed)."""
+        with self._lock:
+            self._closing = True
+            proc = self._current
+        while True:  # queued runs stay queued in their run.json (a restart says they did not finish)
+            try:
+                self._queue.get_nowait()
+            except queue.Empty:
+                break
         self._queue.put(None)
-        proc = self._current
-        if proc is not None and proc.is_alive():
-            proc.terminate()
+        if proc is not None:
+            _stop(proc, grace_s=0)
+        self._worker.join(timeout=15)
 
     # ------------------------------------------------------------------ files
     def files(self, run_id: str) -> list[str]:

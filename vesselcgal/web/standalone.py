@@ -38,11 +38,12 @@ def read_report(path: str | Path) -> dict:
 
 
 def _found(name: str | None, report_path: Path) -> Path | None:
-    """A file the report names: as named, else from the report's folder, else by its name beside the report."""
+    """A file the report names: from the report's folder (a relative name; an absolute one as named), else by
+    its name beside the report. Never from the current folder: that may hold another run's files."""
     if not name:
         return None
     p = Path(name)
-    for candidate in (p, report_path.parent / p, report_path.parent / p.name):
+    for candidate in ((p,) if p.is_absolute() else ()) + (report_path.parent / p, report_path.parent / p.name):
         if candidate.is_file():
             return candidate
     return None
@@ -87,8 +88,13 @@ def _data_url(path: Path, kind: str) -> str:
 
 
 def _script_text(text: str) -> str:
-    """Text safe inside a <script> element (no early end tag)."""
+    """JavaScript safe inside a <script> element (no early end tag)."""
     return text.replace("</", "<\\/")
+
+
+def _json_text(obj) -> str:
+    """JSON safe inside a <script> element: no ``<`` at all (no end tag, no ``<!--``), the same data."""
+    return json.dumps(obj).replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
 
 
 def report_html(report_path: str | Path) -> str:
@@ -112,7 +118,7 @@ def report_html(report_path: str | Path) -> str:
         urls[curve.name] = _data_url(curve, "text/csv")
     urls[report_path.name] = "data:application/json;base64," + base64.b64encode(report_path.read_bytes()).decode()
     urls["view.glb"] = "data:model/gltf-binary;base64," + base64.b64encode(glb).decode()
-    data = {"report": report, "urls": urls, "glb": base64.b64encode(glb).decode("ascii")}
+    data = {"report": report, "urls": urls}  # the mesh once: view.glb's data: URL
     title = f"vesselcgal — {report_path.name}"
     capacity = report.get("capacity_ml")
     subtitle = (f"capacity {capacity:.2f} ml, " if capacity is not None else "") + \
@@ -130,12 +136,12 @@ def report_html(report_path: str | Path) -> str:
 <header><h1>vesselcgal</h1><p>{html.escape(report_path.name)}: {html.escape(subtitle)} (vesselcgal {html.escape(str(report.get("version", "")))})</p></header>
 <main><div id="result" data-testid="result"></div></main>
 <footer><p>Written by <code>vesselcgal report --html</code>; this one file holds the page, the 3D view and the figures.</p></footer>
-<script id="vessel-data" type="application/json">{_script_text(json.dumps(data))}</script>
+<script id="vessel-data" type="application/json">{_json_text(data)}</script>
 <script>
 const data = JSON.parse(document.getElementById("vessel-data").textContent);
 VesselUI.renderResult(document.getElementById("result"), data.report, {{
   files: Object.keys(data.urls), url: (name) => data.urls[name], bundle: null,
-  mesh: () => Promise.resolve(VesselUI.base64Bytes(data.glb)),
+  mesh: () => Promise.resolve(VesselUI.base64Bytes(data.urls["view.glb"].split(",")[1])),
 }});
 </script>
 </body>

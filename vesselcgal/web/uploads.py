@@ -42,7 +42,7 @@ def sniff_mesh_format(data: bytes) -> str | None:
             with zipfile.ZipFile(_stdio.BytesIO(data)) as z:
                 if any(n.lower().startswith("3d/") and n.lower().endswith(".model") for n in z.namelist()):
                     return "3mf"
-        except zipfile.BadZipFile:
+        except Exception:  # noqa: BLE001 - a damaged or exotic zip is no 3MF we can read
             return None
         return None
     if len(data) >= 84:

@@ -3,7 +3,7 @@
 
 const $ = (id) => document.getElementById(id);
 const ROLES = ["scan", "shell", "inner", "exterior"];
-const state = { files: [], roles: [], previewing: -1, poll: null, view: null };
+const state = { files: [], roles: [], previewing: -1, poll: null, view: null, shown: 0 };
 
 function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
@@ -95,8 +95,13 @@ async function startRun(ev) {
   state.files.forEach((f, i) => data.append(state.roles[i], f));
   for (const [k, v] of new FormData($("options")).entries()) if (String(v).trim() !== "") data.append(k, v);
   msg.textContent = "uploading…";
+  await submit("/api/runs", data, msg);
+}
+
+/** POST a form; on success go to the new run's page, else show the server's message. */
+async function submit(url, body, msg) {
   try {
-    const { id } = await answer(await fetch("/api/runs", { method: "POST", body: data }));
+    const { id } = await answer(await fetch(url, { method: "POST", body }));
     msg.textContent = "";
     history.pushState({}, "", `/runs/${id}`);
     showRun(id);
@@ -114,15 +119,7 @@ async function startBatch(ev) {
   for (const [k, v] of new FormData($("batch-form")).entries()) {
     if (v instanceof File ? v.size > 0 || v.name : String(v).trim() !== "") form.append(k, v);
   }
-  try {
-    const { id } = await answer(await fetch("/api/batches", { method: "POST", body: form }));
-    msg.textContent = "";
-    history.pushState({}, "", `/runs/${id}`);
-    showRun(id);
-  } catch (err) {
-    msg.textContent = err.message;
-    msg.classList.add("error");
-  }
+  await submit("/api/batches", form, msg);
 }
 
 function showRun(id) {
@@ -132,11 +129,13 @@ function showRun(id) {
   $("result").replaceChildren();
   $("vessels").replaceChildren();
   if (state.poll) clearTimeout(state.poll);
+  const generation = ++state.shown;  // a tick of a run shown before stops at its next step
   const drawn = { result: false };
   const tick = async () => {
     let run;
     try {
       run = await answer(await fetch(`/api/runs/${id}`));
+      if (generation !== state.shown) return;
     } catch (err) {
       $("run-status").textContent = "unknown";
       $("run-error").textContent = err.message;
