@@ -53,7 +53,7 @@ class Result:
     mesh : trimesh.Trimesh
         The closed vessel, in the input's units and orientation.
     report : dict
-        The JSON report (see README for its keys).
+        The JSON report: every field in ``vesselcgal/schemas/report.schema.json`` (:data:`vesselcgal.report.SCHEMA_PATH`).
     """
 
     mesh: trimesh.Trimesh

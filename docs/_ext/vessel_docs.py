@@ -123,6 +123,7 @@ class ErrorsDirective(SphinxDirective):
 
 # ----------------------------------------------------------------------------- report schema
 def _schema_rows(props: dict, defs: dict, prefix: str = "") -> list[tuple[str, str, str]]:
+    """(field, type, meaning) of every property, nested objects and array items included (``a.b``, ``a[].c``)."""
     rows = []
     for name, spec in props.items():
         if "$ref" in spec:
@@ -132,10 +133,10 @@ def _schema_rows(props: dict, defs: dict, prefix: str = "") -> list[tuple[str, s
         if isinstance(kind, list):
             kind = " or ".join(kind)
         rows.append((prefix + name, str(kind), spec.get("description", "")))
-        if spec.get("type") == "object" and "properties" in spec and not prefix:
+        if spec.get("type") == "object" and "properties" in spec:
             rows += _schema_rows(spec["properties"], defs, prefix + name + ".")
-        if spec.get("type") == "array" and isinstance(spec.get("items"), dict) and not prefix:
-            items = spec["items"]
+        items = spec.get("items") if spec.get("type") == "array" else None
+        if isinstance(items, dict):
             if "$ref" in items:
                 items = defs[items["$ref"].split("/")[-1]]
             if "properties" in items:

@@ -85,7 +85,7 @@ print("wall thickness (mm):", json.dumps(rep["geometry"]["wall_thickness_mm"]))
 # 6. Against the truth
 # --------------------
 # The scan is complete, so its own capacity is the truth: measured the same way, brim-full and at the
-# heights where the scan is a quarter, half and three quarters full.
+# heights of a quarter, a half and three quarters of the scan's inner height (floor to brim).
 from vesselcgal.capacity import capacity_at  # noqa: E402
 
 truth = measure_capacity(scan)
@@ -93,7 +93,7 @@ print(f"brim-full: reconstructed {rep['capacity_ml']:.1f} ml, scan {truth.capaci
       f"({(rep['capacity_ml'] / truth.capacity_ml - 1) * 100:+.2f} %)")
 for fraction, height, ml in truth.levels[:-1]:
     ours = capacity_at(result.mesh, height)
-    print(f"  at {height:5.1f} mm ({fraction:.0%} full): reconstructed {ours:6.1f} ml, scan {ml:6.1f} ml "
+    print(f"  at {height:5.1f} mm ({fraction:.0%} of the inner height): reconstructed {ours:6.1f} ml, scan {ml:6.1f} ml "
           f"({(ours - ml) / truth.capacity_ml * 100:+.2f} % of the brim-full capacity)")
 
 # %%

@@ -38,7 +38,7 @@ def register(sub) -> None:
 
 def add_output_options(r) -> None:
     """Options for what is written besides the mesh and the report."""
-    r.add_argument("--figures", metavar="DIR", help="write PNG figures (cross-section, convergence, filling curve) "
+    r.add_argument("--figures", metavar="DIR", help="write PNG figures (cross-section, convergence, filling curve, thickness profile) "
                    "and coloured.ply to DIR")
     r.add_argument("--coloured", metavar="PATH", help="also write a coloured mesh "
                    f"({extensions(COLOURED_FORMATS)}): inner red, shell yellow, I blue")

@@ -59,8 +59,6 @@ DEFAULT_MAX_UPLOAD_MB = 200
 INPUT_ROLES = ("shell", "inner", "exterior", "scan")
 #: Options a run takes from the form: every field of ReconstructOptions that has a command-line flag.
 RUN_OPTIONS = option_fields("cli")
-#: A web run's resolution unless the form says otherwise (the page's default: a result in seconds).
-WEB_RESOLUTION = 150
 #: Longest a reader may take over one upload before the checker is restarted and the upload refused, s.
 CHECK_TIMEOUT_S = 600
 #: Host names of a loopback server (a request naming another host is refused: DNS rebinding).
@@ -195,11 +193,11 @@ def _error(status: int, message: str) -> JSONResponse:
 def form_options(form: dict[str, str]) -> ReconstructOptions:
     """The run's options from form fields named as :class:`ReconstructOptions`' fields (``weight_g``...).
 
-    Empty fields take the defaults (the resolution the page's, :data:`WEB_RESOLUTION`); an unknown
+    Empty fields take the defaults (those of the command line); an unknown
     field or a bad value is a :class:`BadInputError` naming it, as the command line's.
     """
     known = {f.name: f for f in fields(ReconstructOptions)}
-    values: dict[str, Any] = {"resolution": WEB_RESOLUTION}
+    values: dict[str, Any] = {}
     for name, text in form.items():
         if name not in known:
             raise BadInputError(f"unknown field {name!r}; the options are: {', '.join(RUN_OPTIONS)}")
@@ -313,7 +311,7 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
         """The server: its version, whether it is reachable from the network, its upload limit, the options."""
         return {"version": __version__, "host": host, "network": not loopback, "max_upload_mb": max_upload_mb,
                 "options": {k: v for k, v in ReconstructOptions.defaults().items() if k in RUN_OPTIONS},
-                "web_resolution": WEB_RESOLUTION, "workdir": str(workdir) if loopback else None}
+                "workdir": str(workdir) if loopback else None}
 
     async def read_upload(upload: Any, role: str) -> tuple[bytes, str]:
         if not isinstance(upload, UploadFile):
