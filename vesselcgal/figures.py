@@ -163,6 +163,15 @@ def color_by_origin(
     return out
 
 
+def unshared_face_colours(mesh: trimesh.Trimesh, face_colours: np.ndarray) -> trimesh.Trimesh:
+    """``mesh`` with its vertices unshared, three per face, each coloured as its face: what formats that
+    store only vertex colours (GLB, glTF, OBJ) need for every face to keep its own colour."""
+    flat = trimesh.Trimesh(np.asarray(mesh.vertices)[np.asarray(mesh.faces)].reshape(-1, 3),
+                           np.arange(3 * len(mesh.faces)).reshape(-1, 3), process=False)
+    flat.visual.vertex_colors = np.repeat(np.asarray(face_colours), 3, axis=0)
+    return flat
+
+
 def write_coloured_mesh(mesh: trimesh.Trimesh, path: str | Path, *, overwrite: bool = True) -> Path:
     """Write a mesh coloured by :func:`color_by_origin`, atomically, by extension.
 
@@ -188,11 +197,7 @@ def write_coloured_mesh(mesh: trimesh.Trimesh, path: str | Path, *, overwrite: b
     check_output_format(path, option="coloured mesh", formats=COLOURED_FORMATS, why=" keeps no colours")
     ext = path.suffix.lower().lstrip(".")
     if ext in ("glb", "gltf", "obj"):
-        colours = np.asarray(mesh.visual.face_colors)
-        flat = trimesh.Trimesh(mesh.vertices[mesh.faces].reshape(-1, 3), np.arange(3 * len(mesh.faces)).reshape(-1, 3),
-                               process=False)
-        flat.visual.vertex_colors = np.repeat(colours, 3, axis=0)
-        mesh = flat
+        mesh = unshared_face_colours(mesh, mesh.visual.face_colors)
     return write_mesh(mesh, path, overwrite=overwrite)
 
 

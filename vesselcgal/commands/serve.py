@@ -8,10 +8,6 @@ import threading
 from ..errors import BadInputError
 from .common import EXIT_OK, positive_float
 
-#: Addresses that keep the server on this machine.
-LOOPBACK = ("127.0.0.1", "localhost", "::1")
-
-
 def register(sub) -> None:
     s = sub.add_parser(
         "serve",
@@ -39,7 +35,7 @@ def run(args) -> int:
 
     import uvicorn
 
-    from ..web.app import create_app
+    from ..web.app import LOOPBACK_HOSTS, create_app
 
     if not 0 < args.port < 65536:
         raise BadInputError(f"--port must be between 1 and 65535, got {args.port}")
@@ -50,7 +46,7 @@ def run(args) -> int:
     try:
         app = create_app(workdir, max_upload_mb=args.max_upload_mb, host=args.host)
         url = f"http://{'[' + args.host + ']' if ':' in args.host else args.host}:{args.port}/"
-        where = "this computer only" if args.host in LOOPBACK else f"THE NETWORK (every computer that reaches {args.host})"
+        where = "this computer only" if args.host in LOOPBACK_HOSTS else f"THE NETWORK (every computer that reaches {args.host})"
         print(f"vesselcgal serve: {url} (reachable from {where}); runs in {workdir}; Ctrl-C stops", file=sys.stderr)
         if args.open:
             threading.Timer(1.0, webbrowser.open, args=(url,)).start()

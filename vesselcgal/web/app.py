@@ -230,7 +230,7 @@ def options_argv(options: ReconstructOptions) -> list[str]:
     defaults = ReconstructOptions.defaults()
     for name, flag in RUN_OPTIONS.items():
         value = getattr(options, name)
-        if value is None or value == defaults.get(name) and name != "resolution":
+        if value is None or value == defaults.get(name):
             continue
         if isinstance(value, bool):
             argv.append(flag)  # a flag that turns its default over
@@ -256,9 +256,10 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
         The address the server listens on; the page says when it is not loopback.
     """
     workdir = Path(workdir) if workdir is not None else Path(tempfile.mkdtemp(prefix="vesselcgal-serve-"))
+    max_bytes = int(max_upload_mb * 1e6)
     runs = RunQueue(workdir)
     checker = Checker()
-    loopback = host in ("127.0.0.1", "localhost", "::1")
+    loopback = host in LOOPBACK_HOSTS
     @contextlib.asynccontextmanager
     async def lifespan(_app):
         yield
@@ -277,7 +278,7 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
 
     @app.exception_handler(UploadLimit._TooLarge)
     async def _too_large(_: Request, exc: Exception) -> JSONResponse:  # a chunked body over the limit
-        return _error(413, UploadLimit.message(int(max_upload_mb * 1e6)))
+        return _error(413, UploadLimit.message(max_bytes))
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(_: Request, exc: StarletteHTTPException) -> JSONResponse:  # the framework's 404, 405, bad forms
@@ -434,7 +435,7 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
         out["report"] = json.loads(report.read_text(encoding="utf-8")) if run.kind == "reconstruct" and \
             run.status == "done" and report.exists() else None
         if run.kind == "batch":
-            out["vessels"] = _batch_vessels(runs.run_dir(run_id))
+            out["vessels"] = _batch_vessels(runs.run_dir(run_id), run.argv[1])
         out["files"] = runs.files(run_id)
         return json.loads(scrub_paths(json.dumps(out, ensure_ascii=False), workdir))  # no server path leaves the server
 
@@ -459,18 +460,17 @@ def create_app(workdir: str | Path | None = None, *, max_upload_mb: float = DEFA
         known_run(run_id)
         return FileResponse(runs.bundle(run_id), filename=f"vesselcgal-{run_id}.zip", media_type="application/zip")
 
-    return UploadLimit(app, int(max_upload_mb * 1e6), loopback=loopback)
+    return UploadLimit(app, max_bytes, loopback=loopback)
 
 
 class _NotFound(Exception):
     pass
 
 
-def _batch_vessels(run_dir: Path) -> list[dict]:
+def _batch_vessels(run_dir: Path, manifest: str) -> list[dict]:
     """A batch's vessels as far as they are: from the manifest's ids and what each one's folder holds."""
-    argv = json.loads((run_dir / "run.json").read_text(encoding="utf-8"))["argv"]
     try:
-        items = load_manifest(argv[1])
+        items = load_manifest(manifest)
     except BadInputError:
         return []
     out_dir = run_dir / "outputs"
@@ -501,7 +501,7 @@ async def _rewritten_manifest(text: bytes, meshes: list, inputs: Path) -> str:
     if not rows:
         raise BadInputError("manifest: the file is empty")
     header = [h.strip().lower() for h in rows[0]]  # as load_manifest reads it
-    path_columns = [i for i, h in enumerate(header) if h in ("shell", "inner", "exterior", "scan")]
+    path_columns = [i for i, h in enumerate(header) if h in INPUT_ROLES]
     by_name: dict[str, Any] = {}
     for m in meshes:
         by_name[Path(m.filename or "").name] = m

@@ -12,13 +12,14 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
+from ..figures import INNER, ORIGIN_COLORS, SHELL, unshared_face_colours
 from ..io import load_mesh
 from ..split import PART_COLOURS, split_file
 
 #: Colour of each role of an uploaded file in the preview (RGBA; S yellow and I blue as in the paper).
 ROLE_COLOURS = {
-    "shell": (240, 190, 20, 255),
-    "inner": (31, 100, 220, 255),
+    "shell": tuple(int(c) for c in ORIGIN_COLORS[SHELL]),
+    "inner": tuple(int(c) for c in ORIGIN_COLORS[INNER]),
     "exterior": (120, 160, 110, 255),
     "scan": (200, 184, 154, 255),
 }
@@ -26,19 +27,14 @@ ROLE_COLOURS = {
 
 def glb_bytes(mesh: trimesh.Trimesh, face_colours: np.ndarray) -> bytes:
     """``mesh`` as GLB with one colour per face (vertices unshared: glTF keeps colours per vertex)."""
-    flat = trimesh.Trimesh(np.asarray(mesh.vertices)[np.asarray(mesh.faces)].reshape(-1, 3),
-                           np.arange(3 * len(mesh.faces)).reshape(-1, 3), process=False)
-    flat.visual.vertex_colors = np.repeat(np.asarray(face_colours, dtype=np.uint8), 3, axis=0)
     buf = _stdio.BytesIO()
-    flat.export(buf, file_type="glb")
+    unshared_face_colours(mesh, np.asarray(face_colours, dtype=np.uint8)).export(buf, file_type="glb")
     return buf.getvalue()
 
 
-def check_mesh(path: str, role: str) -> dict:
-    """Read an uploaded mesh as a run reads it; its size, or the :class:`BadInputError` a run would raise."""
-    mesh = load_mesh(Path(path), what=_what(role))
-    lo, hi = mesh.bounds
-    return {"role": role, "faces": int(len(mesh.faces)), "extent": [float(v) for v in hi - lo]}
+def check_mesh(path: str, role: str) -> None:
+    """Read an uploaded mesh as a run reads it: the :class:`BadInputError` a run would raise, or nothing."""
+    load_mesh(Path(path), what=_what(role))
 
 
 def preview_glb(path: str, role: str, units: str = "mm", up: str = "+z") -> tuple[bytes, str]:

@@ -5,11 +5,12 @@ const $ = (id) => document.getElementById(id);
 const ROLES = ["scan", "shell", "inner", "exterior"];
 const state = { files: [], roles: [], previewing: -1, poll: null, view: null, shown: 0 };
 
-function el(tag, attrs = {}, ...children) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  for (const c of children) e.append(c instanceof Node ? c : document.createTextNode(String(c)));
-  return e;
+const el = VesselUI.el;
+
+/** Show a message in `msg`, as an error. */
+function showError(msg, text) {
+  msg.textContent = text;
+  msg.classList.add("error");
 }
 
 async function answer(response) {
@@ -80,8 +81,7 @@ async function preview(i) {
       ? `${state.files[i].name}: split into its parts (outside yellow, inside blue, handle green, foot purple, dropped grey)`
       : `${state.files[i].name} as ${state.roles[i]}`;
   } catch (err) {
-    msg.textContent = err.message;
-    msg.classList.add("error");
+    showError(msg, err.message);
   }
 }
 
@@ -90,7 +90,7 @@ async function startRun(ev) {
   ev.preventDefault();
   const msg = $("run-message");
   msg.classList.remove("error");
-  if (!state.files.length) { msg.textContent = "drop a scan first"; msg.classList.add("error"); return; }
+  if (!state.files.length) { showError(msg, "drop a scan first"); return; }
   const data = new FormData();
   state.files.forEach((f, i) => data.append(state.roles[i], f));
   for (const [k, v] of new FormData($("options")).entries()) if (String(v).trim() !== "") data.append(k, v);
@@ -106,8 +106,7 @@ async function submit(url, body, msg) {
     history.pushState({}, "", `/runs/${id}`);
     showRun(id);
   } catch (err) {
-    msg.textContent = err.message;
-    msg.classList.add("error");
+    showError(msg, err.message);
   }
 }
 

@@ -109,7 +109,8 @@ export function view(container, glbBytes, { up = "+z", clip = false } = {}) {
   };
 }
 
-function el(tag, attrs = {}, ...children) {
+/** A DOM element with attributes and children (text or nodes); shared with the page's own script. */
+export function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
     if (k === "class") e.className = v;
