@@ -321,6 +321,9 @@ def test_report_html_is_one_file_with_the_page_the_mesh_and_the_figures(server, 
 def test_serve_refuses_a_bad_port_and_a_port_in_use(server):
     res = subprocess.run([sys.executable, "-m", "vesselcgal", "serve", "--port", "0"], capture_output=True, text=True)
     assert res.returncode == 2 and "--port" in res.stderr
+    res = subprocess.run([sys.executable, "-m", "vesselcgal", "serve", "--workdir", f"{sys.executable}/runs"],
+                         capture_output=True, text=True, timeout=60)  # a folder under a file
+    assert res.returncode == 2 and "--workdir" in res.stderr and "Traceback" not in res.stderr
     res = subprocess.run([sys.executable, "-m", "vesselcgal", "serve", "--port", str(server.port)],
                          capture_output=True, text=True, timeout=60)
     assert res.returncode == 2 and "cannot listen" in res.stderr

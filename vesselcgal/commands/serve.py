@@ -43,6 +43,11 @@ def run(args) -> int:
     workdir = Path(tempfile.mkdtemp(prefix="vesselcgal-serve-")) if made else Path(args.workdir)
     if workdir.exists() and not workdir.is_dir():
         raise BadInputError(f"--workdir {workdir} exists and is not a folder")
+    try:  # the runs' folder must take files: said now, not at the first upload
+        workdir.mkdir(parents=True, exist_ok=True)
+        tempfile.TemporaryFile(dir=workdir).close()
+    except OSError as exc:
+        raise BadInputError(f"--workdir {workdir}: cannot write there ({exc.strerror})") from None
     try:
         app = create_app(workdir, max_upload_mb=args.max_upload_mb, host=args.host)
         url = f"http://{'[' + args.host + ']' if ':' in args.host else args.host}:{args.port}/"
